@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(animat VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ANIMAT_NATIVE_ARCH "Compile for the building machine's CPU (-march=native)" ON)
+option(ANIMAT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ANIMAT_BUILD_BENCH "Build the Google Benchmark executable animat_bench" ON)
+
+# Every dependency is a Debian package (see README.md); nothing is vendored or downloaded.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog 1.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(box2d 2.4.1 REQUIRED)
+
+# Warnings and architecture flags for project code only, through an interface target.
+add_library(animat_flags INTERFACE)
+target_compile_options(animat_flags INTERFACE -Wall -Wextra -Werror)
+if(ANIMAT_NATIVE_ARCH)
+  # GCC 12 warns falsely inside its own AVX-512 headers (_mm512_undefined_ps in
+  # avx512fintrin.h) once Eigen's packet min/max are inlined; the warning is not about our code.
+  target_compile_options(animat_flags INTERFACE -march=native -Wno-maybe-uninitialized)
+endif()
+target_include_directories(animat_flags INTERFACE ${PROJECT_SOURCE_DIR})
+
+add_subdirectory(genome)
+add_subdirectory(engine)
+
+if(ANIMAT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(ANIMAT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

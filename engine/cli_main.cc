@@ -1,0 +1,28 @@
+// build/animat: the command-line entry point. Bad input of any kind ends with one line on
+// stderr and exit code 2.
+#include <CLI/CLI.hpp>
+
+#include <fmt/format.h>
+
+#include "engine/cli_genome.h"
+#include "genome/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"animat: soft-bodied animats grown and driven by a gene regulatory network"};
+  app.require_subcommand(1);
+  animat::add_genome_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fmt::print(stderr, "animat: {}\n", e.what());
+    return 2;
+  } catch (const animat::InputError& e) {
+    fmt::print(stderr, "animat: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,17 @@
+# genome/: elements, genomes, decoding to a GRN, GRN dynamics, genetic operators, genome files.
+# Knows nothing of physics or experiments.
+add_library(animat_genome STATIC
+  atomic_file.cc
+  genome.cc
+  genome_element.cc
+  genome_file.cc
+  genome_operators.cc
+  genome_random.cc
+  genome_units.cc
+  grn_describe.cc
+  grn_network.cc
+  grn_viability.cc
+)
+target_link_libraries(animat_genome
+  PUBLIC animat_flags Eigen3::Eigen fmt::fmt
+  PRIVATE yaml-cpp)

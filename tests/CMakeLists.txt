@@ -1,0 +1,19 @@
+# GoogleTest suites, one folder per source folder. Tests never depend on timing.
+include(GoogleTest)
+
+add_executable(genome_tests
+  genome/genome_file_test.cc
+  genome/genome_operators_test.cc
+  genome/genome_units_test.cc
+  genome/grn_affinity_test.cc
+  genome/grn_batch_test.cc
+  genome/grn_viability_test.cc
+)
+target_link_libraries(genome_tests PRIVATE animat_genome GTest::gtest_main)
+gtest_discover_tests(genome_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(cli_tests engine/cli_test.cc)
+target_link_libraries(cli_tests PRIVATE animat_flags GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>")
+add_dependencies(cli_tests animat)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

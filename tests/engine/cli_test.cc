@@ -1,0 +1,97 @@
+// Runs the real build/animat binary and checks exit codes and messages.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("animat_cli_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& args) {
+    const std::string cmd = std::string(ANIMAT_BINARY) + " " + args + " >" + (dir_ / "out").string() +
+                            " 2>" + (dir_ / "err").string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "out"), slurp(dir_ / "err")};
+  }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return dir_ / name;
+  }
+  fs::path dir_;
+};
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST_F(Cli, RandomGenomeFileRoundTripsThroughTheDecoder) {
+  const fs::path g = dir_ / "g.yaml";
+  ASSERT_EQ(run("genome --random --seed 7 --out " + g.string()).code, 0);
+  const Result r = run("genome " + g.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("regulatory units"), std::string::npos);
+  EXPECT_EQ(run("genome --random --seed 7").out, slurp(g));  // stdout and file agree
+}
+
+TEST_F(Cli, MalformedGenomeFileExitsTwoWithOneLine) {
+  const fs::path bad = write("bad.yaml", "format: animat-genome\nversion: 1\nelements:\n  - {type: Q, sign: +1, coords: [1, 2]}\n");
+  const Result r = run("genome " + bad.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(bad.string() + ":4:12: elements[0].type"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, BinaryGarbageExitsTwo) {
+  const fs::path bad = write("garbage.bin", std::string("\0\x01\x02\xff\xfe", 5));
+  const Result r = run("genome " + bad.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+TEST_F(Cli, UnknownFlagAndMissingArgumentsExitTwo) {
+  EXPECT_EQ(run("genome --frobnicate").code, 2);
+  EXPECT_EQ(run("genome").code, 2);
+  EXPECT_EQ(run("genome --random --demo").code, 2);
+  EXPECT_EQ(run("nosuchcommand").code, 2);
+  EXPECT_EQ(run("genome --random --seed notanumber").code, 2);
+}
+
+TEST_F(Cli, UnwritableOutputExitsTwoAndLeavesNothing) {
+  const Result r = run("genome --random --seed 1 --out " + (dir_ / "missing" / "g.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "missing"));
+}
+
+TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {
+  const Result r = run("genome --demo --seed 3 --steps 4");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("viability check (i), input->output paths: pass"), std::string::npos);
+  EXPECT_NE(r.out.find("step    4 cell 2"), std::string::npos);
+}
+
+}  // namespace
