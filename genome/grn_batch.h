@@ -77,27 +77,19 @@ class GrnBatch {
 
   // One GRN update of every cell. No allocation. Written packet by packet (fixed-size maps over
   // aligned storage) so the compiler emits one FMA per weight packet and no alignment checks.
+  // Four cells share each weight load and keep four independent FMA chains in flight; each
+  // cell's sum still runs over the carriers in the same order, whatever the grouping.
   void step() {
     const int n = num_cells_;
-    const int carriers = num_kept_ + kNumInputs;
-    const int blocks = rows_ / kPacket;
-    for (int j = 0; j < n; ++j) {
-      const T* s = state_.col(j).data();
-      T* a = activation_.col(j).data();
-      for (int b = 0; b < blocks; ++b) {
-        Packet acc = Packet::Zero();
-        const T* w = weights_.data() + b * kPacket;
-        for (int k = 0; k < carriers; ++k) acc += ConstPacketMap(w + k * rows_) * s[k];
-        PacketMap(a + b * kPacket) = acc;
-      }
-    }
+    int j = 0;
+    for (; j + 4 <= n; j += 4) multiply<4>(j);
+    for (; j < n; ++j) multiply<1>(j);
     auto t = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>, Eigen::AlignedMax>(activation_.data(), rows_ * n);
     t = t.tanh();
     for (int j = 0; j < n; ++j) {
       T* c = state_.col(j).data();
       const T* th = activation_.col(j).data();
-      for (int b = 0; b < blocks; ++b) {
-        const int o = b * kPacket;
+      for (int o = 0; o < rows_; o += kPacket) {
         PacketMap cp(c + o);
         cp = (ConstPacketMap(keep_.data() + o).array() * cp.array() +
               ConstPacketMap(dt_c_max_.data() + o).array() * ConstPacketMap(th + o).array())
@@ -109,6 +101,24 @@ class GrnBatch {
   }
 
  private:
+  // activation(:, j0 .. j0 + G - 1) = weights * state(carriers, j0 .. j0 + G - 1)
+  template <int G>
+  void multiply(int j0) {
+    const int carriers = num_kept_ + kNumInputs;
+    const T* s[G];
+    for (int g = 0; g < G; ++g) s[g] = state_.col(j0 + g).data();
+    for (int o = 0; o < rows_; o += kPacket) {
+      Packet acc[G];
+      for (int g = 0; g < G; ++g) acc[g].setZero();
+      const T* w = weights_.data() + o;
+      for (int k = 0; k < carriers; ++k) {
+        const ConstPacketMap wk(w + k * rows_);
+        for (int g = 0; g < G; ++g) acc[g] += wk * s[g][k];
+      }
+      for (int g = 0; g < G; ++g) PacketMap(activation_.col(j0 + g).data() + o) = acc[g];
+    }
+  }
+
   int output_row(int role) const { return num_kept_ + kNumInputs + role; }
   void set_row(int r, T keep, double dt, double c_max) {
     keep_[r] = keep;
