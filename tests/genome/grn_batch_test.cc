@@ -148,7 +148,7 @@ bool bit_identical(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& a,
 template <typename T>
 void expect_pruning_keeps_outputs_bit_identical(std::uint64_t seed) {
   using M = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
-  constexpr int kCells = 3;
+  constexpr int kCells = 6;  // one group of four cells and two single cells
   int pruned_any = 0;
   for (int i = 0; i < 1000; ++i) {
     const Genome g = random_test_genome(seed, i);
@@ -172,6 +172,26 @@ void expect_pruning_keeps_outputs_bit_identical(std::uint64_t seed) {
 
 TEST(GrnBatch, PruningLeavesOutputsBitIdenticalDouble) { expect_pruning_keeps_outputs_bit_identical<double>(21); }
 TEST(GrnBatch, PruningLeavesOutputsBitIdenticalFloat) { expect_pruning_keeps_outputs_bit_identical<float>(22); }
+
+// A cell's concentrations do not depend on how many cells share the batch or where it sits.
+TEST(GrnBatch, CellResultIndependentOfBatchSizeAndPosition) {
+  const Network net = decode(random_test_genome(23, 5), GrnParams{});
+  GrnBatch<float> one(net, 1), many(net, 9);
+  one.set_num_cells(1);
+  many.set_num_cells(9);
+  for (int j = 0; j < 9; ++j) {
+    many.input(kBias, j) = 1;
+    many.input(0, j) = 0.1f * j;
+  }
+  one.input(kBias, 0) = 1;
+  one.input(0, 0) = 0.1f * 6;  // the same inputs as cell 6, which the batch computes singly
+  for (int s = 0; s < 500; ++s) {
+    one.step();
+    many.step();
+  }
+  EXPECT_TRUE(bit_identical<float>(Eigen::MatrixXf(one.products()), Eigen::MatrixXf(many.products().col(6))));
+  EXPECT_TRUE(bit_identical<float>(Eigen::MatrixXf(one.outputs()), Eigen::MatrixXf(many.outputs().col(6))));
+}
 
 TEST(GrnNetwork, PrunedProductsReachNoOutput) {
   const Genome g{{I(InputRole::kBias, 0, 0), P(0, 0), T(5, 5), P(9, 9), T(0, 0), O(OutputRole::kDivision, 5, 5)}};
