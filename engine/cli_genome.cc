@@ -24,7 +24,7 @@ struct GenomeOptions {
   bool demo = false;
   std::uint64_t seed = 1;
   std::string out;
-  int steps = 10;
+  int steps = 200;
   int max_trials = 100000;
 };
 
@@ -61,10 +61,14 @@ void run_demo(const GenomeOptions& o) {
       for (int k = 0; k < kNumMorphogens; ++k) grn.input(k, j) = m[k];
       grn.input(static_cast<int>(InputRole::kBias), j) = 1.0;
     }
-    fmt::print("GRN of a 3-cell toy body (no physics, no diffusion), product rows as above:\n");
-    for (int s = 1; s <= o.steps; ++s) {
+    std::string names;
+    for (int k : net.kept) names += fmt::format(" p{}", k);
+    fmt::print("GRN of a 3-cell toy body (no physics, no diffusion); simulated products:{}\n", names);
+    // Printed at 1, 2, 5, 10, 20, 50, ... steps and at the last one.
+    for (int s = 1, next = 1, k = 0; s <= o.steps; ++s) {
       grn.step();
-      print_cells(grn, s);
+      if (s == next || s == o.steps) print_cells(grn, s);
+      if (s == next) next = (k % 3 == 1 ? 5 * next / 2 : 2 * next), ++k;
     }
     return;
   }
@@ -97,7 +101,7 @@ void add_genome_command(CLI::App& app) {
   auto* demo = cmd->add_flag("--demo", o->demo, "Find a viable random genome and run its GRN on 3 cells");
   cmd->add_option("--seed", o->seed, "Seed of the random genome")->capture_default_str();
   cmd->add_option("--out,-o", o->out, "File to write the random genome to (replaced atomically)");
-  cmd->add_option("--steps", o->steps, "GRN steps printed by --demo")->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--steps", o->steps, "GRN steps run by --demo")->capture_default_str()->check(CLI::Range(1, 100000));
   random->excludes(demo);
   cmd->callback([o, cmd] {
     if (!o->random && !o->demo && o->file.empty())
