@@ -11,7 +11,7 @@ add_library(animat_genome STATIC
   grn_describe.cc
   grn_network.cc
   grn_viability.cc
+  yaml_reader.cc
 )
 target_link_libraries(animat_genome
-  PUBLIC animat_flags Eigen3::Eigen fmt::fmt
-  PRIVATE yaml-cpp)
+  PUBLIC animat_flags Eigen3::Eigen fmt::fmt yaml-cpp)

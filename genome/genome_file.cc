@@ -11,51 +11,19 @@
 
 #include "genome/atomic_file.h"
 #include "genome/input_error.h"
+#include "genome/yaml_reader.h"
 
 namespace animat {
 namespace {
 
-std::string shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-// Reports problems at a node's position, 1-based as editors show it.
-class Reader {
+// Reads one element mapping, naming the element in every error.
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string_view source) : source_(source) {}
-
-  [[noreturn]] void fail(const YAML::Mark& m, std::string_view key, std::string_view what) const {
-    const int line = m.line >= 0 ? m.line + 1 : 1;
-    const int col = m.column >= 0 ? m.column + 1 : 1;
-    throw InputError(fmt::format("{}:{}:{}: {}: {}", source_, line, col, key, what));
-  }
-
-  std::string scalar(const YAML::Node& n, std::string_view key) const {
-    if (!n.IsScalar()) fail(n.Mark(), key, "expected a single value");
-    return n.Scalar();
-  }
-
-  double number(const YAML::Node& n, std::string_view key) const {
-    std::string s = scalar(n, key);
-    const char* first = s.data();
-    if (!s.empty() && s[0] == '+') ++first;
-    double v = 0;
-    const auto r = std::from_chars(first, s.data() + s.size(), v);
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || s.empty())
-      fail(n.Mark(), key, fmt::format("'{}' is not a number", s));
-    if (!std::isfinite(v)) fail(n.Mark(), key, fmt::format("'{}' is not finite", s));
-    return v;
-  }
+  using YamlReader::YamlReader;
 
   Element element(const YAML::Node& n, const std::string& key) const {
     if (!n.IsMap()) fail(n.Mark(), key, "expected a mapping {type, sign, coords[, role]}");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
-      if (k != "type" && k != "sign" && k != "coords" && k != "role")
-        fail(kv.first.Mark(), key, fmt::format("unknown key '{}' (expected type, sign, coords, role)", k));
-    }
+    check_keys(n, key, {"type", "sign", "coords", "role"});
     Element e;
     const YAML::Node type = n["type"];
     if (!type) fail(n.Mark(), key + ".type", "missing");
@@ -100,9 +68,6 @@ class Reader {
     }
     return e;
   }
-
- private:
-  std::string source_;
 };
 
 }  // namespace
@@ -115,8 +80,8 @@ std::string genome_to_yaml(const Genome& genome) {
     out += fmt::format("  - {{type: {}, ", type_letter(e.type));
     if (e.type == ElementType::kInput) out += fmt::format("role: {}, ", input_role_name(e.role));
     if (e.type == ElementType::kOutput) out += fmt::format("role: {}, ", output_role_name(e.role));
-    out += fmt::format("sign: {}, coords: [{}, {}]}}\n", e.sign > 0 ? "+1" : "-1", shortest(e.coords[0]),
-                       shortest(e.coords[1]));
+    out += fmt::format("sign: {}, coords: [{}, {}]}}\n", e.sign > 0 ? "+1" : "-1", shortest_double(e.coords[0]),
+                       shortest_double(e.coords[1]));
   }
   return out;
 }
@@ -127,37 +92,10 @@ void write_genome_file(const std::filesystem::path& path, const Genome& genome) 
 
 Genome parse_genome(std::string_view text, std::string_view source) {
   const Reader rd(source);
-  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
-    const auto before = text.substr(0, nul);
-    const auto line = std::count(before.begin(), before.end(), '\n');
-    const auto col = nul - (before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1);
-    throw InputError(fmt::format("{}:{}:{}: file: not a text file (NUL byte)", source, line + 1, col + 1));
-  }
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    rd.fail(e.mark, "file", fmt::format("not valid YAML: {}", e.msg));
-  }
-  if (root.IsNull()) rd.fail(YAML::Mark(), "file", "empty (expected keys format, version, elements)");
+  const YAML::Node root = rd.load(text);
   if (!root.IsMap()) rd.fail(root.Mark(), "file", "expected a mapping with keys format, version, elements");
-  for (const auto& kv : root) {
-    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
-    if (k != "format" && k != "version" && k != "elements")
-      rd.fail(kv.first.Mark(), k, "unknown key (expected format, version, elements)");
-  }
-  const YAML::Node format = root["format"];
-  if (!format) rd.fail(root.Mark(), "format", "missing (expected 'format: animat-genome')");
-  if (rd.scalar(format, "format") != "animat-genome")
-    rd.fail(format.Mark(), "format", fmt::format("'{}' is not animat-genome", format.Scalar()));
-  const YAML::Node version = root["version"];
-  if (!version) rd.fail(root.Mark(), "version", "missing");
-  const double v = rd.number(version, "version");
-  if (v != std::floor(v) || v < 1) rd.fail(version.Mark(), "version", "expected a whole number >= 1");
-  if (v > kGenomeFormatVersion)
-    rd.fail(version.Mark(), "version",
-            fmt::format("{} is newer than this program reads ({}); update animat", version.Scalar(),
-                        kGenomeFormatVersion));
+  rd.check_keys(root, "", {"format", "version", "elements"});
+  rd.check_header(root, "animat-genome", kGenomeFormatVersion);
   const YAML::Node elements = root["elements"];
   if (!elements) rd.fail(root.Mark(), "elements", "missing");
   if (!elements.IsSequence()) rd.fail(elements.Mark(), "elements", "expected a list of elements");
