@@ -33,6 +33,8 @@ target_include_directories(animat_flags INTERFACE ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(genome)
 add_subdirectory(engine)
+add_subdirectory(physics_native)
+add_subdirectory(physics_box2d)
 
 if(ANIMAT_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -56,9 +56,9 @@ void run_demo(const GenomeOptions& o) {
     const double pos[3][2] = {{0.0, 9.2}, {-8.0, -4.6}, {8.0, -4.6}};
     GrnBatch<double> grn(net, 3);
     grn.set_num_cells(3);
+    const MorphogenSources sources{MorphogenParams{}};
     for (int j = 0; j < 3; ++j) {
-      const auto m = morphogens_at(pos[j][0], pos[j][1], MorphogenParams{});
-      for (int k = 0; k < kNumMorphogens; ++k) grn.input(k, j) = m[k];
+      for (int k = 0; k < kNumMorphogens; ++k) grn.input(k, j) = sources.at(k, pos[j][0], pos[j][1]);
       grn.input(static_cast<int>(InputRole::kBias), j) = 1.0;
     }
     std::string names;

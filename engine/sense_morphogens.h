@@ -2,6 +2,7 @@
 // cell during development as c_k = max(0, 1 - dist_k / range).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -13,20 +14,28 @@ namespace animat {
 inline constexpr int kNumMorphogens = 3;
 
 struct MorphogenParams {
-  double source_radius = 50.0;                          // u, distance of each source from the zygote
+  double source_radius = 50.0;                                           // u, from the zygote
   std::array<double, kNumMorphogens> angles_deg = {90.0, 210.0, 330.0};  // degrees
-  double range = 150.0;                                 // u, distance where a morphogen reaches 0
+  double range = 150.0;                                                  // u, where c reaches 0
 };
 
-// Concentrations of the three morphogens at (x, y), relative to the zygote at (0, 0).
-inline std::array<double, kNumMorphogens> morphogens_at(double x, double y, const MorphogenParams& p) {
-  std::array<double, kNumMorphogens> c{};
-  for (int k = 0; k < kNumMorphogens; ++k) {
-    const double a = p.angles_deg[k] * std::numbers::pi / 180.0;
-    const double d = std::hypot(x - p.source_radius * std::cos(a), y - p.source_radius * std::sin(a));
-    c[k] = std::max(0.0, 1.0 - d / p.range);
+// Source positions (u), relative to the zygote at (0, 0); computed once, sensed every step.
+struct MorphogenSources {
+  std::array<double, kNumMorphogens> x{}, y{};
+  double range = 150.0;
+
+  explicit MorphogenSources(const MorphogenParams& p) : range(p.range) {
+    for (int k = 0; k < kNumMorphogens; ++k) {
+      const double a = p.angles_deg[k] * std::numbers::pi / 180.0;
+      x[k] = p.source_radius * std::cos(a);
+      y[k] = p.source_radius * std::sin(a);
+    }
   }
-  return c;
-}
+
+  double at(int k, double px, double py) const {
+    const double dx = px - x[k], dy = py - y[k];
+    return std::max(0.0, 1.0 - std::sqrt(dx * dx + dy * dy) / range);
+  }
+};
 
 }  // namespace animat

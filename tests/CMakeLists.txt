@@ -17,3 +17,19 @@ target_link_libraries(cli_tests PRIVATE animat_flags GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>")
 add_dependencies(cli_tests animat)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(engine_tests
+  engine/body_simulation_test.cc
+  engine/diffusion_test.cc
+  engine/instability_guard_test.cc
+)
+target_link_libraries(engine_tests PRIVATE animat_physics_native GTest::gtest_main)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(physics_native_tests
+  physics_native/native_convergence_test.cc
+  physics_native/native_forces_test.cc
+  physics_native/native_invariants_test.cc
+)
+target_link_libraries(physics_native_tests PRIVATE animat_physics_native GTest::gtest_main)
+gtest_discover_tests(physics_native_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,166 @@
+// BM_NativeAdultStep: the 32-cell reference adult body, one force evaluation (springs, fluid
+// drag, chamber pressure, actuation) and one semi-implicit Euler integration, no sub-steps.
+// BM_PlainScalarAdultStep: the same step written plainly (array of structs, one loop per force,
+// no precomputation), the yardstick BM_NativeAdultStep is measured against.
+// BM_FullStep: one whole simulation step at the default settings (GRN, diffusion, sub-steps).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "engine/body_file.h"
+#include "engine/body_simulation.h"
+#include "engine/body_topology.h"
+#include "engine/controller_grn.h"
+#include "engine/controller_waveform.h"
+#include "engine/force_laws.h"
+#include "genome/genome_file.h"
+#include "physics_native/native_backend.h"
+
+namespace animat {
+namespace {
+
+BodyState reference_body() {
+  return read_body_file(ANIMAT_SOURCE_DIR "/experiments/bodies/reference_32.yaml");
+}
+
+// Per-cell actuation e - c over one 60-step period of a pulsation with a phase gradient,
+// precomputed so that the timed loop holds only the physics.
+std::vector<std::vector<double>> activation_table(int cells) {
+  WaveformParams w;
+  w.rise_fraction = 1.0 / 6.0;
+  std::vector<std::vector<double>> table(60, std::vector<double>(cells));
+  for (int t = 0; t < 60; ++t)
+    for (int i = 0; i < cells; ++i) table[t][i] = waveform_value(w, t, 0.02 * i);
+  return table;
+}
+
+void BM_NativeAdultStep(benchmark::State& state) {
+  PhysicsParams p;
+  p.substeps = 1;
+  const BodyState body = reference_body();
+  BodyScene scene;
+  build_adult_topology(body, scene);
+  NativeBackend backend(p);
+  backend.set_scene(scene, body);
+  const auto table = activation_table(body.num_cells());
+  std::vector<double> rest(scene.num_springs());
+  int step = 0;
+  for (auto _ : state) {
+    actuated_rest_lengths(scene, table[step++ % 60], p, rest);
+    backend.set_rest_lengths(rest);
+    backend.step();
+    benchmark::DoNotOptimize(backend.state().x.data());
+  }
+  state.counters["springs"] = scene.num_springs();
+  state.counters["outline"] = static_cast<double>(scene.outline.size());
+  state.counters["chambers"] = scene.num_chambers();
+}
+
+// The yardstick: the same physics as a first implementation would write it.
+namespace plain {
+
+struct Cell {
+  double x, y, vx, vy, fx, fy, gxx, gxy, gyy;
+};
+
+void step(std::vector<Cell>& cells, const BodyScene& sc, const std::vector<double>& act, std::vector<double>& rest,
+          const PhysicsParams& p) {
+  for (Cell& c : cells) c.fx = c.fy = c.gxx = c.gxy = c.gyy = 0;
+  for (std::size_t e = 0; e < sc.springs.size(); ++e)
+    rest[e] = (1 + p.actuation_max * (act[sc.springs[e].a] + act[sc.springs[e].b])) * sc.rest0[e];
+  for (std::size_t e = 0; e < sc.springs.size(); ++e) {
+    Cell &a = cells[sc.springs[e].a], &b = cells[sc.springs[e].b];
+    const double dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+    const double ux = dx / len, uy = dy / len;
+    const double f = p.spring_k * (len - rest[e]) + p.spring_c * ((b.vx - a.vx) * ux + (b.vy - a.vy) * uy);
+    a.fx += f * ux;
+    a.fy += f * uy;
+    b.fx -= f * ux;
+    b.fy -= f * uy;
+  }
+  for (int e : sc.outline) {
+    Cell &a = cells[sc.springs[e].a], &b = cells[sc.springs[e].b];
+    const double dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+    const double tx = dx / len, ty = dy / len;
+    const double vx = (a.vx + b.vx) / 2, vy = (a.vy + b.vy) / 2;
+    const double vt = vx * tx + vy * ty, vn = -vx * ty + vy * tx;
+    const double ft = -p.drag_tangential * len * vt * std::abs(vt), fn = -p.drag_normal * len * vn * std::abs(vn);
+    const double gt = len / 2 * p.drag_tangential * std::abs(vt), gn = len / 2 * p.drag_normal * std::abs(vn);
+    for (Cell* c : {&a, &b}) {
+      c->fx += (ft * tx - fn * ty) / 2;
+      c->fy += (ft * ty + fn * tx) / 2;
+      c->gxx += gt * tx * tx + gn * ty * ty;
+      c->gxy += (gt - gn) * tx * ty;
+      c->gyy += gt * ty * ty + gn * tx * tx;
+    }
+  }
+  for (int c = 0; c < sc.num_chambers(); ++c) {
+    const int begin = sc.chamber_start[c], end = sc.chamber_start[c + 1];
+    double area = 0, scale = 0;
+    for (int k = begin; k < end; ++k) {
+      const Cell &i = cells[sc.chamber_cells[k]], &j = cells[sc.chamber_cells[k + 1 < end ? k + 1 : begin]];
+      area += (i.x * j.y - j.x * i.y) / 2;
+      scale += rest[sc.chamber_edges[k]] / sc.rest0[sc.chamber_edges[k]] / (end - begin);
+    }
+    const double target = sc.chamber_area0[c] * scale * scale;
+    const double pr = p.pressure_k * (target - area) / target;
+    for (int k = begin; k < end; ++k) {
+      Cell &i = cells[sc.chamber_cells[k]], &j = cells[sc.chamber_cells[k + 1 < end ? k + 1 : begin]];
+      const double fx = pr * (j.y - i.y) / 2, fy = -pr * (j.x - i.x) / 2;
+      i.fx += fx;
+      i.fy += fy;
+      j.fx += fx;
+      j.fy += fy;
+    }
+  }
+  for (Cell& c : cells) {
+    const double a = 1 + c.gxx / p.cell_mass, b = c.gxy / p.cell_mass, d = 1 + c.gyy / p.cell_mass;
+    const double rx = c.fx / p.cell_mass, ry = c.fy / p.cell_mass, det = a * d - b * b;
+    c.vx += (d * rx - b * ry) / det;
+    c.vy += (a * ry - b * rx) / det;
+    c.x += c.vx;
+    c.y += c.vy;
+  }
+}
+
+}  // namespace plain
+
+void BM_PlainScalarAdultStep(benchmark::State& state) {
+  PhysicsParams p;
+  const BodyState body = reference_body();
+  BodyScene scene;
+  build_adult_topology(body, scene);
+  std::vector<plain::Cell> cells(body.num_cells());
+  for (int i = 0; i < body.num_cells(); ++i) cells[i] = {body.x[i], body.y[i], 0, 0, 0, 0, 0, 0, 0};
+  const auto table = activation_table(body.num_cells());
+  std::vector<double> rest(scene.num_springs());
+  int step = 0;
+  for (auto _ : state) {
+    plain::step(cells, scene, table[step++ % 60], rest, p);
+    benchmark::DoNotOptimize(cells.data());
+  }
+}
+
+void BM_FullStep(benchmark::State& state) {
+  const ModelParams p;
+  const Network net = decode(read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/reference_40.yaml"), p.grn);
+  const int max_cells = p.development.max_cells;
+  BodySimulation sim(p, std::make_unique<NativeBackend>(p.physics),
+                     std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells));
+  sim.start_adult(reference_body());
+  sim.food = FoodParticle{300.0, 100.0};
+  for (int s = 0; s < 200; ++s) sim.step();
+  for (auto _ : state) {
+    if (!sim.step()) state.SkipWithError("the reference body went unstable");
+    benchmark::DoNotOptimize(sim.state().x.data());
+  }
+  state.counters["substeps"] = p.physics.substeps;
+}
+
+BENCHMARK(BM_NativeAdultStep);
+BENCHMARK(BM_PlainScalarAdultStep);
+BENCHMARK(BM_FullStep);
+
+}  // namespace
+}  // namespace animat

@@ -1,0 +1,167 @@
+#include "engine/body_simulation.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/body_topology.h"
+#include "engine/force_laws.h"
+
+namespace animat {
+namespace {
+
+constexpr int kBias = static_cast<int>(InputRole::kBias);
+constexpr int kFood = static_cast<int>(InputRole::kFood);
+
+}  // namespace
+
+BodySimulation::BodySimulation(const ModelParams& params, std::unique_ptr<PhysicsBackend> backend,
+                               std::unique_ptr<CellController> controller)
+    : params_(params),
+      morphogens_(params.development.morphogens),
+      backend_(std::move(backend)),
+      controller_(std::move(controller)) {
+  const int max_cells = params_.development.max_cells;
+  inputs_ = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
+  act_.assign(max_cells, 0.0);
+  orient_x_.assign(max_cells, 1.0);
+  orient_y_.assign(max_cells, 0.0);
+  division_prev_.assign(max_cells, 0.0);
+  // A planar graph on n points has at most 3n - 6 edges.
+  scene_.springs.reserve(3 * max_cells);
+  rest_.reserve(3 * max_cells);
+}
+
+void BodySimulation::start_zygote() {
+  work_.resize(1);
+  work_.x.setZero();
+  work_.y.setZero();
+  work_.vx.setZero();
+  work_.vy.setZero();
+  controller_->set_num_cells(1);
+  build_development_topology(work_, params_.physics, scene_);
+  rest_ = scene_.rest0;
+  backend_->set_scene(scene_, work_);
+  step_ = 0;
+  last_division_step_ = -1;
+  instability_.reset();
+}
+
+void BodySimulation::start_adult(const BodyState& cells) {
+  controller_->set_num_cells(cells.num_cells());
+  build_adult_topology(cells, scene_);
+  rest_ = scene_.rest0;
+  backend_->set_scene(scene_, cells);
+  step_ = 0;
+  instability_.reset();
+}
+
+void BodySimulation::mature() {
+  work_ = backend_->state();
+  build_adult_topology(work_, scene_);
+  rest_ = scene_.rest0;
+  backend_->set_scene(scene_, work_);
+}
+
+bool BodySimulation::develop() {
+  for (int s = 0; s < params_.development.steps; ++s)
+    if (!step()) return false;
+  mature();
+  return true;
+}
+
+void BodySimulation::sense() {
+  const BodyState& s = backend_->state();
+  const int n = scene_.num_cells;
+  const bool smell = food && !scene_.development;  // food only after development [paper]
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < kNumMorphogens; ++k)
+      inputs_(k, i) = scene_.development ? morphogens_.at(k, s.x[i], s.y[i]) : 0.0;
+    inputs_(kBias, i) = 1.0;
+    double c = 0.0;
+    if (smell) {
+      const double dx = s.x[i] - food->x, dy = s.y[i] - food->y;
+      c = std::max(0.0, 1.0 - std::sqrt(dx * dx + dy * dy) / params_.food.range);
+    }
+    inputs_(kFood, i) = c;
+  }
+}
+
+// A cell whose division output crosses the threshold upward divides: its orientation turns by
+// pi (rotate_left - rotate_right) and the daughter is placed along it, copying the mother's
+// velocity, orientation and concentrations. Edits work_, a copy of the physics state.
+void BodySimulation::divide_cells() {
+  const DevelopmentParams& dev = params_.development;
+  const int n0 = scene_.num_cells;
+  int n = n0;
+  for (int i = 0; i < n0; ++i) {
+    const double d = controller_->output(OutputRole::kDivision, i);
+    const bool crossed = division_prev_[i] < dev.division_threshold && d >= dev.division_threshold;
+    division_prev_[i] = d;
+    if (!crossed || n >= dev.max_cells) continue;
+    const double angle = std::numbers::pi * (controller_->output(OutputRole::kRotateLeft, i) -
+                                             controller_->output(OutputRole::kRotateRight, i));
+    const double c = std::cos(angle), s = std::sin(angle);
+    const double ox = c * orient_x_[i] - s * orient_y_[i], oy = s * orient_x_[i] + c * orient_y_[i];
+    orient_x_[i] = orient_x_[n] = ox;
+    orient_y_[i] = orient_y_[n] = oy;
+    // Only here, at most max_cells - 1 times per development, does the state grow.
+    for (Eigen::ArrayXd* a : {&work_.x, &work_.y, &work_.vx, &work_.vy}) a->conservativeResize(n + 1);
+    work_.x[n] = work_.x[i] + dev.daughter_distance * ox;
+    work_.y[n] = work_.y[i] + dev.daughter_distance * oy;
+    work_.vx[n] = work_.vx[i];
+    work_.vy[n] = work_.vy[i];
+    controller_->set_num_cells(n + 1);
+    controller_->copy_cell(i, n);
+    division_prev_[n] = d;
+    if (dev.reset_division_output) {
+      controller_->set_output(OutputRole::kDivision, i, 0.0);
+      controller_->set_output(OutputRole::kDivision, n, 0.0);
+      division_prev_[i] = division_prev_[n] = 0.0;
+    }
+    last_division_step_ = step_;
+    ++n;
+  }
+}
+
+void BodySimulation::actuate() {
+  const int n = scene_.num_cells;
+  for (int i = 0; i < n; ++i)
+    act_[i] = controller_->output(OutputRole::kExpansion, i) - controller_->output(OutputRole::kContraction, i);
+  rest_.resize(scene_.springs.size());
+  actuated_rest_lengths(scene_, act_, params_.physics, rest_);
+  backend_->set_rest_lengths(rest_);
+}
+
+bool BodySimulation::step() {
+  if (instability_) return false;
+  sense();
+  controller_->step(step_, inputs_, scene_.springs);
+  if (scene_.development) {
+    work_ = backend_->state();
+    divide_cells();
+    build_development_topology(work_, params_.physics, scene_);  // the Gabriel graph, every step
+    rest_ = scene_.rest0;
+    backend_->set_scene(scene_, work_);
+  } else {
+    actuate();
+  }
+  backend_->step();
+  if (auto bad = check_stability(backend_->state(), params_.guard, step_)) instability_ = bad;
+  ++step_;
+  return !instability_;
+}
+
+SimulationSnapshot BodySimulation::snapshot() const {
+  return {backend_->state(), std::shared_ptr<const CellController>(controller_->clone()), rest_, step_};
+}
+
+void BodySimulation::restore(const SimulationSnapshot& snap) {
+  controller_ = snap.controller->clone();
+  rest_ = snap.rest;
+  backend_->set_state(snap.state);
+  backend_->set_rest_lengths(rest_);
+  step_ = snap.step;
+  instability_.reset();
+}
+
+}  // namespace animat

@@ -1,0 +1,86 @@
+// One animat in its environment: the per-step pipeline of MODEL.md sections 3-5,
+//   sense inputs -> controller (GRN step, diffusion) -> division and rotation (development)
+//   or rest-length actuation (adult) -> physics step -> instability guard,
+// over any physics backend and any cell controller.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/body_scene.h"
+#include "engine/cell_controller.h"
+#include "engine/instability_guard.h"
+#include "engine/model_params.h"
+#include "engine/physics_backend.h"
+#include "engine/sense_morphogens.h"
+
+namespace animat {
+
+struct FoodParticle {
+  double x = 0.0, y = 0.0;  // u
+};
+
+// Everything needed to rerun from a point: tests 2-5 restart from the end of test 1.
+struct SimulationSnapshot {
+  BodyState state;
+  std::shared_ptr<const CellController> controller;
+  std::vector<double> rest;
+  int step = 0;
+};
+
+class BodySimulation {
+ public:
+  BodySimulation(const ModelParams& params, std::unique_ptr<PhysicsBackend> backend,
+                 std::unique_ptr<CellController> controller);
+
+  // One cell at the origin, developing (its orientation is +x).
+  void start_zygote();
+  // An adult body at the given positions, matured at once (no development).
+  void start_adult(const BodyState& cells);
+  // Freezes topology, sets L0 and chambers: the end of development.
+  void mature();
+  // Runs the development steps of the parameters, then matures; false if the guard stopped it.
+  bool develop();
+
+  // One simulation step. Returns false (and does nothing) once the guard has stopped the run.
+  bool step();
+
+  std::optional<FoodParticle> food;
+
+  bool developing() const { return scene_.development; }
+  int num_cells() const { return scene_.num_cells; }
+  int steps_done() const { return step_; }
+  int last_division_step() const { return last_division_step_; }
+  const BodyScene& scene() const { return scene_; }
+  const BodyState& state() const { return backend_->state(); }
+  const CellController& controller() const { return *controller_; }
+  const PhysicsBackend& backend() const { return *backend_; }
+  std::span<const double> rest_lengths() const { return rest_; }
+  const std::optional<Instability>& instability() const { return instability_; }
+
+  SimulationSnapshot snapshot() const;
+  void restore(const SimulationSnapshot& snap);
+
+ private:
+  void sense();
+  void divide_cells();
+  void actuate();
+
+  ModelParams params_;
+  MorphogenSources morphogens_;
+  std::unique_ptr<PhysicsBackend> backend_;
+  std::unique_ptr<CellController> controller_;
+  BodyScene scene_;
+  BodyState work_;              // state being edited by divisions
+  Eigen::MatrixXd inputs_;      // kNumInputs x max cells
+  std::vector<double> rest_;    // u, current rest length of every spring
+  std::vector<double> act_;     // e - c of every cell
+  std::vector<double> orient_x_, orient_y_;  // unit orientation of every cell (development)
+  std::vector<double> division_prev_;        // division output at the previous step
+  int step_ = 0;
+  int last_division_step_ = -1;
+  std::optional<Instability> instability_;
+};
+
+}  // namespace animat

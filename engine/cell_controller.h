@@ -1,0 +1,30 @@
+// What decides each cell's actions every step: the GRN, or a prescribed waveform. The pipeline
+// senses the environment, hands each cell its inputs, and reads back the five outputs.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <span>
+
+#include "engine/topology_gabriel.h"
+#include "genome/genome_element.h"
+
+namespace animat {
+
+class CellController {
+ public:
+  virtual ~CellController() = default;
+  virtual std::unique_ptr<CellController> clone() const = 0;  // snapshot for tests 2-5
+
+  virtual void set_num_cells(int n) = 0;
+  // A division: the daughter `to` copies the mother's internal state.
+  virtual void copy_cell(int from, int to) = 0;
+  virtual void set_output(OutputRole role, int cell, double value) = 0;
+
+  // One step. inputs: kNumInputs x cells (morphogens, bias, food); springs connect cells for
+  // whatever the controller exchanges between them (diffusive products). No allocation.
+  virtual void step(int step, const Eigen::MatrixXd& inputs, std::span<const Edge> springs) = 0;
+  virtual double output(OutputRole role, int cell) const = 0;
+};
+
+}  // namespace animat

@@ -1,0 +1,46 @@
+// The GRN as a cell controller: every cell runs the same decoded network with its own
+// concentrations; diffusive products then move along the springs (MODEL.md sections 2-3).
+// T is the precision of the GRN state: float is about 6x faster (vectorised tanh), double
+// keeps diffusion conservative to round-off of double.
+#pragma once
+
+#include <vector>
+
+#include "engine/cell_controller.h"
+#include "engine/diffusion.h"
+#include "engine/model_params.h"
+#include "genome/grn_batch.h"
+
+namespace animat {
+
+template <typename T>
+class GrnController final : public CellController {
+ public:
+  GrnController(const Network& net, int max_cells, const DiffusionParams& diffusion, int max_springs)
+      : grn_(net, max_cells), diffusion_(diffusion), flux_(max_springs) {}
+
+  std::unique_ptr<CellController> clone() const override { return std::make_unique<GrnController>(*this); }
+  void set_num_cells(int n) override { grn_.set_num_cells(n); }
+  void copy_cell(int from, int to) override { grn_.copy_cell(from, to); }
+  void set_output(OutputRole role, int cell, double value) override {
+    grn_.outputs()(static_cast<int>(role), cell) = static_cast<T>(value);
+  }
+
+  void step(int, const Eigen::MatrixXd& inputs, std::span<const Edge> springs) override {
+    grn_.inputs() = inputs.leftCols(grn_.num_cells()).template cast<T>();
+    grn_.step();
+    if (!grn_.diffusive_rows().empty())
+      diffuse(grn_.products(), grn_.diffusive_rows(), springs, diffusion_.rate,
+              std::span<T>(flux_.data(), springs.size()));
+  }
+  double output(OutputRole role, int cell) const override { return grn_.output(static_cast<int>(role), cell); }
+
+  const GrnBatch<T>& grn() const { return grn_; }
+
+ private:
+  GrnBatch<T> grn_;
+  DiffusionParams diffusion_;
+  std::vector<T> flux_;
+};
+
+}  // namespace animat

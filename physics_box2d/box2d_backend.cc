@@ -1,0 +1,176 @@
+#include "physics_box2d/box2d_backend.h"
+
+#include <box2d/box2d.h>
+
+#include <vector>
+
+#include "engine/force_laws.h"
+
+namespace animat {
+namespace {
+
+// Model time: one simulation step is one Box2D second, so velocities scale like lengths and
+// forces like accelerations (mass is the same): F_box2d = meters_per_unit * F_model, while a
+// spring's stiffness (force per length) and damping (force per velocity) carry over unchanged.
+class Box2dBackend final : public PhysicsBackend {
+ public:
+  Box2dBackend(const PhysicsParams& p, const Box2dParams& b) : params_(p), box2d_(b), scale_(b.meters_per_unit) {}
+
+  std::string_view name() const override { return "box2d"; }
+
+  // Cells are only ever appended (divisions), so existing bodies and the joints of springs
+  // that persist are kept; fewer cells than before means a new body, and a new world.
+  void set_scene(const BodyScene& scene, const BodyState& state) override {
+    if (world_ && scene.num_cells < scene_.num_cells) clear_world();
+    const std::vector<Edge> old_springs = world_ ? scene_.springs : std::vector<Edge>{};
+    scene_ = scene;
+    rest_ = scene.rest0;
+    state_ = state;
+    workspace_.prepare(scene_);
+    for (ForceBuffer* f : {&drag_, &dev_drag_, &pressure_}) f->resize(scene.num_cells);
+    if (!world_) build_world();
+    while (static_cast<int>(bodies_.size()) < scene.num_cells) add_body();
+    update_joints(old_springs);
+    write_state(state);
+  }
+
+  void set_rest_lengths(std::span<const double> rest) override {
+    for (std::size_t e = 0; e < joints_.size(); ++e) {
+      if (rest[e] == rest_[e]) continue;  // SetLength only when the length changed
+      rest_[e] = rest[e];
+      joints_[e]->SetLength(static_cast<float>(scale_ * rest[e]));
+    }
+  }
+
+  void step() override {
+    const float h = 1.0f / static_cast<float>(params_.substeps);
+    for (int k = 0; k < params_.substeps; ++k) {
+      read_state();
+      for (ForceBuffer* f : {&drag_, &dev_drag_, &pressure_}) f->zero();
+      update_edge_geometry(state_, workspace_);
+      add_fluid_drag(params_, state_, workspace_, drag_);
+      if (scene_.development) {
+        add_development_drag(params_, state_, dev_drag_);
+      } else {
+        add_chamber_pressure(scene_, rest_, params_, state_, workspace_, pressure_);
+      }
+      for (int i = 0; i < scene_.num_cells; ++i) {
+        const double fx = drag_.fx[i] + dev_drag_.fx[i] + pressure_.fx[i];
+        const double fy = drag_.fy[i] + dev_drag_.fy[i] + pressure_.fy[i];
+        bodies_[i]->ApplyForceToCenter(b2Vec2(static_cast<float>(scale_ * fx), static_cast<float>(scale_ * fy)), false);
+      }
+      world_->Step(h, box2d_.velocity_iterations, box2d_.position_iterations);
+    }
+    read_state();
+  }
+
+  const BodyState& state() const override { return state_; }
+
+  // Restores by rebuilding the world, so no warm-starting impulse of the old run survives and a
+  // replay from a snapshot is exact.
+  void set_state(const BodyState& state) override {
+    const std::vector<double> rest = rest_;
+    clear_world();
+    const BodyScene scene = scene_;
+    set_scene(scene, state);
+    set_rest_lengths(rest);
+  }
+
+ private:
+  void clear_world() {
+    world_.reset();
+    bodies_.clear();
+    joints_.clear();
+  }
+
+  void build_world() {
+    world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+    world_->SetAllowSleeping(false);
+    world_->SetContinuousPhysics(false);
+  }
+
+  void add_body() {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.fixedRotation = true;  // point masses
+    b2Body* body = world_->CreateBody(&def);
+    b2MassData mass;
+    mass.mass = static_cast<float>(params_.cell_mass);
+    mass.center.SetZero();
+    mass.I = 0.0f;
+    body->SetMassData(&mass);
+    bodies_.push_back(body);
+  }
+
+  b2DistanceJoint* make_joint(const Edge& e, double rest) {
+    b2DistanceJointDef def;
+    def.bodyA = bodies_[e.a];
+    def.bodyB = bodies_[e.b];
+    def.length = static_cast<float>(scale_ * rest);
+    def.minLength = 0.0f;  // open limits: a spring, not a rod (Initialize() would make it rigid)
+    def.maxLength = FLT_MAX;
+    def.stiffness = static_cast<float>(params_.spring_k);
+    def.damping = static_cast<float>(params_.spring_c);
+    def.collideConnected = true;
+    return static_cast<b2DistanceJoint*>(world_->CreateJoint(&def));
+  }
+
+  // Keeps the joints of springs that persist, destroys the others, creates the new ones
+  // (both lists are sorted by (a, b), as the Gabriel graph returns them).
+  void update_joints(const std::vector<Edge>& old_springs) {
+    std::vector<b2DistanceJoint*> next(scene_.springs.size(), nullptr);
+    std::size_t o = 0;
+    for (std::size_t e = 0; e < scene_.springs.size(); ++e) {
+      const Edge& s = scene_.springs[e];
+      auto before = [](const Edge& x, const Edge& y) { return x.a < y.a || (x.a == y.a && x.b < y.b); };
+      while (o < old_springs.size() && before(old_springs[o], s)) world_->DestroyJoint(joints_[o++]);
+      if (o < old_springs.size() && old_springs[o] == s) {
+        next[e] = joints_[o++];
+        next[e]->SetLength(static_cast<float>(scale_ * scene_.rest0[e]));
+      } else {
+        next[e] = make_joint(s, scene_.rest0[e]);
+      }
+    }
+    while (o < old_springs.size()) world_->DestroyJoint(joints_[o++]);
+    joints_ = std::move(next);
+  }
+
+  void write_state(const BodyState& s) {
+    for (int i = 0; i < scene_.num_cells; ++i) {
+      bodies_[i]->SetTransform(b2Vec2(static_cast<float>(scale_ * s.x[i]), static_cast<float>(scale_ * s.y[i])), 0.0f);
+      bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(scale_ * s.vx[i]), static_cast<float>(scale_ * s.vy[i])));
+    }
+  }
+
+  void read_state() {
+    const double inv = 1.0 / scale_;
+    for (int i = 0; i < scene_.num_cells; ++i) {
+      const b2Vec2& p = bodies_[i]->GetPosition();
+      const b2Vec2& v = bodies_[i]->GetLinearVelocity();
+      state_.x[i] = inv * p.x;
+      state_.y[i] = inv * p.y;
+      state_.vx[i] = inv * v.x;
+      state_.vy[i] = inv * v.y;
+    }
+  }
+
+  PhysicsParams params_;
+  Box2dParams box2d_;
+  double scale_;
+  BodyScene scene_;
+  std::vector<double> rest_;
+  BodyState state_;
+  ForceWorkspace workspace_;
+  ForceBuffer drag_, dev_drag_, pressure_;
+  std::unique_ptr<b2World> world_;
+  std::vector<b2Body*> bodies_;
+  std::vector<b2DistanceJoint*> joints_;
+};
+
+}  // namespace
+
+std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics, const Box2dParams& box2d) {
+  return std::make_unique<Box2dBackend>(physics, box2d);
+}
+
+}  // namespace animat

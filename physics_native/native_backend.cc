@@ -1,0 +1,112 @@
+#include "physics_native/native_backend.h"
+
+#include <algorithm>
+
+namespace animat {
+
+void NativeBackend::set_scene(const BodyScene& scene, const BodyState& state) {
+  scene_ = scene;
+  rest_ = scene.rest0;
+  state_ = state;
+  const int n = scene.num_cells;
+  workspace_.prepare(scene_);
+  forces_.resize(n);
+  jacobian_.resize(n);
+  stage_.resize(n);
+  sum_.resize(n);
+  sum_force_.resize(n);
+  drag_solver_.resize(n);
+  dv_x_.setZero(n);
+  dv_y_.setZero(n);
+}
+
+void NativeBackend::set_rest_lengths(std::span<const double> rest) {
+  std::copy(rest.begin(), rest.end(), rest_.begin());
+}
+
+void NativeBackend::evaluate_forces(const BodyState& s, ForceSources& out, DragJacobian* jac) {
+  for (ForceBuffer* b : {&out.spring, &out.drag, &out.dev_drag, &out.pressure}) b->zero();
+  if (jac) jac->zero();
+  update_edge_geometry(s, workspace_);
+  add_spring_forces(rest_, params_, s, workspace_, out.spring);
+  add_fluid_drag(params_, s, workspace_, out.drag, jac);
+  if (scene_.development) add_development_drag(params_, s, out.dev_drag, jac);
+  if (!scene_.development) add_chamber_pressure(scene_, rest_, params_, s, workspace_, out.pressure);
+  out.total.fx = out.spring.fx + out.drag.fx + out.dev_drag.fx + out.pressure.fx;
+  out.total.fy = out.spring.fy + out.drag.fy + out.dev_drag.fy + out.pressure.fy;
+}
+
+void NativeBackend::step() {
+  const double h = 1.0 / params_.substeps;
+  for (int k = 0; k < params_.substeps; ++k) {
+    switch (params_.integrator) {
+      case Integrator::kSemiImplicitEuler: substep_semi_implicit_euler(h); break;
+      case Integrator::kVelocityVerlet: substep_velocity_verlet(h); break;
+      case Integrator::kRk4: substep_rk4(h); break;
+    }
+  }
+}
+
+// v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'. G is the drags' Jacobian, so the
+// stiff quadratic drag is damped implicitly while the scheme stays consistent with the true force.
+void NativeBackend::substep_semi_implicit_euler(double h) {
+  evaluate_forces(state_, forces_, &jacobian_);
+  drag_solver_.solve(h / params_.cell_mass, jacobian_, workspace_, forces_.total, params_.drag_solve, dv_x_, dv_y_);
+  state_.vx += dv_x_;
+  state_.vy += dv_y_;
+  state_.x += h * state_.vx;
+  state_.y += h * state_.vy;
+}
+
+// Velocity Verlet for velocity-dependent forces: the force at the new position is taken at the
+// Euler-predicted velocity v + h a, which keeps the method second order.
+void NativeBackend::substep_velocity_verlet(double h) {
+  const double hm = h / params_.cell_mass;
+  evaluate_forces(state_, forces_);
+  state_.vx += 0.5 * hm * forces_.total.fx;
+  state_.vy += 0.5 * hm * forces_.total.fy;
+  state_.x += h * state_.vx;
+  state_.y += h * state_.vy;
+  stage_.x = state_.x;
+  stage_.y = state_.y;
+  stage_.vx = state_.vx + 0.5 * hm * forces_.total.fx;
+  stage_.vy = state_.vy + 0.5 * hm * forces_.total.fy;
+  evaluate_forces(stage_, forces_);
+  state_.vx += 0.5 * hm * forces_.total.fx;
+  state_.vy += 0.5 * hm * forces_.total.fy;
+}
+
+void NativeBackend::advance(const BodyState& from, double h, const BodyState& rate, const ForceBuffer& force,
+                            BodyState& to) const {
+  const double hm = h / params_.cell_mass;
+  to.x = from.x + h * rate.vx;
+  to.y = from.y + h * rate.vy;
+  to.vx = from.vx + hm * force.fx;
+  to.vy = from.vy + hm * force.fy;
+}
+
+// Classical RK4 on (x, v): sum_ accumulates the weighted stage derivatives.
+void NativeBackend::substep_rk4(double h) {
+  const double hm = h / params_.cell_mass;
+  evaluate_forces(state_, forces_);  // k1
+  sum_.vx = state_.vx;
+  sum_.vy = state_.vy;
+  sum_force_.fx = forces_.total.fx;
+  sum_force_.fy = forces_.total.fy;
+  advance(state_, 0.5 * h, state_, forces_.total, stage_);
+  for (int k = 2; k <= 4; ++k) {
+    evaluate_forces(stage_, forces_);
+    const double w = k == 4 ? 1.0 : 2.0;
+    sum_.vx += w * stage_.vx;
+    sum_.vy += w * stage_.vy;
+    sum_force_.fx += w * forces_.total.fx;
+    sum_force_.fy += w * forces_.total.fy;
+    if (k < 4) advance(state_, k == 3 ? h : 0.5 * h, stage_, forces_.total, stage_);
+  }
+  state_.x += (h / 6.0) * sum_.vx;
+  state_.y += (h / 6.0) * sum_.vy;
+  state_.vx += (hm / 6.0) * sum_force_.fx;
+  state_.vy += (hm / 6.0) * sum_force_.fy;
+}
+
+}  // namespace animat

@@ -1,0 +1,62 @@
+// The native solver: the shared force laws, summed per source, integrated by semi-implicit
+// Euler (quadratic drag linearised implicitly), velocity Verlet or RK4, in sub-steps.
+// Model (scene, parameters) is read-only during a step; all buffers are sized in set_scene,
+// so step() never allocates.
+#pragma once
+
+#include <vector>
+
+#include "engine/force_laws.h"
+#include "engine/physics_backend.h"
+#include "physics_native/native_drag_solve.h"
+
+namespace animat {
+
+// Each force source in its own buffer, and their sum.
+struct ForceSources {
+  ForceBuffer spring, drag, dev_drag, pressure, total;
+
+  void resize(int n) {
+    for (ForceBuffer* b : {&spring, &drag, &dev_drag, &pressure, &total}) b->resize(n);
+  }
+};
+
+class NativeBackend final : public PhysicsBackend {
+ public:
+  explicit NativeBackend(const PhysicsParams& params) : params_(params) {}
+
+  std::string_view name() const override { return "native"; }
+  void set_scene(const BodyScene& scene, const BodyState& state) override;
+  void set_rest_lengths(std::span<const double> rest) override;
+  void step() override;
+  const BodyState& state() const override { return state_; }
+  void set_state(const BodyState& state) override { state_ = state; }
+
+  // Forces at a state with the current scene and rest lengths, every source separately.
+  void evaluate_forces(const BodyState& s, ForceSources& out, DragJacobian* jacobian = nullptr);
+  const BodyScene& scene() const { return scene_; }
+  int last_drag_iterations() const { return drag_solver_.last_iterations; }
+  std::span<const double> rest_lengths() const { return rest_; }
+
+ private:
+  void substep_semi_implicit_euler(double h);
+  void substep_velocity_verlet(double h);
+  void substep_rk4(double h);
+  // The state plus h times the derivative (v, F / m) held in k.
+  void advance(const BodyState& from, double h, const BodyState& rate, const ForceBuffer& force, BodyState& to) const;
+
+  PhysicsParams params_;
+  BodyScene scene_;
+  std::vector<double> rest_;
+  BodyState state_;
+  // Work buffers, sized by set_scene.
+  ForceWorkspace workspace_;
+  ForceSources forces_;
+  DragJacobian jacobian_;
+  BodyState stage_, sum_;
+  ForceBuffer sum_force_;
+  DragSolver drag_solver_;
+  Eigen::ArrayXd dv_x_, dv_y_;
+};
+
+}  // namespace animat

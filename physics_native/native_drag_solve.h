@@ -1,0 +1,32 @@
+// The implicit part of the semi-implicit Euler step: solves (I + h/m G) dv = h/m F, where G is
+// the Jacobian -dF/dv of the quadratic drags. Each outline edge's drag acts on the mean velocity
+// of its two ends, so G couples them: blocks G_e at (a,a), (a,b), (b,a), (b,b). Solving with the
+// coupling keeps the step accurate when h G is large (the overdamped limit); keeping only the
+// diagonal blocks is cheaper but drifts (measured in README.md).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "engine/force_laws.h"
+
+namespace animat {
+
+// Work vectors for the solve, sized once per scene.
+struct DragSolver {
+  Eigen::ArrayXd rx, ry, zx, zy, px, py, qx, qy;
+  int last_iterations = 0;
+
+  void resize(int n);
+  // dv = (I + hm G)^-1 (hm F). jac holds the per-cell diagonal blocks; ws.oxx/oxy/oyy the
+  // per-outline-edge blocks (the coupling). No allocation.
+  void solve(double hm, const DragJacobian& jac, const ForceWorkspace& ws, const ForceBuffer& force,
+             const DragSolveParams& p, Eigen::ArrayXd& dvx, Eigen::ArrayXd& dvy);
+
+ private:
+  void apply(double hm, const DragJacobian& jac, const ForceWorkspace& ws, const Eigen::ArrayXd& x,
+             const Eigen::ArrayXd& y, Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const;
+  void precondition(double hm, const DragJacobian& jac, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+                    Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const;
+};
+
+}  // namespace animat

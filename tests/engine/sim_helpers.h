@@ -1,0 +1,55 @@
+// Builders shared by the engine and physics tests: bodies, scenes, waveform-driven simulations.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "engine/body_shapes.h"
+#include "engine/body_simulation.h"
+#include "engine/body_topology.h"
+#include "engine/controller_waveform_cells.h"
+#include "physics_native/native_backend.h"
+
+namespace animat::test {
+
+// Five cells wide at -x tapering to one at +x: blunt at -x, pointed at +x (20 cells).
+inline BodyState tapered_body() {
+  const int rows[] = {5, 5, 4, 3, 2, 1};
+  return rows_body(rows, 16.0);
+}
+
+inline double centre_x(const BodyState& s) { return s.x.mean(); }
+inline double centre_y(const BodyState& s) { return s.y.mean(); }
+inline double length_x(const BodyState& s) { return s.x.maxCoeff() - s.x.minCoeff(); }
+
+inline BodySimulation waveform_sim(const ModelParams& p, const WaveformParams& w, const BodyState& body) {
+  BodySimulation sim(p, std::make_unique<NativeBackend>(p.physics),
+                     std::make_unique<WaveformController>(w, p.development.max_cells));
+  sim.start_adult(body);
+  return sim;
+}
+
+// Three cells wide at -x tapering to one at +x (14 cells): the swimming scene (README.md,
+// "Calibration of the pulsation scene").
+inline BodyState slender_body() {
+  const int rows[] = {3, 3, 3, 2, 2, 1};
+  return rows_body(rows, 16.0);
+}
+
+// Uniform pulsation of e - c between -amplitude and +amplitude; rise_fraction 0.15 is fast
+// expansion / slow contraction, 0.85 the reverse.
+inline WaveformParams pulsation(double rise_fraction, double period = 60.0, double amplitude = 0.5) {
+  WaveformParams w;
+  w.period = period;
+  w.rise_fraction = rise_fraction;
+  w.amplitude = amplitude;
+  return w;
+}
+
+inline ModelParams no_drag(ModelParams p = {}) {
+  p.physics.drag_normal = 0.0;
+  p.physics.drag_tangential = 0.0;
+  return p;
+}
+
+}  // namespace animat::test

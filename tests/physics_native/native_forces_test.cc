@@ -1,0 +1,236 @@
+// Each force source alone, against values computed by hand, and the drag Jacobian against
+// finite differences.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "genome/rng.h"
+#include "tests/engine/sim_helpers.h"
+
+namespace animat {
+namespace {
+
+using namespace animat::test;
+
+BodyState two_cells(double dx, double dy) {
+  BodyState s;
+  s.resize(2);
+  s.x << 0.0, dx;
+  s.y << 0.0, dy;
+  s.vx.setZero();
+  s.vy.setZero();
+  return s;
+}
+
+// Runs one source on a scene through a fresh workspace.
+ForceBuffer springs_of(const BodyScene& sc, std::span<const double> rest, const PhysicsParams& p, const BodyState& s) {
+  ForceWorkspace ws;
+  ws.prepare(sc);
+  update_edge_geometry(s, ws);
+  ForceBuffer f;
+  f.resize(s.num_cells());
+  add_spring_forces(rest, p, s, ws, f);
+  return f;
+}
+ForceBuffer drag_of(const BodyScene& sc, const PhysicsParams& p, const BodyState& s, DragJacobian* j = nullptr) {
+  ForceWorkspace ws;
+  ws.prepare(sc);
+  update_edge_geometry(s, ws);
+  ForceBuffer f;
+  f.resize(s.num_cells());
+  add_fluid_drag(p, s, ws, f, j);
+  return f;
+}
+ForceBuffer pressure_of(const BodyScene& sc, std::span<const double> rest, const PhysicsParams& p, const BodyState& s) {
+  ForceWorkspace ws;
+  ws.prepare(sc);
+  update_edge_geometry(s, ws);
+  ForceBuffer f;
+  f.resize(s.num_cells());
+  add_chamber_pressure(sc, rest, p, s, ws, f);
+  return f;
+}
+
+BodyScene one_spring(double rest) {
+  BodyScene sc;
+  sc.num_cells = 2;
+  sc.springs = {{0, 1}};
+  sc.rest0 = {rest};
+  return sc;
+}
+
+TEST(NativeForces, StretchedSpringPullsEndsTogether) {
+  PhysicsParams p;
+  const BodyState s = two_cells(12.0, 16.0);  // length 20
+  const std::vector<double> rest = {16.0};
+  const ForceBuffer f = springs_of(one_spring(16.0), rest, p, s);
+  // |f| = k (20 - 16) = 2 along (0.6, 0.8)
+  EXPECT_NEAR(f.fx[0], 2.0 * 0.6, 1e-15);
+  EXPECT_NEAR(f.fy[0], 2.0 * 0.8, 1e-15);
+  EXPECT_NEAR(f.fx[1], -2.0 * 0.6, 1e-15);
+  EXPECT_NEAR(f.fy[1], -2.0 * 0.8, 1e-15);
+}
+
+TEST(NativeForces, SpringDampingOpposesRelativeVelocityAlongTheEdge) {
+  PhysicsParams p;
+  BodyState s = two_cells(16.0, 0.0);
+  s.vx << -1.0, 1.0;  // separating at 2 u/step
+  s.vy << 5.0, -5.0;  // transverse: no damping
+  const std::vector<double> rest = {16.0};
+  const ForceBuffer f = springs_of(one_spring(16.0), rest, p, s);
+  EXPECT_NEAR(f.fx[0], p.spring_c * 2.0, 1e-15);
+  EXPECT_NEAR(f.fx[1], -p.spring_c * 2.0, 1e-15);
+  EXPECT_EQ(f.fy[0], 0.0);
+}
+
+TEST(NativeForces, ZeroLengthSpringExertsNothing) {
+  const std::vector<double> rest = {16.0};
+  const ForceBuffer f = springs_of(one_spring(16.0), rest, PhysicsParams{}, two_cells(0, 0));
+  EXPECT_EQ(f.fx[0], 0.0);
+  EXPECT_EQ(f.fy[1], 0.0);
+}
+
+TEST(NativeForces, FluidDragIsQuadraticAndAnisotropic) {
+  PhysicsParams p;
+  BodyScene sc = one_spring(10.0);
+  sc.outline = {0};
+  BodyState s = two_cells(10.0, 0.0);  // edge along x, length 10
+  s.vy << 2.0, 2.0;  // normal motion
+  ForceBuffer f = drag_of(sc, p, s);
+  EXPECT_NEAR(f.fy[0], -0.5 * p.drag_normal * 10.0 * 4.0, 1e-12);
+  EXPECT_NEAR(f.fy[1], f.fy[0], 1e-15);
+  EXPECT_NEAR(f.fx[0], 0.0, 1e-15);
+  s.vy.setZero();
+  s.vx << -3.0, -3.0;  // tangential motion
+  f = drag_of(sc, p, s);
+  EXPECT_NEAR(f.fx[0], 0.5 * p.drag_tangential * 10.0 * 9.0, 1e-12);
+  EXPECT_NEAR(f.fy[0], 0.0, 1e-15);
+}
+
+TEST(NativeForces, DragOnlyOnOutlineEdges) {
+  BodyScene sc = one_spring(10.0);  // outline empty: an interior edge
+  BodyState s = two_cells(10.0, 0.0);
+  s.vy << 2.0, 2.0;
+  EXPECT_EQ(drag_of(sc, PhysicsParams{}, s).fy[0], 0.0);
+}
+
+TEST(NativeForces, DevelopmentDragIsQuadratic) {
+  PhysicsParams p;
+  BodyState s = two_cells(10.0, 0.0);
+  s.vx << 3.0, 0.0;
+  s.vy << 4.0, 0.0;
+  ForceBuffer f;
+  f.resize(2);
+  add_development_drag(p, s, f);
+  EXPECT_NEAR(f.fx[0], -p.dev_drag * 5.0 * 3.0, 1e-12);
+  EXPECT_NEAR(f.fy[0], -p.dev_drag * 5.0 * 4.0, 1e-12);
+  EXPECT_EQ(f.fx[1], 0.0);
+}
+
+// A square chamber of side 10 at A0 = 100: compressed to side 9 it pushes every edge outward.
+TEST(NativeForces, CompressedChamberPushesOutwardWithZeroNetForce) {
+  PhysicsParams p;
+  BodyState s;
+  s.resize(4);
+  s.x << 0, 9, 9, 0;
+  s.y << 0, 0, 9, 9;
+  s.vx.setZero();
+  s.vy.setZero();
+  BodyScene sc;
+  sc.num_cells = 4;
+  sc.springs = {{0, 1}, {1, 2}, {2, 3}, {0, 3}};
+  sc.rest0 = {10, 10, 10, 10};
+  sc.chamber_start = {0, 4};
+  sc.chamber_cells = {0, 1, 2, 3};
+  sc.chamber_edges = {0, 1, 2, 3};
+  sc.chamber_area0 = {100.0};
+  ForceBuffer f = pressure_of(sc, sc.rest0, p, s);
+  const double pressure = p.pressure_k * (100.0 - 81.0) / 100.0;
+  // Cell 0 gets half of edge 0->1's push (0, -9 p) and half of edge 3->0's push (-9 p, 0).
+  EXPECT_NEAR(f.fx[0], -0.5 * pressure * 9.0, 1e-12);
+  EXPECT_NEAR(f.fy[0], -0.5 * pressure * 9.0, 1e-12);
+  EXPECT_NEAR(f.fx[2], 0.5 * pressure * 9.0, 1e-12);
+  EXPECT_NEAR(f.fx.sum(), 0.0, 1e-12);
+  EXPECT_NEAR(f.fy.sum(), 0.0, 1e-12);
+  // Actuated rest lengths 10 % longer raise the target area by 1.21.
+  const std::vector<double> longer = {11, 11, 11, 11};
+  f = pressure_of(sc, longer, p, s);
+  EXPECT_NEAR(f.fx[2], 0.5 * p.pressure_k * (121.0 - 81.0) / 121.0 * 9.0, 1e-12);
+}
+
+TEST(NativeForces, ActuationFollowsThePaper) {
+  BodyScene sc = one_spring(20.0);
+  PhysicsParams p;
+  const std::vector<double> act = {0.5, -0.25};  // e - c of each end
+  std::vector<double> rest(1);
+  actuated_rest_lengths(sc, act, p, rest);
+  EXPECT_NEAR(rest[0], (1.0 + 0.2 * 0.25) * 20.0, 1e-12);
+}
+
+// G = -dF/dv (own-velocity block) of both drags against central differences.
+TEST(NativeForces, DragJacobianMatchesFiniteDifferences) {
+  PhysicsParams p;
+  p.drag_tangential = 0.3;  // comparable terms, so both are checked
+  const BodyState body = tapered_body();
+  BodyScene sc;
+  build_adult_topology(body, sc);
+  for (bool development : {false, true}) {
+    Rng rng(development ? 5 : 6);
+    BodyState s = body;
+    for (int i = 0; i < s.num_cells(); ++i) {
+      s.vx[i] = rng.uniform(-1, 1);
+      s.vy[i] = rng.uniform(-1, 1);
+    }
+    auto force = [&](const BodyState& st, DragJacobian* j) {
+      if (!development) return drag_of(sc, p, st, j);
+      ForceBuffer f;
+      f.resize(st.num_cells());
+      add_development_drag(p, st, f, j);
+      return f;
+    };
+    DragJacobian jac;
+    jac.resize(s.num_cells());
+    force(s, &jac);
+    const double eps = 1e-6;
+    for (int i = 0; i < s.num_cells(); ++i) {
+      BodyState a = s, b = s;
+      a.vx[i] += eps;
+      b.vx[i] -= eps;
+      const ForceBuffer fa = force(a, nullptr), fb = force(b, nullptr);
+      EXPECT_NEAR(-(fa.fx[i] - fb.fx[i]) / (2 * eps), jac.xx[i], 1e-6) << i;
+      EXPECT_NEAR(-(fa.fy[i] - fb.fy[i]) / (2 * eps), jac.xy[i], 1e-6) << i;
+      a = s;
+      b = s;
+      a.vy[i] += eps;
+      b.vy[i] -= eps;
+      const ForceBuffer ga = force(a, nullptr), gb = force(b, nullptr);
+      EXPECT_NEAR(-(ga.fy[i] - gb.fy[i]) / (2 * eps), jac.yy[i], 1e-6) << i;
+    }
+  }
+}
+
+TEST(NativeForces, InternalForcesSumToZero) {
+  const BodyState body = tapered_body();
+  BodyScene sc;
+  build_adult_topology(body, sc);
+  Rng rng(7);
+  BodyState s = body;
+  for (int i = 0; i < s.num_cells(); ++i) {
+    s.x[i] += rng.uniform(-3, 3);
+    s.y[i] += rng.uniform(-3, 3);
+    s.vx[i] = rng.uniform(-1, 1);
+    s.vy[i] = rng.uniform(-1, 1);
+  }
+  std::vector<double> rest(sc.rest0);
+  for (double& r : rest) r *= rng.uniform(0.7, 1.3);
+  ForceBuffer f = springs_of(sc, rest, PhysicsParams{}, s);
+  const ForceBuffer fp = pressure_of(sc, rest, PhysicsParams{}, s);
+  f.fx += fp.fx;
+  f.fy += fp.fy;
+  EXPECT_NEAR(f.fx.sum(), 0.0, 1e-12);
+  EXPECT_NEAR(f.fy.sum(), 0.0, 1e-12);
+  EXPECT_GT(f.fx.abs().sum(), 1.0);  // and they are not all zero
+}
+
+}  // namespace
+}  // namespace animat
