@@ -1,7 +1,12 @@
-// Each integrator's error against a fine-step RK4 reference falls at its order.
+// Each integrator's error against a fine-step RK4 reference falls at its order. The smooth scene
+// (springs, damping, pressure, sine actuation) shows the orders cleanly; with the quadratic drag
+// the force is only C1 in v (|v| v), which caps RK4 below 4 where velocities cross zero.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 #include "tests/engine/sim_helpers.h"
 
@@ -24,6 +29,12 @@ BodyState run(ModelParams p, Integrator integ, int substeps) {
   return sim.state();
 }
 
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
 double error(const BodyState& a, const BodyState& b) {
   return std::sqrt(((a.x - b.x).square() + (a.y - b.y).square()).mean());
 }
@@ -42,28 +53,41 @@ double fitted_order(const std::vector<int>& substeps, const std::vector<double>&
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-void expect_order(const ModelParams& p, Integrator integ, std::vector<int> substeps, double order,
-                  const char* label) {
-  const BodyState ref = run(p, Integrator::kRk4, 1024);
+// Returns the fitted order and checks it lies in [low, high].
+double expect_order(const ModelParams& p, Integrator integ, std::vector<int> substeps, double low, double high,
+                    const char* label) {
+  const BodyState ref = run(p, Integrator::kRk4, 2048);
   std::vector<double> errors;
   for (int s : substeps) errors.push_back(error(run(p, integ, s), ref));
   const double fitted = fitted_order(substeps, errors);
   std::string figures;
   for (std::size_t i = 0; i < substeps.size(); ++i)
-    figures += std::to_string(substeps[i]) + ":" + std::to_string(errors[i]) + " ";
-  ::testing::Test::RecordProperty(std::string(label) + "_order", std::to_string(fitted));
+    figures += std::to_string(substeps[i]) + ":" + g(errors[i]) + " ";
+  ::testing::Test::RecordProperty(std::string(label) + "_order", g(fitted));
   ::testing::Test::RecordProperty(std::string(label) + "_errors", figures);
-  EXPECT_NEAR(fitted, order, 0.3) << label << " errors by substeps: " << figures;
+  EXPECT_GE(fitted, low) << label << " errors by substeps: " << figures;
+  EXPECT_LE(fitted, high) << label << " errors by substeps: " << figures;
+  return fitted;
 }
 
+ModelParams smooth() { return no_drag(); }
+
 TEST(NativeConvergence, SemiImplicitEulerIsFirstOrder) {
-  expect_order(ModelParams{}, Integrator::kSemiImplicitEuler, {16, 32, 64, 128, 256}, 1.0, "euler");
+  expect_order(smooth(), Integrator::kSemiImplicitEuler, {8, 16, 32, 64, 128}, 0.7, 1.3, "euler");
 }
 TEST(NativeConvergence, VelocityVerletIsSecondOrder) {
-  expect_order(ModelParams{}, Integrator::kVelocityVerlet, {32, 64, 128, 256}, 2.0, "verlet");
+  expect_order(smooth(), Integrator::kVelocityVerlet, {8, 16, 32, 64, 128}, 1.7, 2.3, "verlet");
 }
 TEST(NativeConvergence, Rk4IsFourthOrder) {
-  expect_order(ModelParams{}, Integrator::kRk4, {4, 8, 16, 32}, 4.0, "rk4");
+  expect_order(smooth(), Integrator::kRk4, {4, 8, 16, 32, 64}, 3.7, 4.3, "rk4");
+}
+
+// The full model, quadratic drag included (the coupled implicit drag for Euler).
+TEST(NativeConvergence, OrdersWithQuadraticDrag) {
+  const ModelParams p;
+  expect_order(p, Integrator::kSemiImplicitEuler, {16, 32, 64, 128, 256}, 0.7, 1.3, "drag_euler");
+  expect_order(p, Integrator::kVelocityVerlet, {32, 64, 128, 256}, 1.7, 2.3, "drag_verlet");
+  expect_order(p, Integrator::kRk4, {16, 32, 64, 128, 256}, 3.0, 4.3, "drag_rk4");
 }
 
 }  // namespace
