@@ -23,7 +23,8 @@ find_package(box2d 2.4.1 REQUIRED)
 
 # Warnings and architecture flags for project code only, through an interface target.
 add_library(animat_flags INTERFACE)
-target_compile_options(animat_flags INTERFACE -Wall -Wextra -Werror)
+# -fno-math-errno: nothing reads errno after sqrt, and without it GCC will not vectorise sqrt.
+target_compile_options(animat_flags INTERFACE -Wall -Wextra -Werror -fno-math-errno)
 if(ANIMAT_NATIVE_ARCH)
   # GCC 12 warns falsely inside its own AVX-512 headers (_mm512_undefined_ps in
   # avx512fintrin.h) once Eigen's packet min/max are inlined; the warning is not about our code.

@@ -35,9 +35,11 @@ std::vector<std::vector<double>> activation_table(int cells) {
   return table;
 }
 
-void BM_NativeAdultStep(benchmark::State& state) {
+// One sub-step of the default length (h = 1/4): with no sub-steps at all (h = 1) the reference
+// body is not stable, and a benchmark of a diverging state measures NaN arithmetic.
+void native_adult_step(benchmark::State& state, DragImplicit mode) {
   PhysicsParams p;
-  p.substeps = 1;
+  p.drag_solve.mode = mode;
   const BodyState body = reference_body();
   BodyScene scene;
   build_adult_topology(body, scene);
@@ -49,13 +51,19 @@ void BM_NativeAdultStep(benchmark::State& state) {
   for (auto _ : state) {
     actuated_rest_lengths(scene, table[step++ % 60], p, rest);
     backend.set_rest_lengths(rest);
-    backend.step();
+    backend.substep(1.0 / p.substeps);
     benchmark::DoNotOptimize(backend.state().x.data());
   }
   state.counters["springs"] = scene.num_springs();
   state.counters["outline"] = static_cast<double>(scene.outline.size());
   state.counters["chambers"] = scene.num_chambers();
+  state.counters["cg_iterations"] = backend.last_drag_iterations();
 }
+
+// The same step as the plain yardstick: each cell's own drag block.
+void BM_NativeAdultStep(benchmark::State& state) { native_adult_step(state, DragImplicit::kCellBlocks); }
+// The default: drag blocks coupled through the outline edges, solved by conjugate gradients.
+void BM_NativeAdultStepCoupled(benchmark::State& state) { native_adult_step(state, DragImplicit::kCoupled); }
 
 // The yardstick: the same physics as a first implementation would write it.
 namespace plain {
@@ -65,7 +73,7 @@ struct Cell {
 };
 
 void step(std::vector<Cell>& cells, const BodyScene& sc, const std::vector<double>& act, std::vector<double>& rest,
-          const PhysicsParams& p) {
+          const PhysicsParams& p, double h) {
   for (Cell& c : cells) c.fx = c.fy = c.gxx = c.gxy = c.gyy = 0;
   for (std::size_t e = 0; e < sc.springs.size(); ++e)
     rest[e] = (1 + p.actuation_max * (act[sc.springs[e].a] + act[sc.springs[e].b])) * sc.rest0[e];
@@ -115,12 +123,13 @@ void step(std::vector<Cell>& cells, const BodyScene& sc, const std::vector<doubl
     }
   }
   for (Cell& c : cells) {
-    const double a = 1 + c.gxx / p.cell_mass, b = c.gxy / p.cell_mass, d = 1 + c.gyy / p.cell_mass;
-    const double rx = c.fx / p.cell_mass, ry = c.fy / p.cell_mass, det = a * d - b * b;
+    const double hm = h / p.cell_mass;
+    const double a = 1 + hm * c.gxx, b = hm * c.gxy, d = 1 + hm * c.gyy;
+    const double rx = hm * c.fx, ry = hm * c.fy, det = a * d - b * b;
     c.vx += (d * rx - b * ry) / det;
     c.vy += (a * ry - b * rx) / det;
-    c.x += c.vx;
-    c.y += c.vy;
+    c.x += h * c.vx;
+    c.y += h * c.vy;
   }
 }
 
@@ -137,7 +146,7 @@ void BM_PlainScalarAdultStep(benchmark::State& state) {
   std::vector<double> rest(scene.num_springs());
   int step = 0;
   for (auto _ : state) {
-    plain::step(cells, scene, table[step++ % 60], rest, p);
+    plain::step(cells, scene, table[step++ % 60], rest, p, 1.0 / p.substeps);
     benchmark::DoNotOptimize(cells.data());
   }
 }
@@ -159,6 +168,7 @@ void BM_FullStep(benchmark::State& state) {
 }
 
 BENCHMARK(BM_NativeAdultStep);
+BENCHMARK(BM_NativeAdultStepCoupled);
 BENCHMARK(BM_PlainScalarAdultStep);
 BENCHMARK(BM_FullStep);
 

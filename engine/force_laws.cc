@@ -29,21 +29,39 @@ void ForceWorkspace::prepare(const BodyScene& scene) {
   }
   inv_rest0.resize(ns);
   for (int e = 0; e < ns; ++e) inv_rest0[e] = scene.rest0[e] > 0 ? 1.0 / scene.rest0[e] : 0.0;
-  cross.setZero(static_cast<int>(ci.size()));
-  ratio.setZero(static_cast<int>(ci.size()));
-  pressure.setZero(scene.num_chambers());
+  const int nc = scene.num_chambers();
+  inv_count.resize(nc);
+  area0.resize(nc);
+  for (int c = 0; c < nc; ++c) {
+    inv_count[c] = 1.0 / (scene.chamber_start[c + 1] - scene.chamber_start[c]);
+    area0[c] = scene.chamber_area0[c];
+  }
+  for (Eigen::ArrayXd* v : {&twice_area, &ratio_sum, &pressure}) v->setZero(nc);
 }
 
-void update_edge_geometry(const BodyState& s, ForceWorkspace& ws) {
-  const int ns = static_cast<int>(ws.a.size());
+namespace {
+
+// The per-edge loops take restrict pointer parameters (GCC honours restrict on parameters) so
+// that they vectorise: gathers from the cell arrays, vector sqrt and division. Scattering into
+// cells stays a separate scalar loop.
+void edge_geometry(int ns, const int* __restrict a, const int* __restrict b, const double* __restrict x,
+                   const double* __restrict y, double* __restrict dx, double* __restrict dy, double* __restrict len,
+                   double* __restrict inv_len) {
   for (int e = 0; e < ns; ++e) {
-    const double dx = s.x[ws.b[e]] - s.x[ws.a[e]], dy = s.y[ws.b[e]] - s.y[ws.a[e]];
-    const double len = std::sqrt(dx * dx + dy * dy);
-    ws.dx[e] = dx;
-    ws.dy[e] = dy;
-    ws.len[e] = len;
-    ws.inv_len[e] = len > 0.0 ? 1.0 / len : 0.0;
+    const double ex = x[b[e]] - x[a[e]], ey = y[b[e]] - y[a[e]];
+    const double l = std::sqrt(ex * ex + ey * ey);
+    dx[e] = ex;
+    dy[e] = ey;
+    len[e] = l;
+    inv_len[e] = l > 0.0 ? 1.0 / l : 0.0;
   }
+}
+
+}  // namespace
+
+void update_edge_geometry(const BodyState& s, ForceWorkspace& ws) {
+  edge_geometry(static_cast<int>(ws.a.size()), ws.a.data(), ws.b.data(), s.x.data(), s.y.data(), ws.dx.data(),
+                ws.dy.data(), ws.len.data(), ws.inv_len.data());
 }
 
 void add_spring_forces(std::span<const double> rest, const PhysicsParams& p, const BodyState& s,
@@ -124,26 +142,28 @@ double chamber_area(const BodyScene& scene, int c, const Eigen::ArrayXd& x, cons
   return 0.5 * twice;
 }
 
-void add_chamber_pressure(const BodyScene& scene, std::span<const double> rest, const PhysicsParams& p,
-                          const BodyState& s, ForceWorkspace& ws, ForceBuffer& out) {
+void add_chamber_pressure(std::span<const double> rest, const PhysicsParams& p, const BodyState& s,
+                          ForceWorkspace& ws, ForceBuffer& out) {
   const int nk = static_cast<int>(ws.ci.size());
+  ws.twice_area.setZero();
+  ws.ratio_sum.setZero();
   for (int k = 0; k < nk; ++k) {
-    const int i = ws.ci[k], j = ws.cj[k];
-    ws.cross[k] = s.x[i] * s.y[j] - s.x[j] * s.y[i];
-    ws.ratio[k] = rest[ws.ce[k]] * ws.inv_rest0[ws.ce[k]];
+    const int i = ws.ci[k], j = ws.cj[k], c = ws.cc[k];
+    ws.twice_area[c] += s.x[i] * s.y[j] - s.x[j] * s.y[i];
+    ws.ratio_sum[c] += rest[ws.ce[k]] * ws.inv_rest0[ws.ce[k]];
   }
-  for (int c = 0; c < scene.num_chambers(); ++c) {
-    const int begin = scene.chamber_start[c], end = scene.chamber_start[c + 1];
-    const double area = 0.5 * ws.cross.segment(begin, end - begin).sum();
-    const double scale = ws.ratio.segment(begin, end - begin).sum() / (end - begin);
-    const double target = scene.chamber_area0[c] * scale * scale;
-    ws.pressure[c] = 0.5 * p.pressure_k * (target - area) / target;  // halved: split between ends
+  // A_target = A0 s^2 with s the mean ratio; halved because each edge's push is split in two.
+  const Eigen::ArrayXd::Index nc = ws.pressure.size();
+  for (Eigen::Index c = 0; c < nc; ++c) {
+    const double scale = ws.ratio_sum[c] * ws.inv_count[c];
+    const double target = ws.area0[c] * scale * scale;
+    ws.pressure[c] = 0.5 * p.pressure_k * (target - 0.5 * ws.twice_area[c]) / target;
   }
   // For a counter-clockwise loop, L n_out of edge i->j is (dy, -dx).
   for (int k = 0; k < nk; ++k) {
     const int i = ws.ci[k], j = ws.cj[k];
-    const double fx = ws.pressure[ws.cc[k]] * (s.y[j] - s.y[i]);
-    const double fy = -ws.pressure[ws.cc[k]] * (s.x[j] - s.x[i]);
+    const double pr = ws.pressure[ws.cc[k]];
+    const double fx = pr * (s.y[j] - s.y[i]), fy = -pr * (s.x[j] - s.x[i]);
     out.fx[i] += fx;
     out.fy[i] += fy;
     out.fx[j] += fx;

@@ -58,7 +58,9 @@ struct ForceWorkspace {
   // Chamber edges, flattened: from cell i to cell j, spring e, chamber c.
   std::vector<int> ci, cj, ce, cc;
   Eigen::ArrayXd inv_rest0;  // 1 / L0 of every spring
-  Eigen::ArrayXd cross, ratio, pressure;  // per chamber edge; pressure per chamber
+  // Per chamber: 1 / number of edges, A0 (u^2), and per step twice the area, the sum of
+  // L_rest / L0, and the pressure.
+  Eigen::ArrayXd inv_count, area0, twice_area, ratio_sum, pressure;
 
   void prepare(const BodyScene& scene);
 };
@@ -82,8 +84,8 @@ void add_development_drag(const PhysicsParams& p, const BodyState& s, ForceBuffe
 
 // Chamber pressure: p = k_p (A_target - A) / A_target with A_target = A0 s^2, s the mean of
 // L_rest / L0 over the chamber's edges; force p L n_out on each edge, split between its ends.
-void add_chamber_pressure(const BodyScene& scene, std::span<const double> rest, const PhysicsParams& p,
-                          const BodyState& s, ForceWorkspace& ws, ForceBuffer& out);
+void add_chamber_pressure(std::span<const double> rest, const PhysicsParams& p, const BodyState& s,
+                          ForceWorkspace& ws, ForceBuffer& out);
 
 // Signed (counter-clockwise positive) area of chamber c, u^2.
 double chamber_area(const BodyScene& scene, int c, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y);

@@ -52,7 +52,7 @@ class Box2dBackend final : public PhysicsBackend {
       if (scene_.development) {
         add_development_drag(params_, state_, dev_drag_);
       } else {
-        add_chamber_pressure(scene_, rest_, params_, state_, workspace_, pressure_);
+        add_chamber_pressure(rest_, params_, state_, workspace_, pressure_);
       }
       for (int i = 0; i < scene_.num_cells; ++i) {
         const double fx = drag_.fx[i] + dev_drag_.fx[i] + pressure_.fx[i];

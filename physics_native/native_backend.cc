@@ -10,6 +10,7 @@ void NativeBackend::set_scene(const BodyScene& scene, const BodyState& state) {
   state_ = state;
   const int n = scene.num_cells;
   workspace_.prepare(scene_);
+  fast_.prepare(scene_, params_);
   forces_.resize(n);
   jacobian_.resize(n);
   stage_.resize(n);
@@ -31,27 +32,30 @@ void NativeBackend::evaluate_forces(const BodyState& s, ForceSources& out, DragJ
   add_spring_forces(rest_, params_, s, workspace_, out.spring);
   add_fluid_drag(params_, s, workspace_, out.drag, jac);
   if (scene_.development) add_development_drag(params_, s, out.dev_drag, jac);
-  if (!scene_.development) add_chamber_pressure(scene_, rest_, params_, s, workspace_, out.pressure);
+  if (!scene_.development) add_chamber_pressure(rest_, params_, s, workspace_, out.pressure);
   out.total.fx = out.spring.fx + out.drag.fx + out.dev_drag.fx + out.pressure.fx;
   out.total.fy = out.spring.fy + out.drag.fy + out.dev_drag.fy + out.pressure.fy;
 }
 
 void NativeBackend::step() {
   const double h = 1.0 / params_.substeps;
-  for (int k = 0; k < params_.substeps; ++k) {
-    switch (params_.integrator) {
-      case Integrator::kSemiImplicitEuler: substep_semi_implicit_euler(h); break;
-      case Integrator::kVelocityVerlet: substep_velocity_verlet(h); break;
-      case Integrator::kRk4: substep_rk4(h); break;
-    }
+  for (int k = 0; k < params_.substeps; ++k) substep(h);
+}
+
+void NativeBackend::substep(double h) {
+  switch (params_.integrator) {
+    case Integrator::kSemiImplicitEuler: substep_semi_implicit_euler(h); break;
+    case Integrator::kVelocityVerlet: substep_velocity_verlet(h); break;
+    case Integrator::kRk4: substep_rk4(h); break;
   }
 }
 
 // v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'. G is the drags' Jacobian, so the
 // stiff quadratic drag is damped implicitly while the scheme stays consistent with the true force.
 void NativeBackend::substep_semi_implicit_euler(double h) {
-  evaluate_forces(state_, forces_, &jacobian_);
-  drag_solver_.solve(h / params_.cell_mass, jacobian_, workspace_, forces_.total, params_.drag_solve, dv_x_, dv_y_);
+  evaluate_total(state_, forces_.total, &jacobian_);
+  drag_solver_.solve(h / params_.cell_mass, jacobian_, fast_.outline_jacobian(), forces_.total, params_.drag_solve,
+                     dv_x_, dv_y_);
   state_.vx += dv_x_;
   state_.vy += dv_y_;
   state_.x += h * state_.vx;
@@ -62,7 +66,7 @@ void NativeBackend::substep_semi_implicit_euler(double h) {
 // Euler-predicted velocity v + h a, which keeps the method second order.
 void NativeBackend::substep_velocity_verlet(double h) {
   const double hm = h / params_.cell_mass;
-  evaluate_forces(state_, forces_);
+  evaluate_total(state_, forces_.total);
   state_.vx += 0.5 * hm * forces_.total.fx;
   state_.vy += 0.5 * hm * forces_.total.fy;
   state_.x += h * state_.vx;
@@ -71,7 +75,7 @@ void NativeBackend::substep_velocity_verlet(double h) {
   stage_.y = state_.y;
   stage_.vx = state_.vx + 0.5 * hm * forces_.total.fx;
   stage_.vy = state_.vy + 0.5 * hm * forces_.total.fy;
-  evaluate_forces(stage_, forces_);
+  evaluate_total(stage_, forces_.total);
   state_.vx += 0.5 * hm * forces_.total.fx;
   state_.vy += 0.5 * hm * forces_.total.fy;
 }
@@ -88,14 +92,14 @@ void NativeBackend::advance(const BodyState& from, double h, const BodyState& ra
 // Classical RK4 on (x, v): sum_ accumulates the weighted stage derivatives.
 void NativeBackend::substep_rk4(double h) {
   const double hm = h / params_.cell_mass;
-  evaluate_forces(state_, forces_);  // k1
+  evaluate_total(state_, forces_.total);  // k1
   sum_.vx = state_.vx;
   sum_.vy = state_.vy;
   sum_force_.fx = forces_.total.fx;
   sum_force_.fy = forces_.total.fy;
   advance(state_, 0.5 * h, state_, forces_.total, stage_);
   for (int k = 2; k <= 4; ++k) {
-    evaluate_forces(stage_, forces_);
+    evaluate_total(stage_, forces_.total);
     const double w = k == 4 ? 1.0 : 2.0;
     sum_.vx += w * stage_.vx;
     sum_.vy += w * stage_.vy;

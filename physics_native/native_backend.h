@@ -9,6 +9,7 @@
 #include "engine/force_laws.h"
 #include "engine/physics_backend.h"
 #include "physics_native/native_drag_solve.h"
+#include "physics_native/native_forces.h"
 
 namespace animat {
 
@@ -29,11 +30,18 @@ class NativeBackend final : public PhysicsBackend {
   void set_scene(const BodyScene& scene, const BodyState& state) override;
   void set_rest_lengths(std::span<const double> rest) override;
   void step() override;
+  // One integration sub-step of length h (steps), with the configured integrator.
+  void substep(double h);
   const BodyState& state() const override { return state_; }
   void set_state(const BodyState& state) override { state_ = state; }
 
-  // Forces at a state with the current scene and rest lengths, every source separately.
+  // Forces at a state with the current scene and rest lengths, every source separately, by the
+  // shared force laws (the reference the fused hot path is tested against).
   void evaluate_forces(const BodyState& s, ForceSources& out, DragJacobian* jacobian = nullptr);
+  // The total force as the integrators compute it (fused, one pass over the springs).
+  void evaluate_total(const BodyState& s, ForceBuffer& total, DragJacobian* jacobian = nullptr) {
+    fast_.evaluate(s, rest_, total, jacobian);
+  }
   const BodyScene& scene() const { return scene_; }
   int last_drag_iterations() const { return drag_solver_.last_iterations; }
   std::span<const double> rest_lengths() const { return rest_; }
@@ -51,6 +59,7 @@ class NativeBackend final : public PhysicsBackend {
   BodyState state_;
   // Work buffers, sized by set_scene.
   ForceWorkspace workspace_;
+  NativeForces fast_;
   ForceSources forces_;
   DragJacobian jacobian_;
   BodyState stage_, sum_;

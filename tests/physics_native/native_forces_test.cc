@@ -47,7 +47,7 @@ ForceBuffer pressure_of(const BodyScene& sc, std::span<const double> rest, const
   update_edge_geometry(s, ws);
   ForceBuffer f;
   f.resize(s.num_cells());
-  add_chamber_pressure(sc, rest, p, s, ws, f);
+  add_chamber_pressure(rest, p, s, ws, f);
   return f;
 }
 

@@ -1,0 +1,42 @@
+// The native solver's hot path: every force source of the current phase summed in one pass over
+// the springs, so each cell is written once per spring instead of once per source. It computes
+// the same forces as the shared force laws (engine/force_laws.h), which remain the per-source
+// reference; a test holds the two equal to round-off.
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "engine/body_scene.h"
+#include "engine/force_laws.h"
+#include "engine/model_params.h"
+
+namespace animat {
+
+class NativeForces {
+ public:
+  // Derives index arrays from the scene. Allocates; evaluate() never does.
+  void prepare(const BodyScene& scene, const PhysicsParams& p);
+  // total = springs + fluid drag + (development drag | chamber pressure); jac gets the drags'
+  // per-cell diagonal blocks and outline_jacobian() the per-edge blocks.
+  void evaluate(const BodyState& s, std::span<const double> rest, ForceBuffer& total, DragJacobian* jac);
+  // The workspace view the coupled drag solve reads (outline list, end cells, edge blocks).
+  const ForceWorkspace& outline_jacobian() const { return ws_; }
+
+ private:
+  PhysicsParams p_;
+  bool development_ = false;
+  int num_cells_ = 0, num_springs_ = 0, num_chambers_ = 0;
+  ForceWorkspace ws_;  // a, b, outline, oxx/oxy/oyy reused from the shared layout
+  // Per spring: drag coefficients (0 off the outline), chamber on each side (num_chambers_ = none).
+  Eigen::ArrayXd drag_t_, drag_n_, inv_rest0_;
+  std::vector<int> left_, right_;
+  // Per spring work arrays.
+  Eigen::ArrayXd sx_, sy_, px_, py_, gxx_, gxy_, gyy_;
+  // Chamber edges (CSR by chamber): end cells; per chamber-edge cross product and length ratio.
+  std::vector<int> chamber_start_, ci_, cj_, ce_;
+  Eigen::ArrayXd cross_, ratio_, inv_count_, area0_, pressure_;
+};
+
+}  // namespace animat
