@@ -2,3 +2,10 @@
 add_executable(animat cli_main.cc cli_genome.cc)
 target_link_libraries(animat PRIVATE animat_genome CLI11::CLI11 fmt::fmt)
 set_target_properties(animat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Body topology: Gabriel graph, outline and chambers. Compiled without floating-point
+# contraction: whether a*b + c*d becomes an FMA is the compiler's choice per expression, and
+# the fast Gabriel graph must round its predicate exactly as the brute-force reference does.
+add_library(animat_topology STATIC topology_gabriel.cc)
+target_link_libraries(animat_topology PUBLIC animat_flags Eigen3::Eigen)
+target_compile_options(animat_topology PRIVATE -ffp-contract=off)
