@@ -1,5 +1,6 @@
-// BM_GabrielGraph32: the body topology of a typical adult, 32 cells in a compact jittered
-// hexagonal patch, as recomputed every development step. The brute force is the reference.
+// BM_GabrielGraph32 and BM_PlanarFaces32: the body topology of a typical adult, 32 cells in a
+// compact jittered hexagonal patch, as recomputed every development step. The brute force is
+// the reference the fast Gabriel graph must match.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/topology_faces.h"
 #include "engine/topology_gabriel.h"
 #include "genome/rng.h"
 
@@ -60,8 +62,25 @@ void BM_GabrielGraphBruteForce32(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(gabriel_graph_brute_force(body.x, body.y));
 }
 
+void BM_PlanarFaces32(benchmark::State& state) {
+  const Body body = hex_patch(11);
+  std::vector<Edge> edges;
+  gabriel_graph(body.x, body.y, edges);
+  BodyFaces faces;
+  planar_faces(body.x, body.y, edges, faces);  // warm: later calls reuse the capacity
+  for (auto _ : state) {
+    planar_faces(body.x, body.y, edges, faces);
+    benchmark::DoNotOptimize(faces.outline.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["edges"] = static_cast<double>(edges.size());
+  state.counters["chambers"] = faces.num_chambers();
+  state.counters["outline"] = static_cast<double>(faces.outline.size());
+}
+
 BENCHMARK(BM_GabrielGraph32);
 BENCHMARK(BM_GabrielGraphBruteForce32);
+BENCHMARK(BM_PlanarFaces32);
 
 }  // namespace
 }  // namespace animat

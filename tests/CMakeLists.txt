@@ -18,6 +18,6 @@ target_compile_definitions(cli_tests PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat
 add_dependencies(cli_tests animat)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(topology_tests engine/topology_gabriel_test.cc)
+add_executable(topology_tests engine/topology_gabriel_test.cc engine/topology_faces_test.cc)
 target_link_libraries(topology_tests PRIVATE animat_topology animat_genome GTest::gtest_main)
 gtest_discover_tests(topology_tests DISCOVERY_TIMEOUT 60)
