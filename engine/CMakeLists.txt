@@ -10,9 +10,15 @@ add_library(animat_engine STATIC
 )
 target_link_libraries(animat_engine PUBLIC animat_genome animat_topology)
 
-add_library(animat_topology STATIC topology_gabriel.cc topology_faces.cc)
-target_link_libraries(animat_topology PUBLIC animat_flags Eigen3::Eigen)
-
 add_executable(animat cli_main.cc cli_genome.cc)
 target_link_libraries(animat PRIVATE animat_engine CLI11::CLI11 fmt::fmt)
 set_target_properties(animat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Body topology: Gabriel graph, outline and chambers. Compiled without floating-point
+# contraction: whether a*b + c*d becomes an FMA is the compiler's choice per expression, and
+# the fast Gabriel graph must round its predicate exactly as the brute-force reference does.
+# -Wno-psabi: without AVX-512 GCC notes that passing 8-double vectors by value has another ABI;
+# they only pass between internal functions of one file.
+add_library(animat_topology STATIC topology_gabriel.cc topology_faces.cc)
+target_link_libraries(animat_topology PUBLIC animat_flags Eigen3::Eigen)
+target_compile_options(animat_topology PRIVATE -ffp-contract=off -Wno-psabi)

@@ -38,7 +38,7 @@ void BodySimulation::start_zygote() {
   work_.vx.setZero();
   work_.vy.setZero();
   controller_->set_num_cells(1);
-  build_development_topology(work_, params_.physics, scene_);
+  build_development_topology(work_, params_.physics, scene_, faces_);
   rest_ = scene_.rest0;
   backend_->set_scene(scene_, work_);
   step_ = 0;
@@ -48,7 +48,7 @@ void BodySimulation::start_zygote() {
 
 void BodySimulation::start_adult(const BodyState& cells) {
   controller_->set_num_cells(cells.num_cells());
-  build_adult_topology(cells, scene_);
+  build_adult_topology(cells, scene_, faces_);
   rest_ = scene_.rest0;
   backend_->set_scene(scene_, cells);
   step_ = 0;
@@ -57,7 +57,7 @@ void BodySimulation::start_adult(const BodyState& cells) {
 
 void BodySimulation::mature() {
   work_ = backend_->state();
-  build_adult_topology(work_, scene_);
+  build_adult_topology(work_, scene_, faces_);
   rest_ = scene_.rest0;
   backend_->set_scene(scene_, work_);
 }
@@ -139,7 +139,7 @@ bool BodySimulation::step() {
   if (scene_.development) {
     work_ = backend_->state();
     divide_cells();
-    build_development_topology(work_, params_.physics, scene_);  // the Gabriel graph, every step
+    build_development_topology(work_, params_.physics, scene_, faces_);  // the Gabriel graph, every step
     rest_ = scene_.rest0;
     backend_->set_scene(scene_, work_);
   } else {

@@ -14,6 +14,7 @@
 #include "engine/model_params.h"
 #include "engine/physics_backend.h"
 #include "engine/sense_morphogens.h"
+#include "engine/topology_faces.h"
 
 namespace animat {
 
@@ -72,6 +73,7 @@ class BodySimulation {
   std::unique_ptr<PhysicsBackend> backend_;
   std::unique_ptr<CellController> controller_;
   BodyScene scene_;
+  BodyFaces faces_;             // face-walk work space, reused every development step
   BodyState work_;              // state being edited by divisions
   Eigen::MatrixXd inputs_;      // kNumInputs x max cells
   std::vector<double> rest_;    // u, current rest length of every spring

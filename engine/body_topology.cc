@@ -10,11 +10,11 @@
 namespace animat {
 namespace {
 
-void build_graph(const BodyState& s, BodyScene& scene, bool with_chambers) {
+void build_graph(const BodyState& s, BodyScene& scene, BodyFaces& faces, bool with_chambers) {
   const std::span<const double> x(s.x.data(), s.x.size()), y(s.y.data(), s.y.size());
   scene.num_cells = s.num_cells();
   gabriel_graph(x, y, scene.springs);
-  const BodyFaces faces = planar_faces(x, y, scene.springs);
+  planar_faces(x, y, scene.springs, faces);
   scene.outline = faces.outline;
   if (with_chambers) {
     scene.chamber_start = faces.chamber_start;
@@ -29,15 +29,20 @@ void build_graph(const BodyState& s, BodyScene& scene, bool with_chambers) {
 
 }  // namespace
 
-void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene) {
-  build_graph(s, scene, false);
+void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene, BodyFaces& faces) {
+  build_graph(s, scene, faces, false);
   scene.development = true;
   scene.rest0.assign(scene.springs.size(), 2.0 * p.cell_radius);
   scene.chamber_area0.clear();
 }
 
 void build_adult_topology(const BodyState& s, BodyScene& scene) {
-  build_graph(s, scene, true);
+  BodyFaces faces;
+  build_adult_topology(s, scene, faces);
+}
+
+void build_adult_topology(const BodyState& s, BodyScene& scene, BodyFaces& faces) {
+  build_graph(s, scene, faces, true);
   scene.development = false;
   scene.rest0.resize(scene.springs.size());
   for (std::size_t e = 0; e < scene.springs.size(); ++e)

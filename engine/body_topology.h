@@ -4,14 +4,17 @@
 
 #include "engine/body_scene.h"
 #include "engine/model_params.h"
+#include "engine/topology_faces.h"
 
 namespace animat {
 
-// Development: springs of rest length 2 r, outline, no chambers. Reuses the scene's storage.
-void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene);
+// Development: springs of rest length 2 r, outline, no chambers. Reuses the storage of the
+// scene and of `faces` (the face walk's work space), so it does not allocate once warm.
+void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene, BodyFaces& faces);
 
 // Maturation: the same graph frozen, L0 = current spring lengths, chambers with their current
 // areas as A0.
+void build_adult_topology(const BodyState& s, BodyScene& scene, BodyFaces& faces);
 void build_adult_topology(const BodyState& s, BodyScene& scene);
 
 }  // namespace animat
