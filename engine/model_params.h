@@ -25,7 +25,7 @@ enum class DragImplicit : std::uint8_t {
 
 struct DragSolveParams {
   DragImplicit mode = DragImplicit::kCoupled;
-  double tolerance = 1e-10;  // relative residual at which conjugate gradients stop
+  double tolerance = 1e-6;  // relative residual at which conjugate gradients stop (README.md)
   int max_iterations = 30;   // cap on conjugate-gradient iterations per sub-step
 };
 

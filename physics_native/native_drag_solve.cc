@@ -5,7 +5,7 @@
 namespace animat {
 
 void DragSolver::resize(int n) {
-  for (Eigen::ArrayXd* v : {&rx, &ry, &zx, &zy, &px, &py, &qx, &qy}) v->setZero(n);
+  for (Eigen::ArrayXd* v : {&rx, &ry, &zx, &zy, &px, &py, &qx, &qy, &ixx, &ixy, &iyy}) v->setZero(n);
 }
 
 // (ox, oy) = (I + hm G) (x, y)
@@ -24,22 +24,26 @@ void DragSolver::apply(double hm, const DragJacobian& jac, const ForceWorkspace&
 }
 
 // (ox, oy) = (I + hm D)^-1 (x, y), D the per-cell diagonal blocks.
-void DragSolver::precondition(double hm, const DragJacobian& jac, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
-                              Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const {
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    const double a = 1.0 + hm * jac.xx[i], b = hm * jac.xy[i], d = 1.0 + hm * jac.yy[i];
-    const double inv_det = 1.0 / (a * d - b * b);
-    ox[i] = inv_det * (d * x[i] - b * y[i]);
-    oy[i] = inv_det * (a * y[i] - b * x[i]);
-  }
+void DragSolver::precondition(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd& ox,
+                              Eigen::ArrayXd& oy) const {
+  ox = ixx * x + ixy * y;
+  oy = ixy * x + iyy * y;
 }
 
 void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace& ws, const ForceBuffer& force,
                        const DragSolveParams& p, Eigen::ArrayXd& dvx, Eigen::ArrayXd& dvy) {
   // Right-hand side in (px, py) for the first preconditioning; the diagonal solution is the start.
+  // Inverse 2x2 blocks: [a b; b d]^-1 = [d -b; -b a] / (a d - b^2).
+  for (Eigen::Index i = 0; i < ixx.size(); ++i) {
+    const double a = 1.0 + hm * jac.xx[i], b = hm * jac.xy[i], d = 1.0 + hm * jac.yy[i];
+    const double inv_det = 1.0 / (a * d - b * b);
+    ixx[i] = inv_det * d;
+    ixy[i] = -inv_det * b;
+    iyy[i] = inv_det * a;
+  }
   px = hm * force.fx;
   py = hm * force.fy;
-  precondition(hm, jac, px, py, dvx, dvy);
+  precondition(px, py, dvx, dvy);
   last_iterations = 0;
   if (p.mode == DragImplicit::kCellBlocks || ws.outline.empty()) return;
 
@@ -47,7 +51,7 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
   apply(hm, jac, ws, dvx, dvy, qx, qy);
   rx = px - qx;
   ry = py - qy;
-  precondition(hm, jac, rx, ry, zx, zy);
+  precondition(rx, ry, zx, zy);
   px = zx;
   py = zy;
   double rz = (rx * zx + ry * zy).sum();
@@ -60,7 +64,7 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
     dvy += alpha * py;
     rx -= alpha * qx;
     ry -= alpha * qy;
-    precondition(hm, jac, rx, ry, zx, zy);
+    precondition(rx, ry, zx, zy);
     const double rz_next = (rx * zx + ry * zy).sum();
     px = zx + (rz_next / rz) * px;
     py = zy + (rz_next / rz) * py;

@@ -14,6 +14,7 @@ namespace animat {
 // Work vectors for the solve, sized once per scene.
 struct DragSolver {
   Eigen::ArrayXd rx, ry, zx, zy, px, py, qx, qy;
+  Eigen::ArrayXd ixx, ixy, iyy;  // (I + hm D)^-1 of every cell, computed once per solve
   int last_iterations = 0;
 
   void resize(int n);
@@ -25,8 +26,7 @@ struct DragSolver {
  private:
   void apply(double hm, const DragJacobian& jac, const ForceWorkspace& ws, const Eigen::ArrayXd& x,
              const Eigen::ArrayXd& y, Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const;
-  void precondition(double hm, const DragJacobian& jac, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
-                    Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const;
+  void precondition(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const;
 };
 
 }  // namespace animat
