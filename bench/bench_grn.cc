@@ -12,7 +12,8 @@ namespace {
 constexpr int kCells = 32;
 
 const Genome& reference_genome() {
-  static const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/reference_40.yaml");
+  static const Genome g =
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/reference_40.yaml");
   return g;
 }
 
@@ -35,10 +36,18 @@ void grn_step(benchmark::State& state, bool prune) {
   state.counters["cells"] = kCells;
 }
 
-void BM_GrnStep(benchmark::State& s) { grn_step<float>(s, true); }
-void BM_GrnStepDouble(benchmark::State& s) { grn_step<double>(s, true); }
-void BM_GrnStepUnpruned(benchmark::State& s) { grn_step<float>(s, false); }
-void BM_GrnStepDoubleUnpruned(benchmark::State& s) { grn_step<double>(s, false); }
+void BM_GrnStep(benchmark::State& s) {
+  grn_step<float>(s, true);
+}
+void BM_GrnStepDouble(benchmark::State& s) {
+  grn_step<double>(s, true);
+}
+void BM_GrnStepUnpruned(benchmark::State& s) {
+  grn_step<float>(s, false);
+}
+void BM_GrnStepDoubleUnpruned(benchmark::State& s) {
+  grn_step<double>(s, false);
+}
 
 BENCHMARK(BM_GrnStep);
 BENCHMARK(BM_GrnStepDouble);

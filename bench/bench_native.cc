@@ -61,9 +61,13 @@ void native_adult_step(benchmark::State& state, DragImplicit mode) {
 }
 
 // The same step as the plain yardstick: each cell's own drag block.
-void BM_NativeAdultStep(benchmark::State& state) { native_adult_step(state, DragImplicit::kCellBlocks); }
+void BM_NativeAdultStep(benchmark::State& state) {
+  native_adult_step(state, DragImplicit::kCellBlocks);
+}
 // The default: drag blocks coupled through the outline edges, solved by conjugate gradients.
-void BM_NativeAdultStepCoupled(benchmark::State& state) { native_adult_step(state, DragImplicit::kCoupled); }
+void BM_NativeAdultStepCoupled(benchmark::State& state) {
+  native_adult_step(state, DragImplicit::kCoupled);
+}
 
 // The yardstick: the same physics as a first implementation would write it.
 namespace plain {
@@ -72,8 +76,8 @@ struct Cell {
   double x, y, vx, vy, fx, fy, gxx, gxy, gyy;
 };
 
-void step(std::vector<Cell>& cells, const BodyScene& sc, const std::vector<double>& act, std::vector<double>& rest,
-          const PhysicsParams& p, double h) {
+void step(std::vector<Cell>& cells, const BodyScene& sc, const std::vector<double>& act,
+          std::vector<double>& rest, const PhysicsParams& p, double h) {
   for (Cell& c : cells) c.fx = c.fy = c.gxx = c.gxy = c.gyy = 0;
   for (std::size_t e = 0; e < sc.springs.size(); ++e)
     rest[e] = (1 + p.actuation_max * (act[sc.springs[e].a] + act[sc.springs[e].b])) * sc.rest0[e];
@@ -81,7 +85,8 @@ void step(std::vector<Cell>& cells, const BodyScene& sc, const std::vector<doubl
     Cell &a = cells[sc.springs[e].a], &b = cells[sc.springs[e].b];
     const double dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
     const double ux = dx / len, uy = dy / len;
-    const double f = p.spring_k * (len - rest[e]) + p.spring_c * ((b.vx - a.vx) * ux + (b.vy - a.vy) * uy);
+    const double f =
+        p.spring_k * (len - rest[e]) + p.spring_c * ((b.vx - a.vx) * ux + (b.vy - a.vy) * uy);
     a.fx += f * ux;
     a.fy += f * uy;
     b.fx -= f * ux;
@@ -93,8 +98,10 @@ void step(std::vector<Cell>& cells, const BodyScene& sc, const std::vector<doubl
     const double tx = dx / len, ty = dy / len;
     const double vx = (a.vx + b.vx) / 2, vy = (a.vy + b.vy) / 2;
     const double vt = vx * tx + vy * ty, vn = -vx * ty + vy * tx;
-    const double ft = -p.drag_tangential * len * vt * std::abs(vt), fn = -p.drag_normal * len * vn * std::abs(vn);
-    const double gt = len / 2 * p.drag_tangential * std::abs(vt), gn = len / 2 * p.drag_normal * std::abs(vn);
+    const double ft = -p.drag_tangential * len * vt * std::abs(vt),
+                 fn = -p.drag_normal * len * vn * std::abs(vn);
+    const double gt = len / 2 * p.drag_tangential * std::abs(vt),
+                 gn = len / 2 * p.drag_normal * std::abs(vn);
     for (Cell* c : {&a, &b}) {
       c->fx += (ft * tx - fn * ty) / 2;
       c->fy += (ft * ty + fn * tx) / 2;
@@ -107,14 +114,16 @@ void step(std::vector<Cell>& cells, const BodyScene& sc, const std::vector<doubl
     const int begin = sc.chamber_start[c], end = sc.chamber_start[c + 1];
     double area = 0, scale = 0;
     for (int k = begin; k < end; ++k) {
-      const Cell &i = cells[sc.chamber_cells[k]], &j = cells[sc.chamber_cells[k + 1 < end ? k + 1 : begin]];
+      const Cell &i = cells[sc.chamber_cells[k]],
+                 &j = cells[sc.chamber_cells[k + 1 < end ? k + 1 : begin]];
       area += (i.x * j.y - j.x * i.y) / 2;
       scale += rest[sc.chamber_edges[k]] / sc.rest0[sc.chamber_edges[k]] / (end - begin);
     }
     const double target = sc.chamber_area0[c] * scale * scale;
     const double pr = p.pressure_k * (target - area) / target;
     for (int k = begin; k < end; ++k) {
-      Cell &i = cells[sc.chamber_cells[k]], &j = cells[sc.chamber_cells[k + 1 < end ? k + 1 : begin]];
+      Cell &i = cells[sc.chamber_cells[k]],
+           &j = cells[sc.chamber_cells[k + 1 < end ? k + 1 : begin]];
       const double fx = pr * (j.y - i.y) / 2, fy = -pr * (j.x - i.x) / 2;
       i.fx += fx;
       i.fy += fy;
@@ -153,10 +162,12 @@ void BM_PlainScalarAdultStep(benchmark::State& state) {
 
 void BM_FullStep(benchmark::State& state) {
   const ModelParams p;
-  const Network net = decode(read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/reference_40.yaml"), p.grn);
+  const Network net =
+      decode(read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/reference_40.yaml"), p.grn);
   const int max_cells = p.development.max_cells;
-  BodySimulation sim(p, std::make_unique<NativeBackend>(p.physics),
-                     std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells));
+  BodySimulation sim(
+      p, std::make_unique<NativeBackend>(p.physics),
+      std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells));
   sim.start_adult(reference_body());
   sim.food = FoodParticle{300.0, 100.0};
   for (int s = 0; s < 200; ++s) sim.step();

@@ -15,8 +15,9 @@ struct BodyScene {
   std::vector<Edge> springs;
   std::vector<double> rest0;  // u, L0 of each spring: 2 r in development, the length at maturation
   std::vector<int> outline;   // spring indices with the outer face on a side: fluid drag acts here
-  // Chambers (adult only), CSR: chamber c is cells chamber_cells[chamber_start[c]..chamber_start[c+1])
-  // counter-clockwise; chamber_edges holds the spring from each cell to the next.
+  // Chambers (adult only), CSR: chamber c is cells
+  // chamber_cells[chamber_start[c]..chamber_start[c+1]) counter-clockwise; chamber_edges holds the
+  // spring from each cell to the next.
   std::vector<int> chamber_start{0}, chamber_cells, chamber_edges;
   std::vector<double> chamber_area0;  // u^2, area at maturation
   bool development = false;           // developmental drag on, chambers off

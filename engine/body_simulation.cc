@@ -105,7 +105,8 @@ void BodySimulation::divide_cells() {
     orient_x_[i] = orient_x_[n] = ox;
     orient_y_[i] = orient_y_[n] = oy;
     // Only here, at most max_cells - 1 times per development, does the state grow.
-    for (Eigen::ArrayXd* a : {&work_.x, &work_.y, &work_.vx, &work_.vy}) a->conservativeResize(n + 1);
+    for (Eigen::ArrayXd* a : {&work_.x, &work_.y, &work_.vx, &work_.vy})
+      a->conservativeResize(n + 1);
     work_.x[n] = work_.x[i] + dev.daughter_distance * ox;
     work_.y[n] = work_.y[i] + dev.daughter_distance * oy;
     work_.vx[n] = work_.vx[i];
@@ -126,7 +127,8 @@ void BodySimulation::divide_cells() {
 void BodySimulation::actuate() {
   const int n = scene_.num_cells;
   for (int i = 0; i < n; ++i)
-    act_[i] = controller_->output(OutputRole::kExpansion, i) - controller_->output(OutputRole::kContraction, i);
+    act_[i] = controller_->output(OutputRole::kExpansion, i) -
+              controller_->output(OutputRole::kContraction, i);
   rest_.resize(scene_.springs.size());
   actuated_rest_lengths(scene_, act_, params_.physics, rest_);
   backend_->set_rest_lengths(rest_);
@@ -139,7 +141,8 @@ bool BodySimulation::step() {
   if (scene_.development) {
     work_ = backend_->state();
     divide_cells();
-    build_development_topology(work_, params_.physics, scene_, faces_);  // the Gabriel graph, every step
+    build_development_topology(work_, params_.physics, scene_,
+                               faces_);  // the Gabriel graph, every step
     rest_ = scene_.rest0;
     backend_->set_scene(scene_, work_);
   } else {
@@ -152,7 +155,8 @@ bool BodySimulation::step() {
 }
 
 SimulationSnapshot BodySimulation::snapshot() const {
-  return {backend_->state(), std::shared_ptr<const CellController>(controller_->clone()), rest_, step_};
+  return {backend_->state(), std::shared_ptr<const CellController>(controller_->clone()), rest_,
+          step_};
 }
 
 void BodySimulation::restore(const SimulationSnapshot& snap) {

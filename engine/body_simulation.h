@@ -73,11 +73,11 @@ class BodySimulation {
   std::unique_ptr<PhysicsBackend> backend_;
   std::unique_ptr<CellController> controller_;
   BodyScene scene_;
-  BodyFaces faces_;             // face-walk work space, reused every development step
-  BodyState work_;              // state being edited by divisions
-  Eigen::MatrixXd inputs_;      // kNumInputs x max cells
-  std::vector<double> rest_;    // u, current rest length of every spring
-  std::vector<double> act_;     // e - c of every cell
+  BodyFaces faces_;                          // face-walk work space, reused every development step
+  BodyState work_;                           // state being edited by divisions
+  Eigen::MatrixXd inputs_;                   // kNumInputs x max cells
+  std::vector<double> rest_;                 // u, current rest length of every spring
+  std::vector<double> act_;                  // e - c of every cell
   std::vector<double> orient_x_, orient_y_;  // unit orientation of every cell (development)
   std::vector<double> division_prev_;        // division output at the previous step
   int step_ = 0;

@@ -29,7 +29,8 @@ void build_graph(const BodyState& s, BodyScene& scene, BodyFaces& faces, bool wi
 
 }  // namespace
 
-void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene, BodyFaces& faces) {
+void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene,
+                                BodyFaces& faces) {
   build_graph(s, scene, faces, false);
   scene.development = true;
   scene.rest0.assign(scene.springs.size(), 2.0 * p.cell_radius);
@@ -49,7 +50,8 @@ void build_adult_topology(const BodyState& s, BodyScene& scene, BodyFaces& faces
     scene.rest0[e] = std::hypot(s.x[scene.springs[e].b] - s.x[scene.springs[e].a],
                                 s.y[scene.springs[e].b] - s.y[scene.springs[e].a]);
   scene.chamber_area0.resize(scene.chamber_start.size() - 1);
-  for (int c = 0; c < scene.num_chambers(); ++c) scene.chamber_area0[c] = chamber_area(scene, c, s.x, s.y);
+  for (int c = 0; c < scene.num_chambers(); ++c)
+    scene.chamber_area0[c] = chamber_area(scene, c, s.x, s.y);
 }
 
 }  // namespace animat

@@ -10,7 +10,8 @@ namespace animat {
 
 // Development: springs of rest length 2 r, outline, no chambers. Reuses the storage of the
 // scene and of `faces` (the face walk's work space), so it does not allocate once warm.
-void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene, BodyFaces& faces);
+void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene,
+                                BodyFaces& faces);
 
 // Maturation: the same graph frozen, L0 = current spring lengths, chambers with their current
 // areas as A0.

@@ -36,7 +36,8 @@ Genome random_from_seed(std::uint64_t seed, std::uint64_t trial) {
 void print_cells(const GrnBatch<double>& grn, int step) {
   for (int j = 0; j < grn.num_cells(); ++j) {
     std::string line = fmt::format("step {:4d} cell {}  outputs", step, j);
-    for (int o = 0; o < kNumOutputs; ++o) line += fmt::format(" {}={:.4f}", output_role_name(o), grn.output(o, j));
+    for (int o = 0; o < kNumOutputs; ++o)
+      line += fmt::format(" {}={:.4f}", output_role_name(o), grn.output(o, j));
     line += "  products";
     for (int r = 0; r < grn.num_kept(); ++r) line += fmt::format(" {:.4f}", grn.products()(r, j));
     fmt::print("{}\n", line);
@@ -49,7 +50,8 @@ void run_demo(const GenomeOptions& o) {
     const Genome g = random_from_seed(o.seed, trial);
     const Network net = decode(g, params);
     if (!has_input_output_paths(net)) continue;
-    fmt::print("seed {}: random genome {} is the first to pass viability check (i)\n\n", o.seed, trial);
+    fmt::print("seed {}: random genome {} is the first to pass viability check (i)\n\n", o.seed,
+               trial);
     fmt::print("{}\n{}\n", genome_to_yaml(g), describe_network(g, net));
 
     // Three cells of radius 8 u in a triangle around the zygote's position.
@@ -58,12 +60,14 @@ void run_demo(const GenomeOptions& o) {
     grn.set_num_cells(3);
     const MorphogenSources sources{MorphogenParams{}};
     for (int j = 0; j < 3; ++j) {
-      for (int k = 0; k < kNumMorphogens; ++k) grn.input(k, j) = sources.at(k, pos[j][0], pos[j][1]);
+      for (int k = 0; k < kNumMorphogens; ++k)
+        grn.input(k, j) = sources.at(k, pos[j][0], pos[j][1]);
       grn.input(static_cast<int>(InputRole::kBias), j) = 1.0;
     }
     std::string names;
     for (int k : net.kept) names += fmt::format(" p{}", k);
-    fmt::print("GRN of a 3-cell toy body (no physics, no diffusion); simulated products:{}\n", names);
+    fmt::print("GRN of a 3-cell toy body (no physics, no diffusion); simulated products:{}\n",
+               names);
     // Printed at 1, 2, 5, 10, 20, 50, ... steps and at the last one.
     for (int s = 1, next = 1, k = 0; s <= o.steps; ++s) {
       grn.step();
@@ -95,13 +99,18 @@ void run_genome(const GenomeOptions& o) {
 
 void add_genome_command(CLI::App& app) {
   auto o = std::make_shared<GenomeOptions>();
-  CLI::App* cmd = app.add_subcommand("genome", "Random genomes, decoded networks, and the GRN demo");
+  CLI::App* cmd =
+      app.add_subcommand("genome", "Random genomes, decoded networks, and the GRN demo");
   cmd->add_option("file", o->file, "Genome file (YAML) whose decoded network to print");
-  auto* random = cmd->add_flag("--random", o->random, "Write a random genome (to stdout, or --out)");
-  auto* demo = cmd->add_flag("--demo", o->demo, "Find a viable random genome and run its GRN on 3 cells");
+  auto* random =
+      cmd->add_flag("--random", o->random, "Write a random genome (to stdout, or --out)");
+  auto* demo =
+      cmd->add_flag("--demo", o->demo, "Find a viable random genome and run its GRN on 3 cells");
   cmd->add_option("--seed", o->seed, "Seed of the random genome")->capture_default_str();
   cmd->add_option("--out,-o", o->out, "File to write the random genome to (replaced atomically)");
-  cmd->add_option("--steps", o->steps, "GRN steps run by --demo")->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--steps", o->steps, "GRN steps run by --demo")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   random->excludes(demo);
   cmd->callback([o, cmd] {
     if (!o->random && !o->demo && o->file.empty())

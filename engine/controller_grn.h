@@ -16,10 +16,13 @@ namespace animat {
 template <typename T>
 class GrnController final : public CellController {
  public:
-  GrnController(const Network& net, int max_cells, const DiffusionParams& diffusion, int max_springs)
+  GrnController(const Network& net, int max_cells, const DiffusionParams& diffusion,
+                int max_springs)
       : grn_(net, max_cells), diffusion_(diffusion), flux_(max_springs) {}
 
-  std::unique_ptr<CellController> clone() const override { return std::make_unique<GrnController>(*this); }
+  std::unique_ptr<CellController> clone() const override {
+    return std::make_unique<GrnController>(*this);
+  }
   void set_num_cells(int n) override { grn_.set_num_cells(n); }
   void copy_cell(int from, int to) override { grn_.copy_cell(from, to); }
   void set_output(OutputRole role, int cell, double value) override {
@@ -33,7 +36,9 @@ class GrnController final : public CellController {
       diffuse(grn_.products(), grn_.diffusive_rows(), springs, diffusion_.rate,
               std::span<T>(flux_.data(), springs.size()));
   }
-  double output(OutputRole role, int cell) const override { return grn_.output(static_cast<int>(role), cell); }
+  double output(OutputRole role, int cell) const override {
+    return grn_.output(static_cast<int>(role), cell);
+  }
 
   const GrnBatch<T>& grn() const { return grn_; }
 

@@ -14,12 +14,12 @@ enum class WaveShape : std::uint8_t {
 };
 
 struct WaveformParams {
-  double period = 60.0;         // steps
-  double rise_fraction = 0.5;   // fraction of the period during which e - c rises (expansion);
-                                // 1/6 is fast expansion / slow contraction
-  double amplitude = 1.0;       // e - c swings between -amplitude and +amplitude (at most 1)
+  double period = 60.0;        // steps
+  double rise_fraction = 0.5;  // fraction of the period during which e - c rises (expansion);
+                               // 1/6 is fast expansion / slow contraction
+  double amplitude = 1.0;      // e - c swings between -amplitude and +amplitude (at most 1)
   WaveShape shape = WaveShape::kRamp;
-  std::vector<double> phase;    // per cell, in periods; empty means all cells in phase
+  std::vector<double> phase;  // per cell, in periods; empty means all cells in phase
 };
 
 // e - c at time t (steps) for a cell with the given phase (periods).

@@ -11,9 +11,12 @@ namespace animat {
 
 class WaveformController final : public CellController {
  public:
-  WaveformController(WaveformParams params, int max_cells) : params_(std::move(params)), w_(max_cells, 0.0) {}
+  WaveformController(WaveformParams params, int max_cells)
+      : params_(std::move(params)), w_(max_cells, 0.0) {}
 
-  std::unique_ptr<CellController> clone() const override { return std::make_unique<WaveformController>(*this); }
+  std::unique_ptr<CellController> clone() const override {
+    return std::make_unique<WaveformController>(*this);
+  }
   void set_num_cells(int n) override { n_ = n; }
   void copy_cell(int, int) override {}
   void set_output(OutputRole, int, double) override {}

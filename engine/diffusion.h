@@ -15,8 +15,8 @@ namespace animat {
 // products: rows = products, one column per cell; rows lists the diffusive rows.
 // flux: work buffer with at least as many entries as springs. No allocation.
 template <typename Block>
-void diffuse(Block&& products, std::span<const int> rows, std::span<const Edge> springs, double rate,
-             std::span<typename std::decay_t<Block>::Scalar> flux) {
+void diffuse(Block&& products, std::span<const int> rows, std::span<const Edge> springs,
+             double rate, std::span<typename std::decay_t<Block>::Scalar> flux) {
   using T = typename std::decay_t<Block>::Scalar;
   const T d = static_cast<T>(rate);
   for (int r : rows) {

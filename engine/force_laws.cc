@@ -13,7 +13,8 @@ void ForceWorkspace::prepare(const BodyScene& scene) {
   }
   for (Eigen::ArrayXd* v : {&dx, &dy, &len, &inv_len, &ex, &ey}) v->setZero(ns);
   outline = scene.outline;
-  for (Eigen::ArrayXd* v : {&ox, &oy, &oxx, &oxy, &oyy}) v->setZero(static_cast<int>(outline.size()));
+  for (Eigen::ArrayXd* v : {&ox, &oy, &oxx, &oxy, &oyy})
+    v->setZero(static_cast<int>(outline.size()));
   ci.clear();
   cj.clear();
   ce.clear();
@@ -44,9 +45,9 @@ namespace {
 // The per-edge loops take restrict pointer parameters (GCC honours restrict on parameters) so
 // that they vectorise: gathers from the cell arrays, vector sqrt and division. Scattering into
 // cells stays a separate scalar loop.
-void edge_geometry(int ns, const int* __restrict a, const int* __restrict b, const double* __restrict x,
-                   const double* __restrict y, double* __restrict dx, double* __restrict dy, double* __restrict len,
-                   double* __restrict inv_len) {
+void edge_geometry(int ns, const int* __restrict a, const int* __restrict b,
+                   const double* __restrict x, const double* __restrict y, double* __restrict dx,
+                   double* __restrict dy, double* __restrict len, double* __restrict inv_len) {
   for (int e = 0; e < ns; ++e) {
     const double ex = x[b[e]] - x[a[e]], ey = y[b[e]] - y[a[e]];
     const double l = std::sqrt(ex * ex + ey * ey);
@@ -60,8 +61,8 @@ void edge_geometry(int ns, const int* __restrict a, const int* __restrict b, con
 }  // namespace
 
 void update_edge_geometry(const BodyState& s, ForceWorkspace& ws) {
-  edge_geometry(static_cast<int>(ws.a.size()), ws.a.data(), ws.b.data(), s.x.data(), s.y.data(), ws.dx.data(),
-                ws.dy.data(), ws.len.data(), ws.inv_len.data());
+  edge_geometry(static_cast<int>(ws.a.size()), ws.a.data(), ws.b.data(), s.x.data(), s.y.data(),
+                ws.dx.data(), ws.dy.data(), ws.len.data(), ws.inv_len.data());
 }
 
 void add_spring_forces(std::span<const double> rest, const PhysicsParams& p, const BodyState& s,
@@ -84,8 +85,8 @@ void add_spring_forces(std::span<const double> rest, const PhysicsParams& p, con
   }
 }
 
-void add_fluid_drag(const PhysicsParams& p, const BodyState& s, ForceWorkspace& ws, ForceBuffer& out,
-                    DragJacobian* jac) {
+void add_fluid_drag(const PhysicsParams& p, const BodyState& s, ForceWorkspace& ws,
+                    ForceBuffer& out, DragJacobian* jac) {
   const int no = static_cast<int>(ws.outline.size());
   for (int k = 0; k < no; ++k) {
     const int e = ws.outline[k];
@@ -116,7 +117,8 @@ void add_fluid_drag(const PhysicsParams& p, const BodyState& s, ForceWorkspace& 
   }
 }
 
-void add_development_drag(const PhysicsParams& p, const BodyState& s, ForceBuffer& out, DragJacobian* jac) {
+void add_development_drag(const PhysicsParams& p, const BodyState& s, ForceBuffer& out,
+                          DragJacobian* jac) {
   for (int i = 0; i < s.num_cells(); ++i) {
     const double speed = std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
     out.fx[i] -= p.dev_drag * speed * s.vx[i];
@@ -131,7 +133,8 @@ void add_development_drag(const PhysicsParams& p, const BodyState& s, ForceBuffe
   }
 }
 
-double chamber_area(const BodyScene& scene, int c, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
+double chamber_area(const BodyScene& scene, int c, const Eigen::ArrayXd& x,
+                    const Eigen::ArrayXd& y) {
   const int begin = scene.chamber_start[c], end = scene.chamber_start[c + 1];
   double twice = 0.0;
   for (int k = begin; k < end; ++k) {
@@ -171,10 +174,11 @@ void add_chamber_pressure(std::span<const double> rest, const PhysicsParams& p, 
   }
 }
 
-void actuated_rest_lengths(const BodyScene& scene, std::span<const double> act, const PhysicsParams& p,
-                           std::span<double> rest) {
+void actuated_rest_lengths(const BodyScene& scene, std::span<const double> act,
+                           const PhysicsParams& p, std::span<double> rest) {
   for (int e = 0; e < scene.num_springs(); ++e)
-    rest[e] = (1.0 + p.actuation_max * (act[scene.springs[e].a] + act[scene.springs[e].b])) * scene.rest0[e];
+    rest[e] = (1.0 + p.actuation_max * (act[scene.springs[e].a] + act[scene.springs[e].b])) *
+              scene.rest0[e];
 }
 
 }  // namespace animat

@@ -75,8 +75,8 @@ void add_spring_forces(std::span<const double> rest, const PhysicsParams& p, con
 
 // Quadratic fluid drag on outline edges [paper]: with v the mean velocity of the two ends,
 // F_T = -d_T L v_T |v_T| along the edge and F_N = -d_N L v_N |v_N| across it, split equally.
-void add_fluid_drag(const PhysicsParams& p, const BodyState& s, ForceWorkspace& ws, ForceBuffer& out,
-                    DragJacobian* jacobian = nullptr);
+void add_fluid_drag(const PhysicsParams& p, const BodyState& s, ForceWorkspace& ws,
+                    ForceBuffer& out, DragJacobian* jacobian = nullptr);
 
 // Developmental drag on every cell: F = -d_dev |v| v.
 void add_development_drag(const PhysicsParams& p, const BodyState& s, ForceBuffer& out,
@@ -88,10 +88,11 @@ void add_chamber_pressure(std::span<const double> rest, const PhysicsParams& p, 
                           ForceWorkspace& ws, ForceBuffer& out);
 
 // Signed (counter-clockwise positive) area of chamber c, u^2.
-double chamber_area(const BodyScene& scene, int c, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y);
+double chamber_area(const BodyScene& scene, int c, const Eigen::ArrayXd& x,
+                    const Eigen::ArrayXd& y);
 
 // Actuated rest lengths: L_rest = (1 + A_max (e_a + e_b - c_a - c_b)) L0, with act[i] = e_i - c_i.
-void actuated_rest_lengths(const BodyScene& scene, std::span<const double> act, const PhysicsParams& p,
-                           std::span<double> rest);
+void actuated_rest_lengths(const BodyScene& scene, std::span<const double> act,
+                           const PhysicsParams& p, std::span<double> rest);
 
 }  // namespace animat

@@ -14,7 +14,8 @@ std::optional<Instability> check_stability(const BodyState& s, const GuardParams
   const int n = s.num_cells();
   if (n == 0) return std::nullopt;
   for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) return Instability{step, "position", i, s.x[i] + s.y[i]};
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
+      return Instability{step, "position", i, s.x[i] + s.y[i]};
     if (!std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]))
       return Instability{step, "velocity", i, s.vx[i] + s.vy[i]};
   }
@@ -25,7 +26,8 @@ std::optional<Instability> check_stability(const BodyState& s, const GuardParams
     const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
     if (v2 > max_speed2) return Instability{step, "speed", i, std::sqrt(v2)};
     const double dx = s.x[i] - cx, dy = s.y[i] - cy;
-    if (dx * dx + dy * dy > max_extent2) return Instability{step, "extent", i, std::sqrt(dx * dx + dy * dy)};
+    if (dx * dx + dy * dy > max_extent2)
+      return Instability{step, "extent", i, std::sqrt(dx * dx + dy * dy)};
   }
   return std::nullopt;
 }

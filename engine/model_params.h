@@ -26,34 +26,35 @@ enum class DragImplicit : std::uint8_t {
 struct DragSolveParams {
   DragImplicit mode = DragImplicit::kCoupled;
   double tolerance = 1e-6;  // relative residual at which conjugate gradients stop (README.md)
-  int max_iterations = 30;   // cap on conjugate-gradient iterations per sub-step
+  int max_iterations = 30;  // cap on conjugate-gradient iterations per sub-step
 };
 
 struct PhysicsParams {
   double cell_mass = 1.0;    // mass of a cell (mass units)
   double cell_radius = 8.0;  // u; a spring's developmental rest length is 2 r
-  double spring_k = 0.5;     // Hooke stiffness (force / u); stiffer holds shape, needs more sub-steps
-  double spring_c = 0.2;     // damping along the edge (force per u/step of relative velocity)
-  double drag_tangential = 0.005;  // d_T (force / (u * (u/step)^2)) on outline edges [paper: d_N = 200 d_T]
-  double drag_normal = 1.0;        // d_N, same unit; larger gives more thrust and slower motion
-  double dev_drag = 5.0;     // d_dev, intracellular drag during development only (force / (u/step)^2)
-  double pressure_k = 0.5;   // k_p, chamber pressure per unit relative area deficit (force / u)
+  double spring_k = 0.5;  // Hooke stiffness (force / u); stiffer holds shape, needs more sub-steps
+  double spring_c = 0.2;  // damping along the edge (force per u/step of relative velocity)
+  double drag_tangential =
+      0.005;  // d_T (force / (u * (u/step)^2)) on outline edges [paper: d_N = 200 d_T]
+  double drag_normal = 1.0;  // d_N, same unit; larger gives more thrust and slower motion
+  double dev_drag = 5.0;  // d_dev, intracellular drag during development only (force / (u/step)^2)
+  double pressure_k = 0.5;     // k_p, chamber pressure per unit relative area deficit (force / u)
   double actuation_max = 0.2;  // A_max: L_rest = (1 + A_max (e1 + e2 - c1 - c2)) L0 [paper]
   Integrator integrator = Integrator::kSemiImplicitEuler;
-  int substeps = 4;  // integration sub-steps per simulation step (h = 1 / substeps steps)
+  int substeps = 4;            // integration sub-steps per simulation step (h = 1 / substeps steps)
   DragSolveParams drag_solve;  // semi-implicit Euler only
 };
 
 // Bounds beyond which a simulation is stopped as unstable (evaluation marks the individual
 // non-viable). They sit far above anything a stable body reaches.
 struct GuardParams {
-  double max_speed = 50.0;    // u/step, any cell
+  double max_speed = 50.0;     // u/step, any cell
   double max_extent = 1000.0;  // u, any cell's distance from the centre of mass
 };
 
 struct DevelopmentParams {
-  int steps = 2000;                // development steps [default]
-  int max_cells = 32;              // hard limit [paper]
+  int steps = 2000;                 // development steps [default]
+  int max_cells = 32;               // hard limit [paper]
   double division_threshold = 0.5;  // division when the output crosses it upward [default]
   // Reset the division output of mother and daughter to 0 after a division, so each divides
   // again only when its own output re-crosses the threshold (MODEL.md section 4).
@@ -63,7 +64,8 @@ struct DevelopmentParams {
 };
 
 struct DiffusionParams {
-  double rate = 0.05;  // D: flux = D (c_j - c_i) per spring per step; stable while D * max degree < 0.5
+  double rate =
+      0.05;  // D: flux = D (c_j - c_i) per spring per step; stable while D * max degree < 0.5
 };
 
 struct FoodParams {

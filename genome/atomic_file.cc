@@ -62,7 +62,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 
 std::string read_file(const std::filesystem::path& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(fmt::format("{}: no such file", path.string()));
+  if (!std::filesystem::exists(path, ec))
+    throw InputError(fmt::format("{}: no such file", path.string()));
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(fmt::format("{}: not a regular file", path.string()));
   std::ifstream in(path, std::ios::binary);

@@ -1,7 +1,7 @@
 #include "genome/genome.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 namespace animat {
 

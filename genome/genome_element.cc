@@ -19,11 +19,16 @@ std::optional<int> find_name(const std::array<std::string_view, N>& names, std::
 
 char type_letter(ElementType t) {
   switch (t) {
-    case ElementType::kPromoter: return 'P';
-    case ElementType::kTf: return 'T';
-    case ElementType::kDiffusive: return 'D';
-    case ElementType::kInput: return 'I';
-    case ElementType::kOutput: return 'O';
+    case ElementType::kPromoter:
+      return 'P';
+    case ElementType::kTf:
+      return 'T';
+    case ElementType::kDiffusive:
+      return 'D';
+    case ElementType::kInput:
+      return 'I';
+    case ElementType::kOutput:
+      return 'O';
   }
   return '?';
 }
@@ -43,7 +48,11 @@ std::string_view input_role_name(int role) {
 std::string_view output_role_name(int role) {
   return role >= 0 && role < kNumOutputs ? kOutputNames[role] : std::string_view("?");
 }
-std::optional<int> input_role_from_name(std::string_view s) { return find_name(kInputNames, s); }
-std::optional<int> output_role_from_name(std::string_view s) { return find_name(kOutputNames, s); }
+std::optional<int> input_role_from_name(std::string_view s) {
+  return find_name(kInputNames, s);
+}
+std::optional<int> output_role_from_name(std::string_view s) {
+  return find_name(kOutputNames, s);
+}
 
 }  // namespace animat

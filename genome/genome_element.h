@@ -10,17 +10,23 @@
 namespace animat {
 
 enum class ElementType : std::uint8_t {
-  kPromoter,    // P: regulatory site of the unit that follows
-  kTf,          // T: gene coding a transcription factor (max concentration grn.tf_max)
-  kDiffusive,   // D: gene coding a product that diffuses between cells (max grn.diffusive_max)
-  kInput,       // I: special element, carries an environmental signal
-  kOutput,      // O: special element, a regulatory site read as a cell action
+  kPromoter,   // P: regulatory site of the unit that follows
+  kTf,         // T: gene coding a transcription factor (max concentration grn.tf_max)
+  kDiffusive,  // D: gene coding a product that diffuses between cells (max grn.diffusive_max)
+  kInput,      // I: special element, carries an environmental signal
+  kOutput,     // O: special element, a regulatory site read as a cell action
 };
 
 // Fixed roles of the five inputs [paper].
 enum class InputRole : std::uint8_t { kMorphogen0, kMorphogen1, kMorphogen2, kBias, kFood };
 // Fixed roles of the five outputs [paper].
-enum class OutputRole : std::uint8_t { kDivision, kRotateLeft, kRotateRight, kContraction, kExpansion };
+enum class OutputRole : std::uint8_t {
+  kDivision,
+  kRotateLeft,
+  kRotateRight,
+  kContraction,
+  kExpansion
+};
 
 inline constexpr int kNumInputs = 5;
 inline constexpr int kNumOutputs = 5;
@@ -36,12 +42,16 @@ struct Element {
   bool operator==(const Element&) const = default;
 };
 
-constexpr bool is_gene(ElementType t) { return t == ElementType::kTf || t == ElementType::kDiffusive; }
+constexpr bool is_gene(ElementType t) {
+  return t == ElementType::kTf || t == ElementType::kDiffusive;
+}
 constexpr bool is_special(ElementType t) {
   return t == ElementType::kInput || t == ElementType::kOutput;
 }
 // Elements whose concentration regulates others: genes' products and inputs.
-constexpr bool is_carrier(ElementType t) { return is_gene(t) || t == ElementType::kInput; }
+constexpr bool is_carrier(ElementType t) {
+  return is_gene(t) || t == ElementType::kInput;
+}
 // Elements that are regulated: promoters and outputs.
 constexpr bool is_site(ElementType t) {
   return t == ElementType::kPromoter || t == ElementType::kOutput;
@@ -51,8 +61,9 @@ constexpr bool is_site(ElementType t) {
 char type_letter(ElementType t);
 std::optional<ElementType> type_from_letter(std::string_view s);
 
-std::string_view input_role_name(int role);   // morphogen0 .. morphogen2, bias, food
-std::string_view output_role_name(int role);  // division, rotate_left, rotate_right, contraction, expansion
+std::string_view input_role_name(int role);  // morphogen0 .. morphogen2, bias, food
+std::string_view output_role_name(
+    int role);  // division, rotate_left, rotate_right, contraction, expansion
 std::optional<int> input_role_from_name(std::string_view s);
 std::optional<int> output_role_from_name(std::string_view s);
 

@@ -29,7 +29,9 @@ class Reader : public YamlReader {
     if (!type) fail(n.Mark(), key + ".type", "missing");
     const std::string t = scalar(type, key + ".type");
     const auto parsed = type_from_letter(t);
-    if (!parsed) fail(type.Mark(), key + ".type", fmt::format("unknown type '{}' (expected P, T, D, I or O)", t));
+    if (!parsed)
+      fail(type.Mark(), key + ".type",
+           fmt::format("unknown type '{}' (expected P, T, D, I or O)", t));
     e.type = *parsed;
 
     const YAML::Node sign = n["sign"];
@@ -49,19 +51,25 @@ class Reader : public YamlReader {
       fail(coords.Mark(), key + ".coords",
            fmt::format("expected {} numbers, got {}", kNumCoords,
                        coords.IsSequence() ? std::to_string(coords.size()) : "a single value"));
-    for (int c = 0; c < kNumCoords; ++c) e.coords[c] = number(coords[c], fmt::format("{}.coords[{}]", key, c));
+    for (int c = 0; c < kNumCoords; ++c)
+      e.coords[c] = number(coords[c], fmt::format("{}.coords[{}]", key, c));
 
     const YAML::Node role = n["role"];
     if (is_special(e.type)) {
       if (!role) fail(n.Mark(), key + ".role", fmt::format("missing (an {} element needs one)", t));
       const std::string r = scalar(role, key + ".role");
-      const auto idx = e.type == ElementType::kInput ? input_role_from_name(r) : output_role_from_name(r);
+      const auto idx =
+          e.type == ElementType::kInput ? input_role_from_name(r) : output_role_from_name(r);
       if (!idx)
         fail(role.Mark(), key + ".role",
              e.type == ElementType::kInput
-                 ? fmt::format("unknown input role '{}' (expected morphogen0, morphogen1, morphogen2, bias, food)", r)
-                 : fmt::format("unknown output role '{}' (expected division, rotate_left, rotate_right, "
-                               "contraction, expansion)", r));
+                 ? fmt::format("unknown input role '{}' (expected morphogen0, morphogen1, "
+                               "morphogen2, bias, food)",
+                               r)
+                 : fmt::format(
+                       "unknown output role '{}' (expected division, rotate_left, rotate_right, "
+                       "contraction, expansion)",
+                       r));
       e.role = static_cast<std::uint8_t>(*idx);
     } else if (role) {
       fail(role.Mark(), key + ".role", fmt::format("only I and O elements have a role, not {}", t));
@@ -73,15 +81,16 @@ class Reader : public YamlReader {
 }  // namespace
 
 std::string genome_to_yaml(const Genome& genome) {
-  std::string out = fmt::format("# animat genome: one element a line (types P T D I O)\n"
-                                "format: animat-genome\nversion: {}\nelements:{}\n",
-                                kGenomeFormatVersion, genome.elements.empty() ? " []" : "");
+  std::string out = fmt::format(
+      "# animat genome: one element a line (types P T D I O)\n"
+      "format: animat-genome\nversion: {}\nelements:{}\n",
+      kGenomeFormatVersion, genome.elements.empty() ? " []" : "");
   for (const Element& e : genome.elements) {
     out += fmt::format("  - {{type: {}, ", type_letter(e.type));
     if (e.type == ElementType::kInput) out += fmt::format("role: {}, ", input_role_name(e.role));
     if (e.type == ElementType::kOutput) out += fmt::format("role: {}, ", output_role_name(e.role));
-    out += fmt::format("sign: {}, coords: [{}, {}]}}\n", e.sign > 0 ? "+1" : "-1", shortest_double(e.coords[0]),
-                       shortest_double(e.coords[1]));
+    out += fmt::format("sign: {}, coords: [{}, {}]}}\n", e.sign > 0 ? "+1" : "-1",
+                       shortest_double(e.coords[0]), shortest_double(e.coords[1]));
   }
   return out;
 }
@@ -93,7 +102,8 @@ void write_genome_file(const std::filesystem::path& path, const Genome& genome) 
 Genome parse_genome(std::string_view text, std::string_view source) {
   const Reader rd(source);
   const YAML::Node root = rd.load(text);
-  if (!root.IsMap()) rd.fail(root.Mark(), "file", "expected a mapping with keys format, version, elements");
+  if (!root.IsMap())
+    rd.fail(root.Mark(), "file", "expected a mapping with keys format, version, elements");
   rd.check_keys(root, "", {"format", "version", "elements"});
   rd.check_header(root, "animat-genome", kGenomeFormatVersion);
   const YAML::Node elements = root["elements"];

@@ -7,7 +7,9 @@
 namespace animat {
 namespace {
 
-int size_of(const Genome& g) { return static_cast<int>(g.elements.size()); }
+int size_of(const Genome& g) {
+  return static_cast<int>(g.elements.size());
+}
 
 // Reflects x into [lo, hi] (repeatedly, so any finite step lands inside).
 double reflect(double x, double lo, double hi) {
@@ -45,12 +47,14 @@ void point_mutate(Genome& g, const MutationParams& p, Rng& rng) {
                                              ElementType::kDiffusive};
   for (Element& e : g.elements) {
     if (!is_special(e.type) && rng.bernoulli(p.p_type)) {
-      const auto cur = std::find(std::begin(kRegular), std::end(kRegular), e.type) - std::begin(kRegular);
+      const auto cur =
+          std::find(std::begin(kRegular), std::end(kRegular), e.type) - std::begin(kRegular);
       e.type = kRegular[(cur + rng.uniform_int(1, 2)) % 3];
     }
     if (rng.bernoulli(p.p_sign)) e.sign = static_cast<std::int8_t>(-e.sign);
     if (rng.bernoulli(p.p_coord))
-      for (double& c : e.coords) c = reflect(c + p.coord_sigma * rng.normal(), p.coord_min, p.coord_max);
+      for (double& c : e.coords)
+        c = reflect(c + p.coord_sigma * rng.normal(), p.coord_min, p.coord_max);
   }
 }
 
@@ -73,7 +77,8 @@ Genome crossover(const Genome& a, const Genome& b, const MutationParams& p, Rng&
     const auto n = static_cast<double>(src.elements.size());
     const auto lo = static_cast<std::ptrdiff_t>(std::floor(start * n));
     const auto hi = static_cast<std::ptrdiff_t>(std::floor(cuts[s] * n));
-    child.elements.insert(child.elements.end(), src.elements.begin() + lo, src.elements.begin() + hi);
+    child.elements.insert(child.elements.end(), src.elements.begin() + lo,
+                          src.elements.begin() + hi);
     start = cuts[s];
   }
   if (size_of(child) > p.limits.max_elements) child.elements.resize(p.limits.max_elements);

@@ -18,9 +18,9 @@ struct MutationParams {
   double coord_sigma = 0.5;    // standard deviation of that step (abstract units)
   double coord_min = 0.0;      // coordinates are reflected back into [coord_min, coord_max]
   double coord_max = 10.0;
-  int min_elements = 1;        // deletion never goes below this
-  int crossover_points = 2;    // cut points of multipoint crossover
-  GenomeLimits limits;         // duplication and crossover never go above limits.max_elements
+  int min_elements = 1;      // deletion never goes below this
+  int crossover_points = 2;  // cut points of multipoint crossover
+  GenomeLimits limits;       // duplication and crossover never go above limits.max_elements
 };
 
 void duplicate_segment(Genome& g, const MutationParams& p, Rng& rng);

@@ -32,7 +32,8 @@ Genome random_genome(const RandomGenomeParams& p, Rng& rng) {
   // Special elements go between units so that they never split one.
   auto insert_special = [&](ElementType t, int role) {
     const auto at = rng.uniform_int(0, static_cast<std::int64_t>(blocks.size()));
-    blocks.insert(blocks.begin() + at, {random_element(t, static_cast<std::uint8_t>(role), p, rng)});
+    blocks.insert(blocks.begin() + at,
+                  {random_element(t, static_cast<std::uint8_t>(role), p, rng)});
   };
   for (int r = 0; r < kNumInputs; ++r) insert_special(ElementType::kInput, r);
   for (int r = 0; r < kNumOutputs; ++r) insert_special(ElementType::kOutput, r);

@@ -8,14 +8,14 @@
 namespace animat {
 
 struct RandomGenomeParams {
-  int units = 10;             // regulatory units per genome
-  int promoters_min = 1;      // P elements per unit, drawn uniformly in [min, max]
+  int units = 10;         // regulatory units per genome
+  int promoters_min = 1;  // P elements per unit, drawn uniformly in [min, max]
   int promoters_max = 3;
-  int genes_min = 1;          // genes per unit, drawn uniformly in [min, max]
+  int genes_min = 1;  // genes per unit, drawn uniformly in [min, max]
   int genes_max = 3;
-  double p_diffusive = 0.2;   // probability that a gene is D rather than T [paper: "less often"]
-  double p_negative = 0.5;    // probability of sign -1
-  double coord_min = 0.0;     // coordinates uniform in [coord_min, coord_max]^2 (abstract units)
+  double p_diffusive = 0.2;  // probability that a gene is D rather than T [paper: "less often"]
+  double p_negative = 0.5;   // probability of sign -1
+  double coord_min = 0.0;    // coordinates uniform in [coord_min, coord_max]^2 (abstract units)
   double coord_max = 10.0;
 };
 

@@ -44,7 +44,8 @@ class GrnBatch {
     hi_ = Array::Zero(rows_);
     const T keep = T(1) - T(net.params.dt * net.params.decay);
     for (int r = 0; r < nk; ++r) set_row(r, keep, net.params.dt, net.c_max[r]);
-    for (int o = 0; o < kNumOutputs; ++o) set_row(output_row(o), keep, net.params.dt, net.c_max[nk + o]);
+    for (int o = 0; o < kNumOutputs; ++o)
+      set_row(output_row(o), keep, net.params.dt, net.c_max[nk + o]);
     lo_.segment(nk, kNumInputs).setConstant(-std::numeric_limits<T>::infinity());
     hi_.segment(nk, kNumInputs).setConstant(std::numeric_limits<T>::infinity());
 
@@ -69,7 +70,9 @@ class GrnBatch {
   auto outputs() { return state_.middleRows(output_row(0), kNumOutputs).leftCols(num_cells_); }
   auto inputs() const { return state_.middleRows(num_kept_, kNumInputs).leftCols(num_cells_); }
   auto products() const { return state_.topRows(num_kept_).leftCols(num_cells_); }
-  auto outputs() const { return state_.middleRows(output_row(0), kNumOutputs).leftCols(num_cells_); }
+  auto outputs() const {
+    return state_.middleRows(output_row(0), kNumOutputs).leftCols(num_cells_);
+  }
   T output(int role, int cell) const { return state_(output_row(role), cell); }
   T& input(int role, int cell) { return state_(num_kept_ + role, cell); }
 
@@ -84,7 +87,8 @@ class GrnBatch {
     int j = 0;
     for (; j + 4 <= n; j += 4) multiply<4>(j);
     for (; j < n; ++j) multiply<1>(j);
-    auto t = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>, Eigen::AlignedMax>(activation_.data(), rows_ * n);
+    auto t = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>, Eigen::AlignedMax>(activation_.data(),
+                                                                               rows_ * n);
     t = t.tanh();
     for (int j = 0; j < n; ++j) {
       T* c = state_.col(j).data();

@@ -29,12 +29,13 @@ void append_weights(std::string& out, const Network& net, const Eigen::RowVector
 std::string describe_network(const Genome& genome, const Network& net) {
   int pruned = 0;
   for (const Product& p : net.products) pruned += p.pruned;
-  std::string out = fmt::format("genome: {} elements, {} regulatory units, {} products ({} pruned, {} simulated)\n",
-                                genome.elements.size(), net.units.size(), net.products.size(), pruned,
-                                net.num_kept());
+  std::string out = fmt::format(
+      "genome: {} elements, {} regulatory units, {} products ({} pruned, {} simulated)\n",
+      genome.elements.size(), net.units.size(), net.products.size(), pruned, net.num_kept());
   for (std::size_t u = 0; u < net.units.size(); ++u) {
     const RegulatoryUnit& ru = net.units[u];
-    out += fmt::format("unit {} (elements {}..{}): products", u, ru.first_promoter, ru.first_gene + ru.num_genes - 1);
+    out += fmt::format("unit {} (elements {}..{}): products", u, ru.first_promoter,
+                       ru.first_gene + ru.num_genes - 1);
     for (std::size_t p = 0; p < net.products.size(); ++p)
       if (net.products[p].unit == static_cast<int>(u))
         out += fmt::format(" p{}{}{}", p, net.products[p].diffusive ? "(D)" : "(T)",

@@ -9,13 +9,15 @@ namespace {
 std::vector<bool> reaches_output(const Network& net) {
   const int np = static_cast<int>(net.products.size());
   std::vector<bool> reach(np, false);
-  for (int p = 0; p < np; ++p) reach[p] = (net.output_weights.col(kNumInputs + p).array() != 0).any();
+  for (int p = 0; p < np; ++p)
+    reach[p] = (net.output_weights.col(kNumInputs + p).array() != 0).any();
   for (bool changed = true; changed;) {
     changed = false;
     for (int p = 0; p < np; ++p) {
       if (reach[p]) continue;
       for (int q = 0; q < np && !reach[p]; ++q)
-        if (reach[q] && net.unit_weights(net.products[q].unit, kNumInputs + p) != 0) reach[p] = true;
+        if (reach[q] && net.unit_weights(net.products[q].unit, kNumInputs + p) != 0)
+          reach[p] = true;
       changed = changed || reach[p];
     }
   }
@@ -68,7 +70,9 @@ Network decode(const Genome& genome, const GrnParams& params, bool prune) {
   const int nk = net.num_kept();
   net.weights = Eigen::MatrixXd::Zero(nk + kNumOutputs, kNumInputs + nk);
   net.c_max.resize(nk + kNumOutputs);
-  auto source_col = [&](int col) { return col < kNumInputs ? col : kNumInputs + net.kept[col - kNumInputs]; };
+  auto source_col = [&](int col) {
+    return col < kNumInputs ? col : kNumInputs + net.kept[col - kNumInputs];
+  };
   for (int col = 0; col < kNumInputs + nk; ++col) {
     for (int r = 0; r < nk; ++r)
       net.weights(r, col) = net.unit_weights(net.products[net.kept[r]].unit, source_col(col));

@@ -28,7 +28,8 @@ YAML::Node YamlReader::load(std::string_view text) const {
     const auto line = std::count(before.begin(), before.end(), '\n');
     const auto nl = before.rfind('\n');
     const auto col = nul - (nl == std::string_view::npos ? 0 : nl + 1);
-    throw InputError(fmt::format("{}:{}:{}: file: not a text file (NUL byte)", source_, line + 1, col + 1));
+    throw InputError(
+        fmt::format("{}:{}:{}: file: not a text file (NUL byte)", source_, line + 1, col + 1));
   }
   YAML::Node root;
   try {
@@ -72,14 +73,16 @@ double YamlReader::number(const YAML::Node& n, std::string_view key) const {
 void YamlReader::check_header(const YAML::Node& root, std::string_view format, int newest) const {
   const YAML::Node f = root["format"];
   if (!f) fail(root.Mark(), "format", fmt::format("missing (expected 'format: {}')", format));
-  if (scalar(f, "format") != format) fail(f.Mark(), "format", fmt::format("'{}' is not {}", f.Scalar(), format));
+  if (scalar(f, "format") != format)
+    fail(f.Mark(), "format", fmt::format("'{}' is not {}", f.Scalar(), format));
   const YAML::Node version = root["version"];
   if (!version) fail(root.Mark(), "version", "missing");
   const double v = number(version, "version");
   if (v != std::floor(v) || v < 1) fail(version.Mark(), "version", "expected a whole number >= 1");
   if (v > newest)
     fail(version.Mark(), "version",
-         fmt::format("{} is newer than this program reads ({}); update animat", version.Scalar(), newest));
+         fmt::format("{} is newer than this program reads ({}); update animat", version.Scalar(),
+                     newest));
 }
 
 }  // namespace animat

@@ -19,7 +19,8 @@ class YamlReader {
   // Parses text; refuses NUL bytes (binary files), invalid YAML and an empty document.
   YAML::Node load(std::string_view text) const;
   // Fails on any key of the mapping not in `allowed`.
-  void check_keys(const YAML::Node& map, std::string_view key, std::initializer_list<std::string_view> allowed) const;
+  void check_keys(const YAML::Node& map, std::string_view key,
+                  std::initializer_list<std::string_view> allowed) const;
 
   std::string scalar(const YAML::Node& n, std::string_view key) const;
   // A finite number, parsed exactly (std::from_chars), so shortest round-trip output reads back.

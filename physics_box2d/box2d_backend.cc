@@ -14,7 +14,8 @@ namespace {
 // spring's stiffness (force per length) and damping (force per velocity) carry over unchanged.
 class Box2dBackend final : public PhysicsBackend {
  public:
-  Box2dBackend(const PhysicsParams& p, const Box2dParams& b) : params_(p), box2d_(b), scale_(b.meters_per_unit) {}
+  Box2dBackend(const PhysicsParams& p, const Box2dParams& b)
+      : params_(p), box2d_(b), scale_(b.meters_per_unit) {}
 
   std::string_view name() const override { return "box2d"; }
 
@@ -57,7 +58,8 @@ class Box2dBackend final : public PhysicsBackend {
       for (int i = 0; i < scene_.num_cells; ++i) {
         const double fx = drag_.fx[i] + dev_drag_.fx[i] + pressure_.fx[i];
         const double fy = drag_.fy[i] + dev_drag_.fy[i] + pressure_.fy[i];
-        bodies_[i]->ApplyForceToCenter(b2Vec2(static_cast<float>(scale_ * fx), static_cast<float>(scale_ * fy)), false);
+        bodies_[i]->ApplyForceToCenter(
+            b2Vec2(static_cast<float>(scale_ * fx), static_cast<float>(scale_ * fy)), false);
       }
       world_->Step(h, box2d_.velocity_iterations, box2d_.position_iterations);
     }
@@ -122,8 +124,11 @@ class Box2dBackend final : public PhysicsBackend {
     std::size_t o = 0;
     for (std::size_t e = 0; e < scene_.springs.size(); ++e) {
       const Edge& s = scene_.springs[e];
-      auto before = [](const Edge& x, const Edge& y) { return x.a < y.a || (x.a == y.a && x.b < y.b); };
-      while (o < old_springs.size() && before(old_springs[o], s)) world_->DestroyJoint(joints_[o++]);
+      auto before = [](const Edge& x, const Edge& y) {
+        return x.a < y.a || (x.a == y.a && x.b < y.b);
+      };
+      while (o < old_springs.size() && before(old_springs[o], s))
+        world_->DestroyJoint(joints_[o++]);
       if (o < old_springs.size() && old_springs[o] == s) {
         next[e] = joints_[o++];
         next[e]->SetLength(static_cast<float>(scale_ * scene_.rest0[e]));
@@ -137,8 +142,10 @@ class Box2dBackend final : public PhysicsBackend {
 
   void write_state(const BodyState& s) {
     for (int i = 0; i < scene_.num_cells; ++i) {
-      bodies_[i]->SetTransform(b2Vec2(static_cast<float>(scale_ * s.x[i]), static_cast<float>(scale_ * s.y[i])), 0.0f);
-      bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(scale_ * s.vx[i]), static_cast<float>(scale_ * s.vy[i])));
+      bodies_[i]->SetTransform(
+          b2Vec2(static_cast<float>(scale_ * s.x[i]), static_cast<float>(scale_ * s.y[i])), 0.0f);
+      bodies_[i]->SetLinearVelocity(
+          b2Vec2(static_cast<float>(scale_ * s.vx[i]), static_cast<float>(scale_ * s.vy[i])));
     }
   }
 
@@ -169,7 +176,8 @@ class Box2dBackend final : public PhysicsBackend {
 
 }  // namespace
 
-std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics, const Box2dParams& box2d) {
+std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics,
+                                                   const Box2dParams& box2d) {
   return std::make_unique<Box2dBackend>(physics, box2d);
 }
 

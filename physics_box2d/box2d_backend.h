@@ -19,6 +19,7 @@ struct Box2dParams {
   int position_iterations = 3;
 };
 
-std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics, const Box2dParams& box2d = {});
+std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics,
+                                                   const Box2dParams& box2d = {});
 
 }  // namespace animat

@@ -44,9 +44,15 @@ void NativeBackend::step() {
 
 void NativeBackend::substep(double h) {
   switch (params_.integrator) {
-    case Integrator::kSemiImplicitEuler: substep_semi_implicit_euler(h); break;
-    case Integrator::kVelocityVerlet: substep_velocity_verlet(h); break;
-    case Integrator::kRk4: substep_rk4(h); break;
+    case Integrator::kSemiImplicitEuler:
+      substep_semi_implicit_euler(h);
+      break;
+    case Integrator::kVelocityVerlet:
+      substep_velocity_verlet(h);
+      break;
+    case Integrator::kRk4:
+      substep_rk4(h);
+      break;
   }
 }
 
@@ -54,8 +60,8 @@ void NativeBackend::substep(double h) {
 // stiff quadratic drag is damped implicitly while the scheme stays consistent with the true force.
 void NativeBackend::substep_semi_implicit_euler(double h) {
   evaluate_total(state_, forces_.total, &jacobian_);
-  drag_solver_.solve(h / params_.cell_mass, jacobian_, fast_.outline_jacobian(), forces_.total, params_.drag_solve,
-                     dv_x_, dv_y_);
+  drag_solver_.solve(h / params_.cell_mass, jacobian_, fast_.outline_jacobian(), forces_.total,
+                     params_.drag_solve, dv_x_, dv_y_);
   state_.vx += dv_x_;
   state_.vy += dv_y_;
   state_.x += h * state_.vx;
@@ -80,8 +86,8 @@ void NativeBackend::substep_velocity_verlet(double h) {
   state_.vy += 0.5 * hm * forces_.total.fy;
 }
 
-void NativeBackend::advance(const BodyState& from, double h, const BodyState& rate, const ForceBuffer& force,
-                            BodyState& to) const {
+void NativeBackend::advance(const BodyState& from, double h, const BodyState& rate,
+                            const ForceBuffer& force, BodyState& to) const {
   const double hm = h / params_.cell_mass;
   to.x = from.x + h * rate.vx;
   to.y = from.y + h * rate.vy;

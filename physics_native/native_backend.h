@@ -51,7 +51,8 @@ class NativeBackend final : public PhysicsBackend {
   void substep_velocity_verlet(double h);
   void substep_rk4(double h);
   // The state plus h times the derivative (v, F / m) held in k.
-  void advance(const BodyState& from, double h, const BodyState& rate, const ForceBuffer& force, BodyState& to) const;
+  void advance(const BodyState& from, double h, const BodyState& rate, const ForceBuffer& force,
+               BodyState& to) const;
 
   PhysicsParams params_;
   BodyScene scene_;

@@ -5,12 +5,14 @@
 namespace animat {
 
 void DragSolver::resize(int n) {
-  for (Eigen::ArrayXd* v : {&rx, &ry, &zx, &zy, &px, &py, &qx, &qy, &ixx, &ixy, &iyy}) v->setZero(n);
+  for (Eigen::ArrayXd* v : {&rx, &ry, &zx, &zy, &px, &py, &qx, &qy, &ixx, &ixy, &iyy})
+    v->setZero(n);
 }
 
 // (ox, oy) = (I + hm G) (x, y)
-void DragSolver::apply(double hm, const DragJacobian& jac, const ForceWorkspace& ws, const Eigen::ArrayXd& x,
-                       const Eigen::ArrayXd& y, Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const {
+void DragSolver::apply(double hm, const DragJacobian& jac, const ForceWorkspace& ws,
+                       const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd& ox,
+                       Eigen::ArrayXd& oy) const {
   ox = x + hm * (jac.xx * x + jac.xy * y);
   oy = y + hm * (jac.xy * x + jac.yy * y);
   for (std::size_t k = 0; k < ws.outline.size(); ++k) {
@@ -30,8 +32,9 @@ void DragSolver::precondition(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, 
   oy = ixy * x + iyy * y;
 }
 
-void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace& ws, const ForceBuffer& force,
-                       const DragSolveParams& p, Eigen::ArrayXd& dvx, Eigen::ArrayXd& dvy) {
+void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace& ws,
+                       const ForceBuffer& force, const DragSolveParams& p, Eigen::ArrayXd& dvx,
+                       Eigen::ArrayXd& dvy) {
   // Right-hand side in (px, py) for the first preconditioning; the diagonal solution is the start.
   // Inverse 2x2 blocks: [a b; b d]^-1 = [d -b; -b a] / (a d - b^2).
   for (Eigen::Index i = 0; i < ixx.size(); ++i) {

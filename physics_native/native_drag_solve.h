@@ -26,7 +26,8 @@ struct DragSolver {
  private:
   void apply(double hm, const DragJacobian& jac, const ForceWorkspace& ws, const Eigen::ArrayXd& x,
              const Eigen::ArrayXd& y, Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const;
-  void precondition(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const;
+  void precondition(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd& ox,
+                    Eigen::ArrayXd& oy) const;
 };
 
 }  // namespace animat

@@ -17,10 +17,12 @@ struct CellArrays {
 // Spring force on end a (end b gets the opposite), and the symmetric force on both ends from
 // pressure and fluid drag, with the drag's Jacobian block.
 void spring_kernel(int ns, const int* __restrict a, const int* __restrict b, CellArrays c,
-                   const double* __restrict rest, const double* __restrict drag_t, const double* __restrict drag_n,
-                   const int* __restrict left, const int* __restrict right, const double* __restrict pressure,
-                   double k, double damping, double* __restrict sx, double* __restrict sy, double* __restrict px,
-                   double* __restrict py, double* __restrict gxx, double* __restrict gxy, double* __restrict gyy) {
+                   const double* __restrict rest, const double* __restrict drag_t,
+                   const double* __restrict drag_n, const int* __restrict left,
+                   const int* __restrict right, const double* __restrict pressure, double k,
+                   double damping, double* __restrict sx, double* __restrict sy,
+                   double* __restrict px, double* __restrict py, double* __restrict gxx,
+                   double* __restrict gxy, double* __restrict gyy) {
   for (int e = 0; e < ns; ++e) {
     const int i = a[e], j = b[e];
     const double dx = c.x[j] - c.x[i], dy = c.y[j] - c.y[i];
@@ -47,9 +49,11 @@ void spring_kernel(int ns, const int* __restrict a, const int* __restrict b, Cel
   }
 }
 
-void chamber_edge_kernel(int nk, const int* __restrict ci, const int* __restrict cj, const int* __restrict ce,
-                         const double* __restrict x, const double* __restrict y, const double* __restrict rest,
-                         const double* __restrict inv_rest0, double* __restrict cross, double* __restrict ratio) {
+void chamber_edge_kernel(int nk, const int* __restrict ci, const int* __restrict cj,
+                         const int* __restrict ce, const double* __restrict x,
+                         const double* __restrict y, const double* __restrict rest,
+                         const double* __restrict inv_rest0, double* __restrict cross,
+                         double* __restrict ratio) {
   for (int k = 0; k < nk; ++k) {
     cross[k] = x[ci[k]] * y[cj[k]] - x[cj[k]] * y[ci[k]];
     ratio[k] = rest[ce[k]] * inv_rest0[ce[k]];
@@ -115,10 +119,11 @@ void NativeForces::evaluate(const BodyState& s, std::span<const double> rest, Fo
     pressure_[c] = 0.5 * p_.pressure_k * (target - 0.5 * twice) / target;
   }
 
-  spring_kernel(num_springs_, ws_.a.data(), ws_.b.data(), {s.x.data(), s.y.data(), s.vx.data(), s.vy.data()},
-                rest.data(), drag_t_.data(), drag_n_.data(), left_.data(), right_.data(), pressure_.data(),
-                p_.spring_k, p_.spring_c, sx_.data(), sy_.data(), px_.data(), py_.data(), gxx_.data(), gxy_.data(),
-                gyy_.data());
+  spring_kernel(num_springs_, ws_.a.data(), ws_.b.data(),
+                {s.x.data(), s.y.data(), s.vx.data(), s.vy.data()}, rest.data(), drag_t_.data(),
+                drag_n_.data(), left_.data(), right_.data(), pressure_.data(), p_.spring_k,
+                p_.spring_c, sx_.data(), sy_.data(), px_.data(), py_.data(), gxx_.data(),
+                gxy_.data(), gyy_.data());
 
   total.fx.setZero();
   total.fy.setZero();

@@ -20,7 +20,8 @@ class NativeForces {
   void prepare(const BodyScene& scene, const PhysicsParams& p);
   // total = springs + fluid drag + (development drag | chamber pressure); jac gets the drags'
   // per-cell diagonal blocks and outline_jacobian() the per-edge blocks.
-  void evaluate(const BodyState& s, std::span<const double> rest, ForceBuffer& total, DragJacobian* jac);
+  void evaluate(const BodyState& s, std::span<const double> rest, ForceBuffer& total,
+                DragJacobian* jac);
   // The workspace view the coupled drag solve reads (outline list, end cells, edge blocks).
   const ForceWorkspace& outline_jacobian() const { return ws_; }
 

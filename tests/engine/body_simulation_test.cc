@@ -16,8 +16,9 @@ using namespace animat::test;
 
 BodySimulation grn_sim(const ModelParams& p, const Network& net) {
   const int max_cells = p.development.max_cells;
-  return BodySimulation(p, std::make_unique<NativeBackend>(p.physics),
-                        std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells));
+  return BodySimulation(
+      p, std::make_unique<NativeBackend>(p.physics),
+      std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells));
 }
 
 Genome genome_number(std::uint64_t i) {
@@ -69,7 +70,8 @@ TEST(BodySimulation, DevelopmentGrowsAndMatures) {
     const BodyState& s = sim.state();
     for (int e = 0; e < sim.scene().num_springs(); ++e) {
       const Edge& sp = sim.scene().springs[e];
-      EXPECT_DOUBLE_EQ(sim.scene().rest0[e], std::hypot(s.x[sp.b] - s.x[sp.a], s.y[sp.b] - s.y[sp.a]));
+      EXPECT_DOUBLE_EQ(sim.scene().rest0[e],
+                       std::hypot(s.x[sp.b] - s.x[sp.a], s.y[sp.b] - s.y[sp.a]));
     }
     for (int k = 0; k < 200; ++k) ASSERT_TRUE(sim.step());
   }
@@ -101,7 +103,8 @@ TEST(BodySimulation, FoodSignalFallsWithDistance) {
   const int food = static_cast<int>(InputRole::kFood);
   const BodyState body = tapered_body();
   for (int i = 0; i < body.num_cells(); ++i)
-    EXPECT_NEAR(in(food, i), std::max(0.0, 1.0 - std::hypot(body.x[i] - 200.0, body.y[i]) / 400.0), 1e-6);
+    EXPECT_NEAR(in(food, i), std::max(0.0, 1.0 - std::hypot(body.x[i] - 200.0, body.y[i]) / 400.0),
+                1e-6);
   EXPECT_EQ(in(static_cast<int>(InputRole::kBias), 0), 1.0f);
   EXPECT_EQ(in(0, 0), 0.0f);  // no morphogens after development
 }

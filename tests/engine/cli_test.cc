@@ -34,8 +34,8 @@ class Cli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   Result run(const std::string& args) {
-    const std::string cmd = std::string(ANIMAT_BINARY) + " " + args + " >" + (dir_ / "out").string() +
-                            " 2>" + (dir_ / "err").string();
+    const std::string cmd = std::string(ANIMAT_BINARY) + " " + args + " >" +
+                            (dir_ / "out").string() + " 2>" + (dir_ / "err").string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "out"), slurp(dir_ / "err")};
   }
@@ -46,7 +46,9 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 TEST_F(Cli, RandomGenomeFileRoundTripsThroughTheDecoder) {
   const fs::path g = dir_ / "g.yaml";
@@ -58,7 +60,9 @@ TEST_F(Cli, RandomGenomeFileRoundTripsThroughTheDecoder) {
 }
 
 TEST_F(Cli, MalformedGenomeFileExitsTwoWithOneLine) {
-  const fs::path bad = write("bad.yaml", "format: animat-genome\nversion: 1\nelements:\n  - {type: Q, sign: +1, coords: [1, 2]}\n");
+  const fs::path bad = write(
+      "bad.yaml",
+      "format: animat-genome\nversion: 1\nelements:\n  - {type: Q, sign: +1, coords: [1, 2]}\n");
   const Result r = run("genome " + bad.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;

@@ -30,7 +30,9 @@ double worst_relative_drift(int steps) {
   double worst = 0;
   for (int s = 0; s < steps; ++s) {
     diffuse(c, rows, sc.springs, 0.05, std::span<T>(flux));
-    for (int r : rows) worst = std::max(worst, std::abs(double(c.row(r).sum()) - double(total0[r])) / double(total0[r]));
+    for (int r : rows)
+      worst =
+          std::max(worst, std::abs(double(c.row(r).sum()) - double(total0[r])) / double(total0[r]));
   }
   EXPECT_EQ(c.row(1), fixed_row);
   // It did diffuse: the spread shrank.

@@ -18,11 +18,18 @@ inline BodyState tapered_body() {
   return rows_body(rows, 16.0);
 }
 
-inline double centre_x(const BodyState& s) { return s.x.mean(); }
-inline double centre_y(const BodyState& s) { return s.y.mean(); }
-inline double length_x(const BodyState& s) { return s.x.maxCoeff() - s.x.minCoeff(); }
+inline double centre_x(const BodyState& s) {
+  return s.x.mean();
+}
+inline double centre_y(const BodyState& s) {
+  return s.y.mean();
+}
+inline double length_x(const BodyState& s) {
+  return s.x.maxCoeff() - s.x.minCoeff();
+}
 
-inline BodySimulation waveform_sim(const ModelParams& p, const WaveformParams& w, const BodyState& body) {
+inline BodySimulation waveform_sim(const ModelParams& p, const WaveformParams& w,
+                                   const BodyState& body) {
   BodySimulation sim(p, std::make_unique<NativeBackend>(p.physics),
                      std::make_unique<WaveformController>(w, p.development.max_cells));
   sim.start_adult(body);
@@ -38,7 +45,8 @@ inline BodyState slender_body() {
 
 // Uniform pulsation of e - c between -amplitude and +amplitude; rise_fraction 0.15 is fast
 // expansion / slow contraction, 0.85 the reverse.
-inline WaveformParams pulsation(double rise_fraction, double period = 60.0, double amplitude = 0.5) {
+inline WaveformParams pulsation(double rise_fraction, double period = 60.0,
+                                double amplitude = 0.5) {
   WaveformParams w;
   w.period = period;
   w.rise_fraction = rise_fraction;

@@ -9,7 +9,9 @@ namespace {
 
 using namespace animat::test;
 
-TEST(GenomeUnits, EmptyGenomeHasNoUnits) { EXPECT_TRUE(parse_units(Genome{}).empty()); }
+TEST(GenomeUnits, EmptyGenomeHasNoUnits) {
+  EXPECT_TRUE(parse_units(Genome{}).empty());
+}
 
 TEST(GenomeUnits, LeadingGenesCodeNothing) {
   const Genome g{{T(0, 0), D(1, 1), P(2, 2), T(3, 3)}};
@@ -26,7 +28,8 @@ TEST(GenomeUnits, TrailingPromotersCodeNothing) {
 }
 
 TEST(GenomeUnits, OnlySpecialElementsGiveNoUnits) {
-  const Genome g{{I(InputRole::kBias, 0, 0), O(OutputRole::kDivision, 1, 1), I(InputRole::kFood, 2, 2)}};
+  const Genome g{
+      {I(InputRole::kBias, 0, 0), O(OutputRole::kDivision, 1, 1), I(InputRole::kFood, 2, 2)}};
   EXPECT_TRUE(parse_units(g).empty());
 }
 

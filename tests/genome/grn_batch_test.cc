@@ -56,8 +56,8 @@ TEST(GrnBatch, ClampsTfAndOutputsToOneAndDiffusiveToTen) {
   p.dt = 1.0;
   // Unit 0 (strongly activated by the bias): a TF and a diffusive product.
   // Unit 1 (strongly repressed by the bias): a TF. The output reads unit 0's TF.
-  const Genome g{{I(InputRole::kBias, 0, 0), P(0, 0), P(0, 0), T(5, 5), D(5, 5),
-                  P(0, 0, -1), P(0, 0, -1), T(8, 8), O(OutputRole::kExpansion, 5, 5)}};
+  const Genome g{{I(InputRole::kBias, 0, 0), P(0, 0), P(0, 0), T(5, 5), D(5, 5), P(0, 0, -1),
+                  P(0, 0, -1), T(8, 8), O(OutputRole::kExpansion, 5, 5)}};
   const Network net = decode(g, p, false);
   ASSERT_EQ(net.num_kept(), 3);
   GrnBatch<double> grn(net, 2);
@@ -160,18 +160,24 @@ void expect_pruning_keeps_outputs_bit_identical(std::uint64_t seed) {
     b.set_num_cells(kCells);
     Rng rng(derive_seed(seed, {static_cast<std::uint64_t>(i), 1}));
     for (int j = 0; j < kCells; ++j)
-      for (int k = 0; k < kNumInputs; ++k) a.input(k, j) = b.input(k, j) = static_cast<T>(rng.uniform());
+      for (int k = 0; k < kNumInputs; ++k)
+        a.input(k, j) = b.input(k, j) = static_cast<T>(rng.uniform());
     for (int s = 0; s < 1000; ++s) {
       a.step();
       b.step();
-      ASSERT_TRUE(bit_identical<T>(M(a.outputs()), M(b.outputs()))) << "genome " << i << " step " << s;
+      ASSERT_TRUE(bit_identical<T>(M(a.outputs()), M(b.outputs())))
+          << "genome " << i << " step " << s;
     }
   }
   EXPECT_GT(pruned_any, 500);  // the test exercises pruning on most genomes
 }
 
-TEST(GrnBatch, PruningLeavesOutputsBitIdenticalDouble) { expect_pruning_keeps_outputs_bit_identical<double>(21); }
-TEST(GrnBatch, PruningLeavesOutputsBitIdenticalFloat) { expect_pruning_keeps_outputs_bit_identical<float>(22); }
+TEST(GrnBatch, PruningLeavesOutputsBitIdenticalDouble) {
+  expect_pruning_keeps_outputs_bit_identical<double>(21);
+}
+TEST(GrnBatch, PruningLeavesOutputsBitIdenticalFloat) {
+  expect_pruning_keeps_outputs_bit_identical<float>(22);
+}
 
 // A cell's concentrations do not depend on how many cells share the batch or where it sits.
 TEST(GrnBatch, CellResultIndependentOfBatchSizeAndPosition) {
@@ -189,12 +195,15 @@ TEST(GrnBatch, CellResultIndependentOfBatchSizeAndPosition) {
     one.step();
     many.step();
   }
-  EXPECT_TRUE(bit_identical<float>(Eigen::MatrixXf(one.products()), Eigen::MatrixXf(many.products().col(6))));
-  EXPECT_TRUE(bit_identical<float>(Eigen::MatrixXf(one.outputs()), Eigen::MatrixXf(many.outputs().col(6))));
+  EXPECT_TRUE(bit_identical<float>(Eigen::MatrixXf(one.products()),
+                                   Eigen::MatrixXf(many.products().col(6))));
+  EXPECT_TRUE(
+      bit_identical<float>(Eigen::MatrixXf(one.outputs()), Eigen::MatrixXf(many.outputs().col(6))));
 }
 
 TEST(GrnNetwork, PrunedProductsReachNoOutput) {
-  const Genome g{{I(InputRole::kBias, 0, 0), P(0, 0), T(5, 5), P(9, 9), T(0, 0), O(OutputRole::kDivision, 5, 5)}};
+  const Genome g{{I(InputRole::kBias, 0, 0), P(0, 0), T(5, 5), P(9, 9), T(0, 0),
+                  O(OutputRole::kDivision, 5, 5)}};
   // Unit 0 (product at 5,5) drives the output; unit 1's product (at 0,0) regulates only unit 0's
   // promoter... which means it reaches the output through unit 0.
   const Network n1 = decode(g, GrnParams{});

@@ -15,13 +15,17 @@ Genome chain(OutputRole a, OutputRole b) {
 }
 
 TEST(GrnViability, PathFromInputToDivisionAndExpansionPasses) {
-  EXPECT_TRUE(has_input_output_paths(decode(chain(OutputRole::kDivision, OutputRole::kExpansion), {})));
-  EXPECT_TRUE(has_input_output_paths(decode(chain(OutputRole::kDivision, OutputRole::kContraction), {})));
+  EXPECT_TRUE(
+      has_input_output_paths(decode(chain(OutputRole::kDivision, OutputRole::kExpansion), {})));
+  EXPECT_TRUE(
+      has_input_output_paths(decode(chain(OutputRole::kDivision, OutputRole::kContraction), {})));
 }
 
 TEST(GrnViability, MissingDivisionOrActuationFails) {
-  EXPECT_FALSE(has_input_output_paths(decode(chain(OutputRole::kExpansion, OutputRole::kContraction), {})));
-  EXPECT_FALSE(has_input_output_paths(decode(chain(OutputRole::kDivision, OutputRole::kRotateLeft), {})));
+  EXPECT_FALSE(
+      has_input_output_paths(decode(chain(OutputRole::kExpansion, OutputRole::kContraction), {})));
+  EXPECT_FALSE(
+      has_input_output_paths(decode(chain(OutputRole::kDivision, OutputRole::kRotateLeft), {})));
 }
 
 TEST(GrnViability, OutputsReachedOnlyThroughUnitsDrivenByAnInput) {
@@ -38,7 +42,8 @@ TEST(GrnViability, OutputsReachedOnlyThroughUnitsDrivenByAnInput) {
 }
 
 TEST(GrnViability, DirectInputOutputProximityDoesNotCount) {
-  const Genome g{{I(InputRole::kBias, 5, 5), O(OutputRole::kDivision, 5, 5), O(OutputRole::kExpansion, 5, 5)}};
+  const Genome g{
+      {I(InputRole::kBias, 5, 5), O(OutputRole::kDivision, 5, 5), O(OutputRole::kExpansion, 5, 5)}};
   EXPECT_FALSE(has_input_output_paths(decode(g, {})));
 }
 

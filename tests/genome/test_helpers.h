@@ -14,9 +14,15 @@ inline Element el(ElementType t, double x, double y, int sign = 1, int role = 0)
   e.coords = {x, y};
   return e;
 }
-inline Element P(double x, double y, int s = 1) { return el(ElementType::kPromoter, x, y, s); }
-inline Element T(double x, double y, int s = 1) { return el(ElementType::kTf, x, y, s); }
-inline Element D(double x, double y, int s = 1) { return el(ElementType::kDiffusive, x, y, s); }
+inline Element P(double x, double y, int s = 1) {
+  return el(ElementType::kPromoter, x, y, s);
+}
+inline Element T(double x, double y, int s = 1) {
+  return el(ElementType::kTf, x, y, s);
+}
+inline Element D(double x, double y, int s = 1) {
+  return el(ElementType::kDiffusive, x, y, s);
+}
 inline Element I(InputRole r, double x, double y, int s = 1) {
   return el(ElementType::kInput, x, y, s, static_cast<int>(r));
 }
@@ -25,7 +31,8 @@ inline Element O(OutputRole r, double x, double y, int s = 1) {
 }
 
 // Random genome number i of a test, from its own derived seed.
-inline Genome random_test_genome(std::uint64_t test_seed, std::uint64_t i, const RandomGenomeParams& p = {}) {
+inline Genome random_test_genome(std::uint64_t test_seed, std::uint64_t i,
+                                 const RandomGenomeParams& p = {}) {
   Rng rng(derive_seed(test_seed, {i}));
   return random_genome(p, rng);
 }

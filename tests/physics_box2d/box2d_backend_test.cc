@@ -15,7 +15,8 @@ namespace {
 using namespace animat::test;
 
 BodySimulation box2d_sim(const ModelParams& p, const WaveformParams& w, const BodyState& body) {
-  BodySimulation sim(p, make_box2d_backend(p.physics), std::make_unique<WaveformController>(w, p.development.max_cells));
+  BodySimulation sim(p, make_box2d_backend(p.physics),
+                     std::make_unique<WaveformController>(w, p.development.max_cells));
   sim.start_adult(body);
   return sim;
 }
@@ -56,7 +57,8 @@ TEST(Box2dBackend, MomentumConservedWithoutDragToFloatPrecision) {
   BodySimulation sim = box2d_sim(p, pulsation(0.15), body);
   const double px0 = sim.state().vx.sum(), py0 = sim.state().vy.sum();
   for (int s = 0; s < 2000; ++s) ASSERT_TRUE(sim.step());
-  const double err = std::hypot(sim.state().vx.sum() - px0, sim.state().vy.sum() - py0) / std::hypot(px0, py0);
+  const double err =
+      std::hypot(sim.state().vx.sum() - px0, sim.state().vy.sum() - py0) / std::hypot(px0, py0);
   EXPECT_LE(err, 1e-3);
 }
 

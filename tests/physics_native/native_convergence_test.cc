@@ -54,8 +54,8 @@ double fitted_order(const std::vector<int>& substeps, const std::vector<double>&
 }
 
 // Returns the fitted order and checks it lies in [low, high].
-double expect_order(const ModelParams& p, Integrator integ, std::vector<int> substeps, double low, double high,
-                    const char* label) {
+double expect_order(const ModelParams& p, Integrator integ, std::vector<int> substeps, double low,
+                    double high, const char* label) {
   const BodyState ref = run(p, Integrator::kRk4, 2048);
   std::vector<double> errors;
   for (int s : substeps) errors.push_back(error(run(p, integ, s), ref));
@@ -70,7 +70,9 @@ double expect_order(const ModelParams& p, Integrator integ, std::vector<int> sub
   return fitted;
 }
 
-ModelParams smooth() { return no_drag(); }
+ModelParams smooth() {
+  return no_drag();
+}
 
 TEST(NativeConvergence, SemiImplicitEulerIsFirstOrder) {
   expect_order(smooth(), Integrator::kSemiImplicitEuler, {8, 16, 32, 64, 128}, 0.7, 1.3, "euler");

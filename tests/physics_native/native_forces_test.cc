@@ -23,7 +23,8 @@ BodyState two_cells(double dx, double dy) {
 }
 
 // Runs one source on a scene through a fresh workspace.
-ForceBuffer springs_of(const BodyScene& sc, std::span<const double> rest, const PhysicsParams& p, const BodyState& s) {
+ForceBuffer springs_of(const BodyScene& sc, std::span<const double> rest, const PhysicsParams& p,
+                       const BodyState& s) {
   ForceWorkspace ws;
   ws.prepare(sc);
   update_edge_geometry(s, ws);
@@ -32,7 +33,8 @@ ForceBuffer springs_of(const BodyScene& sc, std::span<const double> rest, const 
   add_spring_forces(rest, p, s, ws, f);
   return f;
 }
-ForceBuffer drag_of(const BodyScene& sc, const PhysicsParams& p, const BodyState& s, DragJacobian* j = nullptr) {
+ForceBuffer drag_of(const BodyScene& sc, const PhysicsParams& p, const BodyState& s,
+                    DragJacobian* j = nullptr) {
   ForceWorkspace ws;
   ws.prepare(sc);
   update_edge_geometry(s, ws);
@@ -41,7 +43,8 @@ ForceBuffer drag_of(const BodyScene& sc, const PhysicsParams& p, const BodyState
   add_fluid_drag(p, s, ws, f, j);
   return f;
 }
-ForceBuffer pressure_of(const BodyScene& sc, std::span<const double> rest, const PhysicsParams& p, const BodyState& s) {
+ForceBuffer pressure_of(const BodyScene& sc, std::span<const double> rest, const PhysicsParams& p,
+                        const BodyState& s) {
   ForceWorkspace ws;
   ws.prepare(sc);
   update_edge_geometry(s, ws);
@@ -95,7 +98,7 @@ TEST(NativeForces, FluidDragIsQuadraticAndAnisotropic) {
   BodyScene sc = one_spring(10.0);
   sc.outline = {0};
   BodyState s = two_cells(10.0, 0.0);  // edge along x, length 10
-  s.vy << 2.0, 2.0;  // normal motion
+  s.vy << 2.0, 2.0;                    // normal motion
   ForceBuffer f = drag_of(sc, p, s);
   EXPECT_NEAR(f.fy[0], -0.5 * p.drag_normal * 10.0 * 4.0, 1e-12);
   EXPECT_NEAR(f.fy[1], f.fy[0], 1e-15);
@@ -273,7 +276,8 @@ TEST(NativeForces, FusedTotalEqualsTheSumOfSources) {
     EXPECT_GT(scale, 0.1);
     EXPECT_LE((total.fx - sources.total.fx).abs().maxCoeff(), 1e-12 * scale) << development;
     EXPECT_LE((total.fy - sources.total.fy).abs().maxCoeff(), 1e-12 * scale) << development;
-    EXPECT_LE((j1.xx - j2.xx).abs().maxCoeff() + (j1.xy - j2.xy).abs().maxCoeff() + (j1.yy - j2.yy).abs().maxCoeff(),
+    EXPECT_LE((j1.xx - j2.xx).abs().maxCoeff() + (j1.xy - j2.xy).abs().maxCoeff() +
+                  (j1.yy - j2.yy).abs().maxCoeff(),
               1e-12 * (1 + j1.xx.abs().maxCoeff()));
     // Every source of the phase took part.
     EXPECT_GT((development ? sources.dev_drag : sources.pressure).fx.abs().maxCoeff(), 0.0);

@@ -11,10 +11,15 @@ namespace {
 
 using namespace animat::test;
 
-const Integrator kAll[] = {Integrator::kSemiImplicitEuler, Integrator::kVelocityVerlet, Integrator::kRk4};
+const Integrator kAll[] = {Integrator::kSemiImplicitEuler, Integrator::kVelocityVerlet,
+                           Integrator::kRk4};
 
-double momentum_x(const BodyState& s) { return s.vx.sum(); }  // unit masses
-double momentum_y(const BodyState& s) { return s.vy.sum(); }
+double momentum_x(const BodyState& s) {
+  return s.vx.sum();
+}  // unit masses
+double momentum_y(const BodyState& s) {
+  return s.vy.sum();
+}
 
 // No drag: springs, pressure and actuation are internal, so momentum is conserved.
 TEST(NativeInvariants, MomentumConservedWithoutDrag) {
@@ -31,9 +36,11 @@ TEST(NativeInvariants, MomentumConservedWithoutDrag) {
     const double px0 = momentum_x(sim.state()), py0 = momentum_y(sim.state());
     const double p0 = std::hypot(px0, py0);
     for (int s = 0; s < 10000; ++s) ASSERT_TRUE(sim.step());
-    const double err = std::hypot(momentum_x(sim.state()) - px0, momentum_y(sim.state()) - py0) / p0;
+    const double err =
+        std::hypot(momentum_x(sim.state()) - px0, momentum_y(sim.state()) - py0) / p0;
     EXPECT_LE(err, 1e-9) << static_cast<int>(integ);
-    RecordProperty("relative_momentum_error_" + std::to_string(static_cast<int>(integ)), std::to_string(err));
+    RecordProperty("relative_momentum_error_" + std::to_string(static_cast<int>(integ)),
+                   std::to_string(err));
   }
 }
 
@@ -69,7 +76,8 @@ TEST(NativeInvariants, SpringEnergyDecaysOnlyThroughDamping) {
     ModelParams p = no_drag();
     p.physics.pressure_k = 0.0;
     p.physics.spring_c = damping;
-    // RK4 at h = 1/64: its own numerical dissipation, ~(h w)^6 / 144 per sub-step, is far below 1e-6.
+    // RK4 at h = 1/64: its own numerical dissipation, ~(h w)^6 / 144 per sub-step, is far below
+    // 1e-6.
     p.physics.integrator = Integrator::kRk4;
     p.physics.substeps = 64;
     WaveformParams still;
@@ -119,7 +127,8 @@ TEST(NativeInvariants, MirrorSymmetricBodyStaysOnItsAxis) {
       const BodyState& s = sim.state();
       worst = std::max(worst, std::abs(centre_y(s)));
       for (int i = 0; i < s.num_cells(); ++i)
-        worst = std::max({worst, std::abs(s.y[i] + s.y[mirror[i]]), std::abs(s.x[i] - s.x[mirror[i]])});
+        worst =
+            std::max({worst, std::abs(s.y[i] + s.y[mirror[i]]), std::abs(s.x[i] - s.x[mirror[i]])});
     }
     EXPECT_LE(worst, 1e-9) << static_cast<int>(integ);
     EXPECT_GT(std::abs(centre_x(sim.state()) - centre_x(s0)), 1.0);  // it did swim
