@@ -22,36 +22,31 @@ BodyState two_cells(double dx, double dy) {
   return s;
 }
 
-// Runs one source on a scene through a fresh workspace.
-ForceBuffer springs_of(const BodyScene& sc, std::span<const double> rest, const PhysicsParams& p,
-                       const BodyState& s) {
+// Runs one source, add(ws, f), on a scene through a fresh workspace.
+template <typename Add>
+ForceBuffer source_of(const BodyScene& sc, const BodyState& s, Add add) {
   ForceWorkspace ws;
   ws.prepare(sc);
   update_edge_geometry(s, ws);
   ForceBuffer f;
   f.resize(s.num_cells());
-  add_spring_forces(rest, p, s, ws, f);
+  add(ws, f);
   return f;
+}
+ForceBuffer springs_of(const BodyScene& sc, std::span<const double> rest, const PhysicsParams& p,
+                       const BodyState& s) {
+  return source_of(
+      sc, s, [&](ForceWorkspace& ws, ForceBuffer& f) { add_spring_forces(rest, p, s, ws, f); });
 }
 ForceBuffer drag_of(const BodyScene& sc, const PhysicsParams& p, const BodyState& s,
                     DragJacobian* j = nullptr) {
-  ForceWorkspace ws;
-  ws.prepare(sc);
-  update_edge_geometry(s, ws);
-  ForceBuffer f;
-  f.resize(s.num_cells());
-  add_fluid_drag(p, s, ws, f, j);
-  return f;
+  return source_of(sc, s,
+                   [&](ForceWorkspace& ws, ForceBuffer& f) { add_fluid_drag(p, s, ws, f, j); });
 }
 ForceBuffer pressure_of(const BodyScene& sc, std::span<const double> rest, const PhysicsParams& p,
                         const BodyState& s) {
-  ForceWorkspace ws;
-  ws.prepare(sc);
-  update_edge_geometry(s, ws);
-  ForceBuffer f;
-  f.resize(s.num_cells());
-  add_chamber_pressure(rest, p, s, ws, f);
-  return f;
+  return source_of(
+      sc, s, [&](ForceWorkspace& ws, ForceBuffer& f) { add_chamber_pressure(rest, p, s, ws, f); });
 }
 
 BodyScene one_spring(double rest) {
