@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "bench/bench_scenes.h"
 #include "engine/body_file.h"
 #include "engine/body_simulation.h"
 #include "engine/body_topology.h"
@@ -19,21 +20,6 @@
 
 namespace animat {
 namespace {
-
-BodyState reference_body() {
-  return read_body_file(ANIMAT_SOURCE_DIR "/experiments/bodies/reference_32.yaml");
-}
-
-// Per-cell actuation e - c over one 60-step period of a pulsation with a phase gradient,
-// precomputed so that the timed loop holds only the physics.
-std::vector<std::vector<double>> activation_table(int cells) {
-  WaveformParams w;
-  w.rise_fraction = 1.0 / 6.0;
-  std::vector<std::vector<double>> table(60, std::vector<double>(cells));
-  for (int t = 0; t < 60; ++t)
-    for (int i = 0; i < cells; ++i) table[t][i] = waveform_value(w, t, 0.02 * i);
-  return table;
-}
 
 // One sub-step of the default length (h = 1/4): with no sub-steps at all (h = 1) the reference
 // body is not stable, and a benchmark of a diverging state measures NaN arithmetic.

@@ -10,7 +10,7 @@ add_library(animat_engine STATIC
 )
 target_link_libraries(animat_engine PUBLIC animat_genome animat_topology)
 
-add_executable(animat cli_main.cc cli_genome.cc)
+add_executable(animat cli_main.cc cli_backends.cc cli_genome.cc)
 target_link_libraries(animat PRIVATE animat_engine CLI11::CLI11 fmt::fmt)
 set_target_properties(animat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/cli_backends.h"
 #include "engine/cli_genome.h"
 #include "genome/input_error.h"
 
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   CLI::App app{"animat: soft-bodied animats grown and driven by a gene regulatory network"};
   app.require_subcommand(1);
   animat::add_genome_command(app);
+  animat::add_backends_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

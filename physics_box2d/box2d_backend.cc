@@ -33,6 +33,7 @@ class Box2dBackend final : public PhysicsBackend {
     while (static_cast<int>(bodies_.size()) < scene.num_cells) add_body();
     update_joints(old_springs);
     write_state(state);
+    read_state();  // the state as Box2D holds it (float)
   }
 
   void set_rest_lengths(std::span<const double> rest) override {
@@ -44,25 +45,26 @@ class Box2dBackend final : public PhysicsBackend {
   }
 
   void step() override {
-    const float h = 1.0f / static_cast<float>(params_.substeps);
-    for (int k = 0; k < params_.substeps; ++k) {
-      read_state();
-      for (ForceBuffer* f : {&drag_, &dev_drag_, &pressure_}) f->zero();
-      update_edge_geometry(state_, workspace_);
-      add_fluid_drag(params_, state_, workspace_, drag_);
-      if (scene_.development) {
-        add_development_drag(params_, state_, dev_drag_);
-      } else {
-        add_chamber_pressure(rest_, params_, state_, workspace_, pressure_);
-      }
-      for (int i = 0; i < scene_.num_cells; ++i) {
-        const double fx = drag_.fx[i] + dev_drag_.fx[i] + pressure_.fx[i];
-        const double fy = drag_.fy[i] + dev_drag_.fy[i] + pressure_.fy[i];
-        bodies_[i]->ApplyForceToCenter(
-            b2Vec2(static_cast<float>(scale_ * fx), static_cast<float>(scale_ * fy)), false);
-      }
-      world_->Step(h, box2d_.velocity_iterations, box2d_.position_iterations);
+    for (int k = 0; k < params_.substeps; ++k) substep(1.0 / params_.substeps);
+  }
+
+  // Forces from the shared laws at the current state, then one Box2D Step of h.
+  void substep(double h) override {
+    for (ForceBuffer* f : {&drag_, &dev_drag_, &pressure_}) f->zero();
+    update_edge_geometry(state_, workspace_);
+    add_fluid_drag(params_, state_, workspace_, drag_);
+    if (scene_.development) {
+      add_development_drag(params_, state_, dev_drag_);
+    } else {
+      add_chamber_pressure(rest_, params_, state_, workspace_, pressure_);
     }
+    for (int i = 0; i < scene_.num_cells; ++i) {
+      const double fx = drag_.fx[i] + dev_drag_.fx[i] + pressure_.fx[i];
+      const double fy = drag_.fy[i] + dev_drag_.fy[i] + pressure_.fy[i];
+      bodies_[i]->ApplyForceToCenter(
+          b2Vec2(static_cast<float>(scale_ * fx), static_cast<float>(scale_ * fy)), false);
+    }
+    world_->Step(static_cast<float>(h), box2d_.velocity_iterations, box2d_.position_iterations);
     read_state();
   }
 

@@ -30,8 +30,7 @@ class NativeBackend final : public PhysicsBackend {
   void set_scene(const BodyScene& scene, const BodyState& state) override;
   void set_rest_lengths(std::span<const double> rest) override;
   void step() override;
-  // One integration sub-step of length h (steps), with the configured integrator.
-  void substep(double h);
+  void substep(double h) override;
   const BodyState& state() const override { return state_; }
   void set_state(const BodyState& state) override { state_ = state; }
 

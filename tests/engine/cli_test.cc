@@ -91,6 +91,13 @@ TEST_F(Cli, UnwritableOutputExitsTwoAndLeavesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "missing"));
 }
 
+TEST_F(Cli, BackendsListsBothBackends) {
+  const Result r = run("backends");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.rfind("native", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\nbox2d"), std::string::npos) << r.out;
+}
+
 TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {
   const Result r = run("genome --demo --seed 3 --steps 4");
   EXPECT_EQ(r.code, 0) << r.err;

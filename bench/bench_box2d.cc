@@ -1,0 +1,37 @@
+// BM_Box2dAdultStep: the step of BM_NativeAdultStep (reference 32-cell body, actuation, forces,
+// one sub-step of h = 1/4) on the Box2D backend, at 1/1 and 8/3 velocity/position iterations.
+#include <benchmark/benchmark.h>
+
+#include "bench/bench_scenes.h"
+#include "engine/body_topology.h"
+#include "engine/force_laws.h"
+#include "physics_box2d/box2d_backend.h"
+
+namespace animat {
+namespace {
+
+void BM_Box2dAdultStep(benchmark::State& state) {
+  PhysicsParams p;
+  Box2dParams b;
+  b.velocity_iterations = static_cast<int>(state.range(0));
+  b.position_iterations = static_cast<int>(state.range(1));
+  const BodyState body = reference_body();
+  BodyScene scene;
+  build_adult_topology(body, scene);
+  auto backend = make_box2d_backend(p, b);
+  backend->set_scene(scene, body);
+  const auto table = activation_table(body.num_cells());
+  std::vector<double> rest(scene.num_springs());
+  int step = 0;
+  for (auto _ : state) {
+    actuated_rest_lengths(scene, table[step++ % 60], p, rest);
+    backend->set_rest_lengths(rest);
+    backend->substep(1.0 / p.substeps);
+    benchmark::DoNotOptimize(backend->state().x.data());
+  }
+}
+
+BENCHMARK(BM_Box2dAdultStep)->Args({1, 1})->Args({8, 3});
+
+}  // namespace
+}  // namespace animat
