@@ -38,11 +38,11 @@ add_executable(topology_tests engine/topology_gabriel_test.cc engine/topology_fa
 target_link_libraries(topology_tests PRIVATE animat_topology animat_genome GTest::gtest_main)
 gtest_discover_tests(topology_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(physics_box2d_tests physics_box2d/box2d_backend_test.cc)
-target_link_libraries(physics_box2d_tests PRIVATE animat_physics_box2d animat_physics_native GTest::gtest_main)
-gtest_discover_tests(physics_box2d_tests DISCOVERY_TIMEOUT 60)
-
 # Its own executable: it replaces the global operator new to count allocations.
 add_executable(allocation_tests engine/allocation_test.cc)
 target_link_libraries(allocation_tests PRIVATE animat_physics_native GTest::gtest_main)
 gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(conformance_tests engine/conformance_test.cc)
+target_link_libraries(conformance_tests PRIVATE animat_physics_box2d animat_physics_native GTest::gtest_main)
+gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)

@@ -1,4 +1,5 @@
-// The physical checks of MODEL.md section 8 on the native backend.
+// The physical checks of MODEL.md section 8 on the native backend, for every integrator (the
+// conformance suite runs them, and the swimming check, on every backend at its defaults).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -132,26 +133,6 @@ TEST(NativeInvariants, MirrorSymmetricBodyStaysOnItsAxis) {
     }
     EXPECT_LE(worst, 1e-9) << static_cast<int>(integ);
     EXPECT_GT(std::abs(centre_x(sim.state()) - centre_x(s0)), 1.0);  // it did swim
-  }
-}
-
-// Quadratic drag turns time-asymmetric pulsation into thrust [paper]. Default model and
-// integrator; a 20-step pulsation of amplitude 0.5 (README.md: calibration of this scene).
-TEST(NativeInvariants, PulsationSwimsTowardThePointedOrTheBluntEnd) {
-  const ModelParams p;
-  const BodyState body = slender_body();
-  const double length = length_x(body);
-  for (double rise : {0.15, 0.85}) {
-    BodySimulation sim = waveform_sim(p, pulsation(rise, 20.0), body);
-    const double x0 = centre_x(sim.state());
-    for (int s = 0; s < 5000; ++s) ASSERT_TRUE(sim.step());
-    const double moved = centre_x(sim.state()) - x0;
-    RecordProperty(rise < 0.5 ? "fast_expansion_dx" : "slow_expansion_dx", std::to_string(moved));
-    if (rise < 0.5) {
-      EXPECT_GE(moved, length) << "fast expansion should swim toward the pointed end (+x)";
-    } else {
-      EXPECT_LE(moved, -length) << "slow expansion should swim toward the blunt end (-x)";
-    }
   }
 }
 
