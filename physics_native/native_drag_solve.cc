@@ -5,23 +5,22 @@
 namespace animat {
 
 void DragSolver::resize(int n) {
-  for (Eigen::ArrayXd* v : {&rx, &ry, &zx, &zy, &px, &py, &qx, &qy, &ixx, &ixy, &iyy})
+  for (Eigen::ArrayXd* v :
+       {&rx, &ry, &zx, &zy, &px, &py, &qx, &qy, &axx, &axy, &ayy, &ixx, &ixy, &iyy})
     v->setZero(n);
 }
 
-// (ox, oy) = (I + hm G) (x, y)
-void DragSolver::apply(double hm, const DragJacobian& jac, const ForceWorkspace& ws,
-                       const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd& ox,
-                       Eigen::ArrayXd& oy) const {
-  ox = x + hm * (jac.xx * x + jac.xy * y);
-  oy = y + hm * (jac.xy * x + jac.yy * y);
+// (ox, oy) = (I + hm G) (x, y), from the blocks scaled once per solve.
+void DragSolver::apply(const ForceWorkspace& ws, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+                       Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const {
+  ox = axx * x + axy * y;
+  oy = axy * x + ayy * y;
   for (std::size_t k = 0; k < ws.outline.size(); ++k) {
     const int a = ws.a[ws.outline[k]], b = ws.b[ws.outline[k]];
-    const double gxx = hm * ws.oxx[k], gxy = hm * ws.oxy[k], gyy = hm * ws.oyy[k];
-    ox[a] += gxx * x[b] + gxy * y[b];
-    oy[a] += gxy * x[b] + gyy * y[b];
-    ox[b] += gxx * x[a] + gxy * y[a];
-    oy[b] += gxy * x[a] + gyy * y[a];
+    ox[a] += gxx[k] * x[b] + gxy[k] * y[b];
+    oy[a] += gxy[k] * x[b] + gyy[k] * y[b];
+    ox[b] += gxx[k] * x[a] + gxy[k] * y[a];
+    oy[b] += gxy[k] * x[a] + gyy[k] * y[a];
   }
 }
 
@@ -40,6 +39,9 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
   for (Eigen::Index i = 0; i < ixx.size(); ++i) {
     const double a = 1.0 + hm * jac.xx[i], b = hm * jac.xy[i], d = 1.0 + hm * jac.yy[i];
     const double inv_det = 1.0 / (a * d - b * b);
+    axx[i] = a;
+    axy[i] = b;
+    ayy[i] = d;
     ixx[i] = inv_det * d;
     ixy[i] = -inv_det * b;
     iyy[i] = inv_det * a;
@@ -51,26 +53,47 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
   if (p.mode == DragImplicit::kCellBlocks || ws.outline.empty()) return;
 
   const double rhs2 = (px.square() + py.square()).sum();
-  apply(hm, jac, ws, dvx, dvy, qx, qy);
+  const auto no = static_cast<Eigen::Index>(ws.outline.size());
+  if (gxx.size() != no) {  // only when the outline changes size (development)
+    gxx.resize(no);
+    gxy.resize(no);
+    gyy.resize(no);
+  }
+  gxx = hm * ws.oxx;
+  gxy = hm * ws.oxy;
+  gyy = hm * ws.oyy;
+  apply(ws, dvx, dvy, qx, qy);
   rx = px - qx;
   ry = py - qy;
   precondition(rx, ry, zx, zy);
   px = zx;
   py = zy;
   double rz = (rx * zx + ry * zy).sum();
+  double rr = (rx.square() + ry.square()).sum();
   const double stop2 = p.tolerance * p.tolerance * rhs2;
-  for (int it = 0; it < p.max_iterations; ++it) {
-    if ((rx.square() + ry.square()).sum() <= stop2) break;
-    apply(hm, jac, ws, px, py, qx, qy);
-    const double alpha = rz / (px * qx + py * qy).sum();
-    dvx += alpha * px;
-    dvy += alpha * py;
-    rx -= alpha * qx;
-    ry -= alpha * qy;
-    precondition(rx, ry, zx, zy);
-    const double rz_next = (rx * zx + ry * zy).sum();
-    px = zx + (rz_next / rz) * px;
-    py = zy + (rz_next / rz) * py;
+  const Eigen::Index n = dvx.size();
+  for (int it = 0; it < p.max_iterations && rr > stop2; ++it) {
+    apply(ws, px, py, qx, qy);
+    double pq = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) pq += px[i] * qx[i] + py[i] * qy[i];
+    const double alpha = rz / pq;
+    double rz_next = 0.0;
+    rr = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      dvx[i] += alpha * px[i];
+      dvy[i] += alpha * py[i];
+      rx[i] -= alpha * qx[i];
+      ry[i] -= alpha * qy[i];
+      zx[i] = ixx[i] * rx[i] + ixy[i] * ry[i];
+      zy[i] = ixy[i] * rx[i] + iyy[i] * ry[i];
+      rz_next += rx[i] * zx[i] + ry[i] * zy[i];
+      rr += rx[i] * rx[i] + ry[i] * ry[i];
+    }
+    const double beta = rz_next / rz;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      px[i] = zx[i] + beta * px[i];
+      py[i] = zy[i] + beta * py[i];
+    }
     rz = rz_next;
     last_iterations = it + 1;
   }

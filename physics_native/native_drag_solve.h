@@ -14,7 +14,9 @@ namespace animat {
 // Work vectors for the solve, sized once per scene.
 struct DragSolver {
   Eigen::ArrayXd rx, ry, zx, zy, px, py, qx, qy;
-  Eigen::ArrayXd ixx, ixy, iyy;  // (I + hm D)^-1 of every cell, computed once per solve
+  Eigen::ArrayXd axx, axy, ayy;  // I + hm D of every cell (its own 2x2 block), once per solve
+  Eigen::ArrayXd ixx, ixy, iyy;  // (I + hm D)^-1
+  Eigen::ArrayXd gxx, gxy, gyy;  // hm G_e of every outline edge (the coupling)
   int last_iterations = 0;
 
   void resize(int n);
@@ -24,8 +26,8 @@ struct DragSolver {
              const DragSolveParams& p, Eigen::ArrayXd& dvx, Eigen::ArrayXd& dvy);
 
  private:
-  void apply(double hm, const DragJacobian& jac, const ForceWorkspace& ws, const Eigen::ArrayXd& x,
-             const Eigen::ArrayXd& y, Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const;
+  void apply(const ForceWorkspace& ws, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,
+             Eigen::ArrayXd& ox, Eigen::ArrayXd& oy) const;
   void precondition(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, Eigen::ArrayXd& ox,
                     Eigen::ArrayXd& oy) const;
 };
