@@ -16,7 +16,7 @@ void NativeBackend::set_scene(const BodyScene& scene, const BodyState& state) {
   stage_.resize(n);
   sum_.resize(n);
   sum_force_.resize(n);
-  drag_solver_.resize(n);
+  drag_solver_.prepare(fast_.outline_jacobian(), n);
   dv_x_.setZero(n);
   dv_y_.setZero(n);
 }

@@ -4,7 +4,8 @@
 
 namespace animat {
 
-void DragSolver::resize(int n) {
+void DragSolver::prepare(const ForceWorkspace& ws, int n) {
+  cycle.prepare(ws, n);
   for (Eigen::ArrayXd* v :
        {&rx, &ry, &zx, &zy, &px, &py, &qx, &qy, &axx, &axy, &ayy, &ixx, &ixy, &iyy})
     v->setZero(n);
@@ -52,7 +53,6 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
   last_iterations = 0;
   if (p.mode == DragImplicit::kCellBlocks || ws.outline.empty()) return;
 
-  const double rhs2 = (px.square() + py.square()).sum();
   const auto no = static_cast<Eigen::Index>(ws.outline.size());
   if (gxx.size() != no) {  // only when the outline changes size (development)
     gxx.resize(no);
@@ -62,6 +62,11 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
   gxx = hm * ws.oxx;
   gxy = hm * ws.oxy;
   gyy = hm * ws.oyy;
+  if (cycle.usable()) {
+    cycle.solve(axx, axy, ayy, gxx, gxy, gyy, px, py, dvx, dvy);
+    return;
+  }
+  const double rhs2 = (px.square() + py.square()).sum();
   apply(ws, dvx, dvy, qx, qy);
   rx = px - qx;
   ry = py - qy;

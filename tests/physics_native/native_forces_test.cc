@@ -281,3 +281,88 @@ TEST(NativeForces, FusedTotalEqualsTheSumOfSources) {
 
 }  // namespace
 }  // namespace animat
+
+#include <Eigen/Dense>
+
+#include "physics_native/native_drag_solve.h"
+
+namespace animat {
+namespace {
+
+// The coupled implicit-drag system, solved directly on the outline cycle and by conjugate
+// gradients, against a dense LDLT solve of the assembled 2n x 2n matrix.
+TEST(NativeDragSolve, CycleAndConjugateGradientsMatchADenseSolve) {
+  using namespace animat::test;
+  const BodyState body = tapered_body();
+  BodyScene sc;
+  build_adult_topology(body, sc);
+  PhysicsParams p;
+  NativeForces nf;
+  nf.prepare(sc, p);
+  Rng rng(10);
+  BodyState s = body;
+  for (int i = 0; i < s.num_cells(); ++i) {
+    s.vx[i] = rng.uniform(-1, 1);
+    s.vy[i] = rng.uniform(-1, 1);
+  }
+  ForceBuffer f;
+  f.resize(s.num_cells());
+  DragJacobian jac;
+  jac.resize(s.num_cells());
+  nf.evaluate(s, sc.rest0, f, &jac);
+  const ForceWorkspace& ws = nf.outline_jacobian();
+  const double hm = 0.5;
+  const int n = s.num_cells();
+
+  Eigen::MatrixXd a = Eigen::MatrixXd::Identity(2 * n, 2 * n);
+  for (int i = 0; i < n; ++i) {
+    a(2 * i, 2 * i) += hm * jac.xx[i];
+    a(2 * i, 2 * i + 1) += hm * jac.xy[i];
+    a(2 * i + 1, 2 * i) += hm * jac.xy[i];
+    a(2 * i + 1, 2 * i + 1) += hm * jac.yy[i];
+  }
+  for (std::size_t k = 0; k < ws.outline.size(); ++k) {
+    const int i = ws.a[ws.outline[k]], j = ws.b[ws.outline[k]];
+    for (auto [r, c] : {std::pair{i, j}, std::pair{j, i}}) {
+      a(2 * r, 2 * c) += hm * ws.oxx[k];
+      a(2 * r, 2 * c + 1) += hm * ws.oxy[k];
+      a(2 * r + 1, 2 * c) += hm * ws.oxy[k];
+      a(2 * r + 1, 2 * c + 1) += hm * ws.oyy[k];
+    }
+  }
+  Eigen::VectorXd rhs(2 * n);
+  for (int i = 0; i < n; ++i) {
+    rhs[2 * i] = hm * f.fx[i];
+    rhs[2 * i + 1] = hm * f.fy[i];
+  }
+  const Eigen::VectorXd ref = a.ldlt().solve(rhs);
+
+  DragSolveParams dp;
+  dp.tolerance = 1e-14;
+  dp.max_iterations = 200;
+  DragSolver direct, cg;
+  direct.prepare(ws, n);
+  ASSERT_TRUE(direct.cycle.usable());
+  cg.prepare(ForceWorkspace{}, n);  // no outline known: conjugate gradients
+  Eigen::ArrayXd dx(n), dy(n), cx(n), cy(n);
+  direct.solve(hm, jac, ws, f, dp, dx, dy);
+  cg.solve(hm, jac, ws, f, dp, cx, cy);
+  EXPECT_GT(cg.last_iterations, 1);
+  double worst_direct = 0, worst_cg = 0, scale = ref.cwiseAbs().maxCoeff();
+  for (int i = 0; i < n; ++i) {
+    worst_direct =
+        std::max({worst_direct, std::abs(dx[i] - ref[2 * i]), std::abs(dy[i] - ref[2 * i + 1])});
+    worst_cg = std::max({worst_cg, std::abs(cx[i] - ref[2 * i]), std::abs(cy[i] - ref[2 * i + 1])});
+  }
+  EXPECT_LE(worst_direct, 1e-12 * scale);
+  EXPECT_LE(worst_cg, 1e-10 * scale);
+  // The coupling matters: the cell-block solution differs.
+  dp.mode = DragImplicit::kCellBlocks;
+  direct.solve(hm, jac, ws, f, dp, dx, dy);
+  double diff = 0;
+  for (int i = 0; i < n; ++i) diff = std::max(diff, std::abs(dx[i] - ref[2 * i]));
+  EXPECT_GT(diff, 1e-3 * scale);
+}
+
+}  // namespace
+}  // namespace animat

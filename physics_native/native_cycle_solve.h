@@ -1,0 +1,39 @@
+// Direct solve of the coupled implicit-drag system when the outline is one simple cycle (the
+// usual adult body): the system is then block-cyclic-tridiagonal in the outline cells (2x2
+// blocks), solved exactly in O(cells) by eliminating one cell and running the block Thomas
+// algorithm along the rest. Cells off the outline carry no coupling. Other outlines (trees,
+// pinched outlines during development) are left to conjugate gradients.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "engine/force_laws.h"
+
+namespace animat {
+
+class OutlineCycle {
+ public:
+  // Finds the cycle in ws's outline edges; false (and unusable) when they do not form one.
+  bool prepare(const ForceWorkspace& ws, int num_cells);
+  bool usable() const { return !cells_.empty(); }
+
+  // Solves (D + coupling) x = r on the cycle cells, D the cells' own blocks (dxx, dxy, dyy),
+  // the coupling hm G_e per outline edge (gxx, gxy, gyy, indexed like ws.outline). Other cells
+  // are left as they are in x. No allocation.
+  void solve(const Eigen::ArrayXd& dxx, const Eigen::ArrayXd& dxy, const Eigen::ArrayXd& dyy,
+             const Eigen::ArrayXd& gxx, const Eigen::ArrayXd& gxy, const Eigen::ArrayXd& gyy,
+             const Eigen::ArrayXd& rx, const Eigen::ArrayXd& ry, Eigen::ArrayXd& x,
+             Eigen::ArrayXd& y);
+
+ private:
+  using Block = Eigen::Matrix2d;
+  using Rhs =
+      Eigen::Matrix<double, 2, 3>;  // columns: right-hand side, and the two of x_0's coupling
+  std::vector<int> cells_;          // c_0 .. c_{m-1} around the outline
+  std::vector<int> edges_;          // outline index of the edge c_i -- c_{i+1 mod m}
+  std::vector<Block> c_;            // Thomas forward-sweep factors
+  std::vector<Rhs> r_;
+};
+
+}  // namespace animat
