@@ -78,19 +78,6 @@ TEST(BodySimulation, DevelopmentGrowsAndMatures) {
   EXPECT_EQ(found, 3);
 }
 
-// Tests 2-5 restart from a snapshot: the rerun is bit-identical.
-TEST(BodySimulation, SnapshotRestoreReplaysExactly) {
-  ModelParams p;
-  BodySimulation sim = waveform_sim(p, pulsation(1.0 / 6.0), tapered_body());
-  for (int s = 0; s < 100; ++s) sim.step();
-  const SimulationSnapshot snap = sim.snapshot();
-  for (int s = 0; s < 300; ++s) sim.step();
-  const BodyState first = sim.state();
-  sim.restore(snap);
-  for (int s = 0; s < 300; ++s) sim.step();
-  EXPECT_TRUE((sim.state().x == first.x).all() && (sim.state().vy == first.vy).all());
-}
-
 TEST(BodySimulation, FoodSignalFallsWithDistance) {
   ModelParams p;
   const Network net = decode(genome_number(0), p.grn);

@@ -8,6 +8,7 @@
 #include "engine/body_simulation.h"
 #include "engine/body_topology.h"
 #include "engine/controller_waveform_cells.h"
+#include "genome/rng.h"
 #include "physics_native/native_backend.h"
 
 namespace animat::test {
@@ -16,6 +17,18 @@ namespace animat::test {
 inline BodyState tapered_body() {
   const int rows[] = {5, 5, 4, 3, 2, 1};
   return rows_body(rows, 16.0);
+}
+
+// The body with every cell moved by up to `shift` u and given a random velocity of up to
+// `speed` u/step in each direction.
+inline BodyState perturbed(BodyState s, Rng& rng, double shift = 3.0, double speed = 1.0) {
+  for (int i = 0; i < s.num_cells(); ++i) {
+    s.x[i] += rng.uniform(-shift, shift);
+    s.y[i] += rng.uniform(-shift, shift);
+    s.vx[i] = rng.uniform(-speed, speed);
+    s.vy[i] = rng.uniform(-speed, speed);
+  }
+  return s;
 }
 
 inline double centre_x(const BodyState& s) {

@@ -212,13 +212,7 @@ TEST(NativeForces, InternalForcesSumToZero) {
   BodyScene sc;
   build_adult_topology(body, sc);
   Rng rng(7);
-  BodyState s = body;
-  for (int i = 0; i < s.num_cells(); ++i) {
-    s.x[i] += rng.uniform(-3, 3);
-    s.y[i] += rng.uniform(-3, 3);
-    s.vx[i] = rng.uniform(-1, 1);
-    s.vy[i] = rng.uniform(-1, 1);
-  }
+  const BodyState s = perturbed(body, rng);
   std::vector<double> rest(sc.rest0);
   for (double& r : rest) r *= rng.uniform(0.7, 1.3);
   ForceBuffer f = springs_of(sc, rest, PhysicsParams{}, s);
@@ -251,13 +245,7 @@ TEST(NativeForces, FusedTotalEqualsTheSumOfSources) {
     std::vector<double> rest(sc.rest0);
     for (double& r : rest) r *= rng.uniform(0.7, 1.3);
     nb.set_rest_lengths(rest);
-    BodyState s = body;
-    for (int i = 0; i < s.num_cells(); ++i) {
-      s.x[i] += rng.uniform(-3, 3);
-      s.y[i] += rng.uniform(-3, 3);
-      s.vx[i] = rng.uniform(-1, 1);
-      s.vy[i] = rng.uniform(-1, 1);
-    }
+    const BodyState s = perturbed(body, rng);
     ForceSources sources;
     sources.resize(s.num_cells());
     DragJacobian j1, j2;
