@@ -14,15 +14,16 @@ struct CellArrays {
   const double* __restrict vy;
 };
 
-// Spring force on end a (end b gets the opposite), and the symmetric force on both ends from
-// pressure and fluid drag, with the drag's Jacobian block.
+// Per spring: the spring force on end a (end b gets the opposite); the fluid drag on both ends
+// (drag_t = drag_n = 0 off the outline) with its Jacobian block; the edge vector; and what the
+// chambers on either side need: the cross product of the ends and L_rest / L0.
 void spring_kernel(int ns, const int* __restrict a, const int* __restrict b, CellArrays c,
-                   const double* __restrict rest, const double* __restrict drag_t,
-                   const double* __restrict drag_n, const int* __restrict left,
-                   const int* __restrict right, const double* __restrict pressure, double k,
+                   const double* __restrict rest, const double* __restrict inv_rest0,
+                   const double* __restrict drag_t, const double* __restrict drag_n, double k,
                    double damping, double* __restrict sx, double* __restrict sy,
-                   double* __restrict px, double* __restrict py, double* __restrict gxx,
-                   double* __restrict gxy, double* __restrict gyy) {
+                   double* __restrict fx, double* __restrict fy, double* __restrict ex,
+                   double* __restrict ey, double* __restrict gxx, double* __restrict gxy,
+                   double* __restrict gyy, double* __restrict cross, double* __restrict ratio) {
   for (int e = 0; e < ns; ++e) {
     const int i = a[e], j = b[e];
     const double dx = c.x[j] - c.x[i], dy = c.y[j] - c.y[i];
@@ -34,29 +35,19 @@ void spring_kernel(int ns, const int* __restrict a, const int* __restrict b, Cel
     const double f = k * (len - rest[e]) + damping * rel;
     sx[e] = f * tx;
     sy[e] = f * ty;
-    // Fluid drag on the mean velocity; drag_t = drag_n = 0 off the outline.
     const double vx = 0.5 * (c.vx[i] + c.vx[j]), vy = 0.5 * (c.vy[i] + c.vy[j]);
     const double vt = vx * tx + vy * ty, vn = -vx * ty + vy * tx;
     const double gt = 0.5 * len * drag_t[e] * std::abs(vt);
     const double gn = 0.5 * len * drag_n[e] * std::abs(vn);
-    // Chamber pressure: (p_left - p_right) along (dy, -dx), the left chamber's outward side.
-    const double dp = pressure[left[e]] - pressure[right[e]];
-    px[e] = dp * dy - (gt * vt * tx - gn * vn * ty);
-    py[e] = -dp * dx - (gt * vt * ty + gn * vn * tx);
+    fx[e] = -(gt * vt * tx - gn * vn * ty);
+    fy[e] = -(gt * vt * ty + gn * vn * tx);
     gxx[e] = gt * tx * tx + gn * ty * ty;
     gxy[e] = (gt - gn) * tx * ty;
     gyy[e] = gt * ty * ty + gn * tx * tx;
-  }
-}
-
-void chamber_edge_kernel(int nk, const int* __restrict ci, const int* __restrict cj,
-                         const int* __restrict ce, const double* __restrict x,
-                         const double* __restrict y, const double* __restrict rest,
-                         const double* __restrict inv_rest0, double* __restrict cross,
-                         double* __restrict ratio) {
-  for (int k = 0; k < nk; ++k) {
-    cross[k] = x[ci[k]] * y[cj[k]] - x[cj[k]] * y[ci[k]];
-    ratio[k] = rest[ce[k]] * inv_rest0[ce[k]];
+    ex[e] = dx;
+    ey[e] = dy;
+    cross[e] = c.x[i] * c.y[j] - c.x[j] * c.y[i];
+    ratio[e] = rest[e] * inv_rest0[e];
   }
 }
 
@@ -78,61 +69,59 @@ void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p) {
   inv_rest0_ = ws_.inv_rest0;
   left_.assign(num_springs_, num_chambers_);
   right_.assign(num_springs_, num_chambers_);
-  chamber_start_.assign(1, 0);
-  ci_.clear();
-  cj_.clear();
-  ce_.clear();
   for (int c = 0; c < num_chambers_; ++c) {
-    const int begin = scene.chamber_start[c], end = scene.chamber_start[c + 1];
-    for (int k = begin; k < end; ++k) {
-      const int i = scene.chamber_cells[k], j = scene.chamber_cells[k + 1 < end ? k + 1 : begin];
+    for (int k = scene.chamber_start[c]; k < scene.chamber_start[c + 1]; ++k) {
       const int e = scene.chamber_edges[k];
-      (scene.springs[e].a == i ? left_ : right_)[e] = c;  // the loop runs a -> b: c is on its left
-      ci_.push_back(i);
-      cj_.push_back(j);
-      ce_.push_back(e);
+      // The counter-clockwise loop runs a -> b when the chamber is on the spring's left.
+      (scene.springs[e].a == scene.chamber_cells[k] ? left_ : right_)[e] = c;
     }
-    chamber_start_.push_back(static_cast<int>(ci_.size()));
   }
-  cross_.setZero(static_cast<int>(ci_.size()));
-  ratio_.setZero(static_cast<int>(ci_.size()));
   inv_count_ = ws_.inv_count;
   area0_ = ws_.area0;
-  pressure_.setZero(num_chambers_ + 1);  // the last entry, 0, stands for "no chamber"
-  for (Eigen::ArrayXd* v : {&sx_, &sy_, &px_, &py_, &gxx_, &gxy_, &gyy_}) v->setZero(num_springs_);
+  // One entry more than chambers: index num_chambers_ stands for "no chamber" (pressure 0).
+  for (Eigen::ArrayXd* v : {&twice_, &ratio_sum_, &pressure_}) v->setZero(num_chambers_ + 1);
+  for (Eigen::ArrayXd* v :
+       {&sx_, &sy_, &px_, &py_, &ex_, &ey_, &gxx_, &gxy_, &gyy_, &cross_, &ratio_})
+    v->setZero(num_springs_);
 }
 
 void NativeForces::evaluate(const BodyState& s, std::span<const double> rest, ForceBuffer& total,
                             DragJacobian* jac) {
-  // Chamber pressures: p/2 = k_p (A0 s^2 - A) / (2 A0 s^2), s the mean L_rest / L0.
-  const int nk = static_cast<int>(ci_.size());
-  chamber_edge_kernel(nk, ci_.data(), cj_.data(), ce_.data(), s.x.data(), s.y.data(), rest.data(),
-                      inv_rest0_.data(), cross_.data(), ratio_.data());
-  for (int c = 0; c < num_chambers_; ++c) {
-    double twice = 0.0, ratio = 0.0;
-    for (int k = chamber_start_[c]; k < chamber_start_[c + 1]; ++k) {
-      twice += cross_[k];
-      ratio += ratio_[k];
+  spring_kernel(num_springs_, ws_.a.data(), ws_.b.data(),
+                {s.x.data(), s.y.data(), s.vx.data(), s.vy.data()}, rest.data(), inv_rest0_.data(),
+                drag_t_.data(), drag_n_.data(), p_.spring_k, p_.spring_c, sx_.data(), sy_.data(),
+                px_.data(), py_.data(), ex_.data(), ey_.data(), gxx_.data(), gxy_.data(),
+                gyy_.data(), cross_.data(), ratio_.data());
+
+  // Chamber pressures from the springs on their sides: p/2 = k_p (A0 s^2 - A) / (2 A0 s^2), with
+  // s the mean L_rest / L0 of the chamber's edges.
+  if (num_chambers_ > 0) {
+    twice_.setZero();
+    ratio_sum_.setZero();
+    for (int e = 0; e < num_springs_; ++e) {
+      twice_[left_[e]] += cross_[e];
+      twice_[right_[e]] -= cross_[e];
+      ratio_sum_[left_[e]] += ratio_[e];
+      ratio_sum_[right_[e]] += ratio_[e];
     }
-    const double scale = ratio * inv_count_[c];
-    const double target = area0_[c] * scale * scale;
-    pressure_[c] = 0.5 * p_.pressure_k * (target - 0.5 * twice) / target;
+    const int nc = num_chambers_;
+    const auto scale = ratio_sum_.head(nc) * inv_count_;
+    const auto target = area0_ * scale * scale;
+    pressure_.head(nc) = (0.5 * p_.pressure_k) * (target - 0.5 * twice_.head(nc)) / target;
   }
 
-  spring_kernel(num_springs_, ws_.a.data(), ws_.b.data(),
-                {s.x.data(), s.y.data(), s.vx.data(), s.vy.data()}, rest.data(), drag_t_.data(),
-                drag_n_.data(), left_.data(), right_.data(), pressure_.data(), p_.spring_k,
-                p_.spring_c, sx_.data(), sy_.data(), px_.data(), py_.data(), gxx_.data(),
-                gxy_.data(), gyy_.data());
-
+  // Each end gets its spring force (opposite at b) plus the shared part: drag, and pressure
+  // (p_left - p_right) along (dy, -dx), the left chamber's outward side.
   total.fx.setZero();
   total.fy.setZero();
   for (int e = 0; e < num_springs_; ++e) {
     const int i = ws_.a[e], j = ws_.b[e];
-    total.fx[i] += px_[e] + sx_[e];
-    total.fy[i] += py_[e] + sy_[e];
-    total.fx[j] += px_[e] - sx_[e];
-    total.fy[j] += py_[e] - sy_[e];
+    const double dp = pressure_[left_[e]] - pressure_[right_[e]];
+    const double shared_x = px_[e] + dp * ey_[e], shared_y = py_[e] - dp * ex_[e];
+    total.fx[i] += shared_x + sx_[e];
+    total.fy[i] += shared_y + sy_[e];
+    total.fx[j] += shared_x - sx_[e];
+    total.fy[j] += shared_y - sy_[e];
   }
   if (jac) jac->zero();
   // The coupled drag solve reads the per-outline-edge blocks.

@@ -33,11 +33,12 @@ class NativeForces {
   // Per spring: drag coefficients (0 off the outline), chamber on each side (num_chambers_ = none).
   Eigen::ArrayXd drag_t_, drag_n_, inv_rest0_;
   std::vector<int> left_, right_;
-  // Per spring work arrays.
-  Eigen::ArrayXd sx_, sy_, px_, py_, gxx_, gxy_, gyy_;
-  // Chamber edges (CSR by chamber): end cells; per chamber-edge cross product and length ratio.
-  std::vector<int> chamber_start_, ci_, cj_, ce_;
-  Eigen::ArrayXd cross_, ratio_, inv_count_, area0_, pressure_;
+  // Per spring work arrays: spring force, shared (drag) force, edge vector, drag Jacobian block,
+  // cross product of the ends, L_rest / L0.
+  Eigen::ArrayXd sx_, sy_, px_, py_, ex_, ey_, gxx_, gxy_, gyy_, cross_, ratio_;
+  // Per chamber (+1 for "none"): twice the area, the sum of L_rest / L0, the pressure / 2;
+  // and 1 / number of edges and A0 (u^2).
+  Eigen::ArrayXd twice_, ratio_sum_, pressure_, inv_count_, area0_;
 };
 
 }  // namespace animat
