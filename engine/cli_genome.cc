@@ -112,12 +112,11 @@ void add_genome_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
   random->excludes(demo);
-  cmd->callback([o, cmd] {
+  cmd->callback([o] {
     if (!o->random && !o->demo && o->file.empty())
       throw CLI::ValidationError("genome", "give a genome FILE, --random or --demo");
     if (!o->file.empty() && (o->random || o->demo))
       throw CLI::ValidationError("genome", "a FILE cannot be combined with --random or --demo");
-    (void)cmd;
     run_genome(*o);
   });
 }
