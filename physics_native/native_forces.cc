@@ -1,41 +1,48 @@
 #include "physics_native/native_forces.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "physics_native/native_gather.h"
 
 namespace animat {
 namespace {
 
 // Per-spring kernels with restrict parameters (GCC honours restrict on parameters), so they
 // vectorise with gathers from the cell arrays.
-struct CellArrays {
-  const double* __restrict x;
-  const double* __restrict y;
-  const double* __restrict vx;
-  const double* __restrict vy;
+// Both ends' positions and velocities of every spring, gathered into contiguous arrays.
+struct EndArrays {
+  const double* __restrict xa;
+  const double* __restrict ya;
+  const double* __restrict vxa;
+  const double* __restrict vya;
+  const double* __restrict xb;
+  const double* __restrict yb;
+  const double* __restrict vxb;
+  const double* __restrict vyb;
 };
 
 // Per spring: the spring force on end a (end b gets the opposite); the fluid drag on both ends
 // (drag_t = drag_n = 0 off the outline) with its Jacobian block; the edge vector; and what the
 // chambers on either side need: the cross product of the ends and L_rest / L0.
-void spring_kernel(int ns, const int* __restrict a, const int* __restrict b, CellArrays c,
-                   const double* __restrict rest, const double* __restrict inv_rest0,
-                   const double* __restrict drag_t, const double* __restrict drag_n, double k,
-                   double damping, double* __restrict sx, double* __restrict sy,
-                   double* __restrict fx, double* __restrict fy, double* __restrict ex,
-                   double* __restrict ey, double* __restrict gxx, double* __restrict gxy,
-                   double* __restrict gyy, double* __restrict cross, double* __restrict ratio) {
+void spring_kernel(int ns, EndArrays c, const double* __restrict rest,
+                   const double* __restrict inv_rest0, const double* __restrict drag_t,
+                   const double* __restrict drag_n, double k, double damping, double* __restrict sx,
+                   double* __restrict sy, double* __restrict fx, double* __restrict fy,
+                   double* __restrict ex, double* __restrict ey, double* __restrict gxx,
+                   double* __restrict gxy, double* __restrict gyy, double* __restrict cross,
+                   double* __restrict ratio) {
   for (int e = 0; e < ns; ++e) {
-    const int i = a[e], j = b[e];
-    const double dx = c.x[j] - c.x[i], dy = c.y[j] - c.y[i];
+    const double dx = c.xb[e] - c.xa[e], dy = c.yb[e] - c.ya[e];
     const double len = std::sqrt(dx * dx + dy * dy);
     const double inv = len > 0.0 ? 1.0 / len : 0.0;
     const double tx = dx * inv, ty = dy * inv;
     // Springs: inv = 0 gives a zero-length spring no direction and so no force.
-    const double rel = (c.vx[j] - c.vx[i]) * tx + (c.vy[j] - c.vy[i]) * ty;
+    const double rel = (c.vxb[e] - c.vxa[e]) * tx + (c.vyb[e] - c.vya[e]) * ty;
     const double f = k * (len - rest[e]) + damping * rel;
     sx[e] = f * tx;
     sy[e] = f * ty;
-    const double vx = 0.5 * (c.vx[i] + c.vx[j]), vy = 0.5 * (c.vy[i] + c.vy[j]);
+    const double vx = 0.5 * (c.vxa[e] + c.vxb[e]), vy = 0.5 * (c.vya[e] + c.vyb[e]);
     const double vt = vx * tx + vy * ty, vn = -vx * ty + vy * tx;
     const double gt = 0.5 * len * drag_t[e] * std::abs(vt);
     const double gn = 0.5 * len * drag_n[e] * std::abs(vn);
@@ -46,7 +53,7 @@ void spring_kernel(int ns, const int* __restrict a, const int* __restrict b, Cel
     gyy[e] = gt * ty * ty + gn * tx * tx;
     ex[e] = dx;
     ey[e] = dy;
-    cross[e] = c.x[i] * c.y[j] - c.x[j] * c.y[i];
+    cross[e] = c.xa[e] * c.yb[e] - c.xb[e] * c.ya[e];
     ratio[e] = rest[e] * inv_rest0[e];
   }
 }
@@ -67,6 +74,12 @@ void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p) {
     drag_n_[e] = p.drag_normal;
   }
   inv_rest0_ = ws_.inv_rest0;
+  const int padded = padded_springs(num_springs_);
+  a_pad_.assign(padded, 0);
+  b_pad_.assign(padded, 0);
+  std::copy(ws_.a.begin(), ws_.a.end(), a_pad_.begin());
+  std::copy(ws_.b.begin(), ws_.b.end(), b_pad_.begin());
+  for (Eigen::ArrayXd* v : {&xa_, &ya_, &vxa_, &vya_, &xb_, &yb_, &vxb_, &vyb_}) v->setZero(padded);
   left_.assign(num_springs_, num_chambers_);
   right_.assign(num_springs_, num_chambers_);
   for (int c = 0; c < num_chambers_; ++c) {
@@ -87,11 +100,16 @@ void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p) {
 
 void NativeForces::evaluate(const BodyState& s, std::span<const double> rest, ForceBuffer& total,
                             DragJacobian* jac) {
-  spring_kernel(num_springs_, ws_.a.data(), ws_.b.data(),
-                {s.x.data(), s.y.data(), s.vx.data(), s.vy.data()}, rest.data(), inv_rest0_.data(),
-                drag_t_.data(), drag_n_.data(), p_.spring_k, p_.spring_c, sx_.data(), sy_.data(),
-                px_.data(), py_.data(), ex_.data(), ey_.data(), gxx_.data(), gxy_.data(),
-                gyy_.data(), cross_.data(), ratio_.data());
+  const double* src[kGatherQuantities] = {s.x.data(), s.y.data(), s.vx.data(), s.vy.data()};
+  double* at_a[kGatherQuantities] = {xa_.data(), ya_.data(), vxa_.data(), vya_.data()};
+  double* at_b[kGatherQuantities] = {xb_.data(), yb_.data(), vxb_.data(), vyb_.data()};
+  gather_ends(num_springs_, a_pad_.data(), b_pad_.data(), num_cells_, src, at_a, at_b);
+  spring_kernel(num_springs_,
+                {xa_.data(), ya_.data(), vxa_.data(), vya_.data(), xb_.data(), yb_.data(),
+                 vxb_.data(), vyb_.data()},
+                rest.data(), inv_rest0_.data(), drag_t_.data(), drag_n_.data(), p_.spring_k,
+                p_.spring_c, sx_.data(), sy_.data(), px_.data(), py_.data(), ex_.data(), ey_.data(),
+                gxx_.data(), gxy_.data(), gyy_.data(), cross_.data(), ratio_.data());
 
   // Chamber pressures from the springs on their sides: p/2 = k_p (A0 s^2 - A) / (2 A0 s^2), with
   // s the mean L_rest / L0 of the chamber's edges.

@@ -33,6 +33,9 @@ class NativeForces {
   // Per spring: drag coefficients (0 off the outline), chamber on each side (num_chambers_ = none).
   Eigen::ArrayXd drag_t_, drag_n_, inv_rest0_;
   std::vector<int> left_, right_;
+  // Spring end indices padded to whole vectors, and both ends' x, y, vx, vy per spring.
+  std::vector<int> a_pad_, b_pad_;
+  Eigen::ArrayXd xa_, ya_, vxa_, vya_, xb_, yb_, vxb_, vyb_;
   // Per spring work arrays: spring force, shared (drag) force, edge vector, drag Jacobian block,
   // cross product of the ends, L_rest / L0.
   Eigen::ArrayXd sx_, sy_, px_, py_, ex_, ey_, gxx_, gxy_, gyy_, cross_, ratio_;

@@ -230,40 +230,43 @@ TEST(NativeForces, InternalForcesSumToZero) {
 namespace animat {
 namespace {
 
-// The fused hot path computes the same total force and drag Jacobian as the per-source laws.
+// The fused hot path computes the same total force and drag Jacobian as the per-source laws,
+// with register lookups (up to 32 cells) and with the plain gather (more cells).
 TEST(NativeForces, FusedTotalEqualsTheSumOfSources) {
   using namespace animat::test;
+  const int wide[] = {8, 8, 8, 8, 8};
   for (bool development : {false, true}) {
-    const BodyState body = tapered_body();
-    BodyScene sc;
-    build_adult_topology(body, sc);
-    BodyFaces faces;
-    if (development) build_development_topology(body, PhysicsParams{}, sc, faces);
-    NativeBackend nb{PhysicsParams{}};
-    nb.set_scene(sc, body);
-    Rng rng(development ? 8 : 9);
-    std::vector<double> rest(sc.rest0);
-    for (double& r : rest) r *= rng.uniform(0.7, 1.3);
-    nb.set_rest_lengths(rest);
-    const BodyState s = perturbed(body, rng);
-    ForceSources sources;
-    sources.resize(s.num_cells());
-    DragJacobian j1, j2;
-    j1.resize(s.num_cells());
-    j2.resize(s.num_cells());
-    nb.evaluate_forces(s, sources, &j1);
-    ForceBuffer total;
-    total.resize(s.num_cells());
-    nb.evaluate_total(s, total, &j2);
-    const double scale = sources.total.fx.abs().maxCoeff() + sources.total.fy.abs().maxCoeff();
-    EXPECT_GT(scale, 0.1);
-    EXPECT_LE((total.fx - sources.total.fx).abs().maxCoeff(), 1e-12 * scale) << development;
-    EXPECT_LE((total.fy - sources.total.fy).abs().maxCoeff(), 1e-12 * scale) << development;
-    EXPECT_LE((j1.xx - j2.xx).abs().maxCoeff() + (j1.xy - j2.xy).abs().maxCoeff() +
-                  (j1.yy - j2.yy).abs().maxCoeff(),
-              1e-12 * (1 + j1.xx.abs().maxCoeff()));
-    // Every source of the phase took part.
-    EXPECT_GT((development ? sources.dev_drag : sources.pressure).fx.abs().maxCoeff(), 0.0);
+    for (const BodyState& body : {tapered_body(), rows_body(wide, 16.0)}) {
+      BodyScene sc;
+      build_adult_topology(body, sc);
+      BodyFaces faces;
+      if (development) build_development_topology(body, PhysicsParams{}, sc, faces);
+      NativeBackend nb{PhysicsParams{}};
+      nb.set_scene(sc, body);
+      Rng rng(development ? 8 : 9);
+      std::vector<double> rest(sc.rest0);
+      for (double& r : rest) r *= rng.uniform(0.7, 1.3);
+      nb.set_rest_lengths(rest);
+      const BodyState s = perturbed(body, rng);
+      ForceSources sources;
+      sources.resize(s.num_cells());
+      DragJacobian j1, j2;
+      j1.resize(s.num_cells());
+      j2.resize(s.num_cells());
+      nb.evaluate_forces(s, sources, &j1);
+      ForceBuffer total;
+      total.resize(s.num_cells());
+      nb.evaluate_total(s, total, &j2);
+      const double scale = sources.total.fx.abs().maxCoeff() + sources.total.fy.abs().maxCoeff();
+      EXPECT_GT(scale, 0.1);
+      EXPECT_LE((total.fx - sources.total.fx).abs().maxCoeff(), 1e-12 * scale) << development;
+      EXPECT_LE((total.fy - sources.total.fy).abs().maxCoeff(), 1e-12 * scale) << development;
+      EXPECT_LE((j1.xx - j2.xx).abs().maxCoeff() + (j1.xy - j2.xy).abs().maxCoeff() +
+                    (j1.yy - j2.yy).abs().maxCoeff(),
+                1e-12 * (1 + j1.xx.abs().maxCoeff()));
+      // Every source of the phase took part.
+      EXPECT_GT((development ? sources.dev_drag : sources.pressure).fx.abs().maxCoeff(), 0.0);
+    }
   }
 }
 
