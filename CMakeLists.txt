@@ -20,6 +20,7 @@ find_package(fmt REQUIRED)
 find_package(spdlog 1.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(box2d 2.4.1 REQUIRED)
+find_package(OpenMP REQUIRED)
 
 # Warnings and architecture flags for project code only, through an interface target.
 add_library(animat_flags INTERFACE)

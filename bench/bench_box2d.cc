@@ -12,13 +12,12 @@ namespace {
 
 void BM_Box2dAdultStep(benchmark::State& state) {
   PhysicsParams p;
-  Box2dParams b;
-  b.velocity_iterations = static_cast<int>(state.range(0));
-  b.position_iterations = static_cast<int>(state.range(1));
+  p.box2d.velocity_iterations = static_cast<int>(state.range(0));
+  p.box2d.position_iterations = static_cast<int>(state.range(1));
   const BodyState body = reference_body();
   BodyScene scene;
   build_adult_topology(body, scene);
-  auto backend = make_box2d_backend(p, b);
+  auto backend = make_box2d_backend(p);
   backend->set_scene(scene, body);
   const auto table = activation_table(body.num_cells());
   std::vector<double> rest(scene.num_springs());

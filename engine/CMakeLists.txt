@@ -1,17 +1,23 @@
 # engine/: the backend interface, body topology, the step pipeline, controllers, and the CLI.
 add_library(animat_engine STATIC
   body_file.cc
+  config_schema.cc
+  experiment.cc
   body_shapes.cc
   body_simulation.cc
   body_topology.cc
   controller_waveform.cc
+  crossval.cc
+  evaluation_locomotion.cc
+  experiment_scene.cc
+  statistics.cc
   force_laws.cc
   instability_guard.cc
 )
-target_link_libraries(animat_engine PUBLIC animat_genome animat_topology)
+target_link_libraries(animat_engine PUBLIC animat_genome animat_topology OpenMP::OpenMP_CXX)
 
-add_executable(animat cli_main.cc cli_backends.cc cli_genome.cc)
-target_link_libraries(animat PRIVATE animat_engine CLI11::CLI11 fmt::fmt)
+add_executable(animat cli_main.cc cli_backends.cc cli_config.cc cli_crossval.cc cli_genome.cc)
+target_link_libraries(animat PRIVATE animat_physics_native animat_physics_box2d CLI11::CLI11 fmt::fmt)
 set_target_properties(animat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Body topology: Gabriel graph, outline and chambers. Compiled without floating-point

@@ -23,6 +23,7 @@ struct GenomeOptions {
   bool random = false;
   bool demo = false;
   std::uint64_t seed = 1;
+  std::uint64_t index = 0;
   std::string out;
   int steps = 200;
   int max_trials = 100000;
@@ -82,7 +83,7 @@ void run_demo(const GenomeOptions& o) {
 void run_genome(const GenomeOptions& o) {
   if (o.demo) return run_demo(o);
   if (o.random) {
-    const Genome g = random_from_seed(o.seed, 0);
+    const Genome g = random_from_seed(o.seed, o.index);
     if (o.out.empty()) {
       std::cout << genome_to_yaml(g);
     } else {
@@ -107,6 +108,10 @@ void add_genome_command(CLI::App& app) {
   auto* demo =
       cmd->add_flag("--demo", o->demo, "Find a viable random genome and run its GRN on 3 cells");
   cmd->add_option("--seed", o->seed, "Seed of the random genome")->capture_default_str();
+  cmd->add_option("--index", o->index,
+                  "Which genome of the seed's sequence --random writes (the index that "
+                  "`animat crossval --genomes` reports)")
+      ->capture_default_str();
   cmd->add_option("--out,-o", o->out, "File to write the random genome to (replaced atomically)");
   cmd->add_option("--steps", o->steps, "GRN steps run by --demo")
       ->capture_default_str()

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include "engine/cli_backends.h"
+#include "engine/cli_config.h"
+#include "engine/cli_crossval.h"
 #include "engine/cli_genome.h"
 #include "genome/input_error.h"
 
@@ -13,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   animat::add_genome_command(app);
   animat::add_backends_command(app);
+  animat::add_config_commands(app);
+  animat::add_crossval_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

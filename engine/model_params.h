@@ -29,6 +29,19 @@ struct DragSolveParams {
   int max_iterations = 30;  // cap on conjugate-gradient iterations per sub-step
 };
 
+// Settings of the Box2D backend (physics_box2d/), kept here so one config struct holds them all.
+struct Box2dParams {
+  // Box2D metres per model unit. Box2D's tolerances are tuned for bodies of 0.1-10 m
+  // (b2_linearSlop = 0.005 m, b2_maxTranslation = 2 m per Step): at 0.1 a 100 u animat spans
+  // 10 m and a cell may move up to 20 u per sub-step.
+  double meters_per_unit = 0.1;
+  int velocity_iterations = 8;  // Box2D solver iterations: more = stiffer joints, more cost
+  int position_iterations = 3;
+  // Box2D Step calls per simulation step. Drag is an explicit force there (stable while
+  // h d_N |v| / m stays small), so it needs more than the native solver's implicit drag.
+  int substeps = 16;
+};
+
 struct PhysicsParams {
   double cell_mass = 1.0;    // mass of a cell (mass units)
   double cell_radius = 8.0;  // u; a spring's developmental rest length is 2 r
@@ -41,8 +54,9 @@ struct PhysicsParams {
   double pressure_k = 0.5;     // k_p, chamber pressure per unit relative area deficit (force / u)
   double actuation_max = 0.2;  // A_max: L_rest = (1 + A_max (e1 + e2 - c1 - c2)) L0 [paper]
   Integrator integrator = Integrator::kSemiImplicitEuler;
-  int substeps = 4;            // integration sub-steps per simulation step (h = 1 / substeps steps)
+  int substeps = 4;            // native sub-steps per simulation step (h = 1 / substeps steps)
   DragSolveParams drag_solve;  // semi-implicit Euler only
+  Box2dParams box2d;           // Box2D backend only (its own sub-steps, scale and iterations)
 };
 
 // Bounds beyond which a simulation is stopped as unstable (evaluation marks the individual
@@ -72,6 +86,17 @@ struct FoodParams {
   double range = 400.0;  // u: c_food = max(0, 1 - dist / range) [paper]
 };
 
+// The evaluation tests of MODEL.md section 6 and the viability checks of section 7.
+struct TestsParams {
+  int locomotion_steps = 10000;  // test 1: steps of free swimming, no food [paper]
+  int heading_window = 50;       // steps: the main axis is the motion over the last ones [paper]
+  int settle_steps = 100;        // viability (ii): no division in the last steps of development
+                                 // [paper]
+  // Viability (iii): some cell's expansion or contraction output must vary by more than this
+  // (max - min over test 1) [default]; a body that never actuates cannot swim.
+  double min_output_variation = 1e-3;
+};
+
 struct ModelParams {
   GrnParams grn;
   PhysicsParams physics;
@@ -79,6 +104,7 @@ struct ModelParams {
   DiffusionParams diffusion;
   FoodParams food;
   GuardParams guard;
+  TestsParams tests;
 };
 
 }  // namespace animat

@@ -21,7 +21,8 @@ class PhysicsBackend {
   virtual void set_scene(const BodyScene& scene, const BodyState& state) = 0;
   // Rest length (u) of every spring of the current scene, for the next steps. No allocation.
   virtual void set_rest_lengths(std::span<const double> rest) = 0;
-  // One simulation step of duration 1: physics.substeps calls of substep(1 / substeps).
+  // One simulation step of duration 1: the backend's sub-steps (physics.substeps native,
+  // physics.box2d.substeps Box2D), each a call of substep(1 / substeps).
   // No allocation, no logging.
   virtual void step() = 0;
   // One integration sub-step of length h (steps), for benchmarks and matched comparisons.

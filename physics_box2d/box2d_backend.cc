@@ -14,8 +14,8 @@ namespace {
 // spring's stiffness (force per length) and damping (force per velocity) carry over unchanged.
 class Box2dBackend final : public PhysicsBackend {
  public:
-  Box2dBackend(const PhysicsParams& p, const Box2dParams& b)
-      : params_(p), box2d_(b), scale_(b.meters_per_unit) {}
+  explicit Box2dBackend(const PhysicsParams& p)
+      : params_(p), box2d_(p.box2d), scale_(p.box2d.meters_per_unit) {}
 
   std::string_view name() const override { return "box2d"; }
 
@@ -45,7 +45,7 @@ class Box2dBackend final : public PhysicsBackend {
   }
 
   void step() override {
-    for (int k = 0; k < params_.substeps; ++k) substep(1.0 / params_.substeps);
+    for (int k = 0; k < box2d_.substeps; ++k) substep(1.0 / box2d_.substeps);
   }
 
   // Forces from the shared laws at the current state, then one Box2D Step of h.
@@ -178,9 +178,8 @@ class Box2dBackend final : public PhysicsBackend {
 
 }  // namespace
 
-std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics,
-                                                   const Box2dParams& box2d) {
-  return std::make_unique<Box2dBackend>(physics, box2d);
+std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics) {
+  return std::make_unique<Box2dBackend>(physics);
 }
 
 }  // namespace animat

@@ -10,16 +10,7 @@
 
 namespace animat {
 
-struct Box2dParams {
-  // Box2D metres per model unit. Box2D's tolerances are tuned for bodies of 0.1-10 m
-  // (b2_linearSlop = 0.005 m, b2_maxTranslation = 2 m per Step): at 0.1 a 100 u animat spans
-  // 10 m and a cell may move up to 20 u per sub-step.
-  double meters_per_unit = 0.1;
-  int velocity_iterations = 8;  // Box2D solver iterations: more = stiffer joints, more cost
-  int position_iterations = 3;
-};
-
-std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics,
-                                                   const Box2dParams& box2d = {});
+// Reads its settings from physics.box2d (sub-steps, scale, solver iterations).
+std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics);
 
 }  // namespace animat

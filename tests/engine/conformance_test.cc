@@ -49,7 +49,7 @@ const BackendCase kBackends[] = {
 class Conformance : public ::testing::TestWithParam<BackendCase> {
  protected:
   ModelParams params(ModelParams p = {}) const {
-    p.physics.substeps = GetParam().substeps;
+    p.physics.substeps = p.physics.box2d.substeps = GetParam().substeps;
     return p;
   }
   BodySimulation sim(const ModelParams& p, const WaveformParams& w, const BodyState& body) const {

@@ -1,0 +1,29 @@
+#include "engine/cli_config.h"
+
+#include <fmt/format.h>
+
+#include "engine/experiment.h"
+#include "genome/input_error.h"
+
+namespace animat {
+
+void add_config_commands(CLI::App& app) {
+  CLI::App* config = app.add_subcommand("config", "Print experiment configuration");
+  auto defaults = std::make_shared<bool>(false);
+  config->add_flag("--defaults", *defaults,
+                   "the complete default experiment, every key with its unit and meaning");
+  config->callback([defaults] {
+    if (!*defaults) throw InputError("config: nothing to do (use --defaults)");
+    fmt::print("{}", experiment_to_yaml(Experiment{}));
+  });
+
+  auto file = std::make_shared<std::string>();
+  CLI::App* validate = app.add_subcommand("validate", "Check an experiment file (exit 0 or 2)");
+  validate->add_option("file", *file, "experiment file")->required()->check(CLI::ExistingFile);
+  validate->callback([file] {
+    const Experiment e = read_experiment_file(*file);
+    fmt::print("{}: valid experiment '{}'\n", *file, e.name);
+  });
+}
+
+}  // namespace animat

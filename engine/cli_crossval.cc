@@ -1,0 +1,58 @@
+#include "engine/cli_crossval.h"
+
+#include <fmt/format.h>
+
+#include "engine/cli_backends.h"
+#include "engine/crossval.h"
+#include "genome/atomic_file.h"
+
+namespace animat {
+namespace {
+
+struct CrossvalOptions {
+  std::vector<std::string> files;
+  std::string csv;
+  int genomes = 0;
+};
+
+void run(const CrossvalOptions& o) {
+  // Every file is read before anything runs, so a bad one stops the command at once.
+  std::vector<Experiment> experiments;
+  for (const std::string& f : o.files) experiments.push_back(read_experiment_file(f));
+  for (const Experiment& e : experiments)
+    for (const std::string& b : e.crossval.backends) make_backend(b, e.model.physics);
+  if (o.genomes > 0) {
+    std::string csv;
+    for (const Experiment& e : experiments) {
+      const GenomeCrossval g = run_genome_crossval(e, o.genomes, make_backend);
+      fmt::print("{}: {}", e.name, genome_crossval_report(g, e.crossval.genomes_min_cells));
+      csv += genome_crossval_csv(g);
+    }
+    if (!o.csv.empty()) write_file_atomic(o.csv, csv);
+    return;
+  }
+  std::string csv = crossval_csv_header();
+  for (const Experiment& e : experiments) {
+    const std::vector<CrossvalRow> rows = run_crossval(e, make_backend);
+    fmt::print("{}\n", crossval_table(rows));
+    for (const CrossvalRow& r : rows) csv += crossval_csv_row(r);
+  }
+  if (!o.csv.empty()) write_file_atomic(o.csv, csv);
+}
+
+}  // namespace
+
+void add_crossval_command(CLI::App& app) {
+  auto o = std::make_shared<CrossvalOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "crossval", "Compare physics backends on experiment scenes (experiments/crossval_*.yaml)");
+  cmd->add_option("files", o->files, "experiment files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--csv", o->csv,
+                  "write one row per scene x horizon x backend pair (with --genomes: per genome)");
+  cmd->add_option("--genomes", o->genomes,
+                  "instead: test-1 displacement of N viable random genomes on each backend")
+      ->check(CLI::Range(1, 100000));
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace animat

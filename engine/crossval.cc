@@ -1,0 +1,253 @@
+#include "engine/crossval.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "engine/evaluation_locomotion.h"
+#include "engine/statistics.h"
+#include "genome/genome_random.h"
+#include "genome/grn_viability.h"
+#include "genome/rng.h"
+
+namespace animat {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Trajectory {
+  std::vector<BodyState> at;  // state at each horizon (the last one reached if it stopped)
+  double com_x0 = 0.0, com_y0 = 0.0;
+  double cost_us = 0.0;  // per step
+  std::string note;
+};
+
+Trajectory run_backend(const Experiment& e, const std::string& name, const BackendFactory& make) {
+  std::vector<int> horizons = e.crossval.horizons;
+  std::sort(horizons.begin(), horizons.end());
+  BodySimulation sim = start_scene(e, make(name, e.model.physics));
+  Trajectory t;
+  t.com_x0 = sim.state().x.mean();
+  t.com_y0 = sim.state().y.mean();
+  const auto begin = Clock::now();
+  int done = 0;
+  for (int h : horizons) {
+    while (done < h && t.note.empty()) {
+      if (!advance_scene(sim, e.model)) t.note = name + ": " + sim.instability()->describe();
+      ++done;
+    }
+    t.at.push_back(sim.state());
+  }
+  t.cost_us =
+      std::chrono::duration<double, std::micro>(Clock::now() - begin).count() / std::max(done, 1);
+  return t;
+}
+
+double diameter(const BodyState& s, double floor) {
+  double d2 = 0.0;
+  for (int i = 0; i < s.num_cells(); ++i)
+    for (int j = i + 1; j < s.num_cells(); ++j)
+      d2 = std::max(d2,
+                    (s.x[i] - s.x[j]) * (s.x[i] - s.x[j]) + (s.y[i] - s.y[j]) * (s.y[i] - s.y[j]));
+  return std::max(std::sqrt(d2), floor);
+}
+
+double rms_difference(const BodyState& a, const BodyState& b) {
+  if (a.num_cells() != b.num_cells()) return kNaN;
+  return std::sqrt(((a.x - b.x).square() + (a.y - b.y).square()).mean());
+}
+
+double displacement(const Trajectory& t, std::size_t k) {
+  return std::hypot(t.at[k].x.mean() - t.com_x0, t.at[k].y.mean() - t.com_y0);
+}
+
+std::string number(double v) {
+  return std::isnan(v) ? "nan" : fmt::format("{:.6g}", v);
+}
+
+}  // namespace
+
+std::vector<CrossvalRow> run_crossval(const Experiment& e, const BackendFactory& make) {
+  std::vector<int> horizons = e.crossval.horizons;
+  std::sort(horizons.begin(), horizons.end());
+  std::vector<Trajectory> runs;
+  for (const std::string& b : e.crossval.backends) runs.push_back(run_backend(e, b, make));
+  std::vector<CrossvalRow> rows;
+  const Trajectory& a = runs[0];
+  for (std::size_t other = 1; other < runs.size(); ++other) {
+    const Trajectory& b = runs[other];
+    for (std::size_t k = 0; k < horizons.size(); ++k) {
+      CrossvalRow r;
+      r.scene = e.name;
+      r.horizon = horizons[k];
+      r.backend_a = e.crossval.backends[0];
+      r.backend_b = e.crossval.backends[other];
+      r.cells_a = a.at[k].num_cells();
+      r.cells_b = b.at[k].num_cells();
+      r.body_length = diameter(a.at[k], 2.0 * e.model.physics.cell_radius);
+      r.rms_over_length = rms_difference(a.at[k], b.at[k]) / r.body_length;
+      r.com_a = displacement(a, k);
+      r.com_b = displacement(b, k);
+      r.com_rel_diff = r.com_a > 0 ? (r.com_b - r.com_a) / r.com_a : kNaN;
+      r.cost_a_us = a.cost_us;
+      r.cost_b_us = b.cost_us;
+      r.note = a.note.empty() ? b.note : a.note;
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+std::string crossval_csv_header() {
+  return "scene,horizon,backend_a,backend_b,cells_a,cells_b,body_length,rms_over_length,"
+         "com_displacement_a,com_displacement_b,com_relative_difference,cost_a_us_per_step,"
+         "cost_b_us_per_step,note\n";
+}
+
+std::string crossval_csv_row(const CrossvalRow& r) {
+  std::string note = r.note;
+  std::replace(note.begin(), note.end(), ',', ';');
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.scene, r.horizon, r.backend_a,
+                     r.backend_b, r.cells_a, r.cells_b, number(r.body_length),
+                     number(r.rms_over_length), number(r.com_a), number(r.com_b),
+                     number(r.com_rel_diff), number(r.cost_a_us), number(r.cost_b_us), note);
+}
+
+std::string crossval_table(const std::vector<CrossvalRow>& rows) {
+  if (rows.empty()) return "";
+  std::string out =
+      fmt::format("scene {}: {} vs {}\n", rows[0].scene, rows[0].backend_a, rows[0].backend_b);
+  out += fmt::format("{:>8} {:>7} {:>9} {:>10} {:>12} {:>12} {:>9} {:>11} {:>11}\n", "horizon",
+                     "cells", "length_u", "rms/length", "com_a_u", "com_b_u", "rel_diff",
+                     "cost_a_us", "cost_b_us");
+  for (const CrossvalRow& r : rows) {
+    const std::string cells = r.cells_a == r.cells_b ? std::to_string(r.cells_a)
+                                                     : fmt::format("{}/{}", r.cells_a, r.cells_b);
+    out += fmt::format(
+        "{:>8} {:>7} {:>9.1f} {:>10.3g} {:>12.4g} {:>12.4g} {:>8.2f}% {:>11.3g} "
+        "{:>11.3g}\n",
+        r.horizon, cells, r.body_length, r.rms_over_length, r.com_a, r.com_b,
+        100.0 * r.com_rel_diff, r.cost_a_us, r.cost_b_us);
+  }
+  if (!rows.back().note.empty()) out += "stopped: " + rows.back().note + "\n";
+  return out;
+}
+
+namespace {
+
+struct GenomeRun {
+  int cells = 0;
+  bool viable = false;
+  bool unstable = false;
+  double displacement = 0.0;
+};
+
+GenomeRun evaluate_genome(const Network& net, const ModelParams& p,
+                          std::unique_ptr<PhysicsBackend> backend) {
+  BodySimulation sim(p, std::move(backend), make_grn_controller(net, p));
+  sim.start_zygote();
+  GenomeRun g;
+  if (!sim.develop()) {
+    g.unstable = true;
+    return g;
+  }
+  g.cells = sim.num_cells();
+  if (!development_settled(sim, p)) return g;
+  const LocomotionResult r = run_locomotion_test(sim, p);
+  g.unstable = r.instability.has_value();
+  g.viable = r.viable();
+  g.displacement = g.unstable ? 0.0 : r.displacement;
+  return g;
+}
+
+Network genome_network(const Experiment& e, int index) {
+  Rng rng(derive_seed(static_cast<std::uint64_t>(e.crossval.genomes_seed),
+                      {static_cast<std::uint64_t>(index)}));
+  return decode(random_genome(RandomGenomeParams{}, rng), e.model.grn);
+}
+
+}  // namespace
+
+GenomeCrossval run_genome_crossval(const Experiment& e, int count, const BackendFactory& make) {
+  GenomeCrossval out;
+  out.backends = e.crossval.backends;
+  const std::size_t nb = out.backends.size();
+  out.displacement.assign(nb, {});
+  out.unstable.assign(nb, 0);
+  out.seconds.assign(nb, 0.0);
+  // Candidates in fixed chunks, kept in index order: the same genomes for any thread count.
+  constexpr int kChunk = 32;
+  std::vector<double> reference;
+  auto begin = Clock::now();
+  while (static_cast<int>(out.index.size()) < count) {
+    std::vector<GenomeRun> runs(kChunk);
+    std::vector<char> paths(kChunk, 0);
+    const int first = out.tried;
+#pragma omp parallel for schedule(dynamic)
+    for (int k = 0; k < kChunk; ++k) {
+      const Network net = genome_network(e, first + k);
+      if (!has_input_output_paths(net)) continue;
+      paths[k] = 1;
+      runs[k] = evaluate_genome(net, e.model, make(out.backends[0], e.model.physics));
+    }
+    for (int k = 0; k < kChunk && static_cast<int>(out.index.size()) < count; ++k) {
+      ++out.tried;
+      if (!paths[k] || !runs[k].viable || runs[k].cells < e.crossval.genomes_min_cells) continue;
+      out.cells.push_back(runs[k].cells);
+      out.index.push_back(first + k);
+      reference.push_back(runs[k].displacement);
+    }
+  }
+  out.seconds[0] = std::chrono::duration<double>(Clock::now() - begin).count();
+  out.displacement[0] = reference;
+  for (std::size_t b = 1; b < nb; ++b) {
+    std::vector<GenomeRun> runs(out.index.size());
+    begin = Clock::now();
+#pragma omp parallel for schedule(dynamic)
+    for (std::size_t k = 0; k < out.index.size(); ++k)
+      runs[k] = evaluate_genome(genome_network(e, out.index[k]), e.model,
+                                make(out.backends[b], e.model.physics));
+    out.seconds[b] = std::chrono::duration<double>(Clock::now() - begin).count();
+    for (const GenomeRun& r : runs) {
+      out.displacement[b].push_back(r.displacement);
+      out.unstable[b] += r.unstable;
+    }
+  }
+  return out;
+}
+
+std::string genome_crossval_report(const GenomeCrossval& g, int min_cells) {
+  const std::size_t n = g.displacement[0].size();
+  const std::vector<double> cells(g.cells.begin(), g.cells.end());
+  std::string out = fmt::format(
+      "{} viable random genomes of >= {} cells (of {} drawn; median {} cells); test-1 "
+      "displacement (u)\n",
+      n, min_cells, g.tried, median(cells));
+  out += fmt::format("{:>8} {:>10} {:>10} {:>9} {:>10} {:>9}\n", "backend", "mean_u", "median_u",
+                     "unstable", "spearman", "seconds");
+  for (std::size_t b = 0; b < g.backends.size(); ++b) {
+    const auto& d = g.displacement[b];
+    const double rho = b == 0 ? 1.0 : spearman(g.displacement[0], d);
+    out += fmt::format("{:>8} {:>10.2f} {:>10.2f} {:>9} {:>10.3f} {:>9.1f}\n", g.backends[b],
+                       mean(d), median(d), g.unstable[b], rho, g.seconds[b]);
+  }
+  return out;
+}
+
+std::string genome_crossval_csv(const GenomeCrossval& g) {
+  std::string out = "genome_index,cells";
+  for (const std::string& b : g.backends) out += fmt::format(",displacement_{}", b);
+  out += "\n";
+  for (std::size_t k = 0; k < g.index.size(); ++k) {
+    out += fmt::format("{},{}", g.index[k], g.cells[k]);
+    for (const auto& d : g.displacement) out += fmt::format(",{}", number(d[k]));
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace animat

@@ -1,0 +1,225 @@
+#include "engine/experiment.h"
+
+#include <fmt/format.h>
+
+#include "genome/atomic_file.h"
+#include "genome/yaml_reader.h"
+
+namespace animat {
+namespace {
+
+constexpr double kInf = 1e300;
+
+template <typename E>
+EnumBinding enum_binding(E& field, std::vector<std::string> names) {
+  return {std::move(names), [&field] { return static_cast<int>(field); },
+          [&field](int v) { field = static_cast<E>(v); }};
+}
+
+void add_model(ConfigSchema& s, ModelParams& m) {
+  PhysicsParams& p = m.physics;
+  s.section("physics", "physics of the body (MODEL.md sections 3-5)");
+  s.add({"physics.cell_mass", "mass", "mass of a cell", &p.cell_mass, 1e-9, kInf});
+  s.add({"physics.cell_radius", "u", "cell radius; a developing spring's rest length is 2 r",
+         &p.cell_radius, 1e-9, kInf});
+  s.add({"physics.spring_k", "force / u",
+         "spring stiffness; stiffer holds shape but needs more sub-steps", &p.spring_k, 0, kInf});
+  s.add({"physics.spring_c", "force / (u/step)", "spring damping along the edge", &p.spring_c, 0,
+         kInf});
+  s.add({"physics.drag_tangential", "force / (u (u/step)^2)",
+         "d_T, fluid drag along outline edges [paper: d_N = 200 d_T]", &p.drag_tangential, 0,
+         kInf});
+  s.add({"physics.drag_normal", "force / (u (u/step)^2)",
+         "d_N, fluid drag across outline edges; larger = more thrust, slower motion",
+         &p.drag_normal, 0, kInf});
+  s.add({"physics.dev_drag", "force / (u/step)^2", "intracellular drag during development only",
+         &p.dev_drag, 0, kInf});
+  s.add({"physics.pressure_k", "force / u", "chamber pressure per unit relative area deficit",
+         &p.pressure_k, 0, kInf});
+  s.add({"physics.actuation_max", "", "A_max: L_rest = (1 + A_max (e1 + e2 - c1 - c2)) L0 [paper]",
+         &p.actuation_max, 0, 0.25});
+  s.add({"physics.integrator", "", "native time integrator",
+         enum_binding(p.integrator, {"semi_implicit_euler", "velocity_verlet", "rk4"})});
+  s.add({"physics.substeps", "", "native integration sub-steps per step (h = 1 / substeps)",
+         &p.substeps, 1, 4096});
+  s.add({"physics.drag_solve.mode", "",
+         "semi-implicit drag: cell_blocks (cheapest) or coupled (converges smoothly)",
+         enum_binding(p.drag_solve.mode, {"cell_blocks", "coupled"})});
+  s.add({"physics.drag_solve.tolerance", "",
+         "relative residual at which the coupled drag solve stops", &p.drag_solve.tolerance, 1e-16,
+         1});
+  s.add({"physics.drag_solve.max_iterations", "",
+         "cap on conjugate-gradient iterations per sub-step", &p.drag_solve.max_iterations, 1,
+         10000});
+  s.section("physics.box2d", "Box2D backend only");
+  s.add({"physics.box2d.meters_per_unit", "m / u",
+         "scale to Box2D metres, chosen for b2_linearSlop and b2_maxTranslation",
+         &p.box2d.meters_per_unit, 1e-6, 1e3});
+  s.add({"physics.box2d.velocity_iterations", "", "Box2D velocity iterations per Step",
+         &p.box2d.velocity_iterations, 1, 1000});
+  s.add({"physics.box2d.position_iterations", "", "Box2D position iterations per Step",
+         &p.box2d.position_iterations, 0, 1000});
+  s.add({"physics.box2d.substeps", "",
+         "Box2D Steps per step (drag is explicit there: needs more than native)", &p.box2d.substeps,
+         1, 4096});
+
+  GrnParams& g = m.grn;
+  s.section("grn", "gene regulatory network (MODEL.md section 2)");
+  s.add({"grn.affinity_max", "", "largest |weight|, when two coordinate points coincide",
+         &g.affinity_max, 0, kInf});
+  s.add({"grn.affinity_distance", "coordinate units",
+         "distance beyond which affinity is 0; larger = denser networks", &g.affinity_distance,
+         1e-9, kInf});
+  s.add({"grn.dt", "steps", "GRN integration step; larger reacts faster, less smoothly", &g.dt,
+         1e-9, 1});
+  s.add({"grn.decay", "1 / time", "spontaneous degradation rate lambda", &g.decay, 0, kInf});
+  s.add({"grn.tf_max", "", "max concentration of a transcription factor [paper]", &g.tf_max, 1e-9,
+         kInf});
+  s.add({"grn.diffusive_max", "", "max concentration of a diffusive product [paper]",
+         &g.diffusive_max, 1e-9, kInf});
+  s.add({"grn.output_max", "", "max concentration of an output", &g.output_max, 1e-9, kInf});
+
+  DevelopmentParams& d = m.development;
+  s.section("development", "growth from one cell (MODEL.md section 4)");
+  s.add(
+      {"development.steps", "steps", "development steps before maturation", &d.steps, 0, 1000000});
+  s.add({"development.max_cells", "cells", "hard cell limit [paper: 32]", &d.max_cells, 1, 32});
+  s.add({"development.division_threshold", "",
+         "a cell divides when its division output crosses this upward", &d.division_threshold, 0,
+         1});
+  s.add({"development.reset_division_output", "",
+         "reset mother's and daughter's division output to 0 after a division",
+         &d.reset_division_output});
+  s.add({"development.daughter_distance", "u",
+         "where the daughter is placed along the orientation (< 2 r)", &d.daughter_distance, 1e-9,
+         kInf});
+  s.add({"development.morphogens.source_radius", "u", "distance of the sources from the zygote",
+         &d.morphogens.source_radius, 0, kInf});
+  s.add({"development.morphogens.angles_deg", "degrees", "directions of the three sources",
+         std::span<double>(d.morphogens.angles_deg), -360, 360});
+  s.add({"development.morphogens.range", "u", "distance at which a morphogen reaches 0",
+         &d.morphogens.range, 1e-9, kInf});
+
+  s.add({"diffusion.rate", "1 / step",
+         "D: flux D (c_j - c_i) per spring; stable while D * max degree < 0.5", &m.diffusion.rate,
+         0, 0.5});
+  s.add({"food.range", "u", "c_food = max(0, 1 - distance / range) [paper]", &m.food.range, 1e-9,
+         kInf});
+  s.section("tests", "evaluation tests (MODEL.md section 6) and viability (section 7)");
+  s.add({"tests.locomotion_steps", "steps", "test 1: free swimming without food [paper]",
+         &m.tests.locomotion_steps, 1, 10000000});
+  s.add({"tests.heading_window", "steps",
+         "the main axis is the direction of motion over these last steps [paper]",
+         &m.tests.heading_window, 1, 10000000});
+  s.add({"tests.settle_steps", "steps",
+         "viability (ii): no division in these last steps of development [paper]",
+         &m.tests.settle_steps, 0, 10000000});
+  s.add({"tests.min_output_variation", "",
+         "viability (iii): some cell's expansion or contraction varies more than this",
+         &m.tests.min_output_variation, 0, 1});
+  s.section("guard", "bounds that stop an unstable simulation (non-viable individual)");
+  s.add({"guard.max_speed", "u/step", "any cell faster than this", &m.guard.max_speed, 1e-9, kInf});
+  s.add({"guard.max_extent", "u", "any cell farther than this from the centre of mass",
+         &m.guard.max_extent, 1e-9, kInf});
+}
+
+void add_scene(ConfigSchema& s, SceneParams& sc) {
+  s.section("scene", "how the body starts and what drives it");
+  s.add({"scene.start", "", "zygote: develop from one cell; body: an adult body at once",
+         enum_binding(sc.start, {"zygote", "body"})});
+  s.add({"scene.body", "", "animat-body file (relative to this file); empty: use rows", &sc.body});
+  s.add({"scene.rows", "cells", "cells per row along +x, each row centred on the x axis", &sc.rows,
+         1, 32});
+  s.add({"scene.row_spacing", "u", "distance between neighbouring cells of the rows body",
+         &sc.row_spacing, 1e-9, kInf});
+  s.add({"scene.controller", "", "grn: the genome drives the cells; waveform: prescribed",
+         enum_binding(sc.controller, {"grn", "waveform"})});
+  s.add({"scene.genome", "", "animat-genome file (relative to this file)", &sc.genome});
+  WaveformParams& w = sc.waveform;
+  s.add({"scene.waveform.period", "steps", "period of the pulsation", &w.period, 1e-9, kInf});
+  s.add({"scene.waveform.rise_fraction", "",
+         "fraction of the period spent expanding; < 0.5 = fast expansion, slow contraction",
+         &w.rise_fraction, 1e-6, 1 - 1e-6});
+  s.add({"scene.waveform.amplitude", "", "e - c swings between -amplitude and +amplitude",
+         &w.amplitude, 0, 1});
+  s.add({"scene.waveform.shape", "", "ramp: piecewise linear; sine: same timing, smooth",
+         enum_binding(w.shape, {"ramp", "sine"})});
+  s.add({"scene.waveform.phase", "periods", "phase per cell (cycled); empty: all in phase",
+         &w.phase, -kInf, kInf});
+}
+
+}  // namespace
+
+std::filesystem::path Experiment::resolve(const std::string& file) const {
+  const std::filesystem::path p(file);
+  return p.is_absolute() ? p : base_dir / p;
+}
+
+ConfigSchema experiment_schema(Experiment& e) {
+  ConfigSchema s;
+  s.add({"name", "", "name of the experiment, used in reports", &e.name});
+  s.add({"backend", "", "physics backend (animat backends lists them)", &e.backend});
+  add_scene(s, e.scene);
+  add_model(s, e.model);
+  s.section("crossval", "animat crossval: the backends compared on this scene");
+  s.add({"crossval.horizons", "steps", "steps after the start at which the backends are compared",
+         &e.crossval.horizons, 1, 1e7});
+  s.add({"crossval.backends", "", "backends compared; the first is the reference",
+         &e.crossval.backends});
+  s.add({"crossval.genomes_seed", "", "seed of the random genomes of --genomes N",
+         &e.crossval.genomes_seed, 0, 2e9});
+  s.add({"crossval.genomes_min_cells", "cells",
+         "--genomes N skips bodies with fewer cells (below 3 nothing swims)",
+         &e.crossval.genomes_min_cells, 1, 32});
+  return s;
+}
+
+}  // namespace animat
+
+namespace animat {
+
+Experiment parse_experiment(std::string_view text, std::string_view source,
+                            const std::filesystem::path& base_dir) {
+  check_yaml_limits(text, source, kMaxExperimentBytes, kMaxExperimentDepth);
+  const YamlReader rd(source);
+  const YAML::Node root = rd.load(text);
+  if (!root.IsMap()) rd.fail(root.Mark(), "file", "expected a mapping of sections");
+  rd.check_header(root, "animat-experiment", kExperimentFormatVersion);
+  Experiment e;
+  e.base_dir = base_dir;
+  e.source = source;
+  experiment_schema(e).read(root, rd, {"format", "version"});
+  // Points at the key's value if given, else at the deepest section present.
+  const auto fail_at = [&](const std::string& key, const std::string& what) {
+    YAML::Node n;
+    n.reset(root);  // yaml-cpp's operator= would overwrite the node's content
+    for (std::size_t b = 0, e; b < key.size(); b = e + 1) {
+      e = std::min(key.find('.', b), key.size());
+      const YAML::Node& parent = n;
+      const YAML::Node child = parent.IsMap() ? parent[key.substr(b, e - b)] : YAML::Node();
+      if (!child) break;
+      n.reset(child);
+    }
+    rd.fail(n.Mark(), key, what);
+  };
+  if (e.scene.start == SceneStart::kZygote && e.scene.controller == ControllerKind::kWaveform)
+    fail_at("scene.controller", "a zygote needs the GRN controller (waveforms never divide)");
+  if (e.scene.start == SceneStart::kBody && e.scene.body.empty() && e.scene.rows.empty())
+    fail_at("scene.rows", "empty (an adult body needs scene.body or scene.rows)");
+  if (e.crossval.backends.size() < 2) fail_at("crossval.backends", "needs at least two backends");
+  return e;
+}
+
+Experiment read_experiment_file(const std::filesystem::path& path) {
+  return parse_experiment(read_file(path), path.string(), path.parent_path());
+}
+
+std::string experiment_to_yaml(const Experiment& e) {
+  Experiment copy = e;
+  return fmt::format(
+      "# animat experiment: every key, its [unit], meaning and (type)\n"
+      "format: animat-experiment\nversion: {}\n{}",
+      kExperimentFormatVersion, experiment_schema(copy).to_yaml());
+}
+
+}  // namespace animat

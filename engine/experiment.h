@@ -1,0 +1,75 @@
+// An experiment as read from YAML (`format: animat-experiment`): the model's constants, the
+// scene (how the body starts and what drives it), the backend and each command's settings.
+// Every key is listed with its unit and meaning by `animat config --defaults`.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/config_schema.h"
+#include "engine/controller_waveform.h"
+#include "engine/model_params.h"
+
+namespace animat {
+
+inline constexpr int kExperimentFormatVersion = 1;
+inline constexpr std::size_t kMaxExperimentBytes = 1 << 20;
+inline constexpr int kMaxExperimentDepth = 32;
+
+enum class SceneStart : std::uint8_t {
+  kZygote,  // one cell, developing under the controller, then matured
+  kBody,    // an adult body given by cell positions (scene.body or scene.rows), matured at once
+};
+
+enum class ControllerKind : std::uint8_t {
+  kGrn,       // the genome's GRN (scene.genome)
+  kWaveform,  // the prescribed waveform of scene.waveform
+};
+
+struct SceneParams {
+  SceneStart start = SceneStart::kZygote;
+  std::string body;                         // animat-body file, relative to the experiment file
+  std::vector<int> rows{3, 3, 3, 2, 2, 1};  // cells per row along +x when body is empty
+  double row_spacing = 16.0;                // u, between neighbouring cells of the rows body
+  ControllerKind controller = ControllerKind::kGrn;
+  std::string genome;  // animat-genome file, relative to the experiment file
+  WaveformParams waveform;
+};
+
+struct CrossvalParams {
+  // Steps after the start of the scene at which the backends are compared.
+  std::vector<int> horizons{1, 10, 100, 1000};
+  std::vector<std::string> backends{"native", "box2d"};  // the first is the reference
+  int genomes_seed = 1;  // seed of the random genomes of `animat crossval --genomes N`
+  // Genomes whose body has fewer cells are skipped there: below 3 cells there is no chamber
+  // and no swimming, every backend gives 0 and the ranks would only tie.
+  int genomes_min_cells = 3;
+};
+
+struct Experiment {
+  std::string name = "experiment";
+  std::string backend = "native";  // physics backend of the main job (`animat backends`)
+  ModelParams model;
+  SceneParams scene;
+  CrossvalParams crossval;
+  std::filesystem::path base_dir;     // where relative file names resolve (the file's folder)
+  std::string source = "<defaults>";  // the file it was read from, for error messages
+
+  std::filesystem::path resolve(const std::string& file) const;
+};
+
+// The table binding every key of `e` (read and printed through it).
+ConfigSchema experiment_schema(Experiment& e);
+
+// Throws InputError "SOURCE:LINE:COL: key.path: problem" on any invalid content.
+Experiment parse_experiment(std::string_view text, std::string_view source,
+                            const std::filesystem::path& base_dir);
+Experiment read_experiment_file(const std::filesystem::path& path);
+
+// The complete experiment as YAML, every key commented with its unit and meaning.
+std::string experiment_to_yaml(const Experiment& e);
+
+}  // namespace animat

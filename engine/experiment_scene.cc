@@ -1,0 +1,50 @@
+#include "engine/experiment_scene.h"
+
+#include <fmt/format.h>
+
+#include "engine/body_file.h"
+#include "engine/body_shapes.h"
+#include "engine/controller_grn.h"
+#include "engine/controller_waveform_cells.h"
+#include "genome/genome_file.h"
+#include "genome/input_error.h"
+
+namespace animat {
+
+std::unique_ptr<CellController> make_grn_controller(const Network& net, const ModelParams& p) {
+  const int max_cells = p.development.max_cells;
+  // A planar graph on n points has at most 3n - 6 edges.
+  return std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells);
+}
+
+std::unique_ptr<CellController> make_scene_controller(const Experiment& e) {
+  if (e.scene.controller == ControllerKind::kWaveform)
+    return std::make_unique<WaveformController>(e.scene.waveform, e.model.development.max_cells);
+  if (e.scene.genome.empty())
+    throw InputError(fmt::format(
+        "{}: scene.genome: missing (the GRN controller needs a genome file)", e.source));
+  const Genome g = read_genome_file(e.resolve(e.scene.genome));
+  return make_grn_controller(decode(g, e.model.grn), e.model);
+}
+
+BodyState scene_body(const Experiment& e) {
+  if (!e.scene.body.empty()) return read_body_file(e.resolve(e.scene.body));
+  return rows_body(e.scene.rows, e.scene.row_spacing);
+}
+
+BodySimulation start_scene(const Experiment& e, std::unique_ptr<PhysicsBackend> backend) {
+  BodySimulation sim(e.model, std::move(backend), make_scene_controller(e));
+  if (e.scene.start == SceneStart::kZygote) {
+    sim.start_zygote();
+  } else {
+    sim.start_adult(scene_body(e));
+  }
+  return sim;
+}
+
+bool advance_scene(BodySimulation& sim, const ModelParams& p) {
+  if (sim.developing() && sim.steps_done() >= p.development.steps) sim.mature();
+  return sim.step();
+}
+
+}  // namespace animat

@@ -1,0 +1,36 @@
+// Builds the simulation an experiment describes: its controller (GRN of the genome file, or the
+// prescribed waveform) and its starting body (a zygote, a body file or rows of cells), on any
+// physics backend.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string_view>
+
+#include "engine/body_simulation.h"
+#include "engine/experiment.h"
+#include "engine/physics_backend.h"
+#include "genome/grn_network.h"
+
+namespace animat {
+
+// Makes a backend by name; throws InputError for a name it does not know.
+using BackendFactory =
+    std::function<std::unique_ptr<PhysicsBackend>(std::string_view name, const PhysicsParams&)>;
+
+// The GRN controller of a decoded network (float GRN state, the evaluation's precision).
+std::unique_ptr<CellController> make_grn_controller(const Network& net, const ModelParams& p);
+
+// The scene's controller; reads the genome file if it uses the GRN.
+std::unique_ptr<CellController> make_scene_controller(const Experiment& e);
+
+// The starting body of a `start: body` scene.
+BodyState scene_body(const Experiment& e);
+
+// A simulation of the scene on `backend`, started (zygote or adult body) and ready to step.
+BodySimulation start_scene(const Experiment& e, std::unique_ptr<PhysicsBackend> backend);
+
+// One step of a scene: a developing body matures after development.steps steps.
+bool advance_scene(BodySimulation& sim, const ModelParams& p);
+
+}  // namespace animat
