@@ -26,10 +26,24 @@ struct Trajectory {
   std::string note;
 };
 
-Trajectory run_backend(const Experiment& e, const std::string& name, const BackendFactory& make) {
+// Moves every cell by `delta` u in a direction that turns by the golden angle from cell to
+// cell: no symmetry of the body survives it.
+void perturb(BodySimulation& sim, double delta) {
+  SimulationSnapshot snap = sim.snapshot();
+  for (int i = 0; i < snap.state.num_cells(); ++i) {
+    const double a = 2.399963229728653 * i;
+    snap.state.x[i] += delta * std::cos(a);
+    snap.state.y[i] += delta * std::sin(a);
+  }
+  sim.restore(snap);
+}
+
+Trajectory run_backend(const Experiment& e, const std::string& name, const BackendFactory& make,
+                       double delta = 0.0) {
   std::vector<int> horizons = e.crossval.horizons;
   std::sort(horizons.begin(), horizons.end());
   BodySimulation sim = start_scene(e, make(name, e.model.physics));
+  if (delta != 0.0) perturb(sim, delta);
   Trajectory t;
   t.com_x0 = sim.state().x.mean();
   t.com_y0 = sim.state().y.mean();
@@ -75,7 +89,12 @@ std::vector<CrossvalRow> run_crossval(const Experiment& e, const BackendFactory&
   std::vector<int> horizons = e.crossval.horizons;
   std::sort(horizons.begin(), horizons.end());
   std::vector<Trajectory> runs;
-  for (const std::string& b : e.crossval.backends) runs.push_back(run_backend(e, b, make));
+  std::vector<std::string> names = e.crossval.backends;
+  for (const std::string& b : names) runs.push_back(run_backend(e, b, make));
+  if (e.crossval.perturbation > 0) {
+    runs.push_back(run_backend(e, names[0], make, e.crossval.perturbation));
+    names.push_back(fmt::format("{}+{}u", names[0], e.crossval.perturbation));
+  }
   std::vector<CrossvalRow> rows;
   const Trajectory& a = runs[0];
   for (std::size_t other = 1; other < runs.size(); ++other) {
@@ -84,8 +103,8 @@ std::vector<CrossvalRow> run_crossval(const Experiment& e, const BackendFactory&
       CrossvalRow r;
       r.scene = e.name;
       r.horizon = horizons[k];
-      r.backend_a = e.crossval.backends[0];
-      r.backend_b = e.crossval.backends[other];
+      r.backend_a = names[0];
+      r.backend_b = names[other];
       r.cells_a = a.at[k].num_cells();
       r.cells_b = b.at[k].num_cells();
       r.body_length = diameter(a.at[k], 2.0 * e.model.physics.cell_radius);
@@ -118,22 +137,25 @@ std::string crossval_csv_row(const CrossvalRow& r) {
 }
 
 std::string crossval_table(const std::vector<CrossvalRow>& rows) {
-  if (rows.empty()) return "";
-  std::string out =
-      fmt::format("scene {}: {} vs {}\n", rows[0].scene, rows[0].backend_a, rows[0].backend_b);
-  out += fmt::format("{:>8} {:>7} {:>9} {:>10} {:>12} {:>12} {:>9} {:>11} {:>11}\n", "horizon",
-                     "cells", "length_u", "rms/length", "com_a_u", "com_b_u", "rel_diff",
-                     "cost_a_us", "cost_b_us");
-  for (const CrossvalRow& r : rows) {
+  std::string out;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const CrossvalRow& r = rows[k];
+    if (k == 0 || r.backend_b != rows[k - 1].backend_b) {
+      out +=
+          fmt::format("{}scene {}: {} vs {}\n", k ? "\n" : "", r.scene, r.backend_a, r.backend_b);
+      out += fmt::format("{:>8} {:>7} {:>9} {:>10} {:>12} {:>12} {:>9} {:>11} {:>11}\n", "horizon",
+                         "cells", "length_u", "rms/length", "com_a_u", "com_b_u", "rel_diff",
+                         "cost_a_us", "cost_b_us");
+    }
     const std::string cells = r.cells_a == r.cells_b ? std::to_string(r.cells_a)
                                                      : fmt::format("{}/{}", r.cells_a, r.cells_b);
     out += fmt::format(
-        "{:>8} {:>7} {:>9.1f} {:>10.3g} {:>12.4g} {:>12.4g} {:>8.2f}% {:>11.3g} "
-        "{:>11.3g}\n",
+        "{:>8} {:>7} {:>9.1f} {:>10.3g} {:>12.4g} {:>12.4g} {:>8.2f}% {:>11.3g} {:>11.3g}\n",
         r.horizon, cells, r.body_length, r.rms_over_length, r.com_a, r.com_b,
         100.0 * r.com_rel_diff, r.cost_a_us, r.cost_b_us);
+    if (!r.note.empty() && (k + 1 == rows.size() || rows[k + 1].backend_b != r.backend_b))
+      out += fmt::format("stopped: {}\n", r.note);
   }
-  if (!rows.back().note.empty()) out += "stopped: " + rows.back().note + "\n";
   return out;
 }
 

@@ -26,11 +26,14 @@ struct CrossvalRow {
   std::string note;  // why a backend stopped early (the guard's reason), else empty
 };
 
+// Rows for every backend against the first, then (crossval.perturbation > 0) the first against
+// itself started from cells moved by that much: the scene's own sensitivity, a floor below
+// which no two backends can agree.
 std::vector<CrossvalRow> run_crossval(const Experiment& e, const BackendFactory& make);
 
 std::string crossval_csv_header();
 std::string crossval_csv_row(const CrossvalRow& r);
-// The rows of one scene as an aligned text table.
+// The rows of one scene as aligned text tables, one per backend pair.
 std::string crossval_table(const std::vector<CrossvalRow>& rows);
 
 // Test-1 displacement of `count` random genomes that are viable on the reference backend

@@ -166,6 +166,9 @@ ConfigSchema experiment_schema(Experiment& e) {
          &e.crossval.horizons, 1, 1e7});
   s.add({"crossval.backends", "", "backends compared; the first is the reference",
          &e.crossval.backends});
+  s.add({"crossval.perturbation", "u",
+         "also run the reference from cells moved this much: the scene's sensitivity (0: off)",
+         &e.crossval.perturbation, 0, 1e3});
   s.add({"crossval.genomes_seed", "", "seed of the random genomes of --genomes N",
          &e.crossval.genomes_seed, 0, 2e9});
   s.add({"crossval.genomes_min_cells", "cells",

@@ -43,6 +43,9 @@ struct CrossvalParams {
   // Steps after the start of the scene at which the backends are compared.
   std::vector<int> horizons{1, 10, 100, 1000};
   std::vector<std::string> backends{"native", "box2d"};  // the first is the reference
+  // u: the reference is also run from cells moved by this much, to measure how sensitive the
+  // scene itself is (0: off).
+  double perturbation = 1e-6;
   int genomes_seed = 1;  // seed of the random genomes of `animat crossval --genomes N`
   // Genomes whose body has fewer cells are skipped there: below 3 cells there is no chamber
   // and no swimming, every backend gives 0 and the ranks would only tie.

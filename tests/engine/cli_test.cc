@@ -105,4 +105,37 @@ TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {
   EXPECT_NE(r.out.find("step    4 cell 2"), std::string::npos);
 }
 
+TEST_F(Cli, DefaultExperimentValidates) {
+  const Result d = run("config --defaults");
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_NE(d.out.find("spring_k: 0.5  # [force / u]"), std::string::npos);
+  const Result v = run("validate " + write("d.yaml", d.out).string());
+  EXPECT_EQ(v.code, 0) << v.err;
+}
+
+TEST_F(Cli, InvalidExperimentExitsTwoWithLocatedKey) {
+  const fs::path bad =
+      write("bad.yaml", "format: animat-experiment\nversion: 1\nphysics:\n  substeps: many\n");
+  const Result v = run("validate " + bad.string());
+  EXPECT_EQ(v.code, 2);
+  EXPECT_EQ(lines(v.err), 1) << v.err;
+  EXPECT_NE(v.err.find(bad.string() + ":4:13: physics.substeps"), std::string::npos) << v.err;
+  const fs::path csv = dir_ / "cv.csv";
+  const Result c = run("crossval " + bad.string() + " --csv " + csv.string());
+  EXPECT_EQ(c.code, 2);
+  EXPECT_FALSE(fs::exists(csv));
+}
+
+TEST_F(Cli, CrossvalWritesItsTableAndCsv) {
+  const fs::path scene = write("s.yaml",
+                               "format: animat-experiment\nversion: 1\nname: tiny\nscene:\n"
+                               "  start: body\n  rows: [2, 1]\n  controller: waveform\n"
+                               "crossval:\n  horizons: [1, 3]\n");
+  const fs::path csv = dir_ / "cv.csv";
+  const Result r = run("crossval " + scene.string() + " --csv " + csv.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("scene tiny: native vs box2d"), std::string::npos) << r.out;
+  EXPECT_EQ(lines(slurp(csv)), 1 + 2 * 2);  // header, 2 horizons x (box2d, perturbed native)
+}
+
 }  // namespace
