@@ -13,12 +13,16 @@ struct CrossvalOptions {
   std::vector<std::string> files;
   std::string csv;
   int genomes = 0;
+  std::vector<std::string> set;
 };
 
 void run(const CrossvalOptions& o) {
   // Every file is read before anything runs, so a bad one stops the command at once.
   std::vector<Experiment> experiments;
-  for (const std::string& f : o.files) experiments.push_back(read_experiment_file(f));
+  for (const std::string& f : o.files) {
+    experiments.push_back(read_experiment_file(f));
+    apply_overrides(experiments.back(), o.set);
+  }
   for (const Experiment& e : experiments)
     for (const std::string& b : e.crossval.backends) make_backend(b, e.model.physics);
   if (o.genomes > 0) {
@@ -52,6 +56,9 @@ void add_crossval_command(CLI::App& app) {
   cmd->add_option("--genomes", o->genomes,
                   "instead: test-1 displacement of N viable random genomes on each backend")
       ->check(CLI::Range(1, 100000));
+  cmd->add_option("--set", o->set,
+                  "override a key of every file, e.g. --set physics.box2d.substeps=64 "
+                  "(repeatable)");
   cmd->callback([o] { run(*o); });
 }
 

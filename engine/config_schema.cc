@@ -275,6 +275,25 @@ void ConfigSchema::read_value(const ConfigField& f, const YAML::Node& n,
   std::visit(Visitor{f, n, rd, in_range, integer, list}, f.target);
 }
 
+void ConfigSchema::assign(std::string_view assignment, std::string_view source) const {
+  const std::size_t eq = assignment.find('=');
+  const std::string path(assignment.substr(0, eq));
+  if (eq == std::string_view::npos)
+    throw InputError(fmt::format("{}: {}: expected key=value", source, path));
+  const auto field = std::find_if(fields_.begin(), fields_.end(),
+                                  [&](const ConfigField& f) { return f.path == path; });
+  if (field == fields_.end()) {
+    std::string nearest;
+    int best = 1 << 30;
+    for (const ConfigField& f : fields_)
+      if (const int d = edit_distance(path, f.path); d < best) best = d, nearest = f.path;
+    throw InputError(
+        fmt::format("{}: {}: unknown key; did you mean '{}'?", source, path, nearest));
+  }
+  const YamlReader rd(source);
+  read_value(*field, rd.load(assignment.substr(eq + 1)), rd);
+}
+
 std::string ConfigSchema::to_yaml() const {
   std::string out;
   std::vector<std::string> open;  // sections printed so far, outermost first

@@ -50,6 +50,10 @@ class ConfigSchema {
   void read(const YAML::Node& root, const YamlReader& rd,
             const std::vector<std::string>& skip) const;
 
+  // One `dotted.key=value` assignment (a command-line override); the value is read as YAML.
+  // Throws InputError "SOURCE: key: problem" (unknown keys get the nearest valid name).
+  void assign(std::string_view assignment, std::string_view source) const;
+
   // The whole configuration as YAML, every key with its unit and meaning as a comment.
   std::string to_yaml() const;
 

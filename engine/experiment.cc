@@ -217,6 +217,11 @@ Experiment read_experiment_file(const std::filesystem::path& path) {
   return parse_experiment(read_file(path), path.string(), path.parent_path());
 }
 
+void apply_overrides(Experiment& e, const std::vector<std::string>& assignments) {
+  const ConfigSchema schema = experiment_schema(e);
+  for (const std::string& a : assignments) schema.assign(a, "--set");
+}
+
 std::string experiment_to_yaml(const Experiment& e) {
   Experiment copy = e;
   return fmt::format(

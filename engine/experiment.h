@@ -71,6 +71,8 @@ ConfigSchema experiment_schema(Experiment& e);
 Experiment parse_experiment(std::string_view text, std::string_view source,
                             const std::filesystem::path& base_dir);
 Experiment read_experiment_file(const std::filesystem::path& path);
+// Applies `key.path=value` overrides (`--set`) in order.
+void apply_overrides(Experiment& e, const std::vector<std::string>& assignments);
 
 // The complete experiment as YAML, every key commented with its unit and meaning.
 std::string experiment_to_yaml(const Experiment& e);

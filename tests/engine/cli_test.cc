@@ -136,6 +136,13 @@ TEST_F(Cli, CrossvalWritesItsTableAndCsv) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("scene tiny: native vs box2d"), std::string::npos) << r.out;
   EXPECT_EQ(lines(slurp(csv)), 1 + 2 * 2);  // header, 2 horizons x (box2d, perturbed native)
+
+  const Result set = run("crossval " + scene.string() + " --set 'crossval.horizons=[2]'");
+  ASSERT_EQ(set.code, 0) << set.err;
+  EXPECT_NE(set.out.find("\n       2 "), std::string::npos) << set.out;
+  const Result typo = run("crossval " + scene.string() + " --set physics.spring_kk=1");
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_NE(typo.err.find("did you mean 'physics.spring_k'"), std::string::npos) << typo.err;
 }
 
 }  // namespace
