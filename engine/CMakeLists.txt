@@ -10,13 +10,26 @@ add_library(animat_engine STATIC
   crossval.cc
   evaluation_locomotion.cc
   experiment_scene.cc
+  evaluation_food.cc
+  evaluator.cc
+  evolution.cc
+  evolution_checkpoint.cc
+  evolution_run.cc
   statistics.cc
   force_laws.cc
   instability_guard.cc
 )
-target_link_libraries(animat_engine PUBLIC animat_genome animat_topology OpenMP::OpenMP_CXX)
+target_link_libraries(animat_engine
+  PUBLIC animat_genome animat_topology OpenMP::OpenMP_CXX PRIVATE spdlog::spdlog)
 
-add_executable(animat cli_main.cc cli_backends.cc cli_config.cc cli_crossval.cc cli_genome.cc)
+# The default experiment, embedded in the binary; editing the YAML re-runs this step.
+set(quick_yaml ${PROJECT_SOURCE_DIR}/experiments/quick.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${quick_yaml})
+file(READ ${quick_yaml} ANIMAT_QUICK_YAML)
+configure_file(embedded_experiments.cc.in embedded_experiments.cc @ONLY)
+
+add_executable(animat cli_main.cc cli_backends.cc cli_config.cc cli_crossval.cc cli_evolve.cc
+  cli_genome.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
 target_link_libraries(animat PRIVATE animat_physics_native animat_physics_box2d CLI11::CLI11 fmt::fmt)
 set_target_properties(animat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

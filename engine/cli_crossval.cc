@@ -29,7 +29,7 @@ void run(const CrossvalOptions& o) {
     std::string csv;
     for (const Experiment& e : experiments) {
       const GenomeCrossval g = run_genome_crossval(e, o.genomes, make_backend);
-      fmt::print("{}: {}", e.name, genome_crossval_report(g, e.crossval.genomes_min_cells));
+      fmt::print("{}: {}", e.name, genome_crossval_report(g, e.model.tests.min_cells));
       csv += genome_crossval_csv(g);
     }
     if (!o.csv.empty()) write_file_atomic(o.csv, csv);

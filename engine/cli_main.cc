@@ -7,6 +7,7 @@
 #include "engine/cli_backends.h"
 #include "engine/cli_config.h"
 #include "engine/cli_crossval.h"
+#include "engine/cli_evolve.h"
 #include "engine/cli_genome.h"
 #include "genome/input_error.h"
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   animat::add_backends_command(app);
   animat::add_config_commands(app);
   animat::add_crossval_command(app);
+  animat::add_evolve_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -287,8 +287,7 @@ void ConfigSchema::assign(std::string_view assignment, std::string_view source) 
     int best = 1 << 30;
     for (const ConfigField& f : fields_)
       if (const int d = edit_distance(path, f.path); d < best) best = d, nearest = f.path;
-    throw InputError(
-        fmt::format("{}: {}: unknown key; did you mean '{}'?", source, path, nearest));
+    throw InputError(fmt::format("{}: {}: unknown key; did you mean '{}'?", source, path, nearest));
   }
   const YamlReader rd(source);
   read_value(*field, rd.load(assignment.substr(eq + 1)), rd);

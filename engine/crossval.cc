@@ -7,10 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "engine/evaluation_locomotion.h"
+#include "engine/evaluator.h"
 #include "engine/statistics.h"
 #include "genome/genome_random.h"
-#include "genome/grn_viability.h"
 #include "genome/rng.h"
 
 namespace animat {
@@ -161,35 +160,23 @@ std::string crossval_table(const std::vector<CrossvalRow>& rows) {
 
 namespace {
 
-struct GenomeRun {
-  int cells = 0;
-  bool viable = false;
-  bool unstable = false;
-  double displacement = 0.0;
-};
-
-GenomeRun evaluate_genome(const Network& net, const ModelParams& p,
-                          std::unique_ptr<PhysicsBackend> backend) {
-  BodySimulation sim(p, std::move(backend), make_grn_controller(net, p));
-  sim.start_zygote();
-  GenomeRun g;
-  if (!sim.develop()) {
-    g.unstable = true;
-    return g;
-  }
-  g.cells = sim.num_cells();
-  if (!development_settled(sim, p)) return g;
-  const LocomotionResult r = run_locomotion_test(sim, p);
-  g.unstable = r.instability.has_value();
-  g.viable = r.viable();
-  g.displacement = g.unstable ? 0.0 : r.displacement;
-  return g;
-}
-
-Network genome_network(const Experiment& e, int index) {
+Genome random_genome_at(const Experiment& e, int index) {
   Rng rng(derive_seed(static_cast<std::uint64_t>(e.crossval.genomes_seed),
                       {static_cast<std::uint64_t>(index)}));
-  return decode(random_genome(RandomGenomeParams{}, rng), e.model.grn);
+  return random_genome(RandomGenomeParams{}, rng);
+}
+
+// Development and test 1 of the genome on one backend: the locomotion task's evaluation.
+Evaluation test1_on(const Experiment& e, const std::string& backend, const Genome& g,
+                    const BackendFactory& make) {
+  Experiment one = e;
+  one.task = Task::kLocomotion;
+  one.backend = backend;
+  return evaluate(g, one, make, 0);
+}
+
+bool unstable(const Evaluation& ev) {
+  return ev.reason.rfind("unstable", 0) == 0;
 }
 
 }  // namespace
@@ -203,40 +190,32 @@ GenomeCrossval run_genome_crossval(const Experiment& e, int count, const Backend
   out.seconds.assign(nb, 0.0);
   // Candidates in fixed chunks, kept in index order: the same genomes for any thread count.
   constexpr int kChunk = 32;
-  std::vector<double> reference;
   auto begin = Clock::now();
   while (static_cast<int>(out.index.size()) < count) {
-    std::vector<GenomeRun> runs(kChunk);
-    std::vector<char> paths(kChunk, 0);
+    std::vector<Evaluation> runs(kChunk);
     const int first = out.tried;
 #pragma omp parallel for schedule(dynamic)
-    for (int k = 0; k < kChunk; ++k) {
-      const Network net = genome_network(e, first + k);
-      if (!has_input_output_paths(net)) continue;
-      paths[k] = 1;
-      runs[k] = evaluate_genome(net, e.model, make(out.backends[0], e.model.physics));
-    }
+    for (int k = 0; k < kChunk; ++k)
+      runs[k] = test1_on(e, out.backends[0], random_genome_at(e, first + k), make);
     for (int k = 0; k < kChunk && static_cast<int>(out.index.size()) < count; ++k) {
       ++out.tried;
-      if (!paths[k] || !runs[k].viable || runs[k].cells < e.crossval.genomes_min_cells) continue;
-      out.cells.push_back(runs[k].cells);
+      if (!runs[k].viable) continue;
       out.index.push_back(first + k);
-      reference.push_back(runs[k].displacement);
+      out.cells.push_back(runs[k].cells);
+      out.displacement[0].push_back(runs[k].displacement);
     }
   }
   out.seconds[0] = std::chrono::duration<double>(Clock::now() - begin).count();
-  out.displacement[0] = reference;
   for (std::size_t b = 1; b < nb; ++b) {
-    std::vector<GenomeRun> runs(out.index.size());
+    std::vector<Evaluation> runs(out.index.size());
     begin = Clock::now();
 #pragma omp parallel for schedule(dynamic)
     for (std::size_t k = 0; k < out.index.size(); ++k)
-      runs[k] = evaluate_genome(genome_network(e, out.index[k]), e.model,
-                                make(out.backends[b], e.model.physics));
+      runs[k] = test1_on(e, out.backends[b], random_genome_at(e, out.index[k]), make);
     out.seconds[b] = std::chrono::duration<double>(Clock::now() - begin).count();
-    for (const GenomeRun& r : runs) {
-      out.displacement[b].push_back(r.displacement);
-      out.unstable[b] += r.unstable;
+    for (const Evaluation& r : runs) {
+      out.displacement[b].push_back(r.displacement);  // 0 when not viable there
+      out.unstable[b] += unstable(r);
     }
   }
   return out;

@@ -37,7 +37,7 @@ std::string crossval_csv_row(const CrossvalRow& r);
 std::string crossval_table(const std::vector<CrossvalRow>& rows);
 
 // Test-1 displacement of `count` random genomes that are viable on the reference backend
-// (viability (i)-(iii), at least crossval.genomes_min_cells cells), each developed and tested on
+// (viability (i)-(iii) and tests.min_cells), each developed and tested on
 // every backend of crossval.backends.
 struct GenomeCrossval {
   std::vector<std::string> backends;

@@ -117,6 +117,26 @@ void add_model(ConfigSchema& s, ModelParams& m) {
   s.add({"tests.min_output_variation", "",
          "viability (iii): some cell's expansion or contraction varies more than this",
          &m.tests.min_output_variation, 0, 1});
+  s.add({"tests.min_cells", "cells",
+         "viability: bodies with fewer cells are not viable (below 3 nothing swims)",
+         &m.tests.min_cells, 1, 32});
+  s.add({"tests.food_steps", "steps", "tests 2-5 end here at the latest [paper]",
+         &m.tests.food_steps, 1, 10000000});
+  s.add({"tests.food_angle_min_deg", "degrees", "food at least this far off the main axis",
+         &m.tests.food_angle_min_deg, 0, 180});
+  s.add({"tests.food_angle_max_deg", "degrees", "and at most this far [paper: 30-90]",
+         &m.tests.food_angle_max_deg, 0, 180});
+  s.add({"tests.food_distance_min", "u", "food distance from the centre of mass, from",
+         &m.tests.food_distance_min, 0, kInf});
+  s.add(
+      {"tests.food_distance_max", "u", "to [paper: 200-400]", &m.tests.food_distance_max, 0, kInf});
+  s.add({"tests.food_radius", "u", "reached when a cell's circle touches a particle this big",
+         &m.tests.food_radius, 0, kInf});
+  s.section("fitness", "Eq. 1: f = d / c_m + sum_n (1 - d_n / c_f + s_r (1 - t_n / t_max))");
+  s.add({"fitness.c_m", "u", "displacement worth one test term", &m.fitness.c_m, 1e-9, kInf});
+  s.add({"fitness.c_f", "u", "[paper: 400]", &m.fitness.c_f, 1e-9, kInf});
+  s.add({"fitness.t_max", "steps", "[paper: 15000]", &m.fitness.t_max, 1e-9, kInf});
+  s.add({"fitness.s_r", "", "weight of reaching food fast [paper: 4]", &m.fitness.s_r, 0, kInf});
   s.section("guard", "bounds that stop an unstable simulation (non-viable individual)");
   s.add({"guard.max_speed", "u/step", "any cell faster than this", &m.guard.max_speed, 1e-9, kInf});
   s.add({"guard.max_extent", "u", "any cell farther than this from the centre of mass",
@@ -148,6 +168,46 @@ void add_scene(ConfigSchema& s, SceneParams& sc) {
          &w.phase, -kInf, kInf});
 }
 
+void add_ga(ConfigSchema& s, GaParams& g) {
+  s.section("ga", "the generational GA (MODEL.md section 7)");
+  s.add({"ga.population", "individuals", "individuals per generation [paper: 100]", &g.population,
+         2, 1000000});
+  s.add({"ga.tournament", "individuals", "tournament size [paper: 5]", &g.tournament, 1, 1000});
+  s.add({"ga.elitism", "individuals", "best individuals copied unchanged [paper: 5]", &g.elitism, 0,
+         1000000});
+  s.add({"ga.crossover_share", "", "fraction of offspring made by crossover [paper: 0.2]",
+         &g.crossover_share, 0, 1});
+  s.add({"ga.max_generations", "generations", "stop here at the latest", &g.max_generations, 1,
+         100000000});
+  s.add({"ga.plateau_generations", "generations",
+         "stop when the best fitness has not risen for this many [paper: 500]",
+         &g.plateau_generations, 1, 100000000});
+  s.add({"ga.seed_trials", "genomes", "random genomes tried to find the viable seed genome",
+         &g.seed_trials, 1, 100000000});
+  s.add({"ga.offspring_attempts", "", "tries to replace a non-viable offspring",
+         &g.offspring_attempts, 1, 100000});
+  MutationParams& m = g.mutation;
+  s.add({"ga.mutation.p_duplication", "", "per offspring: duplicate a segment", &m.p_duplication, 0,
+         1});
+  s.add({"ga.mutation.p_deletion", "", "per offspring: delete a segment", &m.p_deletion, 0, 1});
+  s.add({"ga.mutation.segment_max", "elements", "longest duplicated or deleted segment",
+         &m.segment_max, 1, 1000});
+  s.add({"ga.mutation.p_type", "", "per element: P, T, D change type", &m.p_type, 0, 1});
+  s.add({"ga.mutation.p_sign", "", "per element: the sign flips", &m.p_sign, 0, 1});
+  s.add({"ga.mutation.p_coord", "", "per element: coordinates take a Gaussian step", &m.p_coord, 0,
+         1});
+  s.add({"ga.mutation.coord_sigma", "coordinate units", "standard deviation of that step",
+         &m.coord_sigma, 0, 1e6});
+  s.add({"ga.mutation.crossover_points", "", "cut points of multipoint crossover",
+         &m.crossover_points, 1, 1000});
+  s.add({"ga.mutation.max_elements", "elements", "genomes never grow beyond this",
+         &m.limits.max_elements, 1, 1000000});
+  RandomGenomeParams& r = g.random_genome;
+  s.add({"ga.random_genome.units", "", "regulatory units of a random genome", &r.units, 1, 1000});
+  s.add({"ga.random_genome.p_diffusive", "", "probability that a gene is D rather than T",
+         &r.p_diffusive, 0, 1});
+}
+
 }  // namespace
 
 std::filesystem::path Experiment::resolve(const std::string& file) const {
@@ -159,8 +219,16 @@ ConfigSchema experiment_schema(Experiment& e) {
   ConfigSchema s;
   s.add({"name", "", "name of the experiment, used in reports", &e.name});
   s.add({"backend", "", "physics backend (animat backends lists them)", &e.backend});
+  s.add({"task", "", "chemotaxis: test 1 + four food tests (Eq. 1); locomotion: test 1 only",
+         enum_binding(e.task, {"chemotaxis", "locomotion"})});
+  s.add({"seed", "", "the run's seed; every random number derives from it", &e.seed, 0, 2e9});
   add_scene(s, e.scene);
   add_model(s, e.model);
+  add_ga(s, e.ga);
+  s.section("output", "the run directory");
+  s.add({"output.checkpoint_every", "generations",
+         "generations between checkpoints (written atomically, the last two kept)",
+         &e.output.checkpoint_every, 1, 1000000});
   s.section("crossval", "animat crossval: the backends compared on this scene");
   s.add({"crossval.horizons", "steps", "steps after the start at which the backends are compared",
          &e.crossval.horizons, 1, 1e7});
@@ -171,9 +239,6 @@ ConfigSchema experiment_schema(Experiment& e) {
          &e.crossval.perturbation, 0, 1e3});
   s.add({"crossval.genomes_seed", "", "seed of the random genomes of --genomes N",
          &e.crossval.genomes_seed, 0, 2e9});
-  s.add({"crossval.genomes_min_cells", "cells",
-         "--genomes N skips bodies with fewer cells (below 3 nothing swims)",
-         &e.crossval.genomes_min_cells, 1, 32});
   return s;
 }
 
@@ -210,6 +275,14 @@ Experiment parse_experiment(std::string_view text, std::string_view source,
   if (e.scene.start == SceneStart::kBody && e.scene.body.empty() && e.scene.rows.empty())
     fail_at("scene.rows", "empty (an adult body needs scene.body or scene.rows)");
   if (e.crossval.backends.size() < 2) fail_at("crossval.backends", "needs at least two backends");
+  if (e.ga.elitism >= e.ga.population) fail_at("ga.elitism", "must be smaller than ga.population");
+  if (e.ga.tournament > e.ga.population) fail_at("ga.tournament", "must not exceed ga.population");
+  if (e.model.tests.food_angle_min_deg > e.model.tests.food_angle_max_deg)
+    fail_at("tests.food_angle_min_deg", "is above tests.food_angle_max_deg");
+  if (e.model.tests.food_distance_min > e.model.tests.food_distance_max)
+    fail_at("tests.food_distance_min", "is above tests.food_distance_max");
+  if (e.model.tests.settle_steps > e.model.development.steps)
+    fail_at("tests.settle_steps", "is longer than development.steps");
   return e;
 }
 

@@ -12,6 +12,8 @@
 #include "engine/config_schema.h"
 #include "engine/controller_waveform.h"
 #include "engine/model_params.h"
+#include "genome/genome_operators.h"
+#include "genome/genome_random.h"
 
 namespace animat {
 
@@ -39,6 +41,30 @@ struct SceneParams {
   WaveformParams waveform;
 };
 
+enum class Task : std::uint8_t {
+  kChemotaxis,  // test 1 and the four food tests, fitness of Eq. 1 [paper]
+  kLocomotion,  // test 1 only, fitness d / c_m
+};
+
+// The generational GA of MODEL.md section 7.
+struct GaParams {
+  int population = 100;           // individuals per generation [paper]
+  int tournament = 5;             // tournament size [paper]
+  int elitism = 5;                // best individuals copied unchanged [paper]
+  double crossover_share = 0.2;   // fraction of offspring made by crossover [paper]
+  int max_generations = 3000;     // stop here at the latest
+  int plateau_generations = 500;  // stop when the best fitness has not risen for this many [paper]
+  int seed_trials = 5000;         // random genomes tried to find the viable seed genome
+  int offspring_attempts = 20;    // tries to replace a non-viable offspring before the slot
+                                  // keeps a non-viable one (fitness 0)
+  MutationParams mutation;
+  RandomGenomeParams random_genome;
+};
+
+struct OutputParams {
+  int checkpoint_every = 10;  // generations between checkpoints (the last two are kept)
+};
+
 struct CrossvalParams {
   // Steps after the start of the scene at which the backends are compared.
   std::vector<int> horizons{1, 10, 100, 1000};
@@ -47,14 +73,15 @@ struct CrossvalParams {
   // scene itself is (0: off).
   double perturbation = 1e-6;
   int genomes_seed = 1;  // seed of the random genomes of `animat crossval --genomes N`
-  // Genomes whose body has fewer cells are skipped there: below 3 cells there is no chamber
-  // and no swimming, every backend gives 0 and the ranks would only tie.
-  int genomes_min_cells = 3;
 };
 
 struct Experiment {
   std::string name = "experiment";
   std::string backend = "native";  // physics backend of the main job (`animat backends`)
+  Task task = Task::kChemotaxis;
+  int seed = 1;  // the run's seed: every random number derives from it
+  GaParams ga;
+  OutputParams output;
   ModelParams model;
   SceneParams scene;
   CrossvalParams crossval;

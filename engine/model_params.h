@@ -95,6 +95,24 @@ struct TestsParams {
   // Viability (iii): some cell's expansion or contraction output must vary by more than this
   // (max - min over test 1) [default]; a body that never actuates cannot swim.
   double min_output_variation = 1e-3;
+  // Viability [default, beyond the paper]: a body of fewer cells has no chamber and cannot
+  // swim; without this, one-cell "bodies" pass (i)-(iii) and win on food placement alone.
+  int min_cells = 3;
+  // Tests 2-5: food particles placed off the main axis (left for tests 2, 3; right for 4, 5).
+  int food_steps = 15000;            // steps: a food test ends here at the latest [paper]
+  double food_angle_min_deg = 30.0;  // degrees off the main axis [paper]
+  double food_angle_max_deg = 90.0;  // [paper]
+  double food_distance_min = 200.0;  // u from the centre of mass [paper]
+  double food_distance_max = 400.0;  // [paper]
+  double food_radius = 8.0;          // u: reached when a cell's circle touches it [default]
+};
+
+// Eq. 1 of the paper: f = d / c_m + sum_n (1 - d_n / c_f + s_r (1 - t_n / t_max)).
+struct FitnessParams {
+  double c_m = 80.0;       // u: displacement worth one test term [default]
+  double c_f = 400.0;      // u [paper]
+  double t_max = 15000.0;  // steps [paper]
+  double s_r = 4.0;        // weight of reaching food fast [paper]
 };
 
 struct ModelParams {
@@ -105,6 +123,7 @@ struct ModelParams {
   FoodParams food;
   GuardParams guard;
   TestsParams tests;
+  FitnessParams fitness;
 };
 
 }  // namespace animat

@@ -80,11 +80,16 @@ class Reader : public YamlReader {
 
 }  // namespace
 
-std::string genome_to_yaml(const Genome& genome) {
+std::string genome_to_yaml(const Genome& genome, const GenomeOrigin& origin) {
   std::string out = fmt::format(
       "# animat genome: one element a line (types P T D I O)\n"
-      "format: animat-genome\nversion: {}\nelements:{}\n",
-      kGenomeFormatVersion, genome.elements.empty() ? " []" : "");
+      "format: animat-genome\nversion: {}\n",
+      kGenomeFormatVersion);
+  if (!origin.empty()) {
+    out += "origin:\n";
+    for (const auto& [k, v] : origin) out += fmt::format("  {}: \"{}\"\n", k, v);
+  }
+  out += fmt::format("elements:{}\n", genome.elements.empty() ? " []" : "");
   for (const Element& e : genome.elements) {
     out += fmt::format("  - {{type: {}, ", type_letter(e.type));
     if (e.type == ElementType::kInput) out += fmt::format("role: {}, ", input_role_name(e.role));
@@ -99,13 +104,21 @@ void write_genome_file(const std::filesystem::path& path, const Genome& genome) 
   write_file_atomic(path, genome_to_yaml(genome));
 }
 
-Genome parse_genome(std::string_view text, std::string_view source) {
+Genome parse_genome(std::string_view text, std::string_view source, GenomeOrigin* origin) {
   const Reader rd(source);
   const YAML::Node root = rd.load(text);
   if (!root.IsMap())
     rd.fail(root.Mark(), "file", "expected a mapping with keys format, version, elements");
-  rd.check_keys(root, "", {"format", "version", "elements"});
+  rd.check_keys(root, "", {"format", "version", "origin", "elements"});
   rd.check_header(root, "animat-genome", kGenomeFormatVersion);
+  if (const YAML::Node o = root["origin"]) {
+    if (!o.IsMap()) rd.fail(o.Mark(), "origin", "expected a mapping of names to values");
+    for (const auto& kv : o) {
+      const std::string k = rd.scalar(kv.first, "origin");
+      const std::string v = rd.scalar(kv.second, "origin." + k);
+      if (origin) origin->emplace_back(k, v);
+    }
+  }
   const YAML::Node elements = root["elements"];
   if (!elements) rd.fail(root.Mark(), "elements", "missing");
   if (!elements.IsSequence()) rd.fail(elements.Mark(), "elements", "expected a list of elements");

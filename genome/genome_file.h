@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "genome/genome.h"
 
@@ -18,11 +20,15 @@ namespace animat {
 
 inline constexpr int kGenomeFormatVersion = 1;
 
-std::string genome_to_yaml(const Genome& genome);
+// Optional `origin:` mapping of a genome file: where it came from (e.g. the experiment hash,
+// generation and fitness of an evolved champion), key -> plain value, in file order.
+using GenomeOrigin = std::vector<std::pair<std::string, std::string>>;
+
+std::string genome_to_yaml(const Genome& genome, const GenomeOrigin& origin = {});
 void write_genome_file(const std::filesystem::path& path, const Genome& genome);
 
 // Throws InputError "SOURCE:LINE:COL: KEY: problem" on any malformed input.
-Genome parse_genome(std::string_view text, std::string_view source);
+Genome parse_genome(std::string_view text, std::string_view source, GenomeOrigin* origin = nullptr);
 Genome read_genome_file(const std::filesystem::path& path);
 
 }  // namespace animat

@@ -1,7 +1,12 @@
 // Runs the real build/animat binary and checks exit codes and messages.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 
 #include <cstdlib>
 #include <filesystem>
@@ -143,6 +148,64 @@ TEST_F(Cli, CrossvalWritesItsTableAndCsv) {
   const Result typo = run("crossval " + scene.string() + " --set physics.spring_kk=1");
   EXPECT_EQ(typo.code, 2);
   EXPECT_NE(typo.err.find("did you mean 'physics.spring_k'"), std::string::npos) << typo.err;
+}
+
+// Only the columns that do not measure time: the uninterrupted and the resumed run must agree.
+std::string untimed_columns(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::size_t cut = 0;
+    for (int k = 0; k < 8 && cut != std::string::npos; ++k) cut = line.find(',', cut + 1);
+    out += line.substr(0, cut) + "\n";
+  }
+  return out;
+}
+
+TEST_F(Cli, EvolveKilledAtAnyMomentResumesToTheUninterruptedRun) {
+  const fs::path exp = write("tiny.yaml",
+                             "format: animat-experiment\nversion: 1\nname: tiny\n"
+                             "development: {steps: 300, max_cells: 16}\n"
+                             "tests: {locomotion_steps: 300, settle_steps: 20, food_steps: 300,"
+                             " food_distance_min: 100, food_distance_max: 200}\n"
+                             "fitness: {t_max: 300}\n"
+                             "ga: {population: 8, elitism: 1, tournament: 3, max_generations: 6}\n"
+                             "output: {checkpoint_every: 2}\n");
+  const fs::path whole = dir_ / "whole";
+  const auto begin = std::chrono::steady_clock::now();
+  ASSERT_EQ(run("evolve " + exp.string() + " --threads 2 --out " + whole.string()).code, 0);
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count();
+  int resumed = 0;
+  for (const double fraction : {0.2, 0.4, 0.6, 0.8}) {
+    const fs::path dir = dir_ / ("killed" + std::to_string(fraction));
+    const pid_t pid = fork();
+    if (pid == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1);
+      ::execl(ANIMAT_BINARY, ANIMAT_BINARY, "evolve", exp.c_str(), "--threads", "2", "--out",
+              dir.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    ::usleep(static_cast<useconds_t>(fraction * us));
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    if (!fs::exists(dir / "experiment.yaml")) continue;  // killed before it began
+    const Result r = run("evolve --resume " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    resumed += slurp(dir / "evolve.log").find("resumed at generation") != std::string::npos;
+    EXPECT_EQ(slurp(dir / "champion.yaml"), slurp(whole / "champion.yaml")) << fraction;
+    EXPECT_EQ(untimed_columns(slurp(dir / "generations.csv")),
+              untimed_columns(slurp(whole / "generations.csv")))
+        << fraction;
+  }
+  EXPECT_GE(resumed, 1);
+  const Result done = run("evolve --resume " + whole.string());
+  EXPECT_EQ(done.code, 0);
+  EXPECT_NE(done.out.find("already finished"), std::string::npos) << done.out;
+  const Result again = run("evolve " + exp.string() + " --out " + whole.string());
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("run directory exists"), std::string::npos) << again.err;
 }
 
 }  // namespace

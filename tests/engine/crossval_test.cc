@@ -107,7 +107,7 @@ TEST(Crossval, GenomeComparisonIsTheSameForAnyThreadCount) {
   EXPECT_EQ(one.displacement, two.displacement);
   ASSERT_EQ(one.index.size(), 3u);
   EXPECT_EQ(one.displacement[0], one.displacement[1]);  // the same backend twice
-  for (int c : one.cells) EXPECT_GE(c, e.crossval.genomes_min_cells);
+  for (int c : one.cells) EXPECT_GE(c, e.model.tests.min_cells);
   EXPECT_NE(genome_crossval_report(one, 3).find("spearman"), std::string::npos);
 }
 

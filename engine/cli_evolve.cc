@@ -1,0 +1,154 @@
+#include "engine/cli_evolve.h"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "engine/cli_backends.h"
+#include "engine/embedded_experiments.h"
+#include "engine/evolution_run.h"
+#include "genome/input_error.h"
+#include "genome/rng.h"
+
+namespace animat {
+namespace {
+
+struct EvolveOptions {
+  std::string file;
+  std::string out;
+  std::string resume;
+  int threads = 0;
+  std::optional<int> seed;
+  std::optional<int> generations;
+  bool force = false;
+  std::optional<int> runs;
+  std::optional<int> run_index;
+  std::vector<std::string> set;
+};
+
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds);
+  return fmt::format("{}:{:02d}:{:02d}", s / 3600, static_cast<int>(s / 60 % 60),
+                     static_cast<int>(s % 60));
+}
+
+// One line rewritten in place on a terminal; one line per generation otherwise.
+std::function<void(const GenerationStats&, const EvolutionState&)> progress(int max_generations) {
+  struct Counters {
+    std::chrono::steady_clock::time_point begin = std::chrono::steady_clock::now();
+    long long evaluations = 0;
+    int generations = 0;
+  };
+  auto c = std::make_shared<Counters>();
+  const bool tty = isatty(fileno(stdout));
+  return [=](const GenerationStats& g, const EvolutionState& s) {
+    c->evaluations += g.evaluations;
+    ++c->generations;
+    const double t =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - c->begin).count();
+    const double rate = t > 0 ? c->evaluations / t : 0.0;
+    const int left = std::max(0, max_generations - g.generation);
+    const std::string eta = s.finished ? "done" : clock_text(left * t / c->generations);
+    const std::string line =
+        fmt::format("generation {} best {:.4f} mean {:.4f} evaluations/s {:.1f} ETA {}",
+                    g.generation, s.champion.eval.fitness, g.mean, rate, eta);
+    if (tty) {
+      fmt::print("\r{:<78}", line);
+      if (s.finished) fmt::print("\n");
+    } else {
+      fmt::print("{}\n", line);
+    }
+    std::fflush(stdout);
+  };
+}
+
+void report(const EvolutionState& s, const std::string& dir) {
+  fmt::print("{}: {} at generation {}; champion fitness {:.6g} (generation {}) in {}\n", dir,
+             s.stop_reason, s.generation, s.champion.eval.fitness, s.champion_generation,
+             (std::filesystem::path(dir) / "champion.yaml").string());
+}
+
+void run(const EvolveOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  if (!o.resume.empty()) {
+    const std::filesystem::path dir = o.resume;
+    const Experiment e = read_experiment_file(dir / "experiment.yaml");
+    auto ran = std::make_shared<bool>(false);
+    const auto show = progress(e.ga.max_generations);
+    RunOptions ro{dir, false, [=](const GenerationStats& g, const EvolutionState& s) {
+                    *ran = true;
+                    show(g, s);
+                  }};
+    const EvolutionState s = resume_evolution(ro, make_backend);
+    if (!*ran) fmt::print("{}: run already finished, nothing to do\n", o.resume);
+    report(s, o.resume);
+    return;
+  }
+  Experiment e = o.file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
+                                : read_experiment_file(o.file);
+  apply_overrides(e, o.set);
+  if (o.seed) e.seed = *o.seed;
+  if (o.generations) e.ga.max_generations = *o.generations;
+  make_backend(e.backend, e.model.physics);  // an unknown backend stops here, before any output
+  const std::string base = o.out.empty() ? fmt::format("runs/{}-seed{}", e.name, e.seed) : o.out;
+  std::vector<int> indices;
+  if (o.runs) {
+    for (int i = 0; i < *o.runs; ++i) indices.push_back(i);
+  } else if (o.run_index) {
+    indices.push_back(*o.run_index);
+  }
+  if (indices.empty()) {
+    report(run_evolution(e, {base, o.force, progress(e.ga.max_generations)}, make_backend), base);
+    return;
+  }
+  for (const int i : indices) {
+    // Run i's seed derives from the base seed and the index (a SLURM array task's index).
+    Experiment ei = e;
+    ei.seed = static_cast<int>(
+        derive_seed(static_cast<std::uint64_t>(e.seed), {static_cast<std::uint64_t>(i)}) &
+        0x7fffffff);
+    const std::string dir = fmt::format("{}/run_{:03d}", base, i);
+    report(run_evolution(ei, {dir, o.force, progress(ei.ga.max_generations)}, make_backend), dir);
+  }
+}
+
+}  // namespace
+
+void add_evolve_command(CLI::App& app) {
+  auto o = std::make_shared<EvolveOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("evolve", "Evolve genomes (no FILE: the embedded experiments/quick.yaml)");
+  cmd->add_option("file", o->file, "experiment file")->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "run directory (default runs/NAME-seedS)");
+  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--seed", o->seed, "the run's seed (overrides the experiment's)")
+      ->check(CLI::Range(0, 2000000000));
+  cmd->add_option("--generations", o->generations, "stop after G generations at the latest")
+      ->check(CLI::Range(1, 100000000));
+  auto* resume = cmd->add_option("--resume", o->resume, "continue the run in DIR")
+                     ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--force", o->force, "replace an existing run directory");
+  auto* runs = cmd->add_option("--runs", o->runs, "N independent runs, DIR/run_000 ...")
+                   ->check(CLI::Range(1, 100000));
+  auto* index = cmd->add_option("--run-index", o->run_index,
+                                "only run I of --runs (seed derived from I; for job arrays)")
+                    ->check(CLI::Range(0, 100000));
+  cmd->add_option("--set", o->set, "override a key, e.g. --set ga.population=50 (repeatable)");
+  runs->excludes(index);
+  resume->excludes(runs)->excludes(index);
+  cmd->callback([o] {
+    if (!o->resume.empty() && (!o->file.empty() || !o->out.empty() || o->seed || o->generations ||
+                               !o->set.empty() || o->force))
+      throw CLI::ValidationError("--resume", "continues a run as it was set up; give it alone");
+    run(*o);
+  });
+}
+
+}  // namespace animat

@@ -1,0 +1,12 @@
+// `animat evolve [FILE] [--out DIR] [--threads N] [--seed S] [--generations G] [--resume DIR]
+// [--force] [--runs N | --run-index I] [--set KEY=VALUE]...`: the main job. With no FILE it
+// runs the embedded default experiment (experiments/quick.yaml).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace animat {
+
+void add_evolve_command(CLI::App& app);
+
+}  // namespace animat

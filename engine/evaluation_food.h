@@ -1,0 +1,33 @@
+// Tests 2-5 of MODEL.md section 6: from the state at the end of test 1, a food particle is
+// placed left (tests 2, 3) or right (4, 5) of the main axis; the body swims until a cell's
+// circle touches it or the test's steps run out.
+#pragma once
+
+#include <array>
+
+#include "engine/body_simulation.h"
+#include "engine/evaluation_locomotion.h"
+#include "engine/model_params.h"
+#include "genome/rng.h"
+
+namespace animat {
+
+inline constexpr int kNumFoodTests = 4;
+
+struct FoodTestResult {
+  double remaining = 0.0;  // u, d_n: gap between the nearest cell's circle and the particle
+  int steps = 0;           // t_n
+  bool reached = false;
+  std::optional<Instability> instability;
+};
+
+// Where test n (0..3) puts the particle: angle and distance drawn from `rng`, relative to the
+// centre of mass and the main axis of the test-1 result.
+FoodParticle place_food(const BodyState& s, const LocomotionResult& test1, int n,
+                        const TestsParams& t, Rng& rng);
+
+// Runs one food test from the snapshot (the end of test 1).
+FoodTestResult run_food_test(BodySimulation& sim, const SimulationSnapshot& start,
+                             const FoodParticle& food, const ModelParams& p);
+
+}  // namespace animat
