@@ -205,17 +205,19 @@ void ConfigSchema::read_map(const YAML::Node& map, const std::string& prefix, co
 void ConfigSchema::read_value(const ConfigField& f, const YAML::Node& n,
                               const YamlReader& rd) const {
   const auto in_range = [&](double v, const YAML::Node& at) {
-    if (v < f.min || v > f.max)
-      rd.fail(at.Mark(), f.path,
-              fmt::format("{} is outside [{}, {}]", shortest_double(v), shortest_double(f.min),
-                          shortest_double(f.max)));
-    return v;
+    if (v >= f.min && v <= f.max) return v;
+    const std::string lo = shortest_double(f.min), hi = shortest_double(f.max);
+    if (f.max >= 1e300)
+      rd.fail(at.Mark(), f.path, fmt::format("{} is below the minimum {}", at.Scalar(), lo));
+    if (f.min <= -1e300)
+      rd.fail(at.Mark(), f.path, fmt::format("{} is above the maximum {}", at.Scalar(), hi));
+    rd.fail(at.Mark(), f.path, fmt::format("{} is outside [{}, {}]", at.Scalar(), lo, hi));
   };
   const auto integer = [&](const YAML::Node& at) {
-    const double v = rd.number(at, f.path);
-    if (v != std::floor(v) || std::abs(v) > 2e9)
+    const double v = in_range(rd.number(at, f.path), at);
+    if (v != std::floor(v))
       rd.fail(at.Mark(), f.path, fmt::format("'{}' is not a whole number", at.Scalar()));
-    return static_cast<int>(in_range(v, at));
+    return static_cast<int>(v);
   };
   const auto list = [&]() {
     if (!n.IsSequence()) rd.fail(n.Mark(), f.path, "expected a list, e.g. [1, 2]");

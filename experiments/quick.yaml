@@ -1,6 +1,6 @@
 # The embedded default experiment (`animat evolve` with no FILE): the paper's chemotaxis task
 # scaled down so that best fitness visibly rises within about a minute on 2 cores. Bodies of
-# up to 16 cells, shortened development and tests, food closer, a population of 24.
+# up to 16 cells, shortened development and tests, food closer, a population of 32.
 format: animat-experiment
 version: 1
 name: quick
@@ -20,11 +20,11 @@ fitness:
   c_f: 200
   t_max: 1500
 ga:
-  population: 24
+  population: 32
   tournament: 3
   elitism: 2
-  max_generations: 40
-  plateau_generations: 20
+  max_generations: 60
+  plateau_generations: 30
   seed_trials: 2000
 output:
   checkpoint_every: 5

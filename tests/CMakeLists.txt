@@ -14,7 +14,8 @@ gtest_discover_tests(genome_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(cli_tests engine/cli_test.cc)
 target_link_libraries(cli_tests PRIVATE animat_flags GTest::gtest_main)
-target_compile_definitions(cli_tests PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>")
+target_compile_definitions(cli_tests
+  PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests animat)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -206,6 +207,31 @@ TEST_F(Cli, EvolveKilledAtAnyMomentResumesToTheUninterruptedRun) {
   const Result again = run("evolve " + exp.string() + " --out " + whole.string());
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.err.find("run directory exists"), std::string::npos) << again.err;
+}
+
+// Every file of the malformed corpus: exit 2, one line naming the file and line:column, no
+// crash, and nothing written by any command that reads experiments.
+TEST_F(Cli, MalformedExperimentCorpusExitsTwoWithOneLocatedLine) {
+  int n = 0;
+  for (const auto& f :
+       fs::directory_iterator(ANIMAT_SOURCE_DIR "/tests/engine/malformed_experiments")) {
+    const std::string path = f.path().string();
+    const Result v = run("validate " + path);
+    EXPECT_EQ(v.code, 2) << path;
+    EXPECT_EQ(lines(v.err), 1) << path << ": " << v.err;
+    EXPECT_EQ(v.err.rfind("animat: " + path + ":", 0), 0u) << v.err;
+    EXPECT_TRUE(std::regex_search(v.err, std::regex(":[0-9]+:[0-9]+: "))) << v.err;
+    const fs::path out = dir_ / "run";
+    const Result e = run("evolve " + path + " --out " + out.string());
+    EXPECT_EQ(e.code, 2) << path;
+    EXPECT_EQ(lines(e.err), 1) << path << ": " << e.err;
+    EXPECT_FALSE(fs::exists(out)) << path;
+    const fs::path csv = dir_ / "cv.csv";
+    EXPECT_EQ(run("crossval " + path + " --csv " + csv.string()).code, 2) << path;
+    EXPECT_FALSE(fs::exists(csv)) << path;
+    ++n;
+  }
+  EXPECT_GE(n, 30);
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ const BadCase kBad[] = {
     {"UnknownFarKeyListsAll", "physics:\n  zzzzzzzzzzzz: 1\n", "expected one of cell_mass"},
     {"NotWhole", "physics:\n  substeps: 2.5\n", "physics.substeps: '2.5' is not a whole number"},
     {"OutOfRange", "physics:\n  actuation_max: 0.3\n", "physics.actuation_max: 0.3 is outside"},
-    {"Negative", "physics:\n  spring_k: -1\n", "physics.spring_k: -1 is outside"},
+    {"Negative", "physics:\n  spring_k: -1\n", "physics.spring_k: -1 is below the minimum 0"},
     {"NaN", "physics:\n  spring_k: .nan\n", "physics.spring_k: '.nan' is not a number"},
     {"Inf", "physics:\n  spring_k: 1e999\n", "physics.spring_k:"},
     {"NotANumber", "physics:\n  spring_k: stiff\n", "'stiff' is not a number"},

@@ -1,0 +1,33 @@
+// BM_PaperEvaluation: one full evaluation under experiments/paper_chemotaxis.yaml (development,
+// test 1 and the four food tests) of the viable 32-cell genome experiments/genomes/
+// embryo_1015.yaml, on the native backend, one thread.
+#include <benchmark/benchmark.h>
+
+#include "engine/evaluator.h"
+#include "genome/genome_file.h"
+#include "physics_native/native_backend.h"
+
+namespace animat {
+namespace {
+
+void BM_PaperEvaluation(benchmark::State& state) {
+  const Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
+  const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
+  const BackendFactory make = [](std::string_view, const PhysicsParams& p) {
+    return std::unique_ptr<PhysicsBackend>(std::make_unique<NativeBackend>(p));
+  };
+  long long steps = 0;
+  for (auto _ : state) {
+    const Evaluation ev = evaluate(g, e, make, 1);
+    if (!ev.viable)
+      state.SkipWithError(("the reference genome is not viable: " + ev.reason).c_str());
+    steps = ev.simulated_steps;
+    benchmark::DoNotOptimize(ev.fitness);
+  }
+  state.counters["simulated_steps"] = static_cast<double>(steps);
+}
+
+BENCHMARK(BM_PaperEvaluation)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace animat

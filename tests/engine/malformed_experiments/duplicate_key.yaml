@@ -1,0 +1,5 @@
+format: animat-experiment
+version: 1
+physics:
+  spring_k: 1
+  spring_k: 2

@@ -1,0 +1,2 @@
+format: animat-experiment
+version: 99

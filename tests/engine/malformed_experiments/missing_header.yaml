@@ -1,0 +1,2 @@
+physics:
+  spring_k: 1

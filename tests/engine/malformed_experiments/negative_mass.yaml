@@ -1,0 +1,4 @@
+format: animat-experiment
+version: 1
+physics:
+  cell_mass: -1

@@ -1,0 +1,4 @@
+format: animat-experiment
+version: 1
+phyiscs:
+  spring_k: 1

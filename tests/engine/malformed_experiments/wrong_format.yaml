@@ -1,0 +1,2 @@
+format: animat-genome
+version: 1

@@ -1,0 +1,4 @@
+format: animat-experiment
+version: 1
+crossval:
+  horizons: 100

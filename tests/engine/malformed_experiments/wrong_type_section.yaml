@@ -1,0 +1,3 @@
+format: animat-experiment
+version: 1
+physics: 7

@@ -1,0 +1,4 @@
+format: animat-experiment
+version: 1
+physics:
+  cell_radius: 0
