@@ -1,0 +1,146 @@
+/* The animat plugin ABI, version 1: everything a plugin library needs, and nothing else.
+ *
+ * A plugin is a shared library (CMake MODULE) exporting one C function,
+ *
+ *     int animat_plugin_register(animat_registrar* r);
+ *
+ * which calls r->add(r, &descriptor) once per plugin it provides and returns 0. The loader finds
+ * libraries in the plugin directories (next to the executable, then ANIMAT_PLUGIN_PATH, then
+ * the experiment's plugin_dirs), dlopens them in sorted order and reports any file that fails
+ * (not a shared object, no entry point, wrong ABI version, duplicate name) without stopping.
+ *
+ * Three kinds of plugin, each a plain C table of callbacks:
+ *   - backend: the physics of a body (cells as point masses, springs, outline, chambers);
+ *   - controller: what drives each cell (the GRN, a prescribed waveform);
+ *   - task: which evaluation tests run and how their results become a fitness.
+ * Units are the model's: lengths in u, time in steps, mass in cell masses. All arrays are
+ * structure-of-arrays doubles; the host owns every pointer it passes, for the call only.
+ * The header is C so that a plugin may be built by any compiler against it alone.
+ */
+#ifndef ANIMAT_PLUGIN_H_
+#define ANIMAT_PLUGIN_H_
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define ANIMAT_PLUGIN_ABI_VERSION 1
+
+typedef enum animat_plugin_kind {
+  ANIMAT_PLUGIN_BACKEND = 1,
+  ANIMAT_PLUGIN_CONTROLLER = 2,
+  ANIMAT_PLUGIN_TASK = 3
+} animat_plugin_kind;
+
+/* The experiment's settings as the plugin sees them: get(key) returns 1 and the value of a
+ * dotted key (e.g. "physics.spring_k", "scene.waveform.period"), 0 if there is none. */
+typedef struct animat_config {
+  const void* host;
+  int (*get_number)(const struct animat_config* c, const char* key, double* value);
+} animat_config;
+
+/* A body's topology, frozen between set_scene calls. */
+typedef struct animat_scene {
+  int num_cells;
+  int num_springs;
+  const int32_t* spring_a; /* cell index of each spring's ends */
+  const int32_t* spring_b;
+  const double* rest0; /* u, rest length at maturation (or 2 r in development) */
+  int num_outline;
+  const int32_t* outline; /* spring indices on the outer face: fluid drag acts here */
+  int num_chambers;
+  const int32_t* chamber_start; /* CSR, num_chambers + 1 entries */
+  const int32_t* chamber_cells; /* counter-clockwise */
+  const int32_t* chamber_edges; /* spring from each chamber cell to the next */
+  const double* chamber_area0;  /* u^2 */
+  int development;              /* 1: developmental drag on, chambers off */
+} animat_scene;
+
+/* Positions (u) and velocities (u/step) of num_cells cells. */
+typedef struct animat_state {
+  int num_cells;
+  double* x;
+  double* y;
+  double* vx;
+  double* vy;
+} animat_state;
+
+typedef struct animat_backend_api {
+  void* (*create)(const animat_config* config); /* NULL on failure */
+  void (*destroy)(void* self);
+  void (*set_scene)(void* self, const animat_scene* scene, const animat_state* state);
+  void (*set_rest_lengths)(void* self, const double* rest, int num_springs);
+  void (*step)(void* self);             /* one simulation step (the backend's sub-steps) */
+  void (*substep)(void* self, double h); /* one integration sub-step of h steps */
+  void (*get_state)(const void* self, animat_state* out); /* out has num_cells filled in */
+  void (*set_state)(void* self, const animat_state* state);
+} animat_backend_api;
+
+/* Inputs per cell (column-major, num_inputs x num_cells): morphogens 0-2, bias, food.
+ * Outputs per cell: division, rotate_left, rotate_right, contraction, expansion. */
+#define ANIMAT_NUM_INPUTS 5
+#define ANIMAT_NUM_OUTPUTS 5
+
+/* One genome element: type 'P', 'T', 'D', 'I' or 'O'; role as in genome files. */
+typedef struct animat_element {
+  char type;
+  int8_t sign;
+  uint8_t role;
+  double x, y;
+} animat_element;
+
+typedef struct animat_controller_api {
+  /* genome may be NULL for controllers that do not read one (a prescribed waveform). */
+  void* (*create)(const animat_config* config, const animat_element* genome, int num_elements,
+                  int max_cells);
+  void (*destroy)(void* self);
+  void* (*clone)(const void* self);
+  void (*set_num_cells)(void* self, int n);
+  void (*copy_cell)(void* self, int from, int to);
+  void (*set_output)(void* self, int output, int cell, double value);
+  void (*step)(void* self, int step, const double* inputs, const int32_t* spring_a,
+               const int32_t* spring_b, int num_springs);
+  double (*output)(const void* self, int output, int cell);
+} animat_controller_api;
+
+/* What the evaluation measured: test 1 and the food tests the task asked for. */
+typedef struct animat_test_results {
+  double displacement; /* u, test 1 */
+  int num_food_tests;
+  const double* remaining; /* u, d_n */
+  const int32_t* steps;    /* t_n */
+} animat_test_results;
+
+typedef struct animat_task_api {
+  int food_tests; /* food tests to run after test 1 (0 .. 4) */
+  double (*fitness)(const animat_config* config, const animat_test_results* results);
+} animat_task_api;
+
+typedef struct animat_plugin_descriptor {
+  uint32_t abi_version; /* ANIMAT_PLUGIN_ABI_VERSION */
+  const char* name;     /* unique per kind, e.g. "native", "grn", "chemotaxis" */
+  animat_plugin_kind kind;
+  const char* description;        /* one line */
+  const char* const* config_keys; /* the keys it reads, NULL-terminated */
+  const animat_backend_api* backend;
+  const animat_controller_api* controller;
+  const animat_task_api* task;
+} animat_plugin_descriptor;
+
+typedef struct animat_registrar {
+  void* host;
+  /* Returns 0, or non-zero if the descriptor is refused (the loader reports why). */
+  int (*add)(struct animat_registrar* r, const animat_plugin_descriptor* d);
+} animat_registrar;
+
+typedef int (*animat_plugin_register_fn)(animat_registrar* r);
+#define ANIMAT_PLUGIN_ENTRY "animat_plugin_register"
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ANIMAT_PLUGIN_H_ */
