@@ -1,10 +1,12 @@
 cmake_minimum_required(VERSION 3.25)
-project(animat VERSION 0.1.0 LANGUAGES CXX)
+project(animat VERSION 0.1.0 LANGUAGES CXX C)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The first-party plugins are shared modules that link the project's static libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -37,6 +39,7 @@ add_subdirectory(genome)
 add_subdirectory(engine)
 add_subdirectory(physics_native)
 add_subdirectory(physics_box2d)
+add_subdirectory(plugins)
 
 if(ANIMAT_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -5,7 +5,7 @@
 
 #include "engine/evaluator.h"
 #include "genome/genome_file.h"
-#include "physics_native/native_backend.h"
+#include "plugins/builtin_components.h"
 
 namespace animat {
 namespace {
@@ -13,12 +13,9 @@ namespace {
 void BM_PaperEvaluation(benchmark::State& state) {
   const Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
-  const BackendFactory make = [](std::string_view, const PhysicsParams& p) {
-    return std::unique_ptr<PhysicsBackend>(std::make_unique<NativeBackend>(p));
-  };
   long long steps = 0;
   for (auto _ : state) {
-    const Evaluation ev = evaluate(g, e, make, 1);
+    const Evaluation ev = evaluate(g, e, builtin_components(), 1);
     if (!ev.viable)
       state.SkipWithError(("the reference genome is not viable: " + ev.reason).c_str());
     steps = ev.simulated_steps;

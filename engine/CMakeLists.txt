@@ -7,6 +7,7 @@ add_library(animat_engine STATIC
   body_simulation.cc
   body_topology.cc
   controller_waveform.cc
+  components.cc
   crossval.cc
   evaluation_locomotion.cc
   experiment_scene.cc
@@ -28,9 +29,11 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${quick_yaml})
 file(READ ${quick_yaml} ANIMAT_QUICK_YAML)
 configure_file(embedded_experiments.cc.in embedded_experiments.cc @ONLY)
 
-add_executable(animat cli_main.cc cli_backends.cc cli_config.cc cli_crossval.cc cli_evolve.cc
-  cli_genome.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
-target_link_libraries(animat PRIVATE animat_physics_native animat_physics_box2d CLI11::CLI11 fmt::fmt)
+add_executable(animat cli_main.cc cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc
+  cli_plugins.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
+target_link_libraries(animat PRIVATE animat_plugins CLI11::CLI11 fmt::fmt)
+# The first-party plugins are loaded from beside the executable: build them with it.
+add_dependencies(animat animat_first_party_plugins)
 set_target_properties(animat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Body topology: Gabriel graph, outline and chambers. Compiled without floating-point

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/cli_plugins.h"
 #include "engine/experiment.h"
 #include "genome/input_error.h"
 
@@ -22,6 +23,7 @@ void add_config_commands(CLI::App& app) {
   validate->add_option("file", *file, "experiment file")->required()->check(CLI::ExistingFile);
   validate->callback([file] {
     const Experiment e = read_experiment_file(*file);
+    check_plugin_names(e);
     fmt::print("{}: valid experiment '{}'\n", *file, e.name);
   });
 }

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "engine/cli_backends.h"
+#include "engine/cli_plugins.h"
 #include "engine/crossval.h"
 #include "genome/atomic_file.h"
 
@@ -23,12 +23,11 @@ void run(const CrossvalOptions& o) {
     experiments.push_back(read_experiment_file(f));
     apply_overrides(experiments.back(), o.set);
   }
-  for (const Experiment& e : experiments)
-    for (const std::string& b : e.crossval.backends) make_backend(b, e.model.physics);
+  for (const Experiment& e : experiments) check_plugin_names(e);
   if (o.genomes > 0) {
     std::string csv;
     for (const Experiment& e : experiments) {
-      const GenomeCrossval g = run_genome_crossval(e, o.genomes, make_backend);
+      const GenomeCrossval g = run_genome_crossval(e, o.genomes, plugins_for(e));
       fmt::print("{}: {}", e.name, genome_crossval_report(g, e.model.tests.min_cells));
       csv += genome_crossval_csv(g);
     }
@@ -37,7 +36,7 @@ void run(const CrossvalOptions& o) {
   }
   std::string csv = crossval_csv_header();
   for (const Experiment& e : experiments) {
-    const std::vector<CrossvalRow> rows = run_crossval(e, make_backend);
+    const std::vector<CrossvalRow> rows = run_crossval(e, plugins_for(e));
     fmt::print("{}\n", crossval_table(rows));
     for (const CrossvalRow& r : rows) csv += crossval_csv_row(r);
   }

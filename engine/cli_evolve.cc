@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "engine/cli_backends.h"
+#include "engine/cli_plugins.h"
 #include "engine/embedded_experiments.h"
 #include "engine/evolution_run.h"
 #include "genome/input_error.h"
@@ -85,7 +85,7 @@ void run(const EvolveOptions& o) {
                     *ran = true;
                     show(g, s);
                   }};
-    const EvolutionState s = resume_evolution(ro, make_backend);
+    const EvolutionState s = resume_evolution(ro, plugins_for(e));
     if (!*ran) fmt::print("{}: run already finished, nothing to do\n", o.resume);
     report(s, o.resume);
     return;
@@ -95,7 +95,9 @@ void run(const EvolveOptions& o) {
   apply_overrides(e, o.set);
   if (o.seed) e.seed = *o.seed;
   if (o.generations) e.ga.max_generations = *o.generations;
-  make_backend(e.backend, e.model.physics);  // an unknown backend stops here, before any output
+  // An unknown backend, controller or task stops here, before any output.
+  check_plugin_names(e);
+  const PluginRegistry& components = plugins_for(e);
   const std::string base = o.out.empty() ? fmt::format("runs/{}-seed{}", e.name, e.seed) : o.out;
   std::vector<int> indices;
   if (o.runs) {
@@ -104,7 +106,7 @@ void run(const EvolveOptions& o) {
     indices.push_back(*o.run_index);
   }
   if (indices.empty()) {
-    report(run_evolution(e, {base, o.force, progress(e.ga.max_generations)}, make_backend), base);
+    report(run_evolution(e, {base, o.force, progress(e.ga.max_generations)}, components), base);
     return;
   }
   for (const int i : indices) {
@@ -114,7 +116,7 @@ void run(const EvolveOptions& o) {
         derive_seed(static_cast<std::uint64_t>(e.seed), {static_cast<std::uint64_t>(i)}) &
         0x7fffffff);
     const std::string dir = fmt::format("{}/run_{:03d}", base, i);
-    report(run_evolution(ei, {dir, o.force, progress(ei.ga.max_generations)}, make_backend), dir);
+    report(run_evolution(ei, {dir, o.force, progress(ei.ga.max_generations)}, components), dir);
   }
 }
 

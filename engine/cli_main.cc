@@ -4,18 +4,18 @@
 
 #include <fmt/format.h>
 
-#include "engine/cli_backends.h"
 #include "engine/cli_config.h"
 #include "engine/cli_crossval.h"
 #include "engine/cli_evolve.h"
 #include "engine/cli_genome.h"
+#include "engine/cli_plugins.h"
 #include "genome/input_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"animat: soft-bodied animats grown and driven by a gene regulatory network"};
   app.require_subcommand(1);
   animat::add_genome_command(app);
-  animat::add_backends_command(app);
+  animat::add_plugins_commands(app);
   animat::add_config_commands(app);
   animat::add_crossval_command(app);
   animat::add_evolve_command(app);

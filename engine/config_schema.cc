@@ -162,13 +162,15 @@ std::vector<std::string> ConfigSchema::children(const std::string& prefix) const
 }
 
 void ConfigSchema::read(const YAML::Node& root, const YamlReader& rd,
-                        const std::vector<std::string>& skip) const {
+                        const std::vector<std::string>& skip,
+                        std::map<std::string, std::string>* where) const {
   if (!root.IsMap()) rd.fail(root.Mark(), "file", "expected a mapping of sections");
-  read_map(root, "", rd, skip);
+  read_map(root, "", rd, skip, where);
 }
 
 void ConfigSchema::read_map(const YAML::Node& map, const std::string& prefix, const YamlReader& rd,
-                            const std::vector<std::string>& skip) const {
+                            const std::vector<std::string>& skip,
+                            std::map<std::string, std::string>* where) const {
   std::vector<std::string> names = children(prefix);
   if (prefix.empty()) names.insert(names.end(), skip.begin(), skip.end());
   std::set<std::string> seen;
@@ -191,13 +193,16 @@ void ConfigSchema::read_map(const YAML::Node& map, const std::string& prefix, co
     }
     const auto field = std::find_if(fields_.begin(), fields_.end(),
                                     [&](const ConfigField& f) { return f.path == path; });
+    if (where)
+      (*where)[path] = fmt::format("{}:{}:{}", rd.source(), kv.second.Mark().line + 1,
+                                   kv.second.Mark().column + 1);
     if (field != fields_.end()) {
       read_value(*field, kv.second, rd);
     } else {
       if (!kv.second.IsMap())
         rd.fail(kv.second.Mark(), path,
                 fmt::format("expected a mapping with keys {}", join(children(path))));
-      read_map(kv.second, path, rd, skip);
+      read_map(kv.second, path, rd, skip, where);
     }
   }
 }

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
@@ -47,8 +48,9 @@ class ConfigSchema {
   // Reads every key of `root` (a mapping) into the bound fields. Keys outside the schema,
   // duplicate keys, wrong types and out-of-range values throw InputError naming the key path.
   // `skip` lists top-level keys handled elsewhere (e.g. format, version).
-  void read(const YAML::Node& root, const YamlReader& rd,
-            const std::vector<std::string>& skip) const;
+  // `where`, if given, receives "SOURCE:LINE:COL" of every key read, by dotted path.
+  void read(const YAML::Node& root, const YamlReader& rd, const std::vector<std::string>& skip,
+            std::map<std::string, std::string>* where = nullptr) const;
 
   // One `dotted.key=value` assignment (a command-line override); the value is read as YAML.
   // Throws InputError "SOURCE: key: problem" (unknown keys get the nearest valid name).
@@ -61,7 +63,8 @@ class ConfigSchema {
 
  private:
   void read_map(const YAML::Node& map, const std::string& prefix, const YamlReader& rd,
-                const std::vector<std::string>& skip) const;
+                const std::vector<std::string>& skip,
+                std::map<std::string, std::string>* where) const;
   void read_value(const ConfigField& f, const YAML::Node& n, const YamlReader& rd) const;
   std::vector<std::string> children(const std::string& prefix) const;
 

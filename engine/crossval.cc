@@ -37,11 +37,11 @@ void perturb(BodySimulation& sim, double delta) {
   sim.restore(snap);
 }
 
-Trajectory run_backend(const Experiment& e, const std::string& name, const BackendFactory& make,
+Trajectory run_backend(const Experiment& e, const std::string& name, const Components& make,
                        double delta = 0.0) {
   std::vector<int> horizons = e.crossval.horizons;
   std::sort(horizons.begin(), horizons.end());
-  BodySimulation sim = start_scene(e, make(name, e.model.physics));
+  BodySimulation sim = start_scene(e, name, make);
   if (delta != 0.0) perturb(sim, delta);
   Trajectory t;
   t.com_x0 = sim.state().x.mean();
@@ -84,7 +84,7 @@ std::string number(double v) {
 
 }  // namespace
 
-std::vector<CrossvalRow> run_crossval(const Experiment& e, const BackendFactory& make) {
+std::vector<CrossvalRow> run_crossval(const Experiment& e, const Components& make) {
   std::vector<int> horizons = e.crossval.horizons;
   std::sort(horizons.begin(), horizons.end());
   std::vector<Trajectory> runs;
@@ -168,9 +168,9 @@ Genome random_genome_at(const Experiment& e, int index) {
 
 // Development and test 1 of the genome on one backend: the locomotion task's evaluation.
 Evaluation test1_on(const Experiment& e, const std::string& backend, const Genome& g,
-                    const BackendFactory& make) {
+                    const Components& make) {
   Experiment one = e;
-  one.task = Task::kLocomotion;
+  one.task = "locomotion";
   one.backend = backend;
   return evaluate(g, one, make, 0);
 }
@@ -181,7 +181,7 @@ bool unstable(const Evaluation& ev) {
 
 }  // namespace
 
-GenomeCrossval run_genome_crossval(const Experiment& e, int count, const BackendFactory& make) {
+GenomeCrossval run_genome_crossval(const Experiment& e, int count, const Components& make) {
   GenomeCrossval out;
   out.backends = e.crossval.backends;
   const std::size_t nb = out.backends.size();

@@ -29,7 +29,7 @@ struct CrossvalRow {
 // Rows for every backend against the first, then (crossval.perturbation > 0) the first against
 // itself started from cells moved by that much: the scene's own sensitivity, a floor below
 // which no two backends can agree.
-std::vector<CrossvalRow> run_crossval(const Experiment& e, const BackendFactory& make);
+std::vector<CrossvalRow> run_crossval(const Experiment& e, const Components& make);
 
 std::string crossval_csv_header();
 std::string crossval_csv_row(const CrossvalRow& r);
@@ -49,7 +49,7 @@ struct GenomeCrossval {
   int tried = 0;                // random genomes drawn to find `count`
 };
 
-GenomeCrossval run_genome_crossval(const Experiment& e, int count, const BackendFactory& make);
+GenomeCrossval run_genome_crossval(const Experiment& e, int count, const Components& make);
 std::string genome_crossval_report(const GenomeCrossval& g, int min_cells);
 // One row per genome: index, cells, then the displacement on each backend.
 std::string genome_crossval_csv(const GenomeCrossval& g);

@@ -7,12 +7,11 @@
 
 #include "engine/body_simulation.h"
 #include "engine/evaluation_locomotion.h"
+#include "engine/evaluation_result.h"
 #include "engine/model_params.h"
 #include "genome/rng.h"
 
 namespace animat {
-
-inline constexpr int kNumFoodTests = 4;
 
 struct FoodTestResult {
   double remaining = 0.0;  // u, d_n: gap between the nearest cell's circle and the particle

@@ -1,5 +1,7 @@
 #include "engine/evaluator.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "engine/evaluation_locomotion.h"
@@ -7,15 +9,7 @@
 
 namespace animat {
 
-double fitness_of(const Evaluation& e, const FitnessParams& f, Task task) {
-  double sum = e.displacement / f.c_m;
-  if (task == Task::kLocomotion) return sum;
-  for (int n = 0; n < kNumFoodTests; ++n)
-    sum += 1.0 - e.remaining[n] / f.c_f + f.s_r * (1.0 - e.food_steps[n] / f.t_max);
-  return sum;
-}
-
-Evaluation evaluate(const Genome& genome, const Experiment& e, const BackendFactory& make,
+Evaluation evaluate(const Genome& genome, const Experiment& e, const Components& c,
                     std::uint64_t seed) {
   const ModelParams& p = e.model;
   Evaluation ev;
@@ -24,7 +18,8 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const BackendFact
     ev.reason = "(i) no path from an input to the division and actuation outputs";
     return ev;
   }
-  BodySimulation sim(p, make(e.backend, p.physics), make_grn_controller(net, p));
+  const TaskRules task = c.task(e.task, e);
+  BodySimulation sim(p, c.backend(e.backend, e), c.controller(e.scene.controller, e, genome));
   sim.start_zygote();
   const bool developed = sim.develop();
   ev.simulated_steps = sim.steps_done();
@@ -52,9 +47,9 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const BackendFact
     return ev;
   }
   ev.displacement = test1.displacement;
-  if (e.task == Task::kChemotaxis) {
+  if (task.food_tests > 0) {
     const SimulationSnapshot end_of_test1 = sim.snapshot();
-    for (int n = 0; n < kNumFoodTests; ++n) {
+    for (int n = 0; n < std::min(task.food_tests, kNumFoodTests); ++n) {
       Rng rng(derive_seed(seed, {static_cast<std::uint64_t>(n)}));
       const FoodParticle food = place_food(end_of_test1.state, test1, n, p.tests, rng);
       const FoodTestResult r = run_food_test(sim, end_of_test1, food, p);
@@ -68,7 +63,7 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const BackendFact
     }
   }
   ev.viable = true;
-  ev.fitness = fitness_of(ev, p.fitness, e.task);
+  ev.fitness = task.fitness(ev);
   return ev;
 }
 

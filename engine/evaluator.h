@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "engine/components.h"
 #include "engine/evaluation_food.h"
 #include "engine/experiment.h"
 #include "engine/experiment_scene.h"
@@ -14,23 +15,9 @@
 
 namespace animat {
 
-struct Evaluation {
-  bool viable = false;
-  std::string reason;  // why not viable, e.g. "(ii) division at step 1950"; empty if viable
-  double fitness = 0.0;
-  double displacement = 0.0;                      // u, test 1
-  std::array<double, kNumFoodTests> remaining{};  // u, d_n
-  std::array<int, kNumFoodTests> food_steps{};    // t_n
-  int cells = 0;
-  long long simulated_steps = 0;  // for evaluations-per-second figures
-};
-
-// f = d / c_m + sum_n (1 - d_n / c_f + s_r (1 - t_n / t_max)); only the first term for the
-// locomotion task.
-double fitness_of(const Evaluation& e, const FitnessParams& f, Task task);
-
-// `seed` places the food particles (derived per run, generation and individual by the GA).
-Evaluation evaluate(const Genome& genome, const Experiment& e, const BackendFactory& make,
+// Backend, controller and task by the experiment's names. `seed` places the food particles
+// (derived per run, generation and individual by the GA).
+Evaluation evaluate(const Genome& genome, const Experiment& e, const Components& c,
                     std::uint64_t seed);
 
 }  // namespace animat

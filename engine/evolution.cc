@@ -37,7 +37,7 @@ int tournament(const std::vector<Individual>& pop, int size, Rng& rng) {
 
 }  // namespace
 
-Evolution::Evolution(const Experiment& e, BackendFactory make) : e_(e), make_(std::move(make)) {}
+Evolution::Evolution(const Experiment& e, const Components& make) : e_(e), make_(make) {}
 
 std::uint64_t Evolution::slot_seed(int generation, int slot, int attempt) const {
   return derive_seed(static_cast<std::uint64_t>(e_.seed),

@@ -41,7 +41,7 @@ struct EvolutionState {
 
 class Evolution {
  public:
-  Evolution(const Experiment& e, BackendFactory make);
+  Evolution(const Experiment& e, const Components& make);
 
   // Seed-genome search and the initial population (generation 0). Throws InputError when no
   // viable seed genome is found within ga.seed_trials.
@@ -59,7 +59,7 @@ class Evolution {
   void update_champion(EvolutionState& s) const;
 
   Experiment e_;
-  BackendFactory make_;
+  const Components& make_;
 };
 
 // A hash of every genome and fitness of the population (the determinism tests' fingerprint).

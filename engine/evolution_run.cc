@@ -37,7 +37,7 @@ std::vector<fs::path> checkpoints(const fs::path& dir) {
 
 class Run {
  public:
-  Run(const Experiment& e, const RunOptions& o, const BackendFactory& make)
+  Run(const Experiment& e, const RunOptions& o, const Components& make)
       : e_(e), o_(o), evolution_(e, make), hash_(experiment_hash(e)) {
     logger_ = std::make_shared<spdlog::logger>("evolve",
                                                std::make_shared<spdlog::sinks::basic_file_sink_mt>(
@@ -126,7 +126,7 @@ std::string generations_csv_row(const GenerationStats& g) {
                      g.seconds > 0 ? g.evaluations / g.seconds : 0.0);
 }
 
-EvolutionState run_evolution(const Experiment& e, const RunOptions& o, const BackendFactory& make) {
+EvolutionState run_evolution(const Experiment& e, const RunOptions& o, const Components& make) {
   std::error_code ec;
   if (fs::exists(o.dir, ec)) {
     if (!o.force)
@@ -143,7 +143,7 @@ EvolutionState run_evolution(const Experiment& e, const RunOptions& o, const Bac
   return Run(resolved, o, make).fresh();
 }
 
-EvolutionState resume_evolution(const RunOptions& o, const BackendFactory& make) {
+EvolutionState resume_evolution(const RunOptions& o, const Components& make) {
   const fs::path file = o.dir / "experiment.yaml";
   if (!fs::exists(file))
     throw InputError(fmt::format("{}: not a run directory (no experiment.yaml)", o.dir.string()));

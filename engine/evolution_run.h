@@ -27,10 +27,10 @@ struct RunOptions {
 std::string experiment_hash(const Experiment& e);
 
 // Starts a new run in o.dir (refused if it exists, unless force) and runs it to the end.
-EvolutionState run_evolution(const Experiment& e, const RunOptions& o, const BackendFactory& make);
+EvolutionState run_evolution(const Experiment& e, const RunOptions& o, const Components& make);
 
 // Continues the run in o.dir from its newest checkpoint; a finished run is returned as is.
-EvolutionState resume_evolution(const RunOptions& o, const BackendFactory& make);
+EvolutionState resume_evolution(const RunOptions& o, const Components& make);
 
 std::string generations_csv_header();
 std::string generations_csv_row(const GenerationStats& g);

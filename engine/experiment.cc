@@ -152,8 +152,8 @@ void add_scene(ConfigSchema& s, SceneParams& sc) {
          1, 32});
   s.add({"scene.row_spacing", "u", "distance between neighbouring cells of the rows body",
          &sc.row_spacing, 1e-9, kInf});
-  s.add({"scene.controller", "", "grn: the genome drives the cells; waveform: prescribed",
-         enum_binding(sc.controller, {"grn", "waveform"})});
+  s.add({"scene.controller", "",
+         "controller plugin: grn (the genome's GRN) or waveform (prescribed)", &sc.controller});
   s.add({"scene.genome", "", "animat-genome file (relative to this file)", &sc.genome});
   WaveformParams& w = sc.waveform;
   s.add({"scene.waveform.period", "steps", "period of the pulsation", &w.period, 1e-9, kInf});
@@ -215,12 +215,18 @@ std::filesystem::path Experiment::resolve(const std::string& file) const {
   return p.is_absolute() ? p : base_dir / p;
 }
 
+std::string Experiment::location(const std::string& key) const {
+  const auto it = where.find(key);
+  return it != where.end() ? it->second : source;
+}
+
 ConfigSchema experiment_schema(Experiment& e) {
   ConfigSchema s;
   s.add({"name", "", "name of the experiment, used in reports", &e.name});
   s.add({"backend", "", "physics backend (animat backends lists them)", &e.backend});
-  s.add({"task", "", "chemotaxis: test 1 + four food tests (Eq. 1); locomotion: test 1 only",
-         enum_binding(e.task, {"chemotaxis", "locomotion"})});
+  s.add(
+      {"task", "", "task plugin: chemotaxis (test 1 + 4 food tests, Eq. 1), locomotion", &e.task});
+  s.add({"plugin_dirs", "", "more plugin directories (relative to this file)", &e.plugin_dirs});
   s.add({"seed", "", "the run's seed; every random number derives from it", &e.seed, 0, 2e9});
   add_scene(s, e.scene);
   add_model(s, e.model);
@@ -256,7 +262,7 @@ Experiment parse_experiment(std::string_view text, std::string_view source,
   Experiment e;
   e.base_dir = base_dir;
   e.source = source;
-  experiment_schema(e).read(root, rd, {"format", "version"});
+  experiment_schema(e).read(root, rd, {"format", "version"}, &e.where);
   // Points at the key's value if given, else at the deepest section present.
   const auto fail_at = [&](const std::string& key, const std::string& what) {
     YAML::Node n;
@@ -270,7 +276,7 @@ Experiment parse_experiment(std::string_view text, std::string_view source,
     }
     rd.fail(n.Mark(), key, what);
   };
-  if (e.scene.start == SceneStart::kZygote && e.scene.controller == ControllerKind::kWaveform)
+  if (e.scene.start == SceneStart::kZygote && e.scene.controller == "waveform")
     fail_at("scene.controller", "a zygote needs the GRN controller (waveforms never divide)");
   if (e.scene.start == SceneStart::kBody && e.scene.body.empty() && e.scene.rows.empty())
     fail_at("scene.rows", "empty (an adult body needs scene.body or scene.rows)");

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,24 +27,15 @@ enum class SceneStart : std::uint8_t {
   kBody,    // an adult body given by cell positions (scene.body or scene.rows), matured at once
 };
 
-enum class ControllerKind : std::uint8_t {
-  kGrn,       // the genome's GRN (scene.genome)
-  kWaveform,  // the prescribed waveform of scene.waveform
-};
-
 struct SceneParams {
   SceneStart start = SceneStart::kZygote;
   std::string body;                         // animat-body file, relative to the experiment file
   std::vector<int> rows{3, 3, 3, 2, 2, 1};  // cells per row along +x when body is empty
   double row_spacing = 16.0;                // u, between neighbouring cells of the rows body
-  ControllerKind controller = ControllerKind::kGrn;
+  // Controller plugin: "grn" (the genome's GRN) or "waveform" (scene.waveform), or another.
+  std::string controller = "grn";
   std::string genome;  // animat-genome file, relative to the experiment file
   WaveformParams waveform;
-};
-
-enum class Task : std::uint8_t {
-  kChemotaxis,  // test 1 and the four food tests, fitness of Eq. 1 [paper]
-  kLocomotion,  // test 1 only, fitness d / c_m
 };
 
 // The generational GA of MODEL.md section 7.
@@ -78,8 +70,11 @@ struct CrossvalParams {
 struct Experiment {
   std::string name = "experiment";
   std::string backend = "native";  // physics backend of the main job (`animat backends`)
-  Task task = Task::kChemotaxis;
-  int seed = 1;  // the run's seed: every random number derives from it
+  // Task plugin: "chemotaxis" (test 1 and four food tests, Eq. 1 [paper]), "locomotion"
+  // (test 1 only, d / c_m), or another.
+  std::string task = "chemotaxis";
+  std::vector<std::string> plugin_dirs;  // searched after the default plugin directories
+  int seed = 1;                          // the run's seed: every random number derives from it
   GaParams ga;
   OutputParams output;
   ModelParams model;
@@ -87,6 +82,10 @@ struct Experiment {
   CrossvalParams crossval;
   std::filesystem::path base_dir;     // where relative file names resolve (the file's folder)
   std::string source = "<defaults>";  // the file it was read from, for error messages
+  std::map<std::string, std::string> where;  // "FILE:LINE:COL" of each key given in the file
+
+  // Where a key was given ("FILE:LINE:COL"), or the file's name when it was not.
+  std::string location(const std::string& key) const;
 
   std::filesystem::path resolve(const std::string& file) const;
 };

@@ -5,7 +5,6 @@
 #include "engine/body_file.h"
 #include "engine/body_shapes.h"
 #include "engine/controller_grn.h"
-#include "engine/controller_waveform_cells.h"
 #include "genome/genome_file.h"
 #include "genome/input_error.h"
 
@@ -17,14 +16,12 @@ std::unique_ptr<CellController> make_grn_controller(const Network& net, const Mo
   return std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells);
 }
 
-std::unique_ptr<CellController> make_scene_controller(const Experiment& e) {
-  if (e.scene.controller == ControllerKind::kWaveform)
-    return std::make_unique<WaveformController>(e.scene.waveform, e.model.development.max_cells);
+std::unique_ptr<CellController> make_scene_controller(const Experiment& e, const Components& c) {
+  if (e.scene.controller != "grn") return c.controller(e.scene.controller, e, Genome{});
   if (e.scene.genome.empty())
     throw InputError(fmt::format(
         "{}: scene.genome: missing (the GRN controller needs a genome file)", e.source));
-  const Genome g = read_genome_file(e.resolve(e.scene.genome));
-  return make_grn_controller(decode(g, e.model.grn), e.model);
+  return c.controller(e.scene.controller, e, read_genome_file(e.resolve(e.scene.genome)));
 }
 
 BodyState scene_body(const Experiment& e) {
@@ -32,8 +29,8 @@ BodyState scene_body(const Experiment& e) {
   return rows_body(e.scene.rows, e.scene.row_spacing);
 }
 
-BodySimulation start_scene(const Experiment& e, std::unique_ptr<PhysicsBackend> backend) {
-  BodySimulation sim(e.model, std::move(backend), make_scene_controller(e));
+BodySimulation start_scene(const Experiment& e, std::string_view backend, const Components& c) {
+  BodySimulation sim(e.model, c.backend(backend, e), make_scene_controller(e, c));
   if (e.scene.start == SceneStart::kZygote) {
     sim.start_zygote();
   } else {

@@ -8,27 +8,24 @@
 #include <string_view>
 
 #include "engine/body_simulation.h"
+#include "engine/components.h"
 #include "engine/experiment.h"
 #include "engine/physics_backend.h"
 #include "genome/grn_network.h"
 
 namespace animat {
 
-// Makes a backend by name; throws InputError for a name it does not know.
-using BackendFactory =
-    std::function<std::unique_ptr<PhysicsBackend>(std::string_view name, const PhysicsParams&)>;
-
 // The GRN controller of a decoded network (float GRN state, the evaluation's precision).
 std::unique_ptr<CellController> make_grn_controller(const Network& net, const ModelParams& p);
 
-// The scene's controller; reads the genome file if it uses the GRN.
-std::unique_ptr<CellController> make_scene_controller(const Experiment& e);
+// The scene's controller; the GRN reads scene.genome.
+std::unique_ptr<CellController> make_scene_controller(const Experiment& e, const Components& c);
 
 // The starting body of a `start: body` scene.
 BodyState scene_body(const Experiment& e);
 
-// A simulation of the scene on `backend`, started (zygote or adult body) and ready to step.
-BodySimulation start_scene(const Experiment& e, std::unique_ptr<PhysicsBackend> backend);
+// A simulation of the scene on the named backend, started (zygote or adult body).
+BodySimulation start_scene(const Experiment& e, std::string_view backend, const Components& c);
 
 // One step of a scene: a developing body matures after development.steps steps.
 bool advance_scene(BodySimulation& sim, const ModelParams& p);

@@ -46,9 +46,8 @@ typedef struct animat_config {
 typedef struct animat_scene {
   int num_cells;
   int num_springs;
-  const int32_t* spring_a; /* cell index of each spring's ends */
-  const int32_t* spring_b;
-  const double* rest0; /* u, rest length at maturation (or 2 r in development) */
+  const int32_t* springs; /* 2 per spring: the cells it joins */
+  const double* rest0;    /* u, rest length at maturation (or 2 r in development) */
   int num_outline;
   const int32_t* outline; /* spring indices on the outer face: fluid drag acts here */
   int num_chambers;
@@ -73,13 +72,14 @@ typedef struct animat_backend_api {
   void (*destroy)(void* self);
   void (*set_scene)(void* self, const animat_scene* scene, const animat_state* state);
   void (*set_rest_lengths)(void* self, const double* rest, int num_springs);
-  void (*step)(void* self);             /* one simulation step (the backend's sub-steps) */
+  void (*step)(void* self);              /* one simulation step (the backend's sub-steps) */
   void (*substep)(void* self, double h); /* one integration sub-step of h steps */
   void (*get_state)(const void* self, animat_state* out); /* out has num_cells filled in */
   void (*set_state)(void* self, const animat_state* state);
 } animat_backend_api;
 
-/* Inputs per cell (column-major, num_inputs x num_cells): morphogens 0-2, bias, food.
+/* Inputs per cell (column-major, ANIMAT_NUM_INPUTS x max_cells; the first num_cells columns
+ * are the cells'): morphogens 0-2, bias, food.
  * Outputs per cell: division, rotate_left, rotate_right, contraction, expansion. */
 #define ANIMAT_NUM_INPUTS 5
 #define ANIMAT_NUM_OUTPUTS 5
@@ -101,8 +101,7 @@ typedef struct animat_controller_api {
   void (*set_num_cells)(void* self, int n);
   void (*copy_cell)(void* self, int from, int to);
   void (*set_output)(void* self, int output, int cell, double value);
-  void (*step)(void* self, int step, const double* inputs, const int32_t* spring_a,
-               const int32_t* spring_b, int num_springs);
+  void (*step)(void* self, int step, const double* inputs, const int32_t* springs, int num_springs);
   double (*output)(const void* self, int output, int cell);
 } animat_controller_api;
 

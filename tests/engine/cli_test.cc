@@ -100,8 +100,8 @@ TEST_F(Cli, UnwritableOutputExitsTwoAndLeavesNothing) {
 TEST_F(Cli, BackendsListsBothBackends) {
   const Result r = run("backends");
   EXPECT_EQ(r.code, 0);
-  EXPECT_EQ(r.out.rfind("native", 0), 0u) << r.out;
-  EXPECT_NE(r.out.find("\nbox2d"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("native "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("box2d "), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {

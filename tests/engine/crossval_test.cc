@@ -10,16 +10,12 @@
 #include "engine/crossval.h"
 #include "engine/evaluation_locomotion.h"
 #include "engine/statistics.h"
-#include "physics_box2d/box2d_backend.h"
-#include "physics_native/native_backend.h"
+#include "plugins/builtin_components.h"
 
 namespace animat {
 namespace {
 
-std::unique_ptr<PhysicsBackend> make(std::string_view name, const PhysicsParams& p) {
-  if (name == "box2d") return make_box2d_backend(p);
-  return std::make_unique<NativeBackend>(p);
-}
+const Components& make = builtin_components();
 
 Experiment pulsating() {
   return read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/crossval_pulsating.yaml");
@@ -114,14 +110,14 @@ TEST(Crossval, GenomeComparisonIsTheSameForAnyThreadCount) {
 TEST(Locomotion, PulsationSwimsForwardAndAStillBodyIsNotViable) {
   Experiment e = pulsating();
   e.model.tests.locomotion_steps = 2000;
-  BodySimulation swim = start_scene(e, make("native", e.model.physics));
+  BodySimulation swim = start_scene(e, "native", make);
   const LocomotionResult r = run_locomotion_test(swim, e.model);
   EXPECT_TRUE(r.viable());
   EXPECT_GT(r.displacement, 50.0);  // fast expansion swims toward the pointed end, +x
   EXPECT_GT(r.heading_x, 0.9);
 
   e.scene.waveform.amplitude = 0.0;
-  BodySimulation still = start_scene(e, make("native", e.model.physics));
+  BodySimulation still = start_scene(e, "native", make);
   const LocomotionResult s = run_locomotion_test(still, e.model);
   EXPECT_FALSE(s.outputs_vary);
   EXPECT_FALSE(s.viable());

@@ -11,16 +11,14 @@
 #include "engine/evolution_run.h"
 #include "genome/atomic_file.h"
 #include "genome/input_error.h"
-#include "physics_native/native_backend.h"
+#include "plugins/builtin_components.h"
 
 namespace animat {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::unique_ptr<PhysicsBackend> make(std::string_view, const PhysicsParams& p) {
-  return std::make_unique<NativeBackend>(p);
-}
+const Components& make = builtin_components();
 
 // The quick experiment made smaller still: a few generations in well under a second.
 Experiment tiny() {
@@ -50,8 +48,8 @@ TEST(Evolution, FitnessIsEquationOne) {
   ev.food_steps = {7500, 15000, 15000, 0};
   const FitnessParams f;  // c_m 80, c_f 400, t_max 15000, s_r 4
   const double expected = 40.0 / 80.0 + (1 + 4 * 0.5) + (1 - 0.25) + 0.0 + (1 + 4);
-  EXPECT_DOUBLE_EQ(fitness_of(ev, f, Task::kChemotaxis), expected);
-  EXPECT_DOUBLE_EQ(fitness_of(ev, f, Task::kLocomotion), 0.5);
+  EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 4), expected);
+  EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 0), 0.5);
 }
 
 TEST(Evolution, CheckpointRoundTripsExactly) {

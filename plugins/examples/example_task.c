@@ -1,0 +1,18 @@
+/* An out-of-tree plugin, built against plugins/animat_plugin.h alone: the task "distance",
+ * test 1 only, whose fitness is the displacement in u. Build it anywhere with
+ *   cc -shared -fPIC -I<dir of animat_plugin.h> example_task.c -o example_task.so
+ * and put the .so in a plugin directory (ANIMAT_PLUGIN_PATH or an experiment's plugin_dirs). */
+#include "animat_plugin.h"
+
+static double distance_fitness(const animat_config* config, const animat_test_results* r) {
+  (void)config;
+  return r->displacement;
+}
+
+static const animat_task_api kApi = {0, distance_fitness};
+static const char* const kKeys[] = {NULL};
+static const animat_plugin_descriptor kDistance = {
+    ANIMAT_PLUGIN_ABI_VERSION, "distance", ANIMAT_PLUGIN_TASK,
+    "example: test 1 only, fitness = displacement in u", kKeys, NULL, NULL, &kApi};
+
+int animat_plugin_register(animat_registrar* r) { return r->add(r, &kDistance); }

@@ -1,0 +1,169 @@
+// For first-party plugins written in C++: the C callback tables of plugins/animat_plugin.h
+// around the engine's own PhysicsBackend and CellController implementations. Exceptions never
+// cross the ABI: a failed create returns NULL.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "engine/cell_controller.h"
+#include "engine/experiment.h"
+#include "engine/physics_backend.h"
+#include "genome/genome.h"
+#include "plugins/animat_plugin.h"
+#include "plugins/plugin_registry.h"
+
+namespace animat {
+
+using BackendMaker = std::unique_ptr<PhysicsBackend> (*)(const Experiment&);
+using ControllerMaker = std::unique_ptr<CellController> (*)(const Experiment&, const Genome&);
+
+namespace plugin_detail {
+
+struct BackendBox {
+  std::unique_ptr<PhysicsBackend> backend;
+  BodyScene scene;
+  BodyState state;
+};
+
+inline BodyState to_state(const animat_state* s) {
+  BodyState b;
+  b.resize(s->num_cells);
+  for (int i = 0; i < s->num_cells; ++i) {
+    b.x[i] = s->x[i];
+    b.y[i] = s->y[i];
+    b.vx[i] = s->vx[i];
+    b.vy[i] = s->vy[i];
+  }
+  return b;
+}
+
+inline BodyScene to_scene(const animat_scene* c) {
+  BodyScene s;
+  s.num_cells = c->num_cells;
+  const Edge* springs = reinterpret_cast<const Edge*>(c->springs);
+  s.springs.assign(springs, springs + c->num_springs);
+  s.rest0.assign(c->rest0, c->rest0 + c->num_springs);
+  s.outline.assign(c->outline, c->outline + c->num_outline);
+  s.chamber_start.assign(c->chamber_start, c->chamber_start + c->num_chambers + 1);
+  s.chamber_cells.assign(c->chamber_cells, c->chamber_cells + s.chamber_start.back());
+  s.chamber_edges.assign(c->chamber_edges, c->chamber_edges + s.chamber_start.back());
+  s.chamber_area0.assign(c->chamber_area0, c->chamber_area0 + c->num_chambers);
+  s.development = c->development != 0;
+  return s;
+}
+
+struct ControllerBox {
+  std::unique_ptr<CellController> controller;
+  Eigen::MatrixXd inputs;  // kNumInputs x max cells, reused every step
+};
+
+}  // namespace plugin_detail
+
+template <BackendMaker Make>
+struct BackendExport {
+  using Box = plugin_detail::BackendBox;
+  static void* create(const animat_config* c) {
+    try {
+      auto box = std::make_unique<Box>();
+      box->backend = Make(experiment_from_config(c));
+      return box.release();
+    } catch (...) {
+      return nullptr;
+    }
+  }
+  static void destroy(void* self) { delete static_cast<Box*>(self); }
+  static void set_scene(void* self, const animat_scene* scene, const animat_state* state) {
+    auto* b = static_cast<Box*>(self);
+    b->scene = plugin_detail::to_scene(scene);
+    b->backend->set_scene(b->scene, plugin_detail::to_state(state));
+  }
+  static void set_rest_lengths(void* self, const double* rest, int n) {
+    static_cast<Box*>(self)->backend->set_rest_lengths(std::span<const double>(rest, n));
+  }
+  static void step(void* self) { static_cast<Box*>(self)->backend->step(); }
+  static void substep(void* self, double h) { static_cast<Box*>(self)->backend->substep(h); }
+  static void get_state(const void* self, animat_state* out) {
+    const BodyState& s = static_cast<const Box*>(self)->backend->state();
+    for (int i = 0; i < out->num_cells && i < s.num_cells(); ++i) {
+      out->x[i] = s.x[i];
+      out->y[i] = s.y[i];
+      out->vx[i] = s.vx[i];
+      out->vy[i] = s.vy[i];
+    }
+  }
+  static void set_state(void* self, const animat_state* state) {
+    static_cast<Box*>(self)->backend->set_state(plugin_detail::to_state(state));
+  }
+  static constexpr animat_backend_api api{&create, &destroy, &set_scene, &set_rest_lengths,
+                                          &step,   &substep, &get_state, &set_state};
+};
+
+template <ControllerMaker Make>
+struct ControllerExport {
+  using Box = plugin_detail::ControllerBox;
+  static void* create(const animat_config* c, const animat_element* genome, int n, int max_cells) {
+    try {
+      Genome g;
+      for (int i = 0; i < n; ++i) {
+        const auto type = type_from_letter(std::string(1, genome[i].type));
+        if (!type) return nullptr;
+        Element e;
+        e.type = *type;
+        e.sign = genome[i].sign;
+        e.role = genome[i].role;
+        e.coords = {genome[i].x, genome[i].y};
+        g.elements.push_back(e);
+      }
+      auto box = std::make_unique<Box>();
+      box->controller = Make(experiment_from_config(c), g);
+      box->inputs = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
+      return box.release();
+    } catch (...) {
+      return nullptr;
+    }
+  }
+  static void destroy(void* self) { delete static_cast<Box*>(self); }
+  static void* clone(const void* self) {
+    const auto* b = static_cast<const Box*>(self);
+    auto box = std::make_unique<Box>();
+    box->controller = b->controller->clone();
+    box->inputs = b->inputs;
+    return box.release();
+  }
+  static void set_num_cells(void* self, int n) {
+    static_cast<Box*>(self)->controller->set_num_cells(n);
+  }
+  static void copy_cell(void* self, int from, int to) {
+    static_cast<Box*>(self)->controller->copy_cell(from, to);
+  }
+  static void set_output(void* self, int output, int cell, double value) {
+    static_cast<Box*>(self)->controller->set_output(static_cast<OutputRole>(output), cell, value);
+  }
+  static void step(void* self, int step, const double* inputs, const int32_t* springs,
+                   int num_springs) {
+    auto* b = static_cast<Box*>(self);
+    b->inputs = Eigen::Map<const Eigen::MatrixXd>(inputs, kNumInputs, b->inputs.cols());
+    b->controller->step(step, b->inputs,
+                        std::span<const Edge>(reinterpret_cast<const Edge*>(springs),
+                                              static_cast<std::size_t>(num_springs)));
+  }
+  static double output(const void* self, int output, int cell) {
+    return static_cast<const Box*>(self)->controller->output(static_cast<OutputRole>(output), cell);
+  }
+  static constexpr animat_controller_api api{&create,    &destroy,    &clone, &set_num_cells,
+                                             &copy_cell, &set_output, &step,  &output};
+};
+
+template <BackendMaker Make>
+const animat_backend_api* backend_api() {
+  return &BackendExport<Make>::api;
+}
+
+template <ControllerMaker Make>
+const animat_controller_api* controller_api() {
+  return &ControllerExport<Make>::api;
+}
+
+}  // namespace animat

@@ -1,0 +1,84 @@
+// The plugin registry, the engine's Components: every backend, controller and task comes from a
+// plugin library (plugins/animat_plugin.h) found in the plugin directories and loaded with dlopen
+// in sorted order. A file that fails (not a shared object, no entry point, wrong ABI version, a
+// name already taken) is reported with its reason and skipped.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/components.h"
+#include "plugins/animat_plugin.h"
+
+namespace animat {
+
+struct PluginInfo {
+  std::string name;
+  animat_plugin_kind kind = ANIMAT_PLUGIN_BACKEND;
+  std::string description;
+  std::vector<std::string> config_keys;
+  std::filesystem::path file;
+  const animat_plugin_descriptor* descriptor = nullptr;
+};
+
+const char* plugin_kind_name(animat_plugin_kind kind);
+
+// The directories searched, in order: the executable's own folder, then each entry of
+// ANIMAT_PLUGIN_PATH (colon-separated), then `extra` (an experiment's plugin_dirs).
+std::vector<std::filesystem::path> plugin_directories(
+    const std::vector<std::filesystem::path>& extra = {});
+
+// The experiment's settings as plugins read them (animat_config): every numeric, boolean and
+// enumeration key of the schema by its dotted path (an enumeration as its index).
+class PluginConfig {
+ public:
+  explicit PluginConfig(const Experiment& e);
+  PluginConfig(const PluginConfig&) = delete;  // the schema points into experiment_
+  PluginConfig& operator=(const PluginConfig&) = delete;
+  const animat_config* get() const { return &config_; }
+
+ private:
+  static int get_number(const animat_config* c, const char* key, double* value);
+  Experiment experiment_;
+  ConfigSchema schema_;
+  animat_config config_;
+};
+
+// An experiment rebuilt from a plugin's config: what first-party plugins use to recover the
+// model's parameters from the host.
+Experiment experiment_from_config(const animat_config* config);
+
+class PluginRegistry final : public Components {
+ public:
+  PluginRegistry() = default;
+  PluginRegistry(const PluginRegistry&) = delete;
+  PluginRegistry& operator=(const PluginRegistry&) = delete;
+
+  // Loads every *.so of the directories (sorted by name within each); missing ones are skipped.
+  void load(const std::vector<std::filesystem::path>& directories);
+  void load_file(const std::filesystem::path& file);
+
+  const std::vector<PluginInfo>& plugins() const { return plugins_; }
+  const std::vector<std::string>& problems() const { return problems_; }  // "FILE: reason"
+  const PluginInfo* find(animat_plugin_kind kind, std::string_view name) const;
+  // The plugin, or InputError naming the known ones of that kind.
+  const PluginInfo& require(animat_plugin_kind kind, std::string_view name) const;
+
+  std::unique_ptr<PhysicsBackend> backend(std::string_view name,
+                                          const Experiment& e) const override;
+  std::unique_ptr<CellController> controller(std::string_view name, const Experiment& e,
+                                             const Genome& genome) const override;
+  TaskRules task(std::string_view name, const Experiment& e) const override;
+
+ private:
+  static int add(animat_registrar* r, const animat_plugin_descriptor* d);
+  std::vector<PluginInfo> plugins_;
+  std::vector<std::string> problems_;
+  std::filesystem::path loading_;
+  std::string refusal_;
+};
+
+}  // namespace animat
