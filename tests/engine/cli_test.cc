@@ -39,9 +39,9 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& args) {
-    const std::string cmd = std::string(ANIMAT_BINARY) + " " + args + " >" +
-                            (dir_ / "out").string() + " 2>" + (dir_ / "err").string();
+  Result run(const std::string& args, const std::string& env = "") {
+    const std::string cmd = env + (env.empty() ? "" : " ") + std::string(ANIMAT_BINARY) + " " +
+                            args + " >" + (dir_ / "out").string() + " 2>" + (dir_ / "err").string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "out"), slurp(dir_ / "err")};
   }
@@ -102,6 +102,28 @@ TEST_F(Cli, BackendsListsBothBackends) {
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("native "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("box2d "), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, PluginsListsEveryKindAndFindsPluginDirectories) {
+  const Result r = run("plugins");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* name : {"native ", "box2d ", "grn ", "waveform ", "chemotaxis ", "locomotion "})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name << r.out;
+  EXPECT_EQ(r.out.find("distance"), std::string::npos);
+  const std::string examples = fs::path(ANIMAT_BINARY).parent_path() / "plugin_examples";
+  const Result env = run("plugins", "ANIMAT_PLUGIN_PATH=" + examples);
+  EXPECT_NE(env.out.find("distance    task"), std::string::npos) << env.out;
+  // An experiment's plugin_dirs make its task available to validate and evolve.
+  const fs::path e = write("e.yaml",
+                           "format: animat-experiment\nversion: 1\ntask: distance\n"
+                           "plugin_dirs: [" +
+                               examples + "]\n");
+  EXPECT_EQ(run("validate " + e.string()).code, 0);
+  const fs::path no = write("no.yaml", "format: animat-experiment\nversion: 1\ntask: distance\n");
+  const Result v = run("validate " + no.string());
+  EXPECT_EQ(v.code, 2);
+  EXPECT_NE(v.err.find(no.string() + ":3:7: task: unknown task 'distance'"), std::string::npos)
+      << v.err;
 }
 
 TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {
