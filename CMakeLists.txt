@@ -24,6 +24,12 @@ find_package(CLI11 REQUIRED)
 find_package(box2d 2.4.1 REQUIRED)
 find_package(OpenMP REQUIRED)
 
+option(ANIMAT_BUILD_FUZZERS "Build only the libFuzzer targets (tests/fuzz; needs clang)" OFF)
+if(ANIMAT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 # Warnings and architecture flags for project code only, through an interface target.
 add_library(animat_flags INTERFACE)
 # -fno-math-errno: nothing reads errno after sqrt, and without it GCC will not vectorise sqrt.

@@ -16,6 +16,7 @@ add_library(animat_engine STATIC
   evolution.cc
   evolution_checkpoint.cc
   evolution_run.cc
+  stability_study.cc
   statistics.cc
   force_laws.cc
   instability_guard.cc
@@ -29,7 +30,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${quick_yaml})
 file(READ ${quick_yaml} ANIMAT_QUICK_YAML)
 configure_file(embedded_experiments.cc.in embedded_experiments.cc @ONLY)
 
-add_executable(animat cli_main.cc cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc
+add_executable(animat cli_main.cc cli_bench.cc cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc
   cli_plugins.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
 target_link_libraries(animat PRIVATE animat_plugins CLI11::CLI11 fmt::fmt)
 # The first-party plugins are loaded from beside the executable: build them with it.

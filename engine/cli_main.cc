@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/cli_bench.h"
 #include "engine/cli_config.h"
 #include "engine/cli_crossval.h"
 #include "engine/cli_evolve.h"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   animat::add_genome_command(app);
   animat::add_plugins_commands(app);
+  animat::add_bench_commands(app);
   animat::add_config_commands(app);
   animat::add_crossval_command(app);
   animat::add_evolve_command(app);

@@ -126,6 +126,22 @@ TEST_F(Cli, PluginsListsEveryKindAndFindsPluginDirectories) {
       << v.err;
 }
 
+// CI runs the quick mode and checks the output is well formed, never its timing.
+TEST_F(Cli, BenchStabilityQuickWritesAWellFormedGrid) {
+  const fs::path csv = dir_ / "stability.csv";
+  const Result r = run(std::string("bench stability --quick --adult ") + ANIMAT_SOURCE_DIR +
+                       "/experiments/crossval_pulsating.yaml --embryo " + ANIMAT_SOURCE_DIR +
+                       "/experiments/crossval_embryo.yaml --csv " + csv.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("largest_stable_h"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("crashed"), std::string::npos) << r.out;
+  const std::string text = slurp(csv);
+  EXPECT_EQ(lines(text), 1 + 2 * 2 * 4 * 3);  // header, scenes x stiffness x methods x steps
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), 8) << line;
+}
+
 TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {
   const Result r = run("genome --demo --seed 3 --steps 4");
   EXPECT_EQ(r.code, 0) << r.err;

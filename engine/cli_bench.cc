@@ -1,0 +1,68 @@
+#include "engine/cli_bench.h"
+
+#include <fmt/format.h>
+
+#include "engine/cli_plugins.h"
+#include "engine/stability_study.h"
+#include "genome/atomic_file.h"
+
+namespace animat {
+namespace {
+
+struct StabilityOptions {
+  std::string adult = "experiments/crossval_pulsating.yaml";
+  std::string embryo = "experiments/crossval_embryo.yaml";
+  std::string csv;
+  bool quick = false;
+  int genomes = 10000;
+};
+
+void run_stability(const StabilityOptions& o) {
+  Experiment adult = read_experiment_file(o.adult);
+  Experiment embryo = read_experiment_file(o.embryo);
+  check_plugin_names(adult);
+  check_plugin_names(embryo);
+  StabilityGrid grid;
+  int genomes = o.genomes;
+  if (o.quick) {
+    grid.stiffness = {1, 100};
+    grid.substeps = {1, 4, 16};
+    grid.steps = 100;
+    grid.seeds = 1;
+    genomes = std::min(genomes, 20);
+    embryo.model.development.steps = 200;
+    embryo.model.tests.locomotion_steps = 200;
+  }
+  const std::vector<StabilityRow> rows =
+      run_stability_grid(adult, embryo, grid, plugins_for(adult));
+  fmt::print("Stability grid ({} steps a run, {} perturbed starts; adult: {}, embryo: {}):\n{}\n",
+             grid.steps, grid.seeds, o.adult, o.embryo, stability_summary(rows));
+  const auto g = run_genome_stability(embryo, genomes, {"native", "box2d"}, plugins_for(embryo));
+  fmt::print("{} random genomes through development and test 1:\n{}", genomes,
+             genome_stability_report(g));
+  if (!o.csv.empty()) write_file_atomic(o.csv, stability_csv(rows));
+}
+
+}  // namespace
+
+void add_bench_commands(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "Measured studies of the solvers");
+  bench->require_subcommand(1);
+  auto o = std::make_shared<StabilityOptions>();
+  CLI::App* st = bench->add_subcommand(
+      "stability", "Stiffness x step x backend x integrator grid, and random genomes");
+  st->add_option("--csv", o->csv, "write the grid, one row per cell");
+  st->add_flag("--quick", o->quick, "a small grid and 20 genomes (CI)");
+  st->add_option("--genomes", o->genomes, "random genomes per backend")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
+  st->add_option("--adult", o->adult, "actuated adult scene")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  st->add_option("--embryo", o->embryo, "developing scene (and the genome test's settings)")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  st->callback([o] { run_stability(*o); });
+}
+
+}  // namespace animat

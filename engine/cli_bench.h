@@ -1,0 +1,10 @@
+// `animat bench stability ...`: the stability study of engine/stability_study.h as a command.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace animat {
+
+void add_bench_commands(CLI::App& app);
+
+}  // namespace animat
