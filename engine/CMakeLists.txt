@@ -16,6 +16,7 @@ add_library(animat_engine STATIC
   evolution.cc
   evolution_checkpoint.cc
   evolution_run.cc
+  precision_study.cc
   stability_study.cc
   statistics.cc
   force_laws.cc

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "engine/cli_plugins.h"
+#include "engine/precision_study.h"
 #include "engine/stability_study.h"
 #include "genome/atomic_file.h"
 
@@ -43,6 +44,27 @@ void run_stability(const StabilityOptions& o) {
   if (!o.csv.empty()) write_file_atomic(o.csv, stability_csv(rows));
 }
 
+struct PrecisionOptions {
+  std::string scene = "experiments/crossval_pulsating.yaml";
+  std::string csv, svg;
+  bool quick = false;
+  int horizon = 100;
+};
+
+void run_precision(const PrecisionOptions& o) {
+  const Experiment e = read_experiment_file(o.scene);
+  check_plugin_names(e);
+  PrecisionParams p;
+  p.horizon = o.horizon;
+  p.methods = default_precision_methods(o.quick);
+  if (o.quick) p.reference_substeps = 256, p.repeats = 1;
+  const PrecisionStudy s = run_precision_study(e, p, plugins_for(e));
+  fmt::print("{}", precision_summary(s));
+  if (!o.csv.empty()) write_file_atomic(o.csv, precision_csv(s));
+  if (!o.svg.empty())
+    write_file_atomic(o.svg, precision_svg(s, fmt::format("work-precision, scene {}", e.name)));
+}
+
 }  // namespace
 
 void add_bench_commands(CLI::App& app) {
@@ -63,6 +85,20 @@ void add_bench_commands(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::ExistingFile);
   st->callback([o] { run_stability(*o); });
+
+  auto po = std::make_shared<PrecisionOptions>();
+  CLI::App* pr = bench->add_subcommand(
+      "precision", "Cost per step against error, per backend x integrator x sub-steps");
+  pr->add_option("--csv", po->csv, "write one row per method");
+  pr->add_option("--svg", po->svg, "write a log-log plot of error against cost");
+  pr->add_flag("--quick", po->quick, "four methods, one repeat (CI)");
+  pr->add_option("--horizon", po->horizon, "steps simulated before the comparison")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  pr->add_option("--scene", po->scene, "the scene")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  pr->callback([po] { run_precision(*po); });
 }
 
 }  // namespace animat

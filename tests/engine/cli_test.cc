@@ -142,6 +142,21 @@ TEST_F(Cli, BenchStabilityQuickWritesAWellFormedGrid) {
   while (std::getline(in, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), 8) << line;
 }
 
+TEST_F(Cli, BenchPrecisionQuickWritesCsvAndSvg) {
+  const fs::path csv = dir_ / "precision.csv", svg = dir_ / "precision.svg";
+  const Result r =
+      run(std::string("bench precision --quick --scene ") + ANIMAT_SOURCE_DIR +
+          "/experiments/crossval_pulsating.yaml --csv " + csv.string() + " --svg " + svg.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Pareto"), std::string::npos) << r.out;
+  EXPECT_EQ(lines(slurp(csv)), 1 + 4);  // header and the four quick methods
+  const std::string plot = slurp(svg);
+  EXPECT_EQ(plot.rfind("<svg", 0), 0u);
+  EXPECT_NE(plot.find("</svg>"), std::string::npos);
+  EXPECT_EQ(std::count(plot.begin(), plot.end(), '\n') > 10, true);
+  EXPECT_NE(plot.find("<circle"), std::string::npos);
+}
+
 TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {
   const Result r = run("genome --demo --seed 3 --steps 4");
   EXPECT_EQ(r.code, 0) << r.err;

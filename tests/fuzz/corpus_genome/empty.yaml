@@ -1,0 +1,3 @@
+format: animat-genome
+version: 1
+elements: []

@@ -1,0 +1,3 @@
+format: animat-genome
+version: 7
+elements: []
