@@ -16,6 +16,7 @@ struct StabilityOptions {
   std::string csv;
   bool quick = false;
   int genomes = 10000;
+  int box2d_genomes = 3000;
 };
 
 void run_stability(const StabilityOptions& o) {
@@ -24,13 +25,14 @@ void run_stability(const StabilityOptions& o) {
   check_plugin_names(adult);
   check_plugin_names(embryo);
   StabilityGrid grid;
-  int genomes = o.genomes;
+  int genomes = o.genomes, box2d_genomes = o.box2d_genomes;
   if (o.quick) {
     grid.stiffness = {1, 100};
     grid.substeps = {1, 4, 16};
     grid.steps = 100;
     grid.seeds = 1;
     genomes = std::min(genomes, 20);
+    box2d_genomes = std::min(box2d_genomes, 20);
     embryo.model.development.steps = 200;
     embryo.model.tests.locomotion_steps = 200;
   }
@@ -38,8 +40,9 @@ void run_stability(const StabilityOptions& o) {
       run_stability_grid(adult, embryo, grid, plugins_for(adult));
   fmt::print("Stability grid ({} steps a run, {} perturbed starts; adult: {}, embryo: {}):\n{}\n",
              grid.steps, grid.seeds, o.adult, o.embryo, stability_summary(rows));
-  const auto g = run_genome_stability(embryo, genomes, {"native", "box2d"}, plugins_for(embryo));
-  fmt::print("{} random genomes through development and test 1:\n{}", genomes,
+  const auto g = run_genome_stability(embryo, {"native", "box2d"}, {genomes, box2d_genomes},
+                                      plugins_for(embryo));
+  fmt::print("Random genomes through development and test 1 ({}):\n{}", o.embryo,
              genome_stability_report(g));
   if (!o.csv.empty()) write_file_atomic(o.csv, stability_csv(rows));
 }
@@ -75,7 +78,11 @@ void add_bench_commands(CLI::App& app) {
       "stability", "Stiffness x step x backend x integrator grid, and random genomes");
   st->add_option("--csv", o->csv, "write the grid, one row per cell");
   st->add_flag("--quick", o->quick, "a small grid and 20 genomes (CI)");
-  st->add_option("--genomes", o->genomes, "random genomes per backend")
+  st->add_option("--genomes", o->genomes, "random genomes on the native backend")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
+  st->add_option("--box2d-genomes", o->box2d_genomes,
+                 "random genomes on Box2D (its development costs ~30x native)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000));
   st->add_option("--adult", o->adult, "actuated adult scene")

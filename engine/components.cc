@@ -23,7 +23,8 @@ std::unique_ptr<PhysicsBackend> BuiltinComponents::backend(std::string_view name
 std::unique_ptr<CellController> BuiltinComponents::controller(std::string_view name,
                                                               const Experiment& e,
                                                               const Genome& genome) const {
-  if (name == "grn") return make_grn_controller(decode(genome, e.model.grn), e.model);
+  if (name == "grn")
+    return make_grn_controller(decode(genome, e.model.grn, e.skips.prune_grn), e.model);
   if (name == "waveform")
     return std::make_unique<WaveformController>(e.scene.waveform, e.model.development.max_cells);
   throw InputError(fmt::format("controller: unknown controller '{}' (known: grn, waveform)", name));

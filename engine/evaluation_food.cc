@@ -19,7 +19,7 @@ FoodParticle place_food(const BodyState& s, const LocomotionResult& test1, int n
 }
 
 FoodTestResult run_food_test(BodySimulation& sim, const SimulationSnapshot& start,
-                             const FoodParticle& food, const ModelParams& p) {
+                             const FoodParticle& food, const ModelParams& p, bool stop_at_food) {
   sim.restore(start);
   sim.food = food;
   FoodTestResult r;
@@ -28,14 +28,25 @@ FoodTestResult run_food_test(BodySimulation& sim, const SimulationSnapshot& star
     const BodyState& s = sim.state();
     return (((s.x - food.x).square() + (s.y - food.y).square()) <= touch * touch).any();
   };
-  while (r.steps < p.tests.food_steps && !(r.reached = touching())) {
+  int steps = 0;
+  while (steps < p.tests.food_steps) {
+    if (!r.reached && touching()) {
+      r.reached = true;
+      r.steps = steps;
+    }
+    if (r.reached && stop_at_food) break;
     if (!sim.step()) {
-      r.instability = sim.instability();
+      // After the first touch the result is fixed; only a run measuring the skip gets here.
+      if (!r.reached) r.instability = sim.instability();
       break;
     }
-    ++r.steps;
+    ++steps;
   }
-  if (!r.instability && !r.reached) r.reached = touching();
+  r.simulated = steps;
+  if (!r.reached) {
+    r.steps = steps;
+    if (!r.instability && touching()) r.reached = true;
+  }
   const BodyState& s = sim.state();
   const double nearest = ((s.x - food.x).square() + (s.y - food.y).square()).minCoeff();
   r.remaining = r.reached ? 0.0 : std::max(0.0, std::sqrt(nearest) - touch);

@@ -16,6 +16,7 @@ namespace animat {
 struct FoodTestResult {
   double remaining = 0.0;  // u, d_n: gap between the nearest cell's circle and the particle
   int steps = 0;           // t_n
+  int simulated = 0;       // steps actually simulated (t_n, or more without stop_at_food)
   bool reached = false;
   std::optional<Instability> instability;
 };
@@ -25,8 +26,11 @@ struct FoodTestResult {
 FoodParticle place_food(const BodyState& s, const LocomotionResult& test1, int n,
                         const TestsParams& t, Rng& rng);
 
-// Runs one food test from the snapshot (the end of test 1).
+// Runs one food test from the snapshot (the end of test 1). With stop_at_food false it runs all
+// tests.food_steps even after the particle is reached (same result: t_n and d_n are taken at
+// the first touch), to measure what stopping saves.
 FoodTestResult run_food_test(BodySimulation& sim, const SimulationSnapshot& start,
-                             const FoodParticle& food, const ModelParams& p);
+                             const FoodParticle& food, const ModelParams& p,
+                             bool stop_at_food = true);
 
 }  // namespace animat

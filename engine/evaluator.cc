@@ -13,11 +13,30 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
                     std::uint64_t seed) {
   const ModelParams& p = e.model;
   Evaluation ev;
-  const Network net = decode(genome, p.grn);
-  if (!has_input_output_paths(net)) {
-    ev.reason = "(i) no path from an input to the division and actuation outputs";
+  // A failed viability check ends the evaluation unless skips.viability_early_out is off;
+  // then the rest still runs (to measure the saving) and the individual stays non-viable.
+  const auto failed = [&](std::string why) {
+    if (ev.reason.empty()) ev.reason = std::move(why);
+    return e.skips.viability_early_out;
+  };
+  bool failed_before_development = false;  // then an early-out run never knew the cell count
+  const auto result = [&]() {
+    if (failed_before_development) ev.cells = 0;
+    if (ev.reason.empty()) {
+      ev.viable = true;
+      ev.fitness = 0.0;
+    } else {  // what a non-viable individual keeps, however far it was simulated
+      ev.displacement = 0.0;
+      ev.remaining = {};
+      ev.food_steps = {};
+    }
     return ev;
-  }
+  };
+  const Network net = decode(genome, p.grn);
+  if (!has_input_output_paths(net) &&
+      failed("(i) no path from an input to the division and actuation outputs"))
+    return result();
+  failed_before_development = !ev.reason.empty();
   const TaskRules task = c.task(e.task, e);
   BodySimulation sim(p, c.backend(e.backend, e), c.controller(e.scene.controller, e, genome));
   sim.start_zygote();
@@ -25,45 +44,41 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
   ev.simulated_steps = sim.steps_done();
   ev.cells = sim.num_cells();
   if (!developed) {
-    ev.reason = "unstable in development: " + sim.instability()->describe();
-    return ev;
+    failed("unstable in development: " + sim.instability()->describe());
+    return result();
   }
-  if (ev.cells < p.tests.min_cells) {
-    ev.reason = fmt::format("{} cells, fewer than tests.min_cells", ev.cells);
-    return ev;
-  }
-  if (!development_settled(sim, p)) {
-    ev.reason = fmt::format("(ii) division at step {}", sim.last_division_step());
-    return ev;
-  }
+  if (ev.cells < p.tests.min_cells &&
+      failed(fmt::format("{} cells, fewer than tests.min_cells", ev.cells)))
+    return result();
+  if (!development_settled(sim, p) &&
+      failed(fmt::format("(ii) division at step {}", sim.last_division_step())))
+    return result();
   const LocomotionResult test1 = run_locomotion_test(sim, p);
   ev.simulated_steps += p.tests.locomotion_steps;
   if (test1.instability) {
-    ev.reason = "unstable in test 1: " + test1.instability->describe();
-    return ev;
+    failed("unstable in test 1: " + test1.instability->describe());
+    return result();
   }
-  if (!test1.outputs_vary) {
-    ev.reason = "(iii) expansion and contraction never vary";
-    return ev;
-  }
+  if (!test1.outputs_vary && failed("(iii) expansion and contraction never vary")) return result();
   ev.displacement = test1.displacement;
   if (task.food_tests > 0) {
     const SimulationSnapshot end_of_test1 = sim.snapshot();
     for (int n = 0; n < std::min(task.food_tests, kNumFoodTests); ++n) {
       Rng rng(derive_seed(seed, {static_cast<std::uint64_t>(n)}));
       const FoodParticle food = place_food(end_of_test1.state, test1, n, p.tests, rng);
-      const FoodTestResult r = run_food_test(sim, end_of_test1, food, p);
-      ev.simulated_steps += r.steps;
+      const FoodTestResult r = run_food_test(sim, end_of_test1, food, p, e.skips.stop_at_food);
+      ev.simulated_steps += r.simulated;
       if (r.instability) {
-        ev.reason = fmt::format("unstable in test {}: {}", n + 2, r.instability->describe());
-        return ev;
+        failed(fmt::format("unstable in test {}: {}", n + 2, r.instability->describe()));
+        return result();
       }
       ev.remaining[n] = r.remaining;
       ev.food_steps[n] = r.steps;
     }
   }
-  ev.viable = true;
-  ev.fitness = task.fitness(ev);
+  const bool viable = ev.reason.empty();
+  result();
+  if (viable) ev.fitness = task.fitness(ev);
   return ev;
 }
 

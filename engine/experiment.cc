@@ -231,6 +231,13 @@ ConfigSchema experiment_schema(Experiment& e) {
   add_scene(s, e.scene);
   add_model(s, e.model);
   add_ga(s, e.ga);
+  s.section("skips", "work skipped when a scene does not need it (switch off to measure)");
+  s.add({"skips.prune_grn", "", "leave out GRN products that cannot reach an output",
+         &e.skips.prune_grn});
+  s.add({"skips.stop_at_food", "", "end a food test when the particle is reached",
+         &e.skips.stop_at_food});
+  s.add({"skips.viability_early_out", "", "stop evaluating at the first failed viability check",
+         &e.skips.viability_early_out});
   s.section("output", "the run directory");
   s.add({"output.checkpoint_every", "generations",
          "generations between checkpoints (written atomically, the last two kept)",

@@ -53,6 +53,14 @@ struct GaParams {
   RandomGenomeParams random_genome;
 };
 
+// Work skipped because a scene does not need it; each switch exists to measure what it saves
+// (docs/benchmarks.md) and is shown there not to change results.
+struct SkipParams {
+  bool prune_grn = true;            // leave out GRN products that cannot reach an output
+  bool stop_at_food = true;         // end a food test when the particle is reached
+  bool viability_early_out = true;  // stop evaluating at the first failed viability check
+};
+
 struct OutputParams {
   int checkpoint_every = 10;  // generations between checkpoints (the last two are kept)
 };
@@ -76,6 +84,7 @@ struct Experiment {
   std::vector<std::string> plugin_dirs;  // searched after the default plugin directories
   int seed = 1;                          // the run's seed: every random number derives from it
   GaParams ga;
+  SkipParams skips;
   OutputParams output;
   ModelParams model;
   SceneParams scene;

@@ -197,11 +197,14 @@ std::string stability_summary(const std::vector<StabilityRow>& rows) {
   return out;
 }
 
-std::vector<GenomeStability> run_genome_stability(const Experiment& e, int count,
+std::vector<GenomeStability> run_genome_stability(const Experiment& e,
                                                   const std::vector<std::string>& backends,
+                                                  const std::vector<int>& counts,
                                                   const Components& c) {
   std::vector<GenomeStability> out;
-  for (const std::string& b : backends) {
+  for (std::size_t bi = 0; bi < backends.size(); ++bi) {
+    const std::string& b = backends[bi];
+    const int count = counts[bi];
     Experiment x = e;
     x.backend = b;
     x.task = "locomotion";

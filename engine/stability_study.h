@@ -15,8 +15,8 @@ namespace animat {
 struct StabilityGrid {
   std::vector<double> stiffness{1, 10, 100};                    // multiples of physics.spring_k
   std::vector<int> substeps{1, 2, 4, 8, 16, 32, 64, 128, 256};  // h = 1 / substeps steps
-  int steps = 1000;  // simulated steps per run (the embryo: its first development steps)
-  int seeds = 3;     // runs per cell, from differently perturbed starts
+  int steps = 300;  // simulated steps per run (the embryo: its first development steps)
+  int seeds = 2;    // runs per cell, from differently perturbed starts
 };
 
 // One scene x stiffness x backend/integrator x step.
@@ -52,8 +52,10 @@ struct GenomeStability {
   double seconds = 0.0;
 };
 
-std::vector<GenomeStability> run_genome_stability(const Experiment& e, int count,
+// counts[i] random genomes on backends[i] (the first genomes of the same sequence).
+std::vector<GenomeStability> run_genome_stability(const Experiment& e,
                                                   const std::vector<std::string>& backends,
+                                                  const std::vector<int>& counts,
                                                   const Components& c);
 std::string genome_stability_report(const std::vector<GenomeStability>& g);
 

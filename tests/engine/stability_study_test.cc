@@ -54,7 +54,7 @@ TEST(StabilityStudy, RandomGenomesNeverCrash) {
   e.model.development.steps = 300;
   e.model.tests.locomotion_steps = 300;
   e.model.tests.settle_steps = 20;
-  const auto g = run_genome_stability(e, 30, {"native", "box2d"}, builtin_components());
+  const auto g = run_genome_stability(e, {"native", "box2d"}, {30, 30}, builtin_components());
   ASSERT_EQ(g.size(), 2u);
   for (const GenomeStability& s : g) {
     EXPECT_EQ(s.crashed, 0) << s.backend;

@@ -1,0 +1,59 @@
+// Every skip of `skips` saves work without changing a result: the same evaluation, bit for bit,
+// with each one switched off, over random genomes viable and not.
+#include <gtest/gtest.h>
+
+#include "engine/embedded_experiments.h"
+#include "engine/evaluator.h"
+#include "genome/genome_file.h"
+#include "genome/genome_random.h"
+#include "plugins/builtin_components.h"
+
+namespace animat {
+namespace {
+
+void expect_same(const Evaluation& a, const Evaluation& b, const std::string& what) {
+  EXPECT_EQ(a.viable, b.viable) << what;
+  EXPECT_EQ(a.reason, b.reason) << what;
+  EXPECT_EQ(a.fitness, b.fitness) << what;
+  EXPECT_EQ(a.displacement, b.displacement) << what;
+  EXPECT_EQ(a.remaining, b.remaining) << what;
+  EXPECT_EQ(a.food_steps, b.food_steps) << what;
+  EXPECT_EQ(a.cells, b.cells) << what;
+}
+
+TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
+  Experiment e = parse_experiment(kQuickExperiment, "quick", ".");
+  e.model.development.steps = 400;
+  e.model.tests.locomotion_steps = 400;
+  e.model.tests.food_steps = 600;
+  e.model.tests.food_distance_min = 30;  // close enough that some bodies reach the food
+  e.model.tests.food_distance_max = 60;
+  std::vector<Genome> genomes{
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml")};
+  for (int i = 0; i < 12; ++i) {
+    Rng rng(derive_seed(77, {static_cast<std::uint64_t>(i)}));
+    genomes.push_back(random_genome(RandomGenomeParams{}, rng));
+  }
+  int viable = 0, reached = 0, saved = 0;
+  for (std::size_t g = 0; g < genomes.size(); ++g) {
+    const Evaluation base = evaluate(genomes[g], e, builtin_components(), g);
+    viable += base.viable;
+    for (int n = 0; n < kNumFoodTests; ++n) reached += base.viable && base.remaining[n] == 0;
+    for (int skip = 0; skip < 3; ++skip) {
+      Experiment off = e;
+      if (skip == 0) off.skips.prune_grn = false;
+      if (skip == 1) off.skips.stop_at_food = false;
+      if (skip == 2) off.skips.viability_early_out = false;
+      const Evaluation other = evaluate(genomes[g], off, builtin_components(), g);
+      expect_same(base, other, "genome " + std::to_string(g) + ", skip " + std::to_string(skip));
+      saved += other.simulated_steps > base.simulated_steps;
+    }
+  }
+  EXPECT_GT(viable, 0);
+  EXPECT_GT(saved, 0);  // some skip really saved steps on these genomes
+  RecordProperty("viable", viable);
+  RecordProperty("food_reached", reached);
+}
+
+}  // namespace
+}  // namespace animat
