@@ -50,8 +50,10 @@ void run_stability(const StabilityOptions& o) {
 struct PrecisionOptions {
   std::string scene = "experiments/crossval_pulsating.yaml";
   std::string csv, svg;
-  bool quick = false;
+    bool quick = false;
   int horizon = 100;
+  std::string genome_scene = "experiments/crossval_embryo.yaml";
+  int genomes = 20;
 };
 
 void run_precision(const PrecisionOptions& o) {
@@ -64,8 +66,28 @@ void run_precision(const PrecisionOptions& o) {
   const PrecisionStudy s = run_precision_study(e, p, plugins_for(e));
   fmt::print("{}", precision_summary(s));
   if (!o.csv.empty()) write_file_atomic(o.csv, precision_csv(s));
-  if (!o.svg.empty())
+    if (!o.svg.empty())
     write_file_atomic(o.svg, precision_svg(s, fmt::format("work-precision, scene {}", e.name)));
+  if (o.genomes == 0) return;
+  Experiment ge = read_experiment_file(o.genome_scene);
+  check_plugin_names(ge);
+  std::vector<PrecisionMethod> methods{{"native", Integrator::kSemiImplicitEuler, 2, 8, 3},
+                                       {"native", Integrator::kSemiImplicitEuler, 4, 8, 3},
+                                       {"native", Integrator::kSemiImplicitEuler, 16, 8, 3},
+                                       {"native", Integrator::kVelocityVerlet, 16, 8, 3},
+                                       {"native", Integrator::kRk4, 8, 8, 3},
+                                       {"box2d", Integrator::kSemiImplicitEuler, 16, 8, 3}};
+  PrecisionMethod reference{"native", Integrator::kRk4, 32, 8, 3};
+  if (o.quick) {
+    ge.model.development.steps = 300;
+    ge.model.tests.locomotion_steps = 300;
+    ge.model.tests.settle_steps = 20;
+    methods.resize(2);
+    reference.substeps = 8;
+  }
+  fmt::print("\n{}", genome_precision_report(run_genome_precision(
+                         ge, o.quick ? std::min(o.genomes, 3) : o.genomes, methods, reference,
+                         plugins_for(ge))));
 }
 
 }  // namespace
@@ -102,7 +124,14 @@ void add_bench_commands(CLI::App& app) {
   pr->add_option("--horizon", po->horizon, "steps simulated before the comparison")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
-  pr->add_option("--scene", po->scene, "the scene")
+    pr->add_option("--scene", po->scene, "the scene")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  pr->add_option("--genomes", po->genomes,
+                 "viable random genomes for the long-horizon test-1 comparison (0: skip)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  pr->add_option("--genome-scene", po->genome_scene, "their experiment (development, test 1)")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
   pr->callback([po] { run_precision(*po); });

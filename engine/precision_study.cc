@@ -8,7 +8,11 @@
 
 #include <fmt/format.h>
 
+#include "engine/evaluator.h"
 #include "engine/experiment_scene.h"
+#include "engine/statistics.h"
+#include "genome/genome_random.h"
+#include "genome/rng.h"
 
 namespace animat {
 namespace {
@@ -251,6 +255,89 @@ std::string precision_summary(const PrecisionStudy& s) {
             ? fmt::format("{:.3f}", best_native->cost_us / best_box2d->cost_us)
             : "- (one backend never reaches it)");
   }
+  return out;
+}
+
+}  // namespace animat
+
+namespace animat {
+namespace {
+
+Experiment with_method(Experiment x, const PrecisionMethod& m) {
+  x.backend = m.backend;
+  x.task = "locomotion";
+  x.model.physics.integrator = m.integrator;
+  x.model.physics.substeps = m.substeps;
+  x.model.physics.box2d.substeps = m.substeps;
+  x.model.physics.box2d.velocity_iterations = m.velocity_iterations;
+  x.model.physics.box2d.position_iterations = m.position_iterations;
+  return x;
+}
+
+Genome genome_at(const Experiment& e, int index) {
+  Rng rng(derive_seed(static_cast<std::uint64_t>(e.crossval.genomes_seed),
+                      {static_cast<std::uint64_t>(index)}));
+  return random_genome(RandomGenomeParams{}, rng);
+}
+
+std::vector<double> displacements(const Experiment& e, const std::vector<int>& index,
+                                  const PrecisionMethod& m, const Components& c, double& seconds) {
+  std::vector<double> d(index.size());
+  const Experiment x = with_method(e, m);
+  const auto begin = std::chrono::steady_clock::now();
+#pragma omp parallel for schedule(dynamic)
+  for (std::size_t k = 0; k < index.size(); ++k)
+    d[k] = evaluate(genome_at(e, index[k]), x, c, 0).displacement;
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return d;
+}
+
+}  // namespace
+
+GenomePrecision run_genome_precision(const Experiment& e, int count,
+                                     const std::vector<PrecisionMethod>& methods,
+                                     const PrecisionMethod& reference, const Components& c) {
+  GenomePrecision g;
+  g.reference = reference;
+  // Viable genomes found with the default native method (cheap), in index order.
+  const Experiment screen = with_method(e, {"native", Integrator::kSemiImplicitEuler, 4, 8, 3});
+  std::vector<int> index;
+  constexpr int kChunk = 32;
+  while (static_cast<int>(index.size()) < count) {
+    std::vector<char> ok(kChunk, 0);
+    const int first = g.drawn;
+#pragma omp parallel for schedule(dynamic)
+    for (int k = 0; k < kChunk; ++k) ok[k] = evaluate(genome_at(e, first + k), screen, c, 0).viable;
+    for (int k = 0; k < kChunk && static_cast<int>(index.size()) < count; ++k, ++g.drawn)
+      if (ok[k]) index.push_back(first + k);
+  }
+  g.genomes = count;
+  double seconds = 0.0;
+  const std::vector<double> ref = displacements(e, index, reference, c, seconds);
+  g.reference_mean = mean(ref);
+  for (const PrecisionMethod& m : methods) {
+    GenomePrecisionRow r;
+    r.method = m;
+    const std::vector<double> d = displacements(e, index, m, c, r.seconds);
+    r.mean_displacement = mean(d);
+    double err = 0.0;
+    for (std::size_t k = 0; k < d.size(); ++k) err += std::abs(d[k] - ref[k]);
+    r.mean_abs_error = err / d.size() / g.reference_mean;
+    r.spearman = spearman(ref, d);
+    g.rows.push_back(r);
+  }
+  return g;
+}
+
+std::string genome_precision_report(const GenomePrecision& g) {
+  std::string out = fmt::format(
+      "test-1 displacement of {} viable random genomes ({} drawn); reference {}: mean {:.3f} u\n",
+      g.genomes, g.drawn, g.reference.label(), g.reference_mean);
+  out += fmt::format("{:<28} {:>10} {:>16} {:>10} {:>9}\n", "method", "mean_u", "mean|err|/mean",
+                     "spearman", "seconds");
+  for (const GenomePrecisionRow& r : g.rows)
+    out += fmt::format("{:<28} {:>10.3f} {:>16.3g} {:>10.3f} {:>9.1f}\n", r.method.label(),
+                       r.mean_displacement, r.mean_abs_error, r.spearman, r.seconds);
   return out;
 }
 

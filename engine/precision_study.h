@@ -46,6 +46,29 @@ struct PrecisionParams {
 
 std::vector<PrecisionMethod> default_precision_methods(bool quick);
 
+// The long horizon, at the level evolution sees: test-1 displacement (development, then
+// tests.locomotion_steps) of viable random genomes under each method, against the reference
+// method; the error of the mean displacement and the rank correlation with the reference.
+struct GenomePrecisionRow {
+  PrecisionMethod method;
+  double mean_displacement = 0.0;  // u
+  double mean_abs_error = 0.0;     // mean |d - d_ref| / mean d_ref
+  double spearman = 0.0;           // ranks against the reference
+  double seconds = 0.0;            // wall time of all genomes
+};
+
+struct GenomePrecision {
+  PrecisionMethod reference;
+  int genomes = 0, drawn = 0;
+  double reference_mean = 0.0;
+  std::vector<GenomePrecisionRow> rows;
+};
+
+GenomePrecision run_genome_precision(const Experiment& e, int count,
+                                     const std::vector<PrecisionMethod>& methods,
+                                     const PrecisionMethod& reference, const Components& c);
+std::string genome_precision_report(const GenomePrecision& g);
+
 PrecisionStudy run_precision_study(const Experiment& scene, const PrecisionParams& p,
                                    const Components& c);
 std::string precision_csv(const PrecisionStudy& s);
