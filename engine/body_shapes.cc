@@ -1,5 +1,6 @@
 #include "engine/body_shapes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -18,6 +19,15 @@ BodyState rows_body(std::span<const int> row_counts, double spacing) {
   s.vx.setZero();
   s.vy.setZero();
   return s;
+}
+
+double body_diameter(const BodyState& s) {
+  double d2 = 0.0;
+  for (int i = 0; i < s.num_cells(); ++i)
+    for (int j = i + 1; j < s.num_cells(); ++j)
+      d2 = std::max(d2,
+                    (s.x[i] - s.x[j]) * (s.x[i] - s.x[j]) + (s.y[i] - s.y[j]) * (s.y[i] - s.y[j]));
+  return std::sqrt(d2);
 }
 
 }  // namespace animat

@@ -14,4 +14,7 @@ namespace animat {
 // at +x. Velocities are zero.
 BodyState rows_body(std::span<const int> row_counts, double spacing);
 
+// u: the largest distance between two cells (0 for fewer than two).
+double body_diameter(const BodyState& s);
+
 }  // namespace animat

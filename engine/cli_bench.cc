@@ -50,7 +50,7 @@ void run_stability(const StabilityOptions& o) {
 struct PrecisionOptions {
   std::string scene = "experiments/crossval_pulsating.yaml";
   std::string csv, svg;
-    bool quick = false;
+  bool quick = false;
   int horizon = 100;
   std::string genome_scene = "experiments/crossval_embryo.yaml";
   int genomes = 20;
@@ -66,7 +66,7 @@ void run_precision(const PrecisionOptions& o) {
   const PrecisionStudy s = run_precision_study(e, p, plugins_for(e));
   fmt::print("{}", precision_summary(s));
   if (!o.csv.empty()) write_file_atomic(o.csv, precision_csv(s));
-    if (!o.svg.empty())
+  if (!o.svg.empty())
     write_file_atomic(o.svg, precision_svg(s, fmt::format("work-precision, scene {}", e.name)));
   if (o.genomes == 0) return;
   Experiment ge = read_experiment_file(o.genome_scene);
@@ -85,9 +85,9 @@ void run_precision(const PrecisionOptions& o) {
     methods.resize(2);
     reference.substeps = 8;
   }
-  fmt::print("\n{}", genome_precision_report(run_genome_precision(
-                         ge, o.quick ? std::min(o.genomes, 3) : o.genomes, methods, reference,
-                         plugins_for(ge))));
+  fmt::print("\n{}", genome_precision_report(
+                         run_genome_precision(ge, o.quick ? std::min(o.genomes, 3) : o.genomes,
+                                              methods, reference, plugins_for(ge))));
 }
 
 }  // namespace
@@ -124,7 +124,7 @@ void add_bench_commands(CLI::App& app) {
   pr->add_option("--horizon", po->horizon, "steps simulated before the comparison")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
-    pr->add_option("--scene", po->scene, "the scene")
+  pr->add_option("--scene", po->scene, "the scene")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
   pr->add_option("--genomes", po->genomes,

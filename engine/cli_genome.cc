@@ -30,8 +30,7 @@ struct GenomeOptions {
 };
 
 Genome random_from_seed(std::uint64_t seed, std::uint64_t trial) {
-  Rng rng(derive_seed(seed, {trial}));
-  return random_genome(RandomGenomeParams{}, rng);
+  return random_genome_at(RandomGenomeParams{}, seed, trial);
 }
 
 void print_cells(const GrnBatch<double>& grn, int step) {

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/body_shapes.h"
 #include "engine/evaluator.h"
 #include "engine/statistics.h"
 #include "genome/genome_random.h"
@@ -61,12 +62,7 @@ Trajectory run_backend(const Experiment& e, const std::string& name, const Compo
 }
 
 double diameter(const BodyState& s, double floor) {
-  double d2 = 0.0;
-  for (int i = 0; i < s.num_cells(); ++i)
-    for (int j = i + 1; j < s.num_cells(); ++j)
-      d2 = std::max(d2,
-                    (s.x[i] - s.x[j]) * (s.x[i] - s.x[j]) + (s.y[i] - s.y[j]) * (s.y[i] - s.y[j]));
-  return std::max(std::sqrt(d2), floor);
+  return std::max(body_diameter(s), floor);
 }
 
 double rms_difference(const BodyState& a, const BodyState& b) {
@@ -161,9 +157,8 @@ std::string crossval_table(const std::vector<CrossvalRow>& rows) {
 namespace {
 
 Genome random_genome_at(const Experiment& e, int index) {
-  Rng rng(derive_seed(static_cast<std::uint64_t>(e.crossval.genomes_seed),
-                      {static_cast<std::uint64_t>(index)}));
-  return random_genome(RandomGenomeParams{}, rng);
+  return random_genome_at(RandomGenomeParams{}, static_cast<std::uint64_t>(e.crossval.genomes_seed),
+                          static_cast<std::uint64_t>(index));
 }
 
 // Development and test 1 of the genome on one backend: the locomotion task's evaluation.

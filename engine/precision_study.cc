@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/body_shapes.h"
 #include "engine/evaluator.h"
 #include "engine/experiment_scene.h"
 #include "engine/statistics.h"
@@ -59,17 +60,8 @@ Run run_once(const Experiment& scene, const PrecisionMethod& m, int steps, const
   return r;
 }
 
-double diameter(const BodyState& s) {
-  double d2 = 0.0;
-  for (int i = 0; i < s.num_cells(); ++i)
-    for (int j = i + 1; j < s.num_cells(); ++j)
-      d2 = std::max(d2,
-                    (s.x[i] - s.x[j]) * (s.x[i] - s.x[j]) + (s.y[i] - s.y[j]) * (s.y[i] - s.y[j]));
-  return std::sqrt(d2);
-}
-
 double relative_rms(const BodyState& a, const BodyState& ref) {
-  return std::sqrt(((a.x - ref.x).square() + (a.y - ref.y).square()).mean()) / diameter(ref);
+  return std::sqrt(((a.x - ref.x).square() + (a.y - ref.y).square()).mean()) / body_diameter(ref);
 }
 
 }  // namespace
@@ -275,9 +267,8 @@ Experiment with_method(Experiment x, const PrecisionMethod& m) {
 }
 
 Genome genome_at(const Experiment& e, int index) {
-  Rng rng(derive_seed(static_cast<std::uint64_t>(e.crossval.genomes_seed),
-                      {static_cast<std::uint64_t>(index)}));
-  return random_genome(RandomGenomeParams{}, rng);
+  return random_genome_at(RandomGenomeParams{}, static_cast<std::uint64_t>(e.crossval.genomes_seed),
+                          static_cast<std::uint64_t>(index));
 }
 
 std::vector<double> displacements(const Experiment& e, const std::vector<int>& index,

@@ -217,9 +217,9 @@ std::vector<GenomeStability> run_genome_stability(const Experiment& e,
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < count; ++i) {
       try {
-        Rng rng(derive_seed(static_cast<std::uint64_t>(e.crossval.genomes_seed),
-                            {static_cast<std::uint64_t>(i)}));
-        const Genome genome = random_genome(RandomGenomeParams{}, rng);
+        const Genome genome = random_genome_at(RandomGenomeParams{},
+                                               static_cast<std::uint64_t>(e.crossval.genomes_seed),
+                                               static_cast<std::uint64_t>(i));
         const Evaluation ev = evaluate(genome, x, c, 0);
         if (ev.reason.rfind("(i)", 0) == 0) {
           kind[i] = 1;

@@ -43,4 +43,9 @@ Genome random_genome(const RandomGenomeParams& p, Rng& rng) {
   return g;
 }
 
+Genome random_genome_at(const RandomGenomeParams& params, std::uint64_t seed, std::uint64_t index) {
+  Rng rng(derive_seed(seed, {index}));
+  return random_genome(params, rng);
+}
+
 }  // namespace animat

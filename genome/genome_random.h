@@ -21,4 +21,8 @@ struct RandomGenomeParams {
 
 Genome random_genome(const RandomGenomeParams& params, Rng& rng);
 
+// Genome `index` of the sequence drawn from `seed` (each from its own derived generator): what
+// `animat genome --random --seed S --index K` writes and the studies over random genomes use.
+Genome random_genome_at(const RandomGenomeParams& params, std::uint64_t seed, std::uint64_t index);
+
 }  // namespace animat

@@ -63,7 +63,7 @@ foreach(bad bad_abi no_entry duplicate_native)
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bad_plugins)
 endforeach()
 
-add_executable(plugin_tests engine/plugin_registry_test.cc)
+add_executable(plugin_tests plugins/plugin_registry_test.cc)
 target_link_libraries(plugin_tests PRIVATE animat_plugins animat_builtin GTest::gtest_main)
 target_compile_definitions(plugin_tests PRIVATE
   ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANIMAT_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -146,7 +146,8 @@ TEST_F(Cli, BenchPrecisionQuickWritesCsvAndSvg) {
   const fs::path csv = dir_ / "precision.csv", svg = dir_ / "precision.svg";
   const Result r =
       run(std::string("bench precision --quick --scene ") + ANIMAT_SOURCE_DIR +
-          "/experiments/crossval_pulsating.yaml --csv " + csv.string() + " --svg " + svg.string());
+          "/experiments/crossval_pulsating.yaml --genome-scene " + ANIMAT_SOURCE_DIR +
+          "/experiments/crossval_embryo.yaml --csv " + csv.string() + " --svg " + svg.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("Pareto"), std::string::npos) << r.out;
   EXPECT_EQ(lines(slurp(csv)), 1 + 4);  // header and the four quick methods
