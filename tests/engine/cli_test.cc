@@ -265,6 +265,26 @@ TEST_F(Cli, EvolveKilledAtAnyMomentResumesToTheUninterruptedRun) {
 
 // Every file of the malformed corpus: exit 2, one line naming the file and line:column, no
 // crash, and nothing written by any command that reads experiments.
+// A job array's task I (--run-index I) is run I of --runs N: same seed, same result.
+TEST_F(Cli, RunIndexReproducesTheSameRunOfRuns) {
+  const fs::path exp =
+      write("tiny.yaml",
+            "format: animat-experiment\nversion: 1\nname: tiny\n"
+            "development: {steps: 200, max_cells: 12}\n"
+            "tests: {locomotion_steps: 200, settle_steps: 20, food_steps: 200}\n"
+            "fitness: {t_max: 200}\n"
+            "ga: {population: 6, elitism: 1, tournament: 2, max_generations: 2}\n");
+  const fs::path all = dir_ / "all", one = dir_ / "one";
+  ASSERT_EQ(run("evolve " + exp.string() + " --runs 2 --out " + all.string()).code, 0);
+  ASSERT_EQ(run("evolve " + exp.string() + " --run-index 1 --out " + one.string()).code, 0);
+  const std::string c0 = slurp(all / "run_000" / "champion.yaml");
+  const std::string c1 = slurp(all / "run_001" / "champion.yaml");
+  EXPECT_FALSE(c0.empty());
+  EXPECT_NE(c0, c1);  // different seeds
+  EXPECT_EQ(slurp(one / "run_001" / "champion.yaml"), c1);
+  EXPECT_NE(slurp(all / "run_001" / "experiment.yaml").find("seed: "), std::string::npos);
+}
+
 TEST_F(Cli, MalformedExperimentCorpusExitsTwoWithOneLocatedLine) {
   int n = 0;
   for (const auto& f :
