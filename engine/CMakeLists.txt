@@ -36,6 +36,7 @@ add_executable(animat cli_main.cc cli_bench.cc cli_config.cc cli_crossval.cc cli
 target_link_libraries(animat PRIVATE animat_plugins CLI11::CLI11 fmt::fmt)
 # The first-party plugins are loaded from beside the executable: build them with it.
 add_dependencies(animat animat_first_party_plugins)
+install(TARGETS animat RUNTIME DESTINATION bin)
 set_target_properties(animat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Body topology: Gabriel graph, outline and chambers. Compiled without floating-point

@@ -124,7 +124,10 @@ std::vector<fs::path> plugin_directories(const std::vector<fs::path>& extra) {
   std::vector<fs::path> dirs;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path());
+    if (!ec) {
+    dirs.push_back(exe.parent_path());
+    dirs.push_back(exe.parent_path().parent_path() / "lib" / "animat");  // an installed tree
+  }
   if (const char* env = std::getenv("ANIMAT_PLUGIN_PATH")) {
     const std::string_view all(env);
     for (std::size_t b = 0, e; b <= all.size(); b = e + 1) {

@@ -26,8 +26,9 @@ struct PluginInfo {
 
 const char* plugin_kind_name(animat_plugin_kind kind);
 
-// The directories searched, in order: the executable's own folder, then each entry of
-// ANIMAT_PLUGIN_PATH (colon-separated), then `extra` (an experiment's plugin_dirs).
+// The directories searched, in order: the executable's own folder (a build tree) and
+// ../lib/animat beside it (an installed tree), then each entry of ANIMAT_PLUGIN_PATH
+// (colon-separated), then `extra` (an experiment's plugin_dirs).
 std::vector<std::filesystem::path> plugin_directories(
     const std::vector<std::filesystem::path>& extra = {});
 
