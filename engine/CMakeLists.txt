@@ -17,6 +17,12 @@ add_library(animat_engine STATIC
   evolution_checkpoint.cc
   evolution_run.cc
   precision_study.cc
+  body_svg.cc
+  replay.cc
+  replay_html.cc
+  replay_recorder.cc
+  turning_analysis.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_viewer.cc
   stability_study.cc
   statistics.cc
   force_laws.cc
@@ -30,8 +36,13 @@ set(quick_yaml ${PROJECT_SOURCE_DIR}/experiments/quick.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${quick_yaml})
 file(READ ${quick_yaml} ANIMAT_QUICK_YAML)
 configure_file(embedded_experiments.cc.in embedded_experiments.cc @ONLY)
+# The replay viewer page, embedded the same way.
+set(viewer_html ${CMAKE_CURRENT_SOURCE_DIR}/replay_viewer.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${viewer_html})
+file(READ ${viewer_html} ANIMAT_REPLAY_VIEWER_HTML)
+configure_file(embedded_viewer.cc.in embedded_viewer.cc @ONLY)
 
-add_executable(animat cli_main.cc cli_bench.cc cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc
+add_executable(animat cli_main.cc cli_bench.cc cli_champion.cc cli_replay.cc cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc
   cli_plugins.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
 target_link_libraries(animat PRIVATE animat_plugins CLI11::CLI11 fmt::fmt)
 # The first-party plugins are loaded from beside the executable: build them with it.

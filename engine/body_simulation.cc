@@ -151,6 +151,7 @@ bool BodySimulation::step() {
   backend_->step();
   if (auto bad = check_stability(backend_->state(), params_.guard, step_)) instability_ = bad;
   ++step_;
+  if (on_step) on_step(*this);
   return !instability_;
 }
 

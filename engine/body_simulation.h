@@ -4,6 +4,7 @@
 // over any physics backend and any cell controller.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -48,6 +49,8 @@ class BodySimulation {
   bool step();
 
   std::optional<FoodParticle> food;
+  // Called after every step when set (a replay recorder); evolution leaves it empty.
+  std::function<void(const BodySimulation&)> on_step;
 
   bool developing() const { return scene_.development; }
   int num_cells() const { return scene_.num_cells; }

@@ -18,9 +18,8 @@ FoodParticle place_food(const BodyState& s, const LocomotionResult& test1, int n
   return {s.x.mean() + dist * dx, s.y.mean() + dist * dy};
 }
 
-FoodTestResult run_food_test(BodySimulation& sim, const SimulationSnapshot& start,
-                             const FoodParticle& food, const ModelParams& p, bool stop_at_food) {
-  sim.restore(start);
+FoodTestResult run_food_test(BodySimulation& sim, const FoodParticle& food, const ModelParams& p,
+                             bool stop_at_food) {
   sim.food = food;
   FoodTestResult r;
   const double touch = p.physics.cell_radius + p.tests.food_radius;

@@ -26,11 +26,10 @@ struct FoodTestResult {
 FoodParticle place_food(const BodyState& s, const LocomotionResult& test1, int n,
                         const TestsParams& t, Rng& rng);
 
-// Runs one food test from the snapshot (the end of test 1). With stop_at_food false it runs all
-// tests.food_steps even after the particle is reached (same result: t_n and d_n are taken at
-// the first touch), to measure what stopping saves.
-FoodTestResult run_food_test(BodySimulation& sim, const SimulationSnapshot& start,
-                             const FoodParticle& food, const ModelParams& p,
+// Runs one food test from the simulation's current state (restored to the end of test 1).
+// With stop_at_food false it runs all tests.food_steps even after the particle is reached
+// (same result: t_n and d_n are taken at the first touch), to measure what stopping saves.
+FoodTestResult run_food_test(BodySimulation& sim, const FoodParticle& food, const ModelParams& p,
                              bool stop_at_food = true);
 
 }  // namespace animat

@@ -10,7 +10,7 @@
 namespace animat {
 
 Evaluation evaluate(const Genome& genome, const Experiment& e, const Components& c,
-                    std::uint64_t seed) {
+                    std::uint64_t seed, EvaluationObserver* observer) {
   const ModelParams& p = e.model;
   Evaluation ev;
   // A failed viability check ends the evaluation unless skips.viability_early_out is off;
@@ -40,25 +40,39 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
   const TaskRules task = c.task(e.task, e);
   BodySimulation sim(p, c.backend(e.backend, e), c.controller(e.scene.controller, e, genome));
   sim.start_zygote();
+  // The observer's view: each phase opened at its first state and closed with its outcome.
+  const auto begin = [&](std::string_view name, const FoodParticle* food) {
+    if (observer) observer->begin_phase(name, sim, food);
+  };
+  const auto end = [&](std::string_view summary) {
+    if (observer) observer->end_phase(sim, summary);
+  };
+  if (observer) sim.on_step = [observer](const BodySimulation& s) { observer->after_step(s); };
+  begin("development", nullptr);
   const bool developed = sim.develop();
   ev.simulated_steps = sim.steps_done();
   ev.cells = sim.num_cells();
   if (!developed) {
     failed("unstable in development: " + sim.instability()->describe());
+    end(ev.reason);
     return result();
   }
+  end(fmt::format("{} cells, last division at step {}", ev.cells, sim.last_division_step()));
   if (ev.cells < p.tests.min_cells &&
       failed(fmt::format("{} cells, fewer than tests.min_cells", ev.cells)))
     return result();
   if (!development_settled(sim, p) &&
       failed(fmt::format("(ii) division at step {}", sim.last_division_step())))
     return result();
+  begin("test 1", nullptr);
   const LocomotionResult test1 = run_locomotion_test(sim, p);
   ev.simulated_steps += p.tests.locomotion_steps;
   if (test1.instability) {
     failed("unstable in test 1: " + test1.instability->describe());
+    end(ev.reason);
     return result();
   }
+  end(fmt::format("displacement {:.4g} u", test1.displacement));
   if (!test1.outputs_vary && failed("(iii) expansion and contraction never vary")) return result();
   ev.displacement = test1.displacement;
   if (task.food_tests > 0) {
@@ -66,12 +80,18 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
     for (int n = 0; n < std::min(task.food_tests, kNumFoodTests); ++n) {
       Rng rng(derive_seed(seed, {static_cast<std::uint64_t>(n)}));
       const FoodParticle food = place_food(end_of_test1.state, test1, n, p.tests, rng);
-      const FoodTestResult r = run_food_test(sim, end_of_test1, food, p, e.skips.stop_at_food);
+      sim.restore(end_of_test1);
+      begin(fmt::format("test {}", n + 2), &food);
+      const FoodTestResult r = run_food_test(sim, food, p, e.skips.stop_at_food);
       ev.simulated_steps += r.simulated;
       if (r.instability) {
         failed(fmt::format("unstable in test {}: {}", n + 2, r.instability->describe()));
+        end(ev.reason);
         return result();
       }
+      end(r.reached
+              ? fmt::format("reached food after {} steps", r.steps)
+              : fmt::format("food not reached in {} steps, {:.4g} u left", r.steps, r.remaining));
       ev.remaining[n] = r.remaining;
       ev.food_steps[n] = r.steps;
     }

@@ -9,6 +9,7 @@
 
 #include "engine/components.h"
 #include "engine/evaluation_food.h"
+#include "engine/evaluation_observer.h"
 #include "engine/experiment.h"
 #include "engine/experiment_scene.h"
 #include "genome/genome.h"
@@ -16,8 +17,9 @@
 namespace animat {
 
 // Backend, controller and task by the experiment's names. `seed` places the food particles
-// (derived per run, generation and individual by the GA).
+// (derived per run, generation and individual by the GA). An observer sees every phase and
+// step (a replay); it does not change the result.
 Evaluation evaluate(const Genome& genome, const Experiment& e, const Components& c,
-                    std::uint64_t seed);
+                    std::uint64_t seed, EvaluationObserver* observer = nullptr);
 
 }  // namespace animat

@@ -101,9 +101,9 @@ GenerationStats Evolution::start(EvolutionState& s) const {
     for (int k = 0; k < count; ++k) {
       Rng rng(derive_seed(run, {kSeedSearch, static_cast<std::uint64_t>(first + k)}));
       trial[k].genome = random_genome(ga.random_genome, rng);
-      trial[k].eval = evaluate(
-          trial[k].genome, e_, make_,
-          derive_seed(run, {kSeedSearch, kEvaluation, static_cast<std::uint64_t>(first + k)}));
+      trial[k].eval_seed =
+          derive_seed(run, {kSeedSearch, kEvaluation, static_cast<std::uint64_t>(first + k)});
+      trial[k].eval = evaluate(trial[k].genome, e_, make_, trial[k].eval_seed);
     }
     for (int k = 0; k < count && found < 0; ++k) {
       ++evaluations;
@@ -126,7 +126,8 @@ GenerationStats Evolution::start(EvolutionState& s) const {
       Rng rng(slot_seed(0, i, a));
       Individual child{seed.genome, {}};
       mutate(child.genome, ga.mutation, rng);
-      child.eval = evaluate(child.genome, e_, make_, rng.next());
+      child.eval_seed = rng.next();
+      child.eval = evaluate(child.genome, e_, make_, child.eval_seed);
       ++evals[i];
       s.population[i] = std::move(child);
       if (s.population[i].eval.viable) {
@@ -163,7 +164,8 @@ GenerationStats Evolution::next(EvolutionState& s) const {
         child.genome = parents[p1].genome;
       }
       mutate(child.genome, ga.mutation, rng);
-      child.eval = evaluate(child.genome, e_, make_, rng.next());
+      child.eval_seed = rng.next();
+      child.eval = evaluate(child.genome, e_, make_, child.eval_seed);
       ++evals[i];
       children[i] = std::move(child);
       if (children[i].eval.viable) {

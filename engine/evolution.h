@@ -15,6 +15,7 @@ namespace animat {
 struct Individual {
   Genome genome;
   Evaluation eval;
+  std::uint64_t eval_seed = 0;  // the seed its evaluation used: a replay places the same food
 };
 
 // Summary of one generation (a row of generations.csv).

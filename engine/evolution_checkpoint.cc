@@ -1,5 +1,7 @@
 #include "engine/evolution_checkpoint.h"
 
+#include <charconv>
+
 #include <fmt/format.h>
 
 #include "genome/genome_file.h"
@@ -46,6 +48,7 @@ std::string individual_yaml(const Individual& ind, int indent) {
                      e.food_steps[2], e.food_steps[3]);
   out += fmt::format("{}cells: {}\n", pad, e.cells);
   out += fmt::format("{}simulated_steps: {}\n", pad, e.simulated_steps);
+  out += fmt::format("{}eval_seed: {}\n", pad, ind.eval_seed);
   out += fmt::format("{}genome: {}", pad, block(genome_to_yaml(ind.genome), indent + 2));
   return out;
 }
@@ -66,6 +69,15 @@ class Reader : public YamlReader {
     if (v != static_cast<double>(static_cast<long long>(v)))
       fail(n.Mark(), path, "expected a whole number");
     return static_cast<long long>(v);
+  }
+  // 64-bit seeds exceed a double's exact integers: parsed from the text.
+  std::uint64_t seed(const YAML::Node& n, const std::string& path) const {
+    const std::string s = scalar(n, path);
+    std::uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size())
+      fail(n.Mark(), path, "expected a whole number in [0, 2^64)");
+    return v;
   }
   bool flag(const YAML::Node& map, const std::string& key, const std::string& path) const {
     const std::string s = scalar(need(map, key, path), path);
@@ -94,6 +106,7 @@ class Reader : public YamlReader {
     }
     e.cells = static_cast<int>(whole(n, "cells", path + ".cells"));
     e.simulated_steps = whole(n, "simulated_steps", path + ".simulated_steps");
+    ind.eval_seed = seed(need(n, "eval_seed", path + ".eval_seed"), path + ".eval_seed");
     const YAML::Node g = need(n, "genome", path + ".genome");
     ind.genome = parse_genome(scalar(g, path + ".genome"), source() + " " + path + ".genome");
     return ind;

@@ -10,7 +10,7 @@
 
 namespace animat {
 
-inline constexpr int kCheckpointFormatVersion = 1;
+inline constexpr int kCheckpointFormatVersion = 2;  // 2: individuals keep eval_seed
 
 struct Checkpoint {
   std::string experiment_hash;

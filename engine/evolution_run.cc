@@ -82,7 +82,8 @@ class Run {
       const GenomeOrigin origin{{"experiment_hash", hash_},
                                 {"generation", std::to_string(s.champion_generation)},
                                 {"fitness", fmt::format("{:.17g}", s.champion.eval.fitness)},
-                                {"seed", std::to_string(e_.seed)}};
+                                {"seed", std::to_string(e_.seed)},
+                                {"evaluation_seed", std::to_string(s.champion.eval_seed)}};
       write_file_atomic(o_.dir / "champion.yaml", genome_to_yaml(s.champion.genome, origin));
     }
     if (s.finished || s.generation % e_.output.checkpoint_every == 0) {

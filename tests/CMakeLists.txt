@@ -50,6 +50,7 @@ gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(experiment_tests engine/experiment_test.cc engine/crossval_test.cc
   engine/evaluator_skips_test.cc engine/evolution_test.cc engine/stability_study_test.cc
+  engine/replay_test.cc
   ${PROJECT_BINARY_DIR}/engine/embedded_experiments.cc)
 target_link_libraries(experiment_tests PRIVATE animat_builtin GTest::gtest_main)
 target_compile_definitions(experiment_tests PRIVATE ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
