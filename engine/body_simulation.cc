@@ -3,8 +3,11 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "engine/body_topology.h"
 #include "engine/force_laws.h"
+#include "genome/input_error.h"
 
 namespace animat {
 namespace {
@@ -47,6 +50,9 @@ void BodySimulation::start_zygote() {
 }
 
 void BodySimulation::start_adult(const BodyState& cells) {
+  if (cells.num_cells() > params_.development.max_cells)  // every buffer is sized by it
+    throw InputError(fmt::format("a body of {} cells exceeds development.max_cells = {}",
+                                 cells.num_cells(), params_.development.max_cells));
   controller_->set_num_cells(cells.num_cells());
   build_adult_topology(cells, scene_, faces_);
   rest_ = scene_.rest0;

@@ -84,18 +84,21 @@ TurningAnalysis analyze_turning(BodySimulation& sim, const ModelParams& p,
     std::vector<double>& mean = a.mean_activation[k];
     mean.assign(n, 0.0);
     for (int step = 0; step < o.average_steps; ++step) {
+      // Distances where the cells sense the particle this step: the outputs answer those.
+      const BodyState& s = sim.state();
+      bool reached = false;
+      for (int i = 0; i < n; ++i) {
+        distance[i] = std::hypot(s.x[i] - a.food[k].x, s.y[i] - a.food[k].y);
+        reached = reached || distance[i] <= touch;
+      }
       if (!sim.step()) {
         a.instability = sim.instability();
         return a;
       }
-      const BodyState& s = sim.state();
-      bool reached = false;
       for (int i = 0; i < n; ++i) {
         expansion[i] = sim.controller().output(OutputRole::kExpansion, i);
         contraction[i] = sim.controller().output(OutputRole::kContraction, i);
         activation[i] = expansion[i] - contraction[i];
-        distance[i] = std::hypot(s.x[i] - a.food[k].x, s.y[i] - a.food[k].y);
-        reached = reached || distance[i] <= touch;
         mean[i] += activation[i] / o.average_steps;
       }
       if (side != FoodSide::kFront)

@@ -29,7 +29,8 @@ inline constexpr std::array<FoodSide, 3> kFoodSides{FoodSide::kFront, FoodSide::
                                                     FoodSide::kRight};
 std::string_view food_side_name(FoodSide s);
 
-// Spearman correlations over the cells at one step of a run with food.
+// Spearman correlations over the cells at one step of a run with food: the outputs of the step
+// against the distances the cells sensed the particle from.
 struct TurnCorrelation {
   int step = 0;
   double expansion = 0.0, contraction = 0.0, activation = 0.0;  // NaN when a side is constant

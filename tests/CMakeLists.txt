@@ -50,7 +50,7 @@ gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(experiment_tests engine/experiment_test.cc engine/crossval_test.cc
   engine/evaluator_skips_test.cc engine/evolution_test.cc engine/stability_study_test.cc
-  engine/replay_test.cc
+  engine/replay_test.cc engine/turning_analysis_test.cc
   ${PROJECT_BINARY_DIR}/engine/embedded_experiments.cc)
 target_link_libraries(experiment_tests PRIVATE animat_builtin GTest::gtest_main)
 target_compile_definitions(experiment_tests PRIVATE ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -72,3 +72,11 @@ target_compile_definitions(plugin_tests PRIVATE
 add_dependencies(plugin_tests animat_first_party_plugins example_task bad_abi no_entry
   duplicate_native)
 gtest_discover_tests(plugin_tests DISCOVERY_TIMEOUT 60)
+
+# The replay viewer in a real browser (headless Chromium); the screenshot is kept in
+# build/test_artefacts/.
+add_test(NAME viewer.ReplayRendersInHeadlessChromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.sh $<TARGET_FILE:animat>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_artefacts)
+set_tests_properties(viewer.ReplayRendersInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77
+  TIMEOUT 600)

@@ -7,6 +7,7 @@
 #include "engine/controller_grn.h"
 #include "genome/genome_random.h"
 #include "genome/grn_viability.h"
+#include "genome/input_error.h"
 #include "tests/engine/sim_helpers.h"
 
 namespace animat {
@@ -94,6 +95,16 @@ TEST(BodySimulation, FoodSignalFallsWithDistance) {
                 1e-6);
   EXPECT_EQ(in(static_cast<int>(InputRole::kBias), 0), 1.0f);
   EXPECT_EQ(in(0, 0), 0.0f);  // no morphogens after development
+}
+
+TEST(BodySimulation, AnAdultBodyLargerThanTheCellLimitIsRefused) {
+  ModelParams p;
+  p.development.max_cells = 8;
+  BodySimulation sim = grn_sim(p, decode(genome_number(0), p.grn));
+  const int rows[] = {3, 3, 3};
+  EXPECT_THROW(sim.start_adult(rows_body(rows, 16.0)), InputError);
+  const int fits[] = {3, 2, 3};
+  EXPECT_NO_THROW(sim.start_adult(rows_body(fits, 16.0)));
 }
 
 }  // namespace
