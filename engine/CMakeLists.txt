@@ -17,6 +17,7 @@ add_library(animat_engine STATIC
   evolution_checkpoint.cc
   evolution_run.cc
   precision_study.cc
+  svg_chart.cc
   stability_study.cc
   statistics.cc
   force_laws.cc

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <map>
 
 #include <fmt/format.h>
 
@@ -12,6 +11,7 @@
 #include "engine/evaluator.h"
 #include "engine/experiment_scene.h"
 #include "engine/statistics.h"
+#include "engine/svg_chart.h"
 #include "genome/genome_random.h"
 #include "genome/rng.h"
 
@@ -150,73 +150,24 @@ std::string precision_csv(const PrecisionStudy& s) {
 }
 
 std::string precision_svg(const PrecisionStudy& s, const std::string& title) {
-  constexpr double W = 760, H = 500, L = 80, R = 230, T = 40, B = 60;
-  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  Chart chart;
+  chart.title = title;
+  chart.x = {"cost (µs per simulated step)", true};
+  chart.y = {fmt::format("RMS position error / body length at {} steps", s.horizon), true};
   for (const PrecisionPoint& p : s.points) {
-    if (p.unstable || !(p.error > 0) || !(p.cost_us > 0)) continue;
-    xmin = std::min(xmin, std::log10(p.cost_us));
-    xmax = std::max(xmax, std::log10(p.cost_us));
-    ymin = std::min(ymin, std::log10(p.error));
-    ymax = std::max(ymax, std::log10(p.error));
-  }
-  if (xmin > xmax) xmin = 0, xmax = 1, ymin = -1, ymax = 0;
-  xmin = std::floor(xmin), xmax = std::ceil(xmax) + (std::ceil(xmax) == std::floor(xmin));
-  ymin = std::floor(ymin), ymax = std::ceil(ymax) + (std::ceil(ymax) == std::floor(ymin));
-  const auto px = [&](double c) {
-    return L + (std::log10(c) - xmin) / (xmax - xmin) * (W - L - R);
-  };
-  const auto py = [&](double e) {
-    return H - B - (std::log10(e) - ymin) / (ymax - ymin) * (H - T - B);
-  };
-  std::string out = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
-      "fill=\"white\"/>\n<text x=\"{}\" y=\"22\" font-size=\"14\">{}</text>\n",
-      W, H, L, title);
-  for (double d = xmin; d <= xmax; ++d) {
-    const double x = px(std::pow(10.0, d));
-    out += fmt::format(
-        "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"#ddd\"/>"
-        "<text x=\"{0:.1f}\" y=\"{3}\" text-anchor=\"middle\">1e{4:g}</text>\n",
-        x, T, H - B, H - B + 18, d);
-  }
-  for (double d = ymin; d <= ymax; ++d) {
-    const double y = py(std::pow(10.0, d));
-    out += fmt::format(
-        "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#ddd\"/>"
-        "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\">1e{5:g}</text>\n",
-        L, y, W - R, L - 6, y + 4, d);
-  }
-  out += fmt::format(
-      "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">cost (µs per simulated step)"
-      "</text>\n<text x=\"20\" y=\"{}\" transform=\"rotate(-90 20 {})\" "
-      "text-anchor=\"middle\">RMS position error / body length at {} steps</text>\n",
-      (L + W - R) / 2, H - 16, (T + H - B) / 2, (T + H - B) / 2, s.horizon);
-  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
-  std::map<std::string, std::vector<const PrecisionPoint*>> curves;
-  std::vector<std::string> order;
-  for (const PrecisionPoint& p : s.points) {
-    if (!curves.count(p.method.curve())) order.push_back(p.method.curve());
-    curves[p.method.curve()].push_back(&p);
-  }
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const char* color = colors[k % 6];
-    std::string pts;
-    for (const PrecisionPoint* p : curves[order[k]]) {
-      if (p->unstable || !(p->error > 0)) continue;
-      pts += fmt::format("{:.1f},{:.1f} ", px(p->cost_us), py(p->error));
-      out += fmt::format(
-          "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\" fill=\"{}\"><title>{}: "
-          "{:.3g} µs, {:.3g}</title></circle>\n",
-          px(p->cost_us), py(p->error), color, p->method.label(), p->cost_us, p->error);
+    const auto same = [&](const ChartSeries& c) { return c.name == p.method.curve(); };
+    auto it = std::find_if(chart.series.begin(), chart.series.end(), same);
+    if (it == chart.series.end()) {
+      chart.series.push_back({.name = p.method.curve(), .markers = true});
+      it = chart.series.end() - 1;
     }
-    out += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\"/>\n", pts, color);
-    out += fmt::format(
-        "<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"3\" fill=\"{}\"/><text "
-        "x=\"{}\" y=\"{}\">{}</text>\n",
-        W - R + 16, T + 20 * k + 8, color, W - R + 36, T + 20 * k + 13, order[k]);
+    // An unstable run has no error to show; its curve goes on through the others.
+    if (p.unstable || !(p.error > 0)) continue;
+    it->points.push_back(
+        {p.cost_us, p.error,
+         fmt::format("{}: {:.3g} µs, {:.3g}", p.method.label(), p.cost_us, p.error)});
   }
-  return out + "</svg>\n";
+  return chart_svg(chart);
 }
 
 std::string precision_summary(const PrecisionStudy& s) {

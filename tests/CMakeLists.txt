@@ -23,6 +23,7 @@ add_executable(engine_tests
   engine/body_simulation_test.cc
   engine/diffusion_test.cc
   engine/instability_guard_test.cc
+  engine/svg_chart_test.cc
 )
 target_link_libraries(engine_tests PRIVATE animat_physics_native GTest::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
