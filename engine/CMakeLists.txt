@@ -16,6 +16,7 @@ add_library(animat_engine STATIC
   evolution.cc
   evolution_checkpoint.cc
   evolution_run.cc
+  fitness_plot.cc
   precision_study.cc
   svg_chart.cc
   stability_study.cc
@@ -33,7 +34,7 @@ file(READ ${quick_yaml} ANIMAT_QUICK_YAML)
 configure_file(embedded_experiments.cc.in embedded_experiments.cc @ONLY)
 
 add_executable(animat cli_main.cc cli_bench.cc cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc
-  cli_plugins.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
+  cli_plot.cc cli_plugins.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
 target_link_libraries(animat PRIVATE animat_plugins CLI11::CLI11 fmt::fmt)
 # The first-party plugins are loaded from beside the executable: build them with it.
 add_dependencies(animat animat_first_party_plugins)

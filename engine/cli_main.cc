@@ -9,6 +9,7 @@
 #include "engine/cli_crossval.h"
 #include "engine/cli_evolve.h"
 #include "engine/cli_genome.h"
+#include "engine/cli_plot.h"
 #include "engine/cli_plugins.h"
 #include "genome/input_error.h"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   animat::add_config_commands(app);
   animat::add_crossval_command(app);
   animat::add_evolve_command(app);
+  animat::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -158,6 +158,34 @@ TEST_F(Cli, BenchPrecisionQuickWritesCsvAndSvg) {
   EXPECT_NE(plot.find("<circle"), std::string::npos);
 }
 
+TEST_F(Cli, PlotWritesTheFitnessChartOfARunDirectory) {
+  const fs::path run_dir = dir_ / "run", svg = dir_ / "fitness.svg";
+  fs::create_directories(run_dir);
+  std::ofstream(run_dir / "generations.csv")
+      << "generation,best_fitness,mean_fitness,median_fitness\n0,1,0.5,0.4\n1,2,1,0.9\n";
+  std::ofstream(run_dir / "experiment.yaml")
+      << "format: animat-experiment\nversion: 1\nname: plotted\n";
+  const Result r = run("plot " + run_dir.string() + " --svg " + svg.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string plot = slurp(svg);
+  EXPECT_EQ(plot.rfind("<svg", 0), 0u);
+  EXPECT_NE(plot.find("(plotted)"), std::string::npos);
+  EXPECT_NE(plot.find(">median<"), std::string::npos);
+}
+
+TEST_F(Cli, PlotOfAMissingRunDirectoryExitsTwoAndWritesNothing) {
+  const fs::path svg = dir_ / "fitness.svg", gone = dir_ / "no_such_run";
+  const Result r = run("plot " + gone.string() + " --svg " + svg.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(gone.string() + ": no such run directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(svg));
+  // An existing output is left as it was.
+  write("fitness.svg", "old");
+  EXPECT_EQ(run("plot " + gone.string() + " --svg " + svg.string()).code, 2);
+  EXPECT_EQ(slurp(svg), "old");
+}
+
 TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {
   const Result r = run("genome --demo --seed 3 --steps 4");
   EXPECT_EQ(r.code, 0) << r.err;
