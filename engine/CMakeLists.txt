@@ -16,11 +16,13 @@ add_library(animat_engine STATIC
   evolution.cc
   evolution_checkpoint.cc
   evolution_run.cc
+  fitness_plot.cc
   precision_study.cc
   body_svg.cc
   replay.cc
   replay_html.cc
   replay_recorder.cc
+  svg_chart.cc
   turning_analysis.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_viewer.cc
   stability_study.cc
@@ -42,8 +44,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${viewer_html})
 file(READ ${viewer_html} ANIMAT_REPLAY_VIEWER_HTML)
 configure_file(embedded_viewer.cc.in embedded_viewer.cc @ONLY)
 
-add_executable(animat cli_main.cc cli_bench.cc cli_champion.cc cli_replay.cc cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc
-  cli_plugins.cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
+add_executable(animat cli_main.cc cli_analyze.cc cli_bench.cc cli_champion.cc cli_config.cc
+  cli_crossval.cc cli_evolve.cc cli_genome.cc cli_plot.cc cli_plugins.cc cli_replay.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
 target_link_libraries(animat PRIVATE animat_plugins CLI11::CLI11 fmt::fmt)
 # The first-party plugins are loaded from beside the executable: build them with it.
 add_dependencies(animat animat_first_party_plugins)

@@ -4,11 +4,13 @@
 
 #include <fmt/format.h>
 
+#include "engine/cli_analyze.h"
 #include "engine/cli_bench.h"
 #include "engine/cli_config.h"
 #include "engine/cli_crossval.h"
 #include "engine/cli_evolve.h"
 #include "engine/cli_genome.h"
+#include "engine/cli_plot.h"
 #include "engine/cli_plugins.h"
 #include "engine/cli_replay.h"
 #include "genome/input_error.h"
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
   animat::add_crossval_command(app);
   animat::add_evolve_command(app);
   animat::add_replay_command(app);
+  animat::add_analyze_command(app);
+  animat::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
