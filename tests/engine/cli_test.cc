@@ -186,6 +186,71 @@ TEST_F(Cli, PlotOfAMissingRunDirectoryExitsTwoAndWritesNothing) {
   EXPECT_EQ(slurp(svg), "old");
 }
 
+const std::string kEmbryo = ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml";
+
+TEST_F(Cli, ReplayOfAnEvolvedChampionReproducesItsRecordedFitness) {
+  const fs::path run_dir = dir_ / "run", html = dir_ / "replay.html";
+  ASSERT_EQ(run("evolve --generations 2 --out " + run_dir.string()).code, 0);
+  const Result r =
+      run("replay " + (run_dir / "champion.yaml").string() + " --html " + html.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find(": identical)"), std::string::npos) << r.out;
+  const std::string page = slurp(html);
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(page.find("{\"format\":\"animat-replay\",\"version\":1,"), std::string::npos);
+  EXPECT_EQ(page.find("/*ANIMAT_REPLAY_DATA*/"), std::string::npos);
+  // Another experiment: the recorded fitness does not apply, and the replay says so.
+  const Result other = run("replay " + (run_dir / "champion.yaml").string() +
+                           " --set tests.food_steps=100 --html " + html.string());
+  ASSERT_EQ(other.code, 0) << other.err;
+  EXPECT_NE(other.err.find("was evolved under another experiment"), std::string::npos);
+  EXPECT_EQ(other.out.find("recorded"), std::string::npos) << other.out;
+}
+
+TEST_F(Cli, ReplayWithoutAUsableOutputExitsTwoAndWritesNothing) {
+  const fs::path out = dir_ / "frames";
+  for (const std::string& args : {std::string(""), std::string(" --svg-frames 0,10"),
+                                  " --svg-frames 0,10 --phase 'test 9' --out " + out.string(),
+                                  " --svg-frames 3 --stride 10 --out " + out.string()}) {
+    const Result r = run("replay " + kEmbryo + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+TEST_F(Cli, ReplaySvgFramesWritesAPicturePerStepAndAStrip) {
+  const fs::path out = dir_ / "frames";
+  const Result r =
+      run("replay " + kEmbryo + " --svg-frames 0,7,20 --phase 'test 1' --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"test_1_step_0.svg", "test_1_step_7.svg", "test_1_step_20.svg"}) {
+    const std::string svg = slurp(out / f);
+    EXPECT_EQ(svg.rfind("<svg", 0), 0u) << f;
+    EXPECT_NE(svg.find("test 1, step"), std::string::npos) << f;
+  }
+  const std::string strip = slurp(out / "test_1_strip.svg");
+  EXPECT_EQ(std::count(strip.begin(), strip.end(), '\n') > 100, true);
+  EXPECT_NE(strip.find("test 1, step 20"), std::string::npos);
+}
+
+TEST_F(Cli, AnalyzeWritesFigures7And8AsSvgAndCsv) {
+  const fs::path out = dir_ / "analysis";
+  const Result r =
+      run("analyze " + kEmbryo + " --free-steps 200 --average-steps 50 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string cells = slurp(out / "activation_change.csv");
+  EXPECT_EQ(cells.rfind("cell,x,y,front,left,right,front_minus_left,front_minus_right\n", 0), 0u);
+  EXPECT_EQ(lines(cells), 1 + 16);  // a row per cell of the quick experiment's body
+  const std::string turns = slurp(out / "turn_correlation.csv");
+  EXPECT_EQ(lines(turns), 1 + 2 * 50);
+  EXPECT_EQ(slurp(out / "activation_change.svg").rfind("<svg", 0), 0u);
+  EXPECT_NE(slurp(out / "turn_correlation.svg").find(">contraction<"), std::string::npos);
+  const Result bad = run("analyze " + (dir_ / "none.yaml").string() + " --out " + out.string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+}
+
 TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {
   const Result r = run("genome --demo --seed 3 --steps 4");
   EXPECT_EQ(r.code, 0) << r.err;
