@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "engine/svg_chart.h"
+
 namespace animat {
 namespace {
 
@@ -125,7 +127,7 @@ std::string body_svg_group(const BodyPicture& b, double left, double top, double
   }
   if (!b.label.empty())
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n",
-                       left + width / 2, top + 14, b.label);
+                       left + width / 2, top + 14, xml_escaped(b.label));
   return out + "</g>\n";
 }
 
@@ -138,7 +140,7 @@ std::string body_svg(std::span<const BodyPicture> pictures, double width, double
       "fill=\"white\"/>\n",
       width * static_cast<double>(pictures.size()), height + head);
   if (!title.empty())
-    out += fmt::format("<text x=\"8\" y=\"17\" font-size=\"14\">{}</text>\n", title);
+    out += fmt::format("<text x=\"8\" y=\"17\" font-size=\"14\">{}</text>\n", xml_escaped(title));
   for (std::size_t k = 0; k < pictures.size(); ++k)
     out += body_svg_group(pictures[k], width * static_cast<double>(k), head, width, height);
   return out + "</svg>\n";

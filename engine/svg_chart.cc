@@ -14,29 +14,6 @@ namespace {
 constexpr double kLeft = 80, kRight = 230, kTop = 40, kBottom = 60;
 const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 bool usable(double v, bool log) {
   return std::isfinite(v) && (!log || v > 0);
 }
@@ -61,6 +38,29 @@ double fraction(double v, const AxisTicks& t, bool log) {
 }
 
 }  // namespace
+
+std::string xml_escaped(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
 
 AxisTicks nice_ticks(double lo, double hi, bool log) {
   AxisTicks t;
@@ -111,7 +111,7 @@ std::string chart_svg(const Chart& c) {
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" "
       "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
       "fill=\"white\"/>\n<text x=\"{}\" y=\"22\" font-size=\"14\">{}</text>\n",
-      W, H, kLeft, escape(c.title));
+      W, H, kLeft, xml_escaped(c.title));
   for (const double v : xt.ticks)
     out += fmt::format(
         "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"#ddd\"/>"
@@ -125,8 +125,8 @@ std::string chart_svg(const Chart& c) {
   out += fmt::format(
       "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n<text x=\"20\" y=\"{}\" "
       "transform=\"rotate(-90 20 {})\" text-anchor=\"middle\">{}</text>\n",
-      (kLeft + right) / 2, H - 16, escape(c.x.label), (kTop + bottom) / 2, (kTop + bottom) / 2,
-      escape(c.y.label));
+      (kLeft + right) / 2, H - 16, xml_escaped(c.x.label), (kTop + bottom) / 2, (kTop + bottom) / 2,
+      xml_escaped(c.y.label));
   for (const ChartReference& r : c.references) {
     if (!usable(r.value, r.vertical ? c.x.log : c.y.log)) continue;
     const double x1 = r.vertical ? px(r.value) : kLeft, x2 = r.vertical ? x1 : right;
@@ -136,7 +136,7 @@ std::string chart_svg(const Chart& c) {
         "stroke-dasharray=\"4 3\"/><text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"{}\" "
         "text-anchor=\"{}\">{}</text>\n",
         x1, y1, x2, y2, r.color, r.vertical ? x1 + 4 : x2 - 4, r.vertical ? y1 + 12 : y1 - 4,
-        r.color, r.vertical ? "start" : "end", escape(r.label));
+        r.color, r.vertical ? "start" : "end", xml_escaped(r.label));
   }
   for (std::size_t k = 0; k < c.series.size(); ++k) {
     const ChartSeries& s = c.series[k];
@@ -158,7 +158,7 @@ std::string chart_svg(const Chart& c) {
       if (s.markers || !p.tooltip.empty())
         marks += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\" fill=\"{}\"{}>",
                              px(p.x), py(p.y), color, s.markers ? "" : " fill-opacity=\"0\"") +
-                 (p.tooltip.empty() ? "" : "<title>" + escape(p.tooltip) + "</title>") +
+                 (p.tooltip.empty() ? "" : "<title>" + xml_escaped(p.tooltip) + "</title>") +
                  "</circle>\n";
     }
     flush();
@@ -168,7 +168,8 @@ std::string chart_svg(const Chart& c) {
                                  right + 16, ly + 8, color)
                    : fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"{}\"/>", right + 23,
                                  ly + 9.5, color)) +
-           fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", right + 36, ly + 13, escape(s.name));
+           fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", right + 36, ly + 13,
+                       xml_escaped(s.name));
   }
   return out + "</svg>\n";
 }

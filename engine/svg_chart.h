@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace animat {
@@ -52,6 +53,9 @@ AxisTicks nice_ticks(double lo, double hi, bool log);
 
 // The ticks the chart is drawn with: over its finite points and its reference lines.
 AxisTicks chart_ticks(const Chart& c, bool y_axis);
+
+// Text for SVG/XML content and attributes: & < > " escaped.
+std::string xml_escaped(std::string_view s);
 
 // The whole SVG document, ending with "</svg>\n". A non-finite point leaves a gap in its line.
 std::string chart_svg(const Chart& c);

@@ -21,6 +21,7 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(engine_tests
   engine/body_simulation_test.cc
+  engine/body_svg_test.cc
   engine/diffusion_test.cc
   engine/fitness_plot_test.cc
   engine/instability_guard_test.cc
