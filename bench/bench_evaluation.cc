@@ -1,6 +1,8 @@
 // BM_PaperEvaluation: one full evaluation under experiments/paper_chemotaxis.yaml (development,
 // test 1 and the four food tests) of the viable 32-cell genome experiments/genomes/
-// embryo_1015.yaml, on the native backend, one thread.
+// embryo_1015.yaml, on the native backend, one thread. The argument switches one skip off:
+// 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out,
+// 4 skips.reuse_topology.
 #include <benchmark/benchmark.h>
 
 #include "engine/evaluator.h"
@@ -11,7 +13,21 @@ namespace animat {
 namespace {
 
 void BM_PaperEvaluation(benchmark::State& state) {
-  const Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
+  Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
+  switch (state.range(0)) {
+    case 1:
+      e.skips.prune_grn = false;
+      break;
+    case 2:
+      e.skips.stop_at_food = false;
+      break;
+    case 3:
+      e.skips.viability_early_out = false;
+      break;
+    case 4:
+      e.model.development.reuse_topology = false;
+      break;
+  }
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   long long steps = 0;
   double fitness = 0.0;
@@ -27,7 +43,30 @@ void BM_PaperEvaluation(benchmark::State& state) {
   state.counters["fitness"] = fitness;
 }
 
-BENCHMARK(BM_PaperEvaluation)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
+// BM_Development: the development alone (2,000 steps from the zygote to 32 cells) of the same
+// genome on the backend of the second argument (0 native, 1 box2d), with the first argument
+// 1 for skips.reuse_topology on and 0 for off.
+void BM_Development(benchmark::State& state) {
+  Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
+  e.model.development.reuse_topology = state.range(0) == 1;
+  const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
+  const Components& c = builtin_components();
+  const char* backend = state.range(1) == 0 ? "native" : "box2d";
+  int cells = 0;
+  for (auto _ : state) {
+    BodySimulation sim(e.model, c.backend(backend, e), c.controller("grn", e, g));
+    sim.start_zygote();
+    if (!sim.develop()) state.SkipWithError("the reference genome is unstable in development");
+    cells = sim.num_cells();
+  }
+  state.counters["cells"] = cells;
+}
+BENCHMARK(BM_Development)
+    ->ArgsProduct({{1, 0}, {0, 1}})
+    ->ArgNames({"reuse_topology", "box2d"})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace animat

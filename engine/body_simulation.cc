@@ -95,7 +95,7 @@ void BodySimulation::sense() {
 // A cell whose division output crosses the threshold upward divides: its orientation turns by
 // pi (rotate_left - rotate_right) and the daughter is placed along it, copying the mother's
 // velocity, orientation and concentrations. Edits work_, a copy of the physics state.
-void BodySimulation::divide_cells() {
+bool BodySimulation::divide_cells() {
   const DevelopmentParams& dev = params_.development;
   const int n0 = scene_.num_cells;
   int n = n0;
@@ -128,6 +128,7 @@ void BodySimulation::divide_cells() {
     last_division_step_ = step_;
     ++n;
   }
+  return n > n0;
 }
 
 void BodySimulation::actuate() {
@@ -146,11 +147,18 @@ bool BodySimulation::step() {
   controller_->step(step_, inputs_, scene_.springs);
   if (scene_.development) {
     work_ = backend_->state();
-    divide_cells();
-    build_development_topology(work_, params_.physics, scene_,
-                               faces_);  // the Gabriel graph, every step
-    rest_ = scene_.rest0;
-    backend_->set_scene(scene_, work_);
+    const bool divided = divide_cells();
+    // The Gabriel graph, every step; the rest only when it or the cells changed.
+    bool changed = true;
+    if (params_.development.reuse_topology)
+      changed =
+          update_development_topology(work_, params_.physics, scene_, faces_, gabriel_) || divided;
+    else
+      build_development_topology(work_, params_.physics, scene_, faces_);
+    if (changed) {
+      rest_ = scene_.rest0;
+      backend_->set_scene(scene_, work_);
+    }
   } else {
     actuate();
   }

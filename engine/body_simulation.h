@@ -68,7 +68,7 @@ class BodySimulation {
 
  private:
   void sense();
-  void divide_cells();
+  bool divide_cells();  // whether a cell divided
   void actuate();
 
   ModelParams params_;
@@ -77,6 +77,7 @@ class BodySimulation {
   std::unique_ptr<CellController> controller_;
   BodyScene scene_;
   BodyFaces faces_;                          // face-walk work space, reused every development step
+  std::vector<Edge> gabriel_;                // the Gabriel graph of this step (work space)
   BodyState work_;                           // state being edited by divisions
   Eigen::MatrixXd inputs_;                   // kNumInputs x max cells
   std::vector<double> rest_;                 // u, current rest length of every spring

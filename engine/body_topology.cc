@@ -37,6 +37,16 @@ void build_development_topology(const BodyState& s, const PhysicsParams& p, Body
   scene.chamber_area0.clear();
 }
 
+bool update_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene,
+                                 BodyFaces& faces, std::vector<Edge>& springs) {
+  gabriel_graph(std::span<const double>(s.x.data(), s.x.size()),
+                std::span<const double>(s.y.data(), s.y.size()), springs);
+  if (scene.development && scene.num_cells == s.num_cells() && springs == scene.springs)
+    return false;
+  build_development_topology(s, p, scene, faces);
+  return true;
+}
+
 void build_adult_topology(const BodyState& s, BodyScene& scene) {
   BodyFaces faces;
   build_adult_topology(s, scene, faces);

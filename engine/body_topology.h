@@ -8,6 +8,13 @@
 
 namespace animat {
 
+// Development, when the cells may have moved: recomputes the Gabriel graph into `springs`
+// (work space) and, only if it differs from the scene's, the rest of the development topology.
+// Returns whether the scene changed. While the graph is the same, the outline is too: straight
+// edges that do not cross keep their order around every cell as the cells move.
+bool update_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene,
+                                 BodyFaces& faces, std::vector<Edge>& springs);
+
 // Development: springs of rest length 2 r, outline, no chambers. Reuses the storage of the
 // scene and of `faces` (the face walk's work space), so it does not allocate once warm.
 void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene,

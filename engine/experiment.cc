@@ -238,6 +238,9 @@ ConfigSchema experiment_schema(Experiment& e) {
          &e.skips.stop_at_food});
   s.add({"skips.viability_early_out", "", "stop evaluating at the first failed viability check",
          &e.skips.viability_early_out});
+  s.add({"skips.reuse_topology", "",
+         "in development, rebuild outline and backend scene only when the Gabriel graph changes",
+         &e.model.development.reuse_topology});
   s.section("output", "the run directory");
   s.add({"output.checkpoint_every", "generations",
          "generations between checkpoints (written atomically, the last two kept)",

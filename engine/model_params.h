@@ -74,6 +74,9 @@ struct DevelopmentParams {
   // again only when its own output re-crosses the threshold (MODEL.md section 4).
   bool reset_division_output = true;
   double daughter_distance = 8.0;  // u, where the daughter is placed along the orientation (< 2 r)
+  // Skip: while no cell divides and the Gabriel graph is unchanged, keep the outline and the
+  // backend's scene instead of rebuilding them (config key skips.reuse_topology).
+  bool reuse_topology = true;
   MorphogenParams morphogens;
 };
 

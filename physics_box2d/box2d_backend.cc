@@ -24,6 +24,7 @@ class Box2dBackend final : public PhysicsBackend {
   void set_scene(const BodyScene& scene, const BodyState& state) override {
     if (world_ && scene.num_cells < scene_.num_cells) clear_world();
     const std::vector<Edge> old_springs = world_ ? scene_.springs : std::vector<Edge>{};
+    const std::vector<double> old_rest = world_ ? rest_ : std::vector<double>{};
     scene_ = scene;
     rest_ = scene.rest0;
     state_ = state;
@@ -31,7 +32,7 @@ class Box2dBackend final : public PhysicsBackend {
     for (ForceBuffer* f : {&drag_, &dev_drag_, &pressure_}) f->resize(scene.num_cells);
     if (!world_) build_world();
     while (static_cast<int>(bodies_.size()) < scene.num_cells) add_body();
-    update_joints(old_springs);
+    update_joints(old_springs, old_rest);
     write_state(state);
     read_state();  // the state as Box2D holds it (float)
   }
@@ -121,7 +122,8 @@ class Box2dBackend final : public PhysicsBackend {
 
   // Keeps the joints of springs that persist, destroys the others, creates the new ones
   // (both lists are sorted by (a, b), as the Gabriel graph returns them).
-  void update_joints(const std::vector<Edge>& old_springs) {
+  // A kept joint keeps its warm-start impulse: SetLength (which zeroes it) only on a change.
+  void update_joints(const std::vector<Edge>& old_springs, const std::vector<double>& old_rest) {
     std::vector<b2DistanceJoint*> next(scene_.springs.size(), nullptr);
     std::size_t o = 0;
     for (std::size_t e = 0; e < scene_.springs.size(); ++e) {
@@ -132,8 +134,10 @@ class Box2dBackend final : public PhysicsBackend {
       while (o < old_springs.size() && before(old_springs[o], s))
         world_->DestroyJoint(joints_[o++]);
       if (o < old_springs.size() && old_springs[o] == s) {
-        next[e] = joints_[o++];
-        next[e]->SetLength(static_cast<float>(scale_ * scene_.rest0[e]));
+        next[e] = joints_[o];
+        if (old_rest[o] != scene_.rest0[e])
+          next[e]->SetLength(static_cast<float>(scale_ * scene_.rest0[e]));
+        ++o;
       } else {
         next[e] = make_joint(s, scene_.rest0[e]);
       }

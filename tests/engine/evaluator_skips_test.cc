@@ -39,11 +39,12 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
     const Evaluation base = evaluate(genomes[g], e, builtin_components(), g);
     viable += base.viable;
     for (int n = 0; n < kNumFoodTests; ++n) reached += base.viable && base.remaining[n] == 0;
-    for (int skip = 0; skip < 3; ++skip) {
+    for (int skip = 0; skip < 4; ++skip) {
       Experiment off = e;
       if (skip == 0) off.skips.prune_grn = false;
       if (skip == 1) off.skips.stop_at_food = false;
       if (skip == 2) off.skips.viability_early_out = false;
+      if (skip == 3) off.model.development.reuse_topology = false;
       const Evaluation other = evaluate(genomes[g], off, builtin_components(), g);
       expect_same(base, other, "genome " + std::to_string(g) + ", skip " + std::to_string(skip));
       saved += other.simulated_steps > base.simulated_steps;
@@ -53,6 +54,22 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
   EXPECT_GT(saved, 0);  // some skip really saved steps on these genomes
   RecordProperty("viable", viable);
   RecordProperty("food_reached", reached);
+}
+
+// The backends rebuild their scene differently (Box2D keeps its joints, and their warm-start
+// impulses, across set_scene): keeping the scene while the graph is unchanged must not change
+// a Box2D development either.
+TEST(EvaluatorSkips, ReusingTheTopologyChangesNoBox2dResult) {
+  Experiment e = parse_experiment(kQuickExperiment, "quick", ".");
+  e.backend = "box2d";
+  e.model.development.steps = 400;
+  e.model.tests.locomotion_steps = 200;
+  e.model.tests.food_steps = 100;
+  Experiment off = e;
+  off.model.development.reuse_topology = false;
+  const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
+  expect_same(evaluate(g, e, builtin_components(), 5), evaluate(g, off, builtin_components(), 5),
+              "embryo_1015 on box2d");
 }
 
 }  // namespace
