@@ -79,8 +79,9 @@ std::string change_color(double d, double scale) {
 }
 
 std::string body_svg_group(const BodyPicture& b, double left, double top, double width,
-                           double height) {
-  const View v = view_of(b, left, top, width, height);
+                           double height, double scale) {
+  View v = view_of(b, left, top, width, height);
+  if (scale > 0) v.scale = scale;
   std::string out = "<g>\n";
   if (b.topology) {
     for (const std::vector<int>& chamber : b.topology->chambers) {
@@ -141,8 +142,11 @@ std::string body_svg(std::span<const BodyPicture> pictures, double width, double
       width * static_cast<double>(pictures.size()), height + head);
   if (!title.empty())
     out += fmt::format("<text x=\"8\" y=\"17\" font-size=\"14\">{}</text>\n", xml_escaped(title));
+  double scale = 1e300;
+  for (const BodyPicture& b : pictures)
+    scale = std::min(scale, view_of(b, 0, 0, width, height).scale);
   for (std::size_t k = 0; k < pictures.size(); ++k)
-    out += body_svg_group(pictures[k], width * static_cast<double>(k), head, width, height);
+    out += body_svg_group(pictures[k], width * static_cast<double>(k), head, width, height, scale);
   return out + "</svg>\n";
 }
 

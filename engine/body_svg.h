@@ -31,10 +31,11 @@ std::string activation_color(double a);
 // A change around 0 on [-scale, scale]: white (none), blue (lower), red (higher) [paper Fig 7].
 std::string change_color(double d, double scale);
 
-// One picture as a <g> element of the given size, at (left, top).
+// One picture as a <g> element of the given size, at (left, top); `scale` (px per u) 0: fit.
 std::string body_svg_group(const BodyPicture& b, double left, double top, double width,
-                           double height);
-// Pictures side by side in one standalone SVG document.
+                           double height, double scale = 0);
+// Pictures side by side in one standalone SVG document, all at the scale that fits the largest
+// (so that sizes compare, as in a figure's sequence of snapshots).
 std::string body_svg(std::span<const BodyPicture> pictures, double width = 320, double height = 320,
                      const std::string& title = "");
 

@@ -53,6 +53,21 @@ TEST(BodySvg, DrawsEveryCellAndSpringAndEscapesText) {
   EXPECT_EQ(svg.find("<b>"), std::string::npos);
 }
 
+TEST(BodySvg, PicturesSideBySideShareOneScale) {
+  const std::vector<float> x1{0}, y1{0}, x3{0, 40, 80}, y3{0, 0, 0};
+  BodyPicture one, three;
+  one.x = x1, one.y = y1, three.x = x3, three.y = y3;
+  one.cell_radius = three.cell_radius = 8;
+  const std::vector<BodyPicture> both{one, three};
+  const std::string svg = body_svg(both, 200, 200);
+  std::vector<std::string> radii;
+  for (std::size_t at = svg.find(" r=\""); at != std::string::npos; at = svg.find(" r=\"", at + 1))
+    radii.push_back(svg.substr(at, svg.find('"', at + 4) - at));
+  ASSERT_EQ(radii.size(), 4u);
+  for (const std::string& r : radii) EXPECT_EQ(r, radii.back());  // the 3-cell body sets it
+  EXPECT_NE(body_svg(std::span(&one, 1), 200, 200).find(" r=\"92.0\""), std::string::npos);
+}
+
 TEST(BodySvg, TurnsTheMainAxisUp) {
   // Two cells along +x; with `up` = +x the second is drawn straight above the first.
   const std::vector<float> x{0, 20}, y{0, 0};
