@@ -4,34 +4,35 @@
 
 namespace animat {
 
-bool OutlineCycle::prepare(const ForceWorkspace& ws, int num_cells) {
+bool OutlineCycle::prepare(const ForceWorkspace& ws, std::span<const int> edges, int num_cells) {
   cells_.clear();
   edges_.clear();
-  const int no = static_cast<int>(ws.outline.size());
+  const int no = static_cast<int>(edges.size());
   if (no < 3) return false;
-  // Each outline cell must have exactly two outline edges.
+  // Each cell must have exactly two of the edges; first/second hold positions in `edges`.
   std::vector<int> first(num_cells, -1), second(num_cells, -1);
-  for (int k = 0; k < no; ++k) {
-    for (int c : {ws.a[ws.outline[k]], ws.b[ws.outline[k]]}) {
+  for (int j = 0; j < no; ++j) {
+    const int e = ws.outline[edges[j]];
+    for (int c : {ws.a[e], ws.b[e]}) {
       if (first[c] < 0) {
-        first[c] = k;
+        first[c] = j;
       } else if (second[c] < 0) {
-        second[c] = k;
+        second[c] = j;
       } else {
         return false;
       }
     }
   }
-  // Walk it from the first outline edge; it must come back having used every edge once.
-  const int start = ws.a[ws.outline[0]];
-  int cell = start, edge = 0;
+  // Walk it from the first edge; it must come back having used every edge once.
+  const int start = ws.a[ws.outline[edges[0]]];
+  int cell = start, j = 0;
   for (int i = 0; i < no; ++i) {
     if (second[cell] < 0) break;  // an end of a path, not a cycle
     cells_.push_back(cell);
-    edges_.push_back(edge);
-    const int e = ws.outline[edge];
+    edges_.push_back(edges[j]);
+    const int e = ws.outline[edges[j]];
     cell = ws.a[e] == cell ? ws.b[e] : ws.a[e];
-    edge = first[cell] == edge ? second[cell] : first[cell];
+    j = first[cell] == j ? second[cell] : first[cell];
     if (cell == start && i + 1 < no) break;
   }
   if (cell != start || static_cast<int>(cells_.size()) != no) {

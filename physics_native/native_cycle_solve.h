@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "engine/force_laws.h"
@@ -14,8 +15,9 @@ namespace animat {
 
 class OutlineCycle {
  public:
-  // Finds the cycle in ws's outline edges; false (and unusable) when they do not form one.
-  bool prepare(const ForceWorkspace& ws, int num_cells);
+  // Finds the cycle formed by the given outline edges (indices into ws.outline); false (and
+  // unusable) when they do not form one.
+  bool prepare(const ForceWorkspace& ws, std::span<const int> edges, int num_cells);
   bool usable() const { return !cells_.empty(); }
 
   // Solves (D + coupling) x = r on the cycle cells, D the cells' own blocks (dxx, dxy, dyy),

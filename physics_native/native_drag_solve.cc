@@ -5,7 +5,7 @@
 namespace animat {
 
 void DragSolver::prepare(const ForceWorkspace& ws, int n) {
-  cycle.prepare(ws, n);
+  direct.prepare(ws, n);
   for (Eigen::ArrayXd* v :
        {&rx, &ry, &zx, &zy, &px, &py, &qx, &qy, &axx, &axy, &ayy, &ixx, &ixy, &iyy})
     v->setZero(n);
@@ -62,8 +62,8 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
   gxx = hm * ws.oxx;
   gxy = hm * ws.oxy;
   gyy = hm * ws.oyy;
-  if (cycle.usable()) {
-    cycle.solve(axx, axy, ayy, gxx, gxy, gyy, px, py, dvx, dvy);
+  if (direct.usable()) {
+    direct.solve(axx, axy, ayy, gxx, gxy, gyy, px, py, dvx, dvy);
     return;
   }
   const double rhs2 = (px.square() + py.square()).sum();

@@ -2,14 +2,15 @@
 // the Jacobian -dF/dv of the quadratic drags. Each outline edge's drag acts on the mean velocity
 // of its two ends, so G couples them: blocks G_e at (a,a), (a,b), (b,a), (b,b). Solving with the
 // coupling keeps the step accurate when h G is large (the overdamped limit); keeping only the
-// diagonal blocks is cheaper but drifts (measured in README.md). A simple-cycle outline is
-// solved directly; any other by block-Jacobi-preconditioned conjugate gradients.
+// diagonal blocks is cheaper but drifts (measured in README.md). An outline with at most one
+// cycle (a ring, a line, a ring with tails) is solved directly; any other by
+// block-Jacobi-preconditioned conjugate gradients.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "engine/force_laws.h"
-#include "physics_native/native_cycle_solve.h"
+#include "physics_native/native_outline_solve.h"
 
 namespace animat {
 
@@ -19,10 +20,10 @@ struct DragSolver {
   Eigen::ArrayXd axx, axy, ayy;  // I + hm D of every cell (its own 2x2 block), once per solve
   Eigen::ArrayXd ixx, ixy, iyy;  // (I + hm D)^-1
   Eigen::ArrayXd gxx, gxy, gyy;  // hm G_e of every outline edge (the coupling)
-  OutlineCycle cycle;            // direct solve when the outline is one simple cycle
+  OutlineElimination direct;     // direct solve when the outline has at most one cycle
   int last_iterations = 0;       // conjugate-gradient iterations of the last solve (0: direct)
 
-  // Sizes the work vectors and looks for the outline cycle; called with every new scene.
+  // Sizes the work vectors and prepares the direct solve; called with every new scene.
   void prepare(const ForceWorkspace& ws, int n);
   // dv = (I + hm G)^-1 (hm F). jac holds the per-cell diagonal blocks; ws.oxx/oxy/oyy the
   // per-outline-edge blocks (the coupling). No allocation.

@@ -280,11 +280,10 @@ TEST(NativeForces, FusedTotalEqualsTheSumOfSources) {
 namespace animat {
 namespace {
 
-// The coupled implicit-drag system, solved directly on the outline cycle and by conjugate
-// gradients, against a dense LDLT solve of the assembled 2n x 2n matrix.
-TEST(NativeDragSolve, CycleAndConjugateGradientsMatchADenseSolve) {
-  using namespace animat::test;
-  const BodyState body = tapered_body();
+// The coupled implicit-drag system, solved directly (leaf elimination and the outline cycle)
+// and by conjugate gradients, against a dense LDLT solve of the assembled 2n x 2n matrix.
+// Returns the direct solver as prepared for the body's outline.
+OutlineElimination check_drag_solve_against_dense(const BodyState& body) {
   BodyScene sc;
   build_adult_topology(body, sc);
   PhysicsParams p;
@@ -333,12 +332,12 @@ TEST(NativeDragSolve, CycleAndConjugateGradientsMatchADenseSolve) {
   dp.max_iterations = 200;
   DragSolver direct, cg;
   direct.prepare(ws, n);
-  ASSERT_TRUE(direct.cycle.usable());
   cg.prepare(ForceWorkspace{}, n);  // no outline known: conjugate gradients
   Eigen::ArrayXd dx(n), dy(n), cx(n), cy(n);
   direct.solve(hm, jac, ws, f, dp, dx, dy);
   cg.solve(hm, jac, ws, f, dp, cx, cy);
   EXPECT_GT(cg.last_iterations, 1);
+  EXPECT_EQ(direct.last_iterations == 0, direct.direct.usable());
   double worst_direct = 0, worst_cg = 0, scale = ref.cwiseAbs().maxCoeff();
   for (int i = 0; i < n; ++i) {
     worst_direct =
@@ -353,6 +352,51 @@ TEST(NativeDragSolve, CycleAndConjugateGradientsMatchADenseSolve) {
   double diff = 0;
   for (int i = 0; i < n; ++i) diff = std::max(diff, std::abs(dx[i] - ref[2 * i]));
   EXPECT_GT(diff, 1e-3 * scale);
+  return direct.direct;
+}
+
+BodyState with_cells(BodyState b, std::initializer_list<std::pair<double, double>> cells) {
+  const int n = b.num_cells();
+  for (Eigen::ArrayXd* v : {&b.x, &b.y, &b.vx, &b.vy})
+    v->conservativeResize(n + static_cast<int>(cells.size()));
+  int i = n;
+  for (const auto& [x, y] : cells) {
+    b.x[i] = x, b.y[i] = y, b.vx[i] = 0, b.vy[i] = 0;
+    ++i;
+  }
+  return b;
+}
+
+TEST(NativeDragSolve, RingOutlineIsSolvedDirectly) {
+  const OutlineElimination d = check_drag_solve_against_dense(test::tapered_body());
+  EXPECT_TRUE(d.usable());
+  EXPECT_TRUE(d.has_cycle());
+  EXPECT_EQ(d.num_leaves(), 0);
+}
+
+TEST(NativeDragSolve, LineOutlineIsSolvedDirectly) {
+  const int row[] = {9};
+  const OutlineElimination d = check_drag_solve_against_dense(rows_body(row, 16.0));
+  EXPECT_TRUE(d.usable());
+  EXPECT_FALSE(d.has_cycle());
+  EXPECT_EQ(d.num_leaves(), 8);  // all but the last cell, which is solved alone
+}
+
+TEST(NativeDragSolve, RingWithTailsIsSolvedDirectly) {
+  // A tail of three cells beyond the pointed end (+x), hanging off the ring by single springs.
+  const BodyState ring = test::tapered_body();
+  const double x1 = ring.x.maxCoeff();
+  const OutlineElimination d =
+      check_drag_solve_against_dense(with_cells(ring, {{x1 + 16, 0}, {x1 + 32, 0}, {x1 + 44, 8}}));
+  EXPECT_TRUE(d.usable());
+  EXPECT_TRUE(d.has_cycle());
+  EXPECT_EQ(d.num_leaves(), 3);
+}
+
+TEST(NativeDragSolve, TwoRingsFallBackToConjugateGradients) {
+  // Two triangles joined at one cell: the outline has two cycles.
+  const BodyState b = with_cells(BodyState{}, {{0, 0}, {16, 0}, {8, 14}, {32, 0}, {24, -14}});
+  EXPECT_FALSE(check_drag_solve_against_dense(b).usable());
 }
 
 }  // namespace
