@@ -94,7 +94,7 @@ void run_analyze(const AnalyzeOptions& o) {
     throw InputError(fmt::format("{}: unstable during the analysis: {}", o.champion.genome,
                                  a.instability->describe()));
   const std::string title = fs::path(o.champion.genome).filename().string();
-  fs::create_directories(o.out);
+  create_output_dir(o.out);
   const fs::path dir = o.out;
   write_file_atomic(dir / "activation_change.csv", activation_change_csv(a));
   write_file_atomic(dir / "activation_change.svg",

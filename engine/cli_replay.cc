@@ -61,7 +61,7 @@ void write_svg_frames(const Replay& r, const ReplayOptions& o) {
                                    step, phase->name, phase->step.back(), r.stride));
     pictures.push_back(frame_picture(r, *phase, static_cast<int>(at - phase->step.begin())));
   }
-  fs::create_directories(o.out);
+  create_output_dir(o.out);
   std::string stem = phase->name;
   std::ranges::replace(stem, ' ', '_');
   for (std::size_t k = 0; k < pictures.size(); ++k)
@@ -78,6 +78,9 @@ void run_replay(const ReplayOptions& o) {
     throw InputError("replay: nothing to write: give --html OUT or --svg-frames STEPS --out DIR");
   if (!o.svg_frames.empty() && o.out.empty())
     throw InputError("replay: --svg-frames needs --out DIR");
+  const fs::path html_dir = fs::path(o.html).parent_path();
+  if (!o.html.empty() && !html_dir.empty() && !fs::is_directory(html_dir))
+    throw InputError(fmt::format("{}: no such folder for --html", html_dir.string()));
   const Champion c = load_champion(o.champion);
   // SVG snapshots are of exact steps: record every step unless told otherwise.
   const int stride = o.stride.value_or(o.svg_frames.empty() ? 10 : 1);

@@ -60,6 +60,14 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   }
 }
 
+void create_output_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(fmt::format("{}: cannot create the output folder: {}", dir.string(),
+                                 ec ? ec.message() : "not a folder"));
+}
+
 std::string read_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))

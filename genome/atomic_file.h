@@ -12,6 +12,10 @@ namespace animat {
 // Throws InputError naming the path when any step fails; the target is then untouched.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
+// Creates a folder for output files (and its parents); throws InputError naming it when it
+// cannot.
+void create_output_dir(const std::filesystem::path& dir);
+
 // Reads a whole regular file; throws InputError naming the path when it cannot.
 std::string read_file(const std::filesystem::path& path);
 

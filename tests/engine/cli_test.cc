@@ -211,7 +211,9 @@ TEST_F(Cli, ReplayWithoutAUsableOutputExitsTwoAndWritesNothing) {
   const fs::path out = dir_ / "frames";
   for (const std::string& args : {std::string(""), std::string(" --svg-frames 0,10"),
                                   " --svg-frames 0,10 --phase 'test 9' --out " + out.string(),
-                                  " --svg-frames 3 --stride 10 --out " + out.string()}) {
+                                  " --svg-frames 3 --stride 10 --out " + out.string(),
+                                  " --html " + (dir_ / "no_such_folder" / "r.html").string(),
+                                  std::string(" --svg-frames 0 --out /proc/no_such_folder")}) {
     const Result r = run("replay " + kEmbryo + args);
     EXPECT_EQ(r.code, 2) << args;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
@@ -249,6 +251,10 @@ TEST_F(Cli, AnalyzeWritesFigures7And8AsSvgAndCsv) {
   const Result bad = run("analyze " + (dir_ / "none.yaml").string() + " --out " + out.string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(lines(bad.err), 1) << bad.err;
+  const Result unwritable =
+      run("analyze " + kEmbryo + " --free-steps 10 --average-steps 10 --out /proc/no_such_folder");
+  EXPECT_EQ(unwritable.code, 2);
+  EXPECT_EQ(lines(unwritable.err), 1) << unwritable.err;
 }
 
 TEST_F(Cli, DemoPrintsTheNetworkAndConcentrations) {
