@@ -69,9 +69,13 @@ std::function<void(const GenerationStats&, const EvolutionState&)> progress(int 
 }
 
 void report(const EvolutionState& s, const std::string& dir) {
+  const std::filesystem::path d = dir;
   fmt::print("{}: {} at generation {}; champion fitness {:.6g} (generation {}) in {}\n", dir,
              s.stop_reason, s.generation, s.champion.eval.fitness, s.champion_generation,
-             (std::filesystem::path(dir) / "champion.yaml").string());
+             (d / "champion.yaml").string());
+  fmt::print("see it: animat replay {} --html {}; animat plot {} --svg {}\n",
+             (d / "champion.yaml").string(), (d / "replay.html").string(), dir,
+             (d / "fitness.svg").string());
 }
 
 void run(const EvolveOptions& o) {
