@@ -1,5 +1,6 @@
 // A replay: one genome's evaluation re-simulated under an experiment, deterministically (the
-// same food placements as when it was evaluated, from its evaluation seed), and recorded.
+// same food placements as when it was evaluated, from its evaluation seed), and recorded. All
+// phases are recorded even when a viability check fails (the verdict stays the same).
 #pragma once
 
 #include <cstdint>

@@ -135,6 +135,16 @@ TEST(Replay, RecordsEveryPhaseFromItsFirstToItsLastState) {
             std::vector(dev.x.end() - dev.cells.back(), dev.x.end()));
 }
 
+TEST(Replay, ShowsEveryPhaseOfAGenomeThatFailsViability) {
+  Genome one;  // a single promoter: no path from an input to an output, check (i)
+  one.elements.push_back({});
+  const Replay r = record_replay(one, short_quick(), builtin_components(), 3, 50);
+  EXPECT_FALSE(r.evaluation.viable);
+  EXPECT_NE(r.evaluation.reason.find("(i)"), std::string::npos) << r.evaluation.reason;
+  EXPECT_EQ(r.phases.size(), 6u);
+  EXPECT_EQ(r.phases[0].cells.back(), 1);
+}
+
 TEST(Replay, PageEmbedsTheRecordingLosslessly) {
   Replay r = record_replay(embryo(), short_quick(), builtin_components(), 3, 25);
   r.title = "a </script> title \"quoted\"";
