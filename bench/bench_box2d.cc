@@ -30,7 +30,7 @@ void BM_Box2dAdultStep(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_Box2dAdultStep)->Args({1, 1})->Args({8, 3});
+BENCHMARK(BM_Box2dAdultStep)->Args({1, 1})->Args({3, 1})->Args({8, 3});
 
 }  // namespace
 }  // namespace animat

@@ -16,7 +16,7 @@ struct StabilityOptions {
   std::string csv;
   bool quick = false;
   int genomes = 10000;
-  int box2d_genomes = 3000;
+  int box2d_genomes = 10000;
 };
 
 void run_stability(const StabilityOptions& o) {
@@ -71,13 +71,13 @@ void run_precision(const PrecisionOptions& o) {
   if (o.genomes == 0) return;
   Experiment ge = read_experiment_file(o.genome_scene);
   check_plugin_names(ge);
-  std::vector<PrecisionMethod> methods{{"native", Integrator::kSemiImplicitEuler, 2, 8, 3},
-                                       {"native", Integrator::kSemiImplicitEuler, 4, 8, 3},
-                                       {"native", Integrator::kSemiImplicitEuler, 16, 8, 3},
-                                       {"native", Integrator::kVelocityVerlet, 16, 8, 3},
-                                       {"native", Integrator::kRk4, 8, 8, 3},
-                                       {"box2d", Integrator::kSemiImplicitEuler, 16, 8, 3}};
-  PrecisionMethod reference{"native", Integrator::kRk4, 32, 8, 3};
+  std::vector<PrecisionMethod> methods{{"native", Integrator::kSemiImplicitEuler, 2},
+                                       {"native", Integrator::kSemiImplicitEuler, 4},
+                                       {"native", Integrator::kSemiImplicitEuler, 16},
+                                       {"native", Integrator::kVelocityVerlet, 16},
+                                       {"native", Integrator::kRk4, 8},
+                                       {"box2d", Integrator::kSemiImplicitEuler, 16}};
+  PrecisionMethod reference{"native", Integrator::kRk4, 32};
   if (o.quick) {
     ge.model.development.steps = 300;
     ge.model.tests.locomotion_steps = 300;
@@ -104,7 +104,7 @@ void add_bench_commands(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000));
   st->add_option("--box2d-genomes", o->box2d_genomes,
-                 "random genomes on Box2D (its development costs ~30x native)")
+                 "random genomes on Box2D (about 17x the cost of native per genome)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000000));
   st->add_option("--adult", o->adult, "actuated adult scene")

@@ -35,8 +35,11 @@ struct Box2dParams {
   // (b2_linearSlop = 0.005 m, b2_maxTranslation = 2 m per Step): at 0.1 a 100 u animat spans
   // 10 m and a cell may move up to 20 u per sub-step.
   double meters_per_unit = 0.1;
-  int velocity_iterations = 8;  // Box2D solver iterations: more = stiffer joints, more cost
-  int position_iterations = 3;
+  // Box2D solver iterations per Step: more = stiffer joints, more cost. At the default springs
+  // 2 x 1 reaches the error of 8 x 3 (docs/benchmarks.md, work-precision) at 0.55x the cost;
+  // a joint with open limits has no position error, so one position iteration suffices.
+  int velocity_iterations = 3;
+  int position_iterations = 1;
   // Box2D Step calls per simulation step. Drag is an explicit force there (stable while
   // h d_N |v| / m stays small), so it needs more than the native solver's implicit drag.
   int substeps = 16;

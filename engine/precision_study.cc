@@ -78,8 +78,9 @@ std::string PrecisionMethod::curve() const {
 
 std::vector<PrecisionMethod> default_precision_methods(bool quick) {
   std::vector<PrecisionMethod> m;
-  const auto add = [&](const std::string& b, Integrator i, std::vector<int> subs, int vi = 8,
-                       int pi = 3) {
+  const auto add = [&](const std::string& b, Integrator i, std::vector<int> subs,
+                       int vi = Box2dParams{}.velocity_iterations,
+                       int pi = Box2dParams{}.position_iterations) {
     for (int s : subs) m.push_back({b, i, s, vi, pi});
   };
   if (quick) {
@@ -91,8 +92,9 @@ std::vector<PrecisionMethod> default_precision_methods(bool quick) {
   add("native", Integrator::kSemiImplicitEuler, {1, 2, 4, 8, 16, 32, 64, 128});
   add("native", Integrator::kVelocityVerlet, {4, 8, 16, 32, 64, 128});
   add("native", Integrator::kRk4, {2, 4, 8, 16, 32, 64});
-  add("box2d", Integrator::kSemiImplicitEuler, {4, 8, 16, 32, 64, 128});
-  add("box2d", Integrator::kSemiImplicitEuler, {4, 16, 64}, 1, 1);
+  add("box2d", Integrator::kSemiImplicitEuler, {4, 8, 16, 32, 64, 128});  // default iterations
+  add("box2d", Integrator::kSemiImplicitEuler, {16, 64}, 1, 1);
+  add("box2d", Integrator::kSemiImplicitEuler, {16, 64}, 8, 3);
   return m;
 }
 
@@ -101,13 +103,13 @@ PrecisionStudy run_precision_study(const Experiment& scene, const PrecisionParam
   PrecisionStudy s;
   s.horizon = p.horizon;
   s.reference_substeps = p.reference_substeps;
-  const PrecisionMethod ref{"native", Integrator::kRk4, p.reference_substeps, 8, 3};
+  const PrecisionMethod ref{"native", Integrator::kRk4, p.reference_substeps};
   const Run reference = run_once(scene, ref, p.horizon, c);
   PrecisionMethod half = ref;
   half.substeps /= 2;
   s.reference_error = relative_rms(run_once(scene, half, p.horizon, c).state, reference.state);
   // Where the scene starts to amplify a 1e-6 u nudge (default method against itself).
-  const PrecisionMethod def{"native", Integrator::kSemiImplicitEuler, 4, 8, 3};
+  const PrecisionMethod def{"native", Integrator::kSemiImplicitEuler, 4};
   for (int h : {25, 50, 100, 200, 400, 800, 1600}) {
     const double grown =
         relative_rms(run_once(scene, def, h, c, 1e-6).state, run_once(scene, def, h, c).state);
@@ -242,7 +244,7 @@ GenomePrecision run_genome_precision(const Experiment& e, int count,
   GenomePrecision g;
   g.reference = reference;
   // Viable genomes found with the default native method (cheap), in index order.
-  const Experiment screen = with_method(e, {"native", Integrator::kSemiImplicitEuler, 4, 8, 3});
+  const Experiment screen = with_method(e, {"native", Integrator::kSemiImplicitEuler, 4});
   std::vector<int> index;
   constexpr int kChunk = 32;
   while (static_cast<int>(index.size()) < count) {

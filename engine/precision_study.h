@@ -17,8 +17,9 @@ struct PrecisionMethod {
   std::string backend;  // "native" or "box2d"
   Integrator integrator = Integrator::kSemiImplicitEuler;
   int substeps = 4;
-  int velocity_iterations = 8, position_iterations = 3;  // Box2D only
-  std::string label() const;                             // e.g. "native/rk4/16", "box2d/8x3/32"
+  int velocity_iterations = Box2dParams{}.velocity_iterations;  // Box2D only
+  int position_iterations = Box2dParams{}.position_iterations;
+  std::string label() const;  // e.g. "native/rk4/16", "box2d/8x3/32"
   std::string curve() const;  // the method without its sub-steps: one curve of the plot
 };
 
