@@ -1,5 +1,6 @@
 // BM_Box2dAdultStep: the step of BM_NativeAdultStep (reference 32-cell body, actuation, forces,
-// one sub-step of h = 1/4) on the Box2D backend, at 1/1 and 8/3 velocity/position iterations.
+// one sub-step of h = 1/4) on the Box2D backend, at 1/1, 3/1 (default) and 8/3 velocity/position
+// iterations; the third argument 0 gives the cells circle fixtures (skips.box2d_point_masses off).
 #include <benchmark/benchmark.h>
 
 #include "bench/bench_scenes.h"
@@ -14,6 +15,7 @@ void BM_Box2dAdultStep(benchmark::State& state) {
   PhysicsParams p;
   p.box2d.velocity_iterations = static_cast<int>(state.range(0));
   p.box2d.position_iterations = static_cast<int>(state.range(1));
+  p.box2d.point_masses = state.range(2) == 1;
   const BodyState body = reference_body();
   BodyScene scene;
   build_adult_topology(body, scene);
@@ -30,7 +32,7 @@ void BM_Box2dAdultStep(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_Box2dAdultStep)->Args({1, 1})->Args({3, 1})->Args({8, 3});
+BENCHMARK(BM_Box2dAdultStep)->Args({1, 1, 1})->Args({3, 1, 1})->Args({8, 3, 1})->Args({3, 1, 0});
 
 }  // namespace
 }  // namespace animat

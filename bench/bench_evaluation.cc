@@ -2,7 +2,7 @@
 // test 1 and the four food tests) of the viable 32-cell genome experiments/genomes/
 // embryo_1015.yaml, on the native backend, one thread. The argument switches one skip off:
 // 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out,
-// 4 skips.reuse_topology.
+// 4 skips.reuse_topology, 5 skips.chambers_only_in_adult.
 #include <benchmark/benchmark.h>
 
 #include "engine/evaluator.h"
@@ -27,6 +27,9 @@ void BM_PaperEvaluation(benchmark::State& state) {
     case 4:
       e.model.development.reuse_topology = false;
       break;
+    case 5:
+      e.model.development.chambers_only_in_adult = false;
+      break;
   }
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   long long steps = 0;
@@ -43,14 +46,17 @@ void BM_PaperEvaluation(benchmark::State& state) {
   state.counters["fitness"] = fitness;
 }
 
-BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
 // BM_Development: the development alone (2,000 steps from the zygote to 32 cells) of the same
-// genome on the backend of the second argument (0 native, 1 box2d), with the first argument
-// 1 for skips.reuse_topology on and 0 for off.
+// genome on the backend of the second argument (0 native, 1 box2d). The first argument switches
+// one skip off: 0 none, 1 skips.reuse_topology, 2 skips.chambers_only_in_adult,
+// 3 skips.box2d_point_masses (Box2D only).
 void BM_Development(benchmark::State& state) {
   Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
-  e.model.development.reuse_topology = state.range(0) == 1;
+  e.model.development.reuse_topology = state.range(0) != 1;
+  e.model.development.chambers_only_in_adult = state.range(0) != 2;
+  e.model.physics.box2d.point_masses = state.range(0) != 3;
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   const Components& c = builtin_components();
   const char* backend = state.range(1) == 0 ? "native" : "box2d";
@@ -64,8 +70,14 @@ void BM_Development(benchmark::State& state) {
   state.counters["cells"] = cells;
 }
 BENCHMARK(BM_Development)
-    ->ArgsProduct({{1, 0}, {0, 1}})
-    ->ArgNames({"reuse_topology", "box2d"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({3, 1})
+    ->ArgNames({"skip_off", "box2d"})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

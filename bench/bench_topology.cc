@@ -1,6 +1,7 @@
 // BM_GabrielGraph32 and BM_PlanarFaces32: the body topology of a typical adult, 32 cells in a
 // compact jittered hexagonal patch, as recomputed every development step. The brute force is
-// the reference the fast Gabriel graph must match.
+// the reference the fast Gabriel graph must match. BM_PlanarFaces32's argument 0 walks only the
+// outer face, as development does (skips.chambers_only_in_adult).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -67,9 +68,10 @@ void BM_PlanarFaces32(benchmark::State& state) {
   std::vector<Edge> edges;
   gabriel_graph(body.x, body.y, edges);
   BodyFaces faces;
-  planar_faces(body.x, body.y, edges, faces);  // warm: later calls reuse the capacity
+  const bool chambers = state.range(0) == 1;
+  planar_faces(body.x, body.y, edges, faces, chambers);  // warm: later calls reuse the capacity
   for (auto _ : state) {
-    planar_faces(body.x, body.y, edges, faces);
+    planar_faces(body.x, body.y, edges, faces, chambers);
     benchmark::DoNotOptimize(faces.outline.data());
     benchmark::ClobberMemory();
   }
@@ -80,7 +82,7 @@ void BM_PlanarFaces32(benchmark::State& state) {
 
 BENCHMARK(BM_GabrielGraph32);
 BENCHMARK(BM_GabrielGraphBruteForce32);
-BENCHMARK(BM_PlanarFaces32);
+BENCHMARK(BM_PlanarFaces32)->Arg(1)->Arg(0);
 
 }  // namespace
 }  // namespace animat

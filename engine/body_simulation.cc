@@ -41,7 +41,7 @@ void BodySimulation::start_zygote() {
   work_.vx.setZero();
   work_.vy.setZero();
   controller_->set_num_cells(1);
-  build_development_topology(work_, params_.physics, scene_, faces_);
+  build_development_topology(work_, params_.physics, scene_, faces_, walk_chambers());
   rest_ = scene_.rest0;
   backend_->set_scene(scene_, work_);
   step_ = 0;
@@ -151,10 +151,11 @@ bool BodySimulation::step() {
     // The Gabriel graph, every step; the rest only when it or the cells changed.
     bool changed = true;
     if (params_.development.reuse_topology)
-      changed =
-          update_development_topology(work_, params_.physics, scene_, faces_, gabriel_) || divided;
+      changed = update_development_topology(work_, params_.physics, scene_, faces_, gabriel_,
+                                            walk_chambers()) ||
+                divided;
     else
-      build_development_topology(work_, params_.physics, scene_, faces_);
+      build_development_topology(work_, params_.physics, scene_, faces_, walk_chambers());
     if (changed) {
       rest_ = scene_.rest0;
       backend_->set_scene(scene_, work_);

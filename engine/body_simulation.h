@@ -67,6 +67,7 @@ class BodySimulation {
   void restore(const SimulationSnapshot& snap);
 
  private:
+  bool walk_chambers() const { return !params_.development.chambers_only_in_adult; }
   void sense();
   bool divide_cells();  // whether a cell divided
   void actuate();

@@ -10,11 +10,12 @@
 namespace animat {
 namespace {
 
-void build_graph(const BodyState& s, BodyScene& scene, BodyFaces& faces, bool with_chambers) {
+void build_graph(const BodyState& s, BodyScene& scene, BodyFaces& faces, bool with_chambers,
+                 bool walk_chambers) {
   const std::span<const double> x(s.x.data(), s.x.size()), y(s.y.data(), s.y.size());
   scene.num_cells = s.num_cells();
   gabriel_graph(x, y, scene.springs);
-  planar_faces(x, y, scene.springs, faces);
+  planar_faces(x, y, scene.springs, faces, with_chambers || walk_chambers);
   scene.outline = faces.outline;
   if (with_chambers) {
     scene.chamber_start = faces.chamber_start;
@@ -30,20 +31,20 @@ void build_graph(const BodyState& s, BodyScene& scene, BodyFaces& faces, bool wi
 }  // namespace
 
 void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene,
-                                BodyFaces& faces) {
-  build_graph(s, scene, faces, false);
+                                BodyFaces& faces, bool walk_chambers) {
+  build_graph(s, scene, faces, false, walk_chambers);
   scene.development = true;
   scene.rest0.assign(scene.springs.size(), 2.0 * p.cell_radius);
   scene.chamber_area0.clear();
 }
 
 bool update_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene,
-                                 BodyFaces& faces, std::vector<Edge>& springs) {
+                                 BodyFaces& faces, std::vector<Edge>& springs, bool walk_chambers) {
   gabriel_graph(std::span<const double>(s.x.data(), s.x.size()),
                 std::span<const double>(s.y.data(), s.y.size()), springs);
   if (scene.development && scene.num_cells == s.num_cells() && springs == scene.springs)
     return false;
-  build_development_topology(s, p, scene, faces);
+  build_development_topology(s, p, scene, faces, walk_chambers);
   return true;
 }
 
@@ -53,7 +54,7 @@ void build_adult_topology(const BodyState& s, BodyScene& scene) {
 }
 
 void build_adult_topology(const BodyState& s, BodyScene& scene, BodyFaces& faces) {
-  build_graph(s, scene, faces, true);
+  build_graph(s, scene, faces, true, true);
   scene.development = false;
   scene.rest0.resize(scene.springs.size());
   for (std::size_t e = 0; e < scene.springs.size(); ++e)

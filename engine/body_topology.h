@@ -13,12 +13,15 @@ namespace animat {
 // Returns whether the scene changed. While the graph is the same, the outline is too: straight
 // edges that do not cross keep their order around every cell as the cells move.
 bool update_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene,
-                                 BodyFaces& faces, std::vector<Edge>& springs);
+                                 BodyFaces& faces, std::vector<Edge>& springs,
+                                 bool walk_chambers = false);
 
 // Development: springs of rest length 2 r, outline, no chambers. Reuses the storage of the
 // scene and of `faces` (the face walk's work space), so it does not allocate once warm.
+// `walk_chambers` walks the bounded faces too, into `faces` only: the cost that
+// skips.chambers_only_in_adult saves, for measuring it.
 void build_development_topology(const BodyState& s, const PhysicsParams& p, BodyScene& scene,
-                                BodyFaces& faces);
+                                BodyFaces& faces, bool walk_chambers = false);
 
 // Maturation: the same graph frozen, L0 = current spring lengths, chambers with their current
 // areas as A0.

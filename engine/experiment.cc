@@ -241,6 +241,12 @@ ConfigSchema experiment_schema(Experiment& e) {
   s.add({"skips.reuse_topology", "",
          "in development, rebuild outline and backend scene only when the Gabriel graph changes",
          &e.model.development.reuse_topology});
+  s.add({"skips.chambers_only_in_adult", "",
+         "in development, walk only the outer face (outline), not the future chambers",
+         &e.model.development.chambers_only_in_adult});
+  s.add({"skips.box2d_point_masses", "",
+         "Box2D cells are bodies without fixtures (off: circle fixtures that collide with nothing)",
+         &e.model.physics.box2d.point_masses});
   s.section("output", "the run directory");
   s.add({"output.checkpoint_every", "generations",
          "generations between checkpoints (written atomically, the last two kept)",

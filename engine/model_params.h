@@ -43,6 +43,11 @@ struct Box2dParams {
   // Box2D Step calls per simulation step. Drag is an explicit force there (stable while
   // h d_N |v| / m stays small), so it needs more than the native solver's implicit drag.
   int substeps = 16;
+  // Skip: cells are bodies without fixtures, point masses set directly (the model has no
+  // contacts). Off, each body gets the usual circle fixture of radius r, of no density and
+  // colliding with nothing, so the results stay the same and Box2D's broad phase runs: what
+  // the skip saves (config key skips.box2d_point_masses).
+  bool point_masses = true;
 };
 
 struct PhysicsParams {
@@ -80,6 +85,9 @@ struct DevelopmentParams {
   // Skip: while no cell divides and the Gabriel graph is unchanged, keep the outline and the
   // backend's scene instead of rebuilding them (config key skips.reuse_topology).
   bool reuse_topology = true;
+  // Skip: development walks only the outer face of the graph (its outline), not the bounded
+  // faces, which become chambers only at maturation (config key skips.chambers_only_in_adult).
+  bool chambers_only_in_adult = true;
   MorphogenParams morphogens;
 };
 

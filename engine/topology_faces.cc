@@ -37,7 +37,7 @@ inline int twin(int h) {
 }  // namespace
 
 void planar_faces(std::span<const double> x, std::span<const double> y, std::span<const Edge> edges,
-                  BodyFaces& out) {
+                  BodyFaces& out, bool chambers) {
   assert(x.size() == y.size());
   const int n = static_cast<int>(x.size());
   const int m = static_cast<int>(edges.size());
@@ -180,6 +180,7 @@ void planar_faces(std::span<const double> x, std::span<const double> y, std::spa
   for (int s0 = 0; s0 < kept; ++s0) {
     const int h0 = ring[s0];
     if (flags[h0] & kWalked) continue;
+    if (!chambers && !(flags[h0] & kOuter)) continue;
     int length = 0;
     bool outer = false;
     for (int h = h0; !(flags[h] & kWalked); h = next[h]) {

@@ -55,7 +55,7 @@ struct BodyFaces {
 
  private:
   friend void planar_faces(std::span<const double> x, std::span<const double> y,
-                           std::span<const Edge> edges, BodyFaces& out);
+                           std::span<const Edge> edges, BodyFaces& out, bool chambers);
   static std::span<const int> range(const std::vector<int>& v, const std::vector<int>& start,
                                     int i) {
     return std::span<const int>(v).subspan(start[i], start[i + 1] - start[i]);
@@ -68,8 +68,11 @@ struct BodyFaces {
 // The faces of the graph with cells at (x[i], y[i]) (u) and the given edges, into `out`: its
 // arrays, working ones included, keep their capacity, so refilling the same BodyFaces for a
 // body of the same size or smaller does not allocate (it runs every development step).
+// With `chambers` false only the outer face is walked (development needs no chambers): the
+// outline is the same, the chamber arrays stay empty, and each boundary walk starts at the
+// component's leftmost cell.
 void planar_faces(std::span<const double> x, std::span<const double> y, std::span<const Edge> edges,
-                  BodyFaces& out);
+                  BodyFaces& out, bool chambers = true);
 BodyFaces planar_faces(std::span<const double> x, std::span<const double> y,
                        std::span<const Edge> edges);
 

@@ -99,6 +99,15 @@ class Box2dBackend final : public PhysicsBackend {
     def.type = b2_dynamicBody;
     def.fixedRotation = true;  // point masses
     b2Body* body = world_->CreateBody(&def);
+    if (!box2d_.point_masses) {
+      b2CircleShape circle;
+      circle.m_radius = static_cast<float>(scale_ * params_.cell_radius);
+      b2FixtureDef fixture;
+      fixture.shape = &circle;
+      fixture.density = 0.0f;       // the mass is set below, as without a fixture
+      fixture.filter.maskBits = 0;  // collides with nothing: cells are not rigid discs
+      body->CreateFixture(&fixture);
+    }
     b2MassData mass;
     mass.mass = static_cast<float>(params_.cell_mass);
     mass.center.SetZero();

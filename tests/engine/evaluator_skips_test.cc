@@ -39,12 +39,13 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
     const Evaluation base = evaluate(genomes[g], e, builtin_components(), g);
     viable += base.viable;
     for (int n = 0; n < kNumFoodTests; ++n) reached += base.viable && base.remaining[n] == 0;
-    for (int skip = 0; skip < 4; ++skip) {
+    for (int skip = 0; skip < 5; ++skip) {
       Experiment off = e;
       if (skip == 0) off.skips.prune_grn = false;
       if (skip == 1) off.skips.stop_at_food = false;
       if (skip == 2) off.skips.viability_early_out = false;
       if (skip == 3) off.model.development.reuse_topology = false;
+      if (skip == 4) off.model.development.chambers_only_in_adult = false;
       const Evaluation other = evaluate(genomes[g], off, builtin_components(), g);
       expect_same(base, other, "genome " + std::to_string(g) + ", skip " + std::to_string(skip));
       saved += other.simulated_steps > base.simulated_steps;
@@ -58,18 +59,24 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
 
 // The backends rebuild their scene differently (Box2D keeps its joints, and their warm-start
 // impulses, across set_scene): keeping the scene while the graph is unchanged must not change
-// a Box2D development either.
-TEST(EvaluatorSkips, ReusingTheTopologyChangesNoBox2dResult) {
+// a Box2D development either; nor must the other skips that touch Box2D's scene.
+TEST(EvaluatorSkips, SwitchingASkipOffChangesNoBox2dResult) {
   Experiment e = parse_experiment(kQuickExperiment, "quick", ".");
   e.backend = "box2d";
   e.model.development.steps = 400;
   e.model.tests.locomotion_steps = 200;
   e.model.tests.food_steps = 100;
-  Experiment off = e;
-  off.model.development.reuse_topology = false;
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
-  expect_same(evaluate(g, e, builtin_components(), 5), evaluate(g, off, builtin_components(), 5),
-              "embryo_1015 on box2d");
+  const Evaluation base = evaluate(g, e, builtin_components(), 5);
+  for (int skip = 0; skip < 3; ++skip) {
+    Experiment off = e;
+    if (skip == 0) off.model.development.reuse_topology = false;
+    if (skip == 1) off.model.development.chambers_only_in_adult = false;
+    if (skip == 2) off.model.physics.box2d.point_masses = false;
+    expect_same(base, evaluate(g, off, builtin_components(), 5),
+                "embryo_1015 on box2d, skip " + std::to_string(skip));
+  }
+  EXPECT_GE(base.cells, 3);
 }
 
 }  // namespace

@@ -315,6 +315,38 @@ TEST(PlanarFaces, FacesOfThousandRandomGabrielGraphsAreConsistent) {
   EXPECT_GT(chambers, 5000);  // the sets do have chambers to check
 }
 
+// Development walks only the outer face: the outline must be the full walk's, every boundary
+// the same cycle (possibly from another start), and no chamber reported.
+TEST(PlanarFaces, OuterFaceAloneGivesTheSameOutline) {
+  int walks = 0;
+  for (int index = 0; index < 1000; ++index) {
+    const auto [kind, s] = test::numbered_set(0xFACE5, index);
+    SCOPED_TRACE(testing::Message() << "set " << index << " (" << test::kind_name(kind) << ")");
+    const Edges edges = gabriel(s);
+    const BodyFaces all = planar_faces(s.x, s.y, edges);
+    BodyFaces outer;
+    planar_faces(s.x, s.y, edges, outer, false);
+    EXPECT_EQ(outer.outline, all.outline);
+    EXPECT_EQ(outer.num_chambers(), 0);
+    ASSERT_EQ(outer.num_boundaries(), all.num_boundaries());
+    for (int b = 0; b < all.num_boundaries(); ++b) {
+      const std::span<const int> a = all.cells_of_boundary(b), o = outer.cells_of_boundary(b);
+      ASSERT_EQ(a.size(), o.size());
+      if (a.empty()) continue;
+      // The same cyclic sequence: rotate o to the position of a's first half-edge.
+      bool same = false;
+      for (std::size_t r = 0; r < o.size() && !same; ++r) {
+        same = true;
+        for (std::size_t t = 0; t < a.size() && same; ++t) same = a[t] == o[(t + r) % o.size()];
+      }
+      EXPECT_TRUE(same) << "boundary " << b;
+      ++walks;
+    }
+    if (testing::Test::HasFailure()) break;
+  }
+  EXPECT_GT(walks, 900);
+}
+
 // With duplicates, the faces are those of the set without them, named by the lowest index of
 // each position.
 TEST(PlanarFaces, DuplicatesGiveTheFacesOfTheDistinctPositions) {
