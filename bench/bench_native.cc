@@ -55,6 +55,30 @@ void BM_NativeAdultStepCoupled(benchmark::State& state) {
   native_adult_step(state, DragImplicit::kCoupled);
 }
 
+// One force evaluation of the reference adult body (springs, drag with its Jacobian, pressure),
+// by the AVX-512 lanes (1) or the portable loops (0).
+void BM_NativeForceEvaluation(benchmark::State& state) {
+  PhysicsParams p;
+  const BodyState body = reference_body();
+  BodyScene scene;
+  build_adult_topology(body, scene);
+  NativeForces forces;
+  forces.prepare(scene, p, state.range(0) ? ForcePath::kFastest : ForcePath::kPortable);
+  if (state.range(0) && !forces.uses_lanes()) state.SkipWithError("no AVX-512 in this build");
+  const auto table = activation_table(body.num_cells());
+  std::vector<double> rest(scene.num_springs());
+  actuated_rest_lengths(scene, table[7], p, rest);
+  forces.set_rest_lengths(rest);
+  ForceBuffer total;
+  total.resize(body.num_cells());
+  DragJacobian jac;
+  jac.resize(body.num_cells());
+  for (auto _ : state) {
+    forces.evaluate(body, total, &jac);
+    benchmark::DoNotOptimize(total.fx.data());
+  }
+}
+
 // The yardstick: the same physics as a first implementation would write it.
 namespace plain {
 
@@ -166,6 +190,7 @@ void BM_FullStep(benchmark::State& state) {
 
 BENCHMARK(BM_NativeAdultStep);
 BENCHMARK(BM_NativeAdultStepCoupled);
+BENCHMARK(BM_NativeForceEvaluation)->ArgName("lanes")->Arg(0)->Arg(1);
 BENCHMARK(BM_PlainScalarAdultStep);
 BENCHMARK(BM_FullStep);
 

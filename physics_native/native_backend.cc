@@ -10,7 +10,7 @@ void NativeBackend::set_scene(const BodyScene& scene, const BodyState& state) {
   state_ = state;
   const int n = scene.num_cells;
   workspace_.prepare(scene_);
-  fast_.prepare(scene_, params_);
+  fast_.prepare(scene_, params_, path_);
   forces_.resize(n);
   jacobian_.resize(n);
   stage_.resize(n);
@@ -23,6 +23,7 @@ void NativeBackend::set_scene(const BodyScene& scene, const BodyState& state) {
 
 void NativeBackend::set_rest_lengths(std::span<const double> rest) {
   std::copy(rest.begin(), rest.end(), rest_.begin());
+  fast_.set_rest_lengths(rest_);
 }
 
 void NativeBackend::evaluate_forces(const BodyState& s, ForceSources& out, DragJacobian* jac) {

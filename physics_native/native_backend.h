@@ -24,7 +24,8 @@ struct ForceSources {
 
 class NativeBackend final : public PhysicsBackend {
  public:
-  explicit NativeBackend(const PhysicsParams& params) : params_(params) {}
+  explicit NativeBackend(const PhysicsParams& params, ForcePath path = ForcePath::kFastest)
+      : params_(params), path_(path) {}
 
   std::string_view name() const override { return "native"; }
   void set_scene(const BodyScene& scene, const BodyState& state) override;
@@ -39,9 +40,10 @@ class NativeBackend final : public PhysicsBackend {
   void evaluate_forces(const BodyState& s, ForceSources& out, DragJacobian* jacobian = nullptr);
   // The total force as the integrators compute it (fused, one pass over the springs).
   void evaluate_total(const BodyState& s, ForceBuffer& total, DragJacobian* jacobian = nullptr) {
-    fast_.evaluate(s, rest_, total, jacobian);
+    fast_.evaluate(s, total, jacobian);
   }
   const BodyScene& scene() const { return scene_; }
+  bool uses_lanes() const { return fast_.uses_lanes(); }
   int last_drag_iterations() const { return drag_solver_.last_iterations; }
   std::span<const double> rest_lengths() const { return rest_; }
 
@@ -54,6 +56,7 @@ class NativeBackend final : public PhysicsBackend {
                BodyState& to) const;
 
   PhysicsParams params_;
+  ForcePath path_;
   BodyScene scene_;
   std::vector<double> rest_;
   BodyState state_;

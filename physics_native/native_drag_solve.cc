@@ -37,16 +37,13 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
                        Eigen::ArrayXd& dvy) {
   // Right-hand side in (px, py) for the first preconditioning; the diagonal solution is the start.
   // Inverse 2x2 blocks: [a b; b d]^-1 = [d -b; -b a] / (a d - b^2).
-  for (Eigen::Index i = 0; i < ixx.size(); ++i) {
-    const double a = 1.0 + hm * jac.xx[i], b = hm * jac.xy[i], d = 1.0 + hm * jac.yy[i];
-    const double inv_det = 1.0 / (a * d - b * b);
-    axx[i] = a;
-    axy[i] = b;
-    ayy[i] = d;
-    ixx[i] = inv_det * d;
-    ixy[i] = -inv_det * b;
-    iyy[i] = inv_det * a;
-  }
+  axx = 1.0 + hm * jac.xx;
+  axy = hm * jac.xy;
+  ayy = 1.0 + hm * jac.yy;
+  zx = (axx * ayy - axy.square()).inverse();  // 1 / det, before zx is needed
+  ixx = zx * ayy;
+  ixy = -zx * axy;
+  iyy = zx * axx;
   px = hm * force.fx;
   py = hm * force.fy;
   precondition(px, py, dvx, dvy);

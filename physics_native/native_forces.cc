@@ -60,8 +60,9 @@ void spring_kernel(int ns, EndArrays c, const double* __restrict rest,
 
 }  // namespace
 
-void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p) {
+void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p, ForcePath path) {
   p_ = p;
+  rest_ = scene.rest0;
   development_ = scene.development;
   num_cells_ = scene.num_cells;
   num_springs_ = scene.num_springs();
@@ -96,10 +97,31 @@ void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p) {
   for (Eigen::ArrayXd* v :
        {&sx_, &sy_, &px_, &py_, &ex_, &ey_, &gxx_, &gxy_, &gyy_, &cross_, &ratio_})
     v->setZero(num_springs_);
+#if defined(__AVX512F__)
+  use_lanes_ = path == ForcePath::kFastest && SpringLanes::supports(scene);
+  if (use_lanes_) lanes_.prepare(scene, p);
+#else
+  use_lanes_ = false;
+  (void)path;
+#endif
 }
 
-void NativeForces::evaluate(const BodyState& s, std::span<const double> rest, ForceBuffer& total,
-                            DragJacobian* jac) {
+void NativeForces::set_rest_lengths(std::span<const double> rest) {
+  std::copy(rest.begin(), rest.end(), rest_.begin());
+#if defined(__AVX512F__)
+  if (use_lanes_) lanes_.set_rest_lengths(rest);
+#endif
+}
+
+void NativeForces::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac) {
+#if defined(__AVX512F__)
+  if (use_lanes_) {
+    lanes_.evaluate(s, total, jac, ws_.oxx.data(), ws_.oxy.data(), ws_.oyy.data());
+    if (development_) add_development_drag(p_, s, total, jac);
+    return;
+  }
+#endif
+  const std::span<const double> rest = rest_;
   const double* src[kGatherQuantities] = {s.x.data(), s.y.data(), s.vx.data(), s.vy.data()};
   double* at_a[kGatherQuantities] = {xa_.data(), ya_.data(), vxa_.data(), vya_.data()};
   double* at_b[kGatherQuantities] = {xb_.data(), yb_.data(), vxb_.data(), vyb_.data()};

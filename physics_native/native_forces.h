@@ -11,23 +11,36 @@
 #include "engine/body_scene.h"
 #include "engine/force_laws.h"
 #include "engine/model_params.h"
+#include "physics_native/native_lanes.h"
 
 namespace animat {
 
+// kFastest takes the AVX-512 lanes where SpringLanes::supports the scene, else the portable
+// loops; kPortable always the portable loops (the two are tested against each other).
+enum class ForcePath { kFastest, kPortable };
+
 class NativeForces {
  public:
-  // Derives index arrays from the scene. Allocates; evaluate() never does.
-  void prepare(const BodyScene& scene, const PhysicsParams& p);
+  // Derives index arrays from the scene; rest lengths start at L0. Allocates; evaluate() never
+  // does.
+  void prepare(const BodyScene& scene, const PhysicsParams& p,
+               ForcePath path = ForcePath::kFastest);
+  // Rest lengths (u) per spring, used by every evaluate() until the next call.
+  void set_rest_lengths(std::span<const double> rest);
   // total = springs + fluid drag + (development drag | chamber pressure); jac gets the drags'
   // per-cell diagonal blocks and outline_jacobian() the per-edge blocks.
-  void evaluate(const BodyState& s, std::span<const double> rest, ForceBuffer& total,
-                DragJacobian* jac);
+  void evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac);
+  bool uses_lanes() const { return use_lanes_; }
   // The workspace view the coupled drag solve reads (outline list, end cells, edge blocks).
   const ForceWorkspace& outline_jacobian() const { return ws_; }
 
  private:
   PhysicsParams p_;
-  bool development_ = false;
+  bool development_ = false, use_lanes_ = false;
+#if defined(__AVX512F__)
+  SpringLanes lanes_;
+#endif
+  std::vector<double> rest_;  // u, per spring
   int num_cells_ = 0, num_springs_ = 0, num_chambers_ = 0;
   ForceWorkspace ws_;  // a, b, outline, oxx/oxy/oyy reused from the shared layout
   // Per spring: drag coefficients (0 off the outline), chamber on each side (num_chambers_ = none).

@@ -11,6 +11,7 @@
 #include "engine/embedded_experiments.h"
 #include "engine/statistics.h"
 #include "engine/turning_analysis.h"
+#include "genome/rng.h"
 #include "plugins/builtin_components.h"
 
 namespace animat {
@@ -55,7 +56,15 @@ struct Scene {
                      std::make_unique<FoodFollower>(e.model.development.max_cells)};
   Scene() {
     const int rows[] = {3, 4, 5, 4, 3};  // a round body: cells on every side of its centre
-    sim.start_adult(rows_body(rows, 16.0));
+    // Moved off its mirror symmetry by up to 1 u: mirror cells would sit at equal distances
+    // from the particle, and ranks of ties that differ in the last bit are noise.
+    BodyState body = rows_body(rows, 16.0);
+    Rng rng(5);
+    for (int i = 0; i < body.num_cells(); ++i) {
+      body.x[i] += rng.uniform(-1.0, 1.0);
+      body.y[i] += rng.uniform(-1.0, 1.0);
+    }
+    sim.start_adult(body);
   }
 };
 

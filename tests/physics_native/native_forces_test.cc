@@ -299,7 +299,7 @@ OutlineElimination check_drag_solve_against_dense(const BodyState& body) {
   f.resize(s.num_cells());
   DragJacobian jac;
   jac.resize(s.num_cells());
-  nf.evaluate(s, sc.rest0, f, &jac);
+  nf.evaluate(s, f, &jac);
   const ForceWorkspace& ws = nf.outline_jacobian();
   const double hm = 0.5;
   const int n = s.num_cells();
@@ -397,6 +397,81 @@ TEST(NativeDragSolve, TwoRingsFallBackToConjugateGradients) {
   // Two triangles joined at one cell: the outline has two cycles.
   const BodyState b = with_cells(BodyState{}, {{0, 0}, {16, 0}, {8, 14}, {32, 0}, {24, -14}});
   EXPECT_FALSE(check_drag_solve_against_dense(b).usable());
+}
+
+}  // namespace
+}  // namespace animat
+
+namespace animat {
+namespace {
+
+// The AVX-512 lanes against the portable loops: same total force, drag blocks per cell and per
+// outline edge, on random bodies of 1-32 cells (adult: chambers; development: developmental
+// drag), with random rest lengths, velocities and, in some, two cells on one spot.
+TEST(NativeForces, LanesEqualThePortableLoops) {
+#if !defined(__AVX512F__)
+  GTEST_SKIP() << "this build has no AVX-512, so no lanes";
+#else
+  Rng rng(11);
+  int compared = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 1 + trial % 32;
+    BodyState body;
+    body.resize(n);
+    for (int i = 0; i < n; ++i) {
+      body.x[i] = rng.uniform(0, 60);
+      body.y[i] = rng.uniform(0, 40);
+      body.vx[i] = rng.uniform(-2, 2);
+      body.vy[i] = rng.uniform(-2, 2);
+    }
+    if (n > 2 && trial % 5 == 0) {  // a zero-length spring candidate
+      body.x[1] = body.x[0];
+      body.y[1] = body.y[0];
+    }
+    const bool development = trial % 3 == 0;
+    BodyScene sc;
+    BodyFaces faces;
+    if (development) {
+      build_development_topology(body, PhysicsParams{}, sc, faces);
+    } else {
+      build_adult_topology(body, sc);
+    }
+    if (!SpringLanes::supports(sc)) continue;
+    std::vector<double> rest(sc.rest0);
+    for (double& r : rest) r *= rng.uniform(0.7, 1.3);
+    NativeForces lanes, portable;
+    lanes.prepare(sc, PhysicsParams{}, ForcePath::kFastest);
+    portable.prepare(sc, PhysicsParams{}, ForcePath::kPortable);
+    ASSERT_TRUE(lanes.uses_lanes());
+    ASSERT_FALSE(portable.uses_lanes());
+    lanes.set_rest_lengths(rest);
+    portable.set_rest_lengths(rest);
+    ForceBuffer f1, f2;
+    f1.resize(n);
+    f2.resize(n);
+    DragJacobian j1, j2;
+    j1.resize(n);
+    j2.resize(n);
+    lanes.evaluate(body, f1, &j1);
+    portable.evaluate(body, f2, &j2);
+    const double scale = 1.0 + f2.fx.abs().maxCoeff() + f2.fy.abs().maxCoeff();
+    EXPECT_LE((f1.fx - f2.fx).abs().maxCoeff(), 1e-12 * scale) << "trial " << trial;
+    EXPECT_LE((f1.fy - f2.fy).abs().maxCoeff(), 1e-12 * scale) << "trial " << trial;
+    const double jscale = 1.0 + j2.xx.abs().maxCoeff() + j2.yy.abs().maxCoeff();
+    EXPECT_LE((j1.xx - j2.xx).abs().maxCoeff() + (j1.xy - j2.xy).abs().maxCoeff() +
+                  (j1.yy - j2.yy).abs().maxCoeff(),
+              1e-12 * jscale)
+        << "trial " << trial;
+    const ForceWorkspace &w1 = lanes.outline_jacobian(), &w2 = portable.outline_jacobian();
+    EXPECT_LE((w1.oxx - w2.oxx).abs().sum() + (w1.oxy - w2.oxy).abs().sum() +
+                  (w1.oyy - w2.oyy).abs().sum(),
+              1e-12 * jscale * (1 + w2.oxx.size()))
+        << "trial " << trial;
+    EXPECT_TRUE(f1.fx.allFinite() && f1.fy.allFinite()) << "trial " << trial;
+    ++compared;
+  }
+  EXPECT_GT(compared, 300);
+#endif
 }
 
 }  // namespace
