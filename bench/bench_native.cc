@@ -17,6 +17,7 @@
 #include "engine/force_laws.h"
 #include "genome/genome_file.h"
 #include "physics_native/native_backend.h"
+#include "physics_native/native_drag_solve.h"
 
 namespace animat {
 namespace {
@@ -77,6 +78,34 @@ void BM_NativeForceEvaluation(benchmark::State& state) {
     forces.evaluate(body, total, &jac);
     benchmark::DoNotOptimize(total.fx.data());
   }
+}
+
+// The coupled implicit-drag solve alone (the outline cycle of the reference body, direct), at
+// the drag blocks of a moving body.
+void BM_CoupledDragSolve(benchmark::State& state) {
+  PhysicsParams p;
+  BodyState body = reference_body();
+  for (int i = 0; i < body.num_cells(); ++i) {
+    body.vx[i] = 0.3 * std::sin(1.7 * i);
+    body.vy[i] = 0.3 * std::cos(2.3 * i);
+  }
+  BodyScene scene;
+  build_adult_topology(body, scene);
+  NativeForces forces;
+  forces.prepare(scene, p);
+  ForceBuffer total;
+  total.resize(body.num_cells());
+  DragJacobian jac;
+  jac.resize(body.num_cells());
+  forces.evaluate(body, total, &jac);
+  DragSolver solver;
+  solver.prepare(forces.outline_jacobian(), body.num_cells());
+  Eigen::ArrayXd dvx(body.num_cells()), dvy(body.num_cells());
+  for (auto _ : state) {
+    solver.solve(0.25 / p.cell_mass, jac, forces.outline_jacobian(), total, p.drag_solve, dvx, dvy);
+    benchmark::DoNotOptimize(dvx.data());
+  }
+  state.counters["direct"] = solver.direct.usable();
 }
 
 // The yardstick: the same physics as a first implementation would write it.
@@ -190,6 +219,7 @@ void BM_FullStep(benchmark::State& state) {
 
 BENCHMARK(BM_NativeAdultStep);
 BENCHMARK(BM_NativeAdultStepCoupled);
+BENCHMARK(BM_CoupledDragSolve);
 BENCHMARK(BM_NativeForceEvaluation)->ArgName("lanes")->Arg(0)->Arg(1);
 BENCHMARK(BM_PlainScalarAdultStep);
 BENCHMARK(BM_FullStep);

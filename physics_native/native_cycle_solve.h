@@ -1,11 +1,14 @@
 // Direct solve of the coupled implicit-drag system when the outline is one simple cycle (the
 // usual adult body): the system is then block-cyclic-tridiagonal in the outline cells (2x2
 // blocks), solved exactly in O(cells) by eliminating one cell and running the block Thomas
-// algorithm along the rest. Cells off the outline carry no coupling. Other outlines (trees,
-// pinched outlines during development) are left to conjugate gradients.
+// algorithm along the rest, from both ends at once (a twisted factorisation: the chain of
+// dependent 2x2 inversions is half as long, measured 2x faster). Cells off the outline carry no
+// coupling. Other outlines (trees, pinched outlines during development) are left to conjugate
+// gradients.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <vector>
 
@@ -29,13 +32,12 @@ class OutlineCycle {
              Eigen::ArrayXd& y);
 
  private:
-  using Block = Eigen::Matrix2d;
-  using Rhs =
-      Eigen::Matrix<double, 2, 3>;  // columns: right-hand side, and the two of x_0's coupling
-  std::vector<int> cells_;          // c_0 .. c_{m-1} around the outline
-  std::vector<int> edges_;          // outline index of the edge c_i -- c_{i+1 mod m}
-  std::vector<Block> c_;            // Thomas forward-sweep factors
-  std::vector<Rhs> r_;
+  std::vector<int> cells_;  // c_0 .. c_{m-1} around the outline
+  std::vector<int> edges_;  // outline index of the edge c_i -- c_{i+1 mod m}
+  // Per chain cell: the sweep factor (a general 2x2 block, row-major) and the reduced
+  // right-hand side (2x3, row-major: the right-hand side, then x_0's two coefficients).
+  std::vector<std::array<double, 4>> c_;
+  std::vector<std::array<double, 6>> r_;
 };
 
 }  // namespace animat
