@@ -67,20 +67,27 @@ void OutlineElimination::solve(const Eigen::ArrayXd& dxx, const Eigen::ArrayXd& 
   dyy_ = dyy;
   rx_ = rx;
   ry_ = ry;
-  // Fold each leaf into its parent: D_p -= B D_l^-1 B, r_p -= B D_l^-1 r_l (B = hm G_e).
+  // Fold each leaf into its parent: D_p -= B D_l^-1 B, r_p -= B D_l^-1 r_l (B = hm G_e). With
+  // D_l^-1 = adj(D_l) / det, the products with the adjugate run while det and its reciprocal
+  // are computed: the chain from one leaf to the next (a path of cells is one chain) is a
+  // determinant, a division and one multiply-add.
   for (std::size_t i = 0; i < leaves_.size(); ++i) {
     const auto [c, p, k] = leaves_[i];
-    const Sym inv = inverse({dxx_[c], dxy_[c], dyy_[c]});
-    inverse_[i] = inv;
+    const double a = dxx_[c], b = dxy_[c], d = dyy_[c];
+    const double inv_det = 1.0 / (a * d - b * b);
     const double bxx = gxx[k], bxy = gxy[k], byy = gyy[k];
-    // W = B D_l^-1 (not symmetric), then W B (symmetric) and W r_l.
-    const double wxx = bxx * inv[0] + bxy * inv[1], wxy = bxx * inv[1] + bxy * inv[2];
-    const double wyx = bxy * inv[0] + byy * inv[1], wyy = bxy * inv[1] + byy * inv[2];
-    dxx_[p] -= wxx * bxx + wxy * bxy;
-    dxy_[p] -= wxx * bxy + wxy * byy;
-    dyy_[p] -= wyx * bxy + wyy * byy;
-    rx_[p] -= wxx * rx_[c] + wxy * ry_[c];
-    ry_[p] -= wyx * rx_[c] + wyy * ry_[c];
+    // W = B adj(D_l) (not symmetric), then W B (symmetric) and W r_l.
+    const double wxx = bxx * d - bxy * b, wxy = bxy * a - bxx * b;
+    const double wyx = bxy * d - byy * b, wyy = byy * a - bxy * b;
+    const double kxx = wxx * bxx + wxy * bxy, kxy = wxx * bxy + wxy * byy;
+    const double kyy = wyx * bxy + wyy * byy;
+    const double sx = wxx * rx_[c] + wxy * ry_[c], sy = wyx * rx_[c] + wyy * ry_[c];
+    dxx_[p] -= inv_det * kxx;
+    dxy_[p] -= inv_det * kxy;
+    dyy_[p] -= inv_det * kyy;
+    rx_[p] -= inv_det * sx;
+    ry_[p] -= inv_det * sy;
+    inverse_[i] = {inv_det * d, -inv_det * b, inv_det * a};
   }
   for (const int c : roots_) {
     const Sym inv = inverse({dxx_[c], dxy_[c], dyy_[c]});
