@@ -107,10 +107,13 @@ void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p, Force
 }
 
 void NativeForces::set_rest_lengths(std::span<const double> rest) {
-  std::copy(rest.begin(), rest.end(), rest_.begin());
 #if defined(__AVX512F__)
-  if (use_lanes_) lanes_.set_rest_lengths(rest);
+  if (use_lanes_) {
+    lanes_.set_rest_lengths(rest);
+    return;
+  }
 #endif
+  std::copy(rest.begin(), rest.end(), rest_.begin());
 }
 
 void NativeForces::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac) {

@@ -40,7 +40,7 @@ class NativeForces {
 #if defined(__AVX512F__)
   SpringLanes lanes_;
 #endif
-  std::vector<double> rest_;  // u, per spring
+  std::vector<double> rest_;  // u, per spring (the portable loops' copy)
   int num_cells_ = 0, num_springs_ = 0, num_chambers_ = 0;
   ForceWorkspace ws_;  // a, b, outline, oxx/oxy/oyy reused from the shared layout
   // Per spring: drag coefficients (0 off the outline), chamber on each side (num_chambers_ = none).
