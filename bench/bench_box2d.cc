@@ -32,7 +32,12 @@ void BM_Box2dAdultStep(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_Box2dAdultStep)->Args({1, 1, 1})->Args({3, 1, 1})->Args({8, 3, 1})->Args({3, 1, 0});
+BENCHMARK(BM_Box2dAdultStep)
+    ->Args({1, 1, 1})
+    ->Args({3, 1, 1})
+    ->Args({3, 0, 1})
+    ->Args({8, 3, 1})
+    ->Args({3, 1, 0});
 
 }  // namespace
 }  // namespace animat

@@ -36,10 +36,12 @@ struct Box2dParams {
   // 10 m and a cell may move up to 20 u per sub-step.
   double meters_per_unit = 0.1;
   // Box2D solver iterations per Step: more = stiffer joints, more cost. At the default springs
-  // 2 x 1 reaches the error of 8 x 3 (docs/benchmarks.md, work-precision) at 0.55x the cost;
-  // a joint with open limits has no position error, so one position iteration suffices.
+  // 3 velocity iterations reach the error of 8 (docs/benchmarks.md, work-precision) at half the
+  // cost; 1 breaks mirror symmetry. The joints have open limits, so Box2D's position pass
+  // returns at once for each of them: 0 position iterations give bit-identical results, 9 %
+  // faster (BM_Box2dAdultStep/3/1/1 against /3/0/1).
   int velocity_iterations = 3;
-  int position_iterations = 1;
+  int position_iterations = 0;
   // Box2D Step calls per simulation step. Drag is an explicit force there (stable while
   // h d_N |v| / m stays small), so it needs more than the native solver's implicit drag.
   int substeps = 16;

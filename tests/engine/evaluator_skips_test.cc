@@ -68,11 +68,13 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoBox2dResult) {
   e.model.tests.food_steps = 100;
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   const Evaluation base = evaluate(g, e, builtin_components(), 5);
-  for (int skip = 0; skip < 3; ++skip) {
+  for (int skip = 0; skip < 4; ++skip) {
     Experiment off = e;
     if (skip == 0) off.model.development.reuse_topology = false;
     if (skip == 1) off.model.development.chambers_only_in_adult = false;
     if (skip == 2) off.model.physics.box2d.point_masses = false;
+    // Box2D's position pass, which has nothing to correct in joints with open limits.
+    if (skip == 3) off.model.physics.box2d.position_iterations = 1;
     expect_same(base, evaluate(g, off, builtin_components(), 5),
                 "embryo_1015 on box2d, skip " + std::to_string(skip));
   }
