@@ -237,8 +237,9 @@ __m512d inverse_sqrt(__m512d v) {
 
 __attribute__((optimize("no-tree-vectorize"))) void SpringLanes::set_rest_lengths(
     std::span<const double> rest) {
-  // Scalar loads: on this project's CPU they beat hardware gathers here. Padding lanes read
-  // spring 0: with both ends on one cell their force is 0 whatever the length.
+  // Scalar loads, kept scalar (no-tree-vectorize): hardware gathers measured no faster here on
+  // this project's CPU. Padding lanes read spring 0: with both ends on one cell their force is
+  // 0 whatever the length.
   const double* __restrict from = rest.data();
   double* __restrict to = rest_.data();
   for (std::size_t lane = 0; lane < rest_source_.size(); ++lane)
