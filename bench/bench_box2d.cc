@@ -22,11 +22,9 @@ void BM_Box2dAdultStep(benchmark::State& state) {
   auto backend = make_box2d_backend(p);
   backend->set_scene(scene, body);
   const auto table = activation_table(body.num_cells());
-  std::vector<double> rest(scene.num_springs());
   int step = 0;
   for (auto _ : state) {
-    actuated_rest_lengths(scene, table[step++ % 60], p, rest);
-    backend->set_rest_lengths(rest);
+    backend->set_actuation(table[step++ % 60]);
     backend->substep(1.0 / p.substeps);
     benchmark::DoNotOptimize(backend->state().x.data());
   }

@@ -33,11 +33,9 @@ void native_adult_step(benchmark::State& state, DragImplicit mode) {
   NativeBackend backend(p);
   backend.set_scene(scene, body);
   const auto table = activation_table(body.num_cells());
-  std::vector<double> rest(scene.num_springs());
   int step = 0;
   for (auto _ : state) {
-    actuated_rest_lengths(scene, table[step++ % 60], p, rest);
-    backend.set_rest_lengths(rest);
+    backend.set_actuation(table[step++ % 60]);
     backend.substep(1.0 / p.substeps);
     benchmark::DoNotOptimize(backend.state().x.data());
   }

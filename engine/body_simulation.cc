@@ -43,6 +43,7 @@ void BodySimulation::start_zygote() {
   controller_->set_num_cells(1);
   build_development_topology(work_, params_.physics, scene_, faces_, walk_chambers());
   rest_ = scene_.rest0;
+  rest_from_act_ = false;
   backend_->set_scene(scene_, work_);
   step_ = 0;
   last_division_step_ = -1;
@@ -56,6 +57,7 @@ void BodySimulation::start_adult(const BodyState& cells) {
   controller_->set_num_cells(cells.num_cells());
   build_adult_topology(cells, scene_, faces_);
   rest_ = scene_.rest0;
+  rest_from_act_ = false;
   backend_->set_scene(scene_, cells);
   step_ = 0;
   instability_.reset();
@@ -65,6 +67,7 @@ void BodySimulation::mature() {
   work_ = backend_->state();
   build_adult_topology(work_, scene_, faces_);
   rest_ = scene_.rest0;
+  rest_from_act_ = false;
   backend_->set_scene(scene_, work_);
 }
 
@@ -136,9 +139,17 @@ void BodySimulation::actuate() {
   for (int i = 0; i < n; ++i)
     act_[i] = controller_->output(OutputRole::kExpansion, i) -
               controller_->output(OutputRole::kContraction, i);
-  rest_.resize(scene_.springs.size());
-  actuated_rest_lengths(scene_, act_, params_.physics, rest_);
-  backend_->set_rest_lengths(rest_);
+  backend_->set_actuation(act_);
+  rest_from_act_ = true;
+}
+
+std::span<const double> BodySimulation::rest_lengths() const {
+  if (rest_from_act_) {
+    rest_.resize(scene_.springs.size());
+    actuated_rest_lengths(scene_, act_, params_.physics, rest_);
+    rest_from_act_ = false;
+  }
+  return rest_;
 }
 
 bool BodySimulation::step() {
@@ -158,6 +169,7 @@ bool BodySimulation::step() {
       build_development_topology(work_, params_.physics, scene_, faces_, walk_chambers());
     if (changed) {
       rest_ = scene_.rest0;
+      rest_from_act_ = false;
       backend_->set_scene(scene_, work_);
     }
   } else {
@@ -171,13 +183,15 @@ bool BodySimulation::step() {
 }
 
 SimulationSnapshot BodySimulation::snapshot() const {
-  return {backend_->state(), std::shared_ptr<const CellController>(controller_->clone()), rest_,
-          step_};
+  const std::span<const double> rest = rest_lengths();
+  return {backend_->state(), std::shared_ptr<const CellController>(controller_->clone()),
+          std::vector<double>(rest.begin(), rest.end()), step_};
 }
 
 void BodySimulation::restore(const SimulationSnapshot& snap) {
   controller_ = snap.controller->clone();
   rest_ = snap.rest;
+  rest_from_act_ = false;
   backend_->set_state(snap.state);
   backend_->set_rest_lengths(rest_);
   step_ = snap.step;

@@ -60,7 +60,8 @@ class BodySimulation {
   const BodyState& state() const { return backend_->state(); }
   const CellController& controller() const { return *controller_; }
   const PhysicsBackend& backend() const { return *backend_; }
-  std::span<const double> rest_lengths() const { return rest_; }
+  // u, the current rest length of every spring.
+  std::span<const double> rest_lengths() const;
   const std::optional<Instability>& instability() const { return instability_; }
 
   SimulationSnapshot snapshot() const;
@@ -77,11 +78,14 @@ class BodySimulation {
   std::unique_ptr<PhysicsBackend> backend_;
   std::unique_ptr<CellController> controller_;
   BodyScene scene_;
-  BodyFaces faces_;                          // face-walk work space, reused every development step
-  std::vector<Edge> gabriel_;                // the Gabriel graph of this step (work space)
-  BodyState work_;                           // state being edited by divisions
-  Eigen::MatrixXd inputs_;                   // kNumInputs x max cells
-  std::vector<double> rest_;                 // u, current rest length of every spring
+  BodyFaces faces_;            // face-walk work space, reused every development step
+  std::vector<Edge> gabriel_;  // the Gabriel graph of this step (work space)
+  BodyState work_;             // state being edited by divisions
+  Eigen::MatrixXd inputs_;     // kNumInputs x max cells
+  // u, rest length of every spring; in the adult computed from act_ only when asked for (the
+  // backend takes the actuation itself).
+  mutable std::vector<double> rest_;
+  mutable bool rest_from_act_ = false;
   std::vector<double> act_;                  // e - c of every cell
   std::vector<double> orient_x_, orient_y_;  // unit orientation of every cell (development)
   std::vector<double> division_prev_;        // division output at the previous step

@@ -174,11 +174,11 @@ void add_chamber_pressure(std::span<const double> rest, const PhysicsParams& p, 
   }
 }
 
-void actuated_rest_lengths(const BodyScene& scene, std::span<const double> act,
-                           const PhysicsParams& p, std::span<double> rest) {
-  for (int e = 0; e < scene.num_springs(); ++e)
-    rest[e] = (1.0 + p.actuation_max * (act[scene.springs[e].a] + act[scene.springs[e].b])) *
-              scene.rest0[e];
+void actuated_rest_lengths(std::span<const Edge> springs, std::span<const double> rest0,
+                           std::span<const double> act, double actuation_max,
+                           std::span<double> rest) {
+  for (std::size_t e = 0; e < springs.size(); ++e)
+    rest[e] = (1.0 + actuation_max * (act[springs[e].a] + act[springs[e].b])) * rest0[e];
 }
 
 }  // namespace animat

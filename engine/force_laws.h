@@ -92,7 +92,12 @@ double chamber_area(const BodyScene& scene, int c, const Eigen::ArrayXd& x,
                     const Eigen::ArrayXd& y);
 
 // Actuated rest lengths: L_rest = (1 + A_max (e_a + e_b - c_a - c_b)) L0, with act[i] = e_i - c_i.
-void actuated_rest_lengths(const BodyScene& scene, std::span<const double> act,
-                           const PhysicsParams& p, std::span<double> rest);
+void actuated_rest_lengths(std::span<const Edge> springs, std::span<const double> rest0,
+                           std::span<const double> act, double actuation_max,
+                           std::span<double> rest);
+inline void actuated_rest_lengths(const BodyScene& scene, std::span<const double> act,
+                                  const PhysicsParams& p, std::span<double> rest) {
+  actuated_rest_lengths(scene.springs, scene.rest0, act, p.actuation_max, rest);
+}
 
 }  // namespace animat

@@ -21,6 +21,10 @@ class PhysicsBackend {
   virtual void set_scene(const BodyScene& scene, const BodyState& state) = 0;
   // Rest length (u) of every spring of the current scene, for the next steps. No allocation.
   virtual void set_rest_lengths(std::span<const double> rest) = 0;
+  // The actuation e - c of every cell (at least num_cells entries): each spring's rest length
+  // becomes (1 + A_max (act_a + act_b)) L0 (actuated_rest_lengths), until the next call. No
+  // allocation.
+  virtual void set_actuation(std::span<const double> act) = 0;
   // One simulation step of duration 1: the backend's sub-steps (physics.substeps native,
   // physics.box2d.substeps Box2D), each a call of substep(1 / substeps).
   // No allocation, no logging.

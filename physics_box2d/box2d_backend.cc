@@ -27,6 +27,7 @@ class Box2dBackend final : public PhysicsBackend {
     const std::vector<double> old_rest = world_ ? rest_ : std::vector<double>{};
     scene_ = scene;
     rest_ = scene.rest0;
+    actuated_.resize(rest_.size());
     state_ = state;
     workspace_.prepare(scene_);
     for (ForceBuffer* f : {&drag_, &dev_drag_, &pressure_}) f->resize(scene.num_cells);
@@ -43,6 +44,11 @@ class Box2dBackend final : public PhysicsBackend {
       rest_[e] = rest[e];
       joints_[e]->SetLength(static_cast<float>(scale_ * rest[e]));
     }
+  }
+
+  void set_actuation(std::span<const double> act) override {
+    actuated_rest_lengths(scene_, act, params_, actuated_);
+    set_rest_lengths(actuated_);
   }
 
   void step() override {
@@ -181,6 +187,7 @@ class Box2dBackend final : public PhysicsBackend {
   double scale_;
   BodyScene scene_;
   std::vector<double> rest_;
+  std::vector<double> actuated_;  // u, work space of set_actuation
   BodyState state_;
   ForceWorkspace workspace_;
   ForceBuffer drag_, dev_drag_, pressure_;

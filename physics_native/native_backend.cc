@@ -7,8 +7,10 @@ namespace animat {
 void NativeBackend::set_scene(const BodyScene& scene, const BodyState& state) {
   scene_ = scene;
   rest_ = scene.rest0;
+  rest_from_act_ = false;
   state_ = state;
   const int n = scene.num_cells;
+  act_.assign(n, 0.0);
   workspace_.prepare(scene_);
   fast_.prepare(scene_, params_, path_);
   forces_.resize(n);
@@ -23,12 +25,23 @@ void NativeBackend::set_scene(const BodyScene& scene, const BodyState& state) {
 
 void NativeBackend::set_rest_lengths(std::span<const double> rest) {
   std::copy(rest.begin(), rest.end(), rest_.begin());
+  rest_from_act_ = false;
   fast_.set_rest_lengths(rest_);
+}
+
+void NativeBackend::set_actuation(std::span<const double> act) {
+  std::copy_n(act.begin(), act_.size(), act_.begin());
+  rest_from_act_ = true;
+  fast_.set_actuation(act_);
 }
 
 void NativeBackend::evaluate_forces(const BodyState& s, ForceSources& out, DragJacobian* jac) {
   for (ForceBuffer* b : {&out.spring, &out.drag, &out.dev_drag, &out.pressure}) b->zero();
   if (jac) jac->zero();
+  if (rest_from_act_) {
+    actuated_rest_lengths(scene_, act_, params_, rest_);
+    rest_from_act_ = false;
+  }
   update_edge_geometry(s, workspace_);
   add_spring_forces(rest_, params_, s, workspace_, out.spring);
   add_fluid_drag(params_, s, workspace_, out.drag, jac);

@@ -30,6 +30,7 @@ class NativeBackend final : public PhysicsBackend {
   std::string_view name() const override { return "native"; }
   void set_scene(const BodyScene& scene, const BodyState& state) override;
   void set_rest_lengths(std::span<const double> rest) override;
+  void set_actuation(std::span<const double> act) override;
   void step() override;
   void substep(double h) override;
   const BodyState& state() const override { return state_; }
@@ -45,7 +46,6 @@ class NativeBackend final : public PhysicsBackend {
   const BodyScene& scene() const { return scene_; }
   bool uses_lanes() const { return fast_.uses_lanes(); }
   int last_drag_iterations() const { return drag_solver_.last_iterations; }
-  std::span<const double> rest_lengths() const { return rest_; }
 
  private:
   void substep_semi_implicit_euler(double h);
@@ -59,6 +59,10 @@ class NativeBackend final : public PhysicsBackend {
   ForcePath path_;
   BodyScene scene_;
   std::vector<double> rest_;
+  // The last actuation, and whether rest_ still has to be computed from it (the hot path takes
+  // the activations; only evaluate_forces, the per-source reference, reads rest_).
+  std::vector<double> act_;
+  bool rest_from_act_ = false;
   BodyState state_;
   // Work buffers, sized by set_scene.
   ForceWorkspace workspace_;

@@ -63,6 +63,8 @@ void spring_kernel(int ns, EndArrays c, const double* __restrict rest,
 void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p, ForcePath path) {
   p_ = p;
   rest_ = scene.rest0;
+  springs_ = scene.springs;
+  rest0_ = scene.rest0;
   development_ = scene.development;
   num_cells_ = scene.num_cells;
   num_springs_ = scene.num_springs();
@@ -114,6 +116,16 @@ void NativeForces::set_rest_lengths(std::span<const double> rest) {
   }
 #endif
   std::copy(rest.begin(), rest.end(), rest_.begin());
+}
+
+void NativeForces::set_actuation(std::span<const double> act) {
+#if defined(__AVX512F__)
+  if (use_lanes_) {
+    lanes_.set_actuation(act);
+    return;
+  }
+#endif
+  actuated_rest_lengths(springs_, rest0_, act, p_.actuation_max, rest_);
 }
 
 void NativeForces::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac) {

@@ -27,6 +27,9 @@ class NativeForces {
                ForcePath path = ForcePath::kFastest);
   // Rest lengths (u) per spring, used by every evaluate() until the next call.
   void set_rest_lengths(std::span<const double> rest);
+  // Rest lengths from the cells' actuation e - c (actuated_rest_lengths); the lanes compute them,
+  // and the chambers' target areas, from the activations directly.
+  void set_actuation(std::span<const double> act);
   // total = springs + fluid drag + (development drag | chamber pressure); jac gets the drags'
   // per-cell diagonal blocks and outline_jacobian() the per-edge blocks.
   void evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac);
@@ -41,6 +44,8 @@ class NativeForces {
   SpringLanes lanes_;
 #endif
   std::vector<double> rest_;  // u, per spring (the portable loops' copy)
+  std::vector<Edge> springs_;
+  std::vector<double> rest0_;  // u, L0 per spring
   int num_cells_ = 0, num_springs_ = 0, num_chambers_ = 0;
   ForceWorkspace ws_;  // a, b, outline, oxx/oxy/oyy reused from the shared layout
   // Per spring: drag coefficients (0 off the outline), chamber on each side (num_chambers_ = none).

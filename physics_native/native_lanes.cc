@@ -59,6 +59,7 @@ void SpringLanes::prepare(const BodyScene& scene, const PhysicsParams& p) {
   num_cells_ = scene.num_cells;
   k_ = p.spring_k;
   c_ = p.spring_c;
+  actuation_max_ = p.actuation_max;
   const int ns = scene.num_springs();
   // Outline springs first, in groups of their own: only those groups compute drag.
   std::vector<bool> on_outline(ns, false);
@@ -94,7 +95,7 @@ void SpringLanes::prepare(const BodyScene& scene, const PhysicsParams& p) {
   b_.assign(lanes, 0);
   left_.assign(lanes, kNoChamber);
   right_.assign(lanes, kNoChamber);
-  for (auto* v : {&drag_t_, &drag_n_, &rest_, &ax_, &ay_, &bx_, &by_, &gxx_, &gxy_, &gyy_})
+  for (auto* v : {&drag_t_, &drag_n_, &rest_, &rest0_, &ax_, &ay_, &bx_, &by_, &gxx_, &gxy_, &gyy_})
     v->assign(lanes, 0.0);
   scatter_idx_.assign(static_cast<std::size_t>(num_groups_) * 4 * kLanes, 0);
   scatter_hit_.assign(static_cast<std::size_t>(num_groups_) * 4, 0);
@@ -104,6 +105,7 @@ void SpringLanes::prepare(const BodyScene& scene, const PhysicsParams& p) {
       const int a = scene.springs[e].a, b = scene.springs[e].b;
       spring_[lane] = e;
       rest_source_[lane] = e;
+      rest0_[lane] = scene.rest0[e];
       a_[lane] = a;
       b_[lane] = b;
       left_[lane] = left[e];
@@ -148,16 +150,26 @@ void SpringLanes::prepare(const BodyScene& scene, const PhysicsParams& p) {
   // Each chamber's edges, slot by slot like the corners, for s.
   edge_.assign(corner_.size(), 0);
   edge_inv_rest0_.assign(corner_.size(), 0.0);
+  corner_weight_.assign(corner_.size(), 0.0);
   inv_count_.assign(chamber_lanes, 0.0);
   scale_offset_.assign(chamber_lanes, 1.0);
+  edge_weight_.assign(chamber_lanes, 0.0);
   for (int i = 0; i < nc; ++i) {
     const int c = order[i], g = i / kLanes, l = i % kLanes, begin = scene.chamber_start[c];
-    for (int m = 0; m < size_of(c); ++m) {
-      const int e = scene.chamber_edges[begin + m], slot = (chamber_offset_[g] + m) * kLanes + l;
-      edge_[slot] = e;
-      edge_inv_rest0_[slot] = scene.rest0[e] > 0 ? 1.0 / scene.rest0[e] : 0.0;
+    const int size = size_of(c);
+    auto slot = [&](int m) { return (chamber_offset_[g] + m) * kLanes + l; };
+    for (int m = 0; m < size; ++m) {
+      // Edge m runs from corner m to corner m + 1.
+      const int e = scene.chamber_edges[begin + m];
+      edge_[slot(m)] = e;
+      edge_inv_rest0_[slot(m)] = scene.rest0[e] > 0 ? 1.0 / scene.rest0[e] : 0.0;
+      if (scene.rest0[e] > 0) {
+        corner_weight_[slot(m)] += 1.0;
+        corner_weight_[slot((m + 1) % size)] += 1.0;
+        edge_weight_[i] += 1.0;
+      }
     }
-    inv_count_[i] = 1.0 / size_of(c);
+    inv_count_[i] = 1.0 / size;
     scale_offset_[i] = 0.0;
   }
   set_rest_lengths(scene.rest0);
@@ -235,6 +247,17 @@ __m512d inverse_sqrt(__m512d v) {
 
 }  // namespace
 
+// Chamber group g's 1 / (2 A0 s^2) from its sums of L_rest / L0 (s = ratio / number of edges;
+// padding lanes s = 1).
+void SpringLanes::store_target(int g, __m512d ratio) {
+  const int o = g * kLanes;
+  const __m512d scale = _mm512_fmadd_pd(ratio, _mm512_loadu_pd(inv_count_.data() + o),
+                                        _mm512_loadu_pd(scale_offset_.data() + o));
+  const __m512d target =
+      _mm512_mul_pd(_mm512_loadu_pd(area0_.data() + o), _mm512_mul_pd(scale, scale));
+  _mm512_storeu_pd(half_inv_target_.data() + o, _mm512_div_pd(_mm512_set1_pd(0.5), target));
+}
+
 __attribute__((optimize("no-tree-vectorize"))) void SpringLanes::set_rest_lengths(
     std::span<const double> rest) {
   // Scalar loads, kept scalar (no-tree-vectorize): hardware gathers measured no faster here on
@@ -253,13 +276,29 @@ __attribute__((optimize("no-tree-vectorize"))) void SpringLanes::set_rest_length
       const double* inv0 = edge_inv_rest0_.data() + m * kLanes;
       for (int l = 0; l < kLanes; ++l) ratio[l] += from[edge[l]] * inv0[l];
     }
+    store_target(g, _mm512_load_pd(ratio));
+  }
+}
+
+void SpringLanes::set_actuation(std::span<const double> act) {
+  const Cells a = load_cells(act.data(), num_cells_);
+  const __m512d one = _mm512_set1_pd(1.0), amax = _mm512_set1_pd(actuation_max_);
+  for (int g = 0; g < num_groups_; ++g) {
     const int o = g * kLanes;
-    const __m512d scale =
-        _mm512_fmadd_pd(_mm512_load_pd(ratio), _mm512_loadu_pd(inv_count_.data() + o),
-                        _mm512_loadu_pd(scale_offset_.data() + o));
-    const __m512d target =
-        _mm512_mul_pd(_mm512_loadu_pd(area0_.data() + o), _mm512_mul_pd(scale, scale));
-    _mm512_storeu_pd(half_inv_target_.data() + o, _mm512_div_pd(_mm512_set1_pd(0.5), target));
+    const __m512i ia = load_index(a_.data() + o), ib = load_index(b_.data() + o);
+    const __m512d sum = _mm512_add_pd(lookup(a, ia, bit(ia, 16)), lookup(a, ib, bit(ib, 16)));
+    _mm512_storeu_pd(rest_.data() + o, _mm512_mul_pd(_mm512_fmadd_pd(amax, sum, one),
+                                                     _mm512_loadu_pd(rest0_.data() + o)));
+  }
+  // Around a chamber, sum over edges of (act_a + act_b) = sum over corners of weight * act.
+  for (int g = 0; g < num_chamber_groups_; ++g) {
+    __m512d sum = _mm512_setzero_pd();
+    for (int m = chamber_offset_[g]; m < chamber_offset_[g + 1]; ++m) {
+      const __m512i im = load_index(corner_.data() + m * kLanes);
+      sum = _mm512_fmadd_pd(_mm512_loadu_pd(corner_weight_.data() + m * kLanes),
+                            lookup(a, im, bit(im, 16)), sum);
+    }
+    store_target(g, _mm512_fmadd_pd(amax, sum, _mm512_loadu_pd(edge_weight_.data() + g * kLanes)));
   }
 }
 

@@ -17,6 +17,8 @@
 #include "engine/model_params.h"
 
 #if defined(__AVX512F__)
+#include <immintrin.h>
+
 namespace animat {
 
 class SpringLanes {
@@ -28,6 +30,9 @@ class SpringLanes {
   // Rest lengths (u) per spring in scene order: copied into the lanes, and each chamber's
   // target area A0 s^2 computed from them (they are constant over a step's sub-steps).
   void set_rest_lengths(std::span<const double> rest);
+  // The same from the cells' actuation e - c: rest = (1 + A_max (act_a + act_b)) L0 in each
+  // lane, and s = 1 + A_max (act_a + act_b) averaged around each chamber, from four registers.
+  void set_actuation(std::span<const double> act);
   // total = springs + fluid drag + chamber pressure (development drag is added by the caller);
   // jac (if given) = the fluid drag's per-cell blocks; oxx/oxy/oyy[k] get outline edge k's
   // block for the coupled drag solve.
@@ -35,14 +40,16 @@ class SpringLanes {
                 double* oyy);
 
  private:
+  void store_target(int g, __m512d ratio);
+
   int num_cells_ = 0, num_groups_ = 0, num_drag_groups_ = 0, num_chamber_groups_ = 0;
-  double k_ = 0.0, c_ = 0.0;
+  double k_ = 0.0, c_ = 0.0, actuation_max_ = 0.0;
   // Per lane (group * 8 + lane): spring index (-1 padding; rest_source_ 0), end cells, chamber
   // on either side (63: none), drag coefficients (0 off the outline), rest length (u).
   std::vector<int> spring_, rest_source_;
   std::vector<std::int32_t> a_, b_;
   std::vector<std::int64_t> left_, right_;
-  std::vector<double> drag_t_, drag_n_, rest_;
+  std::vector<double> drag_t_, drag_n_, rest_, rest0_;
   // Per group and cell register r (cells 8r..8r+7): for each cell, the lane of the group's
   // 16 ends (0-7 end a, 8-15 end b) that lands on it, and the mask of cells that get one.
   std::vector<std::int64_t> scatter_idx_;
@@ -57,6 +64,9 @@ class SpringLanes {
   std::vector<std::int64_t> corner_;
   std::vector<double> half_kp_, half_inv_target_, area0_, inv_count_, scale_offset_;
   std::vector<double> edge_inv_rest0_;
+  // For set_actuation: per corner slot, how many of the two chamber edges at it count (edges of
+  // L0 = 0 do not, as in the mean of L_rest / L0); per chamber lane, how many edges count.
+  std::vector<double> corner_weight_, edge_weight_;
   // Work arrays per lane: what end a and end b receive (x, y), and the drag blocks.
   std::vector<double> ax_, ay_, bx_, by_, gxx_, gxy_, gyy_;
 };

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/force_laws.h"
 #include "genome/input_error.h"
 
 namespace animat {
@@ -21,8 +22,8 @@ static_assert(sizeof(Edge) == 2 * sizeof(int32_t), "springs cross the ABI as int
 // so state() costs nothing.
 class PluginBackend final : public PhysicsBackend {
  public:
-  PluginBackend(std::string name, const animat_backend_api& api, void* self)
-      : name_(std::move(name)), api_(api), self_(self) {}
+  PluginBackend(std::string name, const animat_backend_api& api, void* self, double actuation_max)
+      : name_(std::move(name)), api_(api), self_(self), actuation_max_(actuation_max) {}
   ~PluginBackend() override { api_.destroy(self_); }
 
   std::string_view name() const override { return name_; }
@@ -41,6 +42,9 @@ class PluginBackend final : public PhysicsBackend {
     c.chamber_edges = s.chamber_edges.data();
     c.chamber_area0 = s.chamber_area0.data();
     c.development = s.development ? 1 : 0;
+    springs_ = s.springs;
+    rest0_ = s.rest0;
+    actuated_.resize(rest0_.size());
     state_ = state;
     animat_state st = view(state_);
     api_.set_scene(self_, &c, &st);
@@ -48,6 +52,11 @@ class PluginBackend final : public PhysicsBackend {
   }
   void set_rest_lengths(std::span<const double> rest) override {
     api_.set_rest_lengths(self_, rest.data(), static_cast<int>(rest.size()));
+  }
+  // The table takes rest lengths only: computed here from the actuation.
+  void set_actuation(std::span<const double> act) override {
+    actuated_rest_lengths(springs_, rest0_, act, actuation_max_, actuated_);
+    set_rest_lengths(actuated_);
   }
   void step() override {
     api_.step(self_);
@@ -77,6 +86,9 @@ class PluginBackend final : public PhysicsBackend {
   std::string name_;
   animat_backend_api api_;
   void* self_;
+  double actuation_max_;
+  std::vector<Edge> springs_;  // the scene's springs and L0 (u), for set_actuation
+  std::vector<double> rest0_, actuated_;
   BodyState state_;
 };
 
@@ -124,7 +136,7 @@ std::vector<fs::path> plugin_directories(const std::vector<fs::path>& extra) {
   std::vector<fs::path> dirs;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
+  if (!ec) {
     dirs.push_back(exe.parent_path());
     dirs.push_back(exe.parent_path().parent_path() / "lib" / "animat");  // an installed tree
   }
@@ -262,7 +274,8 @@ std::unique_ptr<PhysicsBackend> PluginRegistry::backend(std::string_view name,
   const PluginConfig config(e);
   void* self = p.descriptor->backend->create(config.get());
   if (!self) throw InputError(fmt::format("backend '{}': could not be created", name));
-  return std::make_unique<PluginBackend>(p.name, *p.descriptor->backend, self);
+  return std::make_unique<PluginBackend>(p.name, *p.descriptor->backend, self,
+                                         e.model.physics.actuation_max);
 }
 
 std::unique_ptr<CellController> PluginRegistry::controller(std::string_view name,

@@ -407,7 +407,7 @@ namespace {
 
 // The AVX-512 lanes against the portable loops: same total force, drag blocks per cell and per
 // outline edge, on random bodies of 1-32 cells (adult: chambers; development: developmental
-// drag), with random rest lengths, velocities and, in some, two cells on one spot.
+// drag), with random rest lengths or actuation, velocities and, in some, two cells on one spot.
 TEST(NativeForces, LanesEqualThePortableLoops) {
 #if !defined(__AVX512F__)
   GTEST_SKIP() << "this build has no AVX-512, so no lanes";
@@ -444,7 +444,15 @@ TEST(NativeForces, LanesEqualThePortableLoops) {
     portable.prepare(sc, PhysicsParams{}, ForcePath::kPortable);
     ASSERT_TRUE(lanes.uses_lanes());
     ASSERT_FALSE(portable.uses_lanes());
-    lanes.set_rest_lengths(rest);
+    if (!development && trial % 2 == 0) {
+      // From the actuation: the lanes compute rest lengths and chamber targets themselves.
+      std::vector<double> act(n);
+      for (double& a : act) a = rng.uniform(-1, 1);
+      actuated_rest_lengths(sc, act, PhysicsParams{}, rest);
+      lanes.set_actuation(act);
+    } else {
+      lanes.set_rest_lengths(rest);
+    }
     portable.set_rest_lengths(rest);
     ForceBuffer f1, f2;
     f1.resize(n);
