@@ -128,6 +128,18 @@ void NativeForces::set_actuation(std::span<const double> act) {
   actuated_rest_lengths(springs_, rest0_, act, p_.actuation_max, rest_);
 }
 
+bool NativeForces::fuses_cell_block_step() const {
+  return use_lanes_ && !development_ && p_.drag_solve.mode == DragImplicit::kCellBlocks;
+}
+
+void NativeForces::step_cell_blocks(BodyState& s, double h, double hm) {
+#if defined(__AVX512F__)
+  lanes_.step_cell_blocks(s, h, hm);
+#else
+  (void)s, (void)h, (void)hm;
+#endif
+}
+
 void NativeForces::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac) {
 #if defined(__AVX512F__)
   if (use_lanes_) {

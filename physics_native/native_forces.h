@@ -34,6 +34,11 @@ class NativeForces {
   // per-cell diagonal blocks and outline_jacobian() the per-edge blocks.
   void evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac);
   bool uses_lanes() const { return use_lanes_; }
+  // Whether step_cell_blocks is available: the lanes, an adult body, DragImplicit::kCellBlocks.
+  bool fuses_cell_block_step() const;
+  // Semi-implicit Euler step of length h (hm = h / cell mass) with per-cell drag blocks, the
+  // forces never leaving the registers. Requires fuses_cell_block_step().
+  void step_cell_blocks(BodyState& s, double h, double hm);
   // The workspace view the coupled drag solve reads (outline list, end cells, edge blocks).
   const ForceWorkspace& outline_jacobian() const { return ws_; }
 

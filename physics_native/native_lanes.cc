@@ -302,8 +302,7 @@ void SpringLanes::set_actuation(std::span<const double> act) {
   }
 }
 
-void SpringLanes::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac, double* oxx,
-                           double* oxy, double* oyy) {
+void SpringLanes::lane_forces(const BodyState& s) {
   const int n = num_cells_;
   const Cells x = load_cells(s.x.data(), n), y = load_cells(s.y.data(), n);
   const Cells vx = load_cells(s.vx.data(), n), vy = load_cells(s.vy.data(), n);
@@ -390,42 +389,89 @@ void SpringLanes::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian*
     _mm512_storeu_pd(bx_.data() + o, _mm512_sub_pd(shx, sx));
     _mm512_storeu_pd(by_.data() + o, _mm512_sub_pd(shy, sy));
   }
+}
 
-  // Into the cells: every group's sixteen ends are different cells, so one permutation per
-  // cell register brings each its value. Quantity q of lane o is from_a[q][o] at end a and
-  // from_b[q][o] at end b; Q accumulators per register are independent, so the adds overlap.
-  auto gather_into = [&]<int Q>(const double* const(&from_a)[Q], const double* const(&from_b)[Q],
-                                int groups, double* const(&out)[Q]) {
-    __m512d acc[Q][4];
-    for (auto& q : acc)
-      for (__m512d& r : q) r = _mm512_setzero_pd();
-    for (int g = 0; g < groups; ++g) {
-      const int o = g * kLanes;
-      for (int r = 0; r < 4; ++r) {
-        const __m512i idx = load_index(scatter_idx_.data() + (g * 4 + r) * kLanes);
-        const __mmask8 hit = scatter_hit_[g * 4 + r];
-        for (int q = 0; q < Q; ++q) {
-          const __m512d v = _mm512_permutex2var_pd(_mm512_loadu_pd(from_a[q] + o), idx,
-                                                   _mm512_loadu_pd(from_b[q] + o));
-          acc[q][r] = _mm512_mask_add_pd(acc[q][r], hit, acc[q][r], v);
-        }
+namespace {
+
+// Into the cells: every group's sixteen ends are different cells, so one permutation per cell
+// register brings each its value. Quantity q of lane o is from_a[q][o] at end a and from_b[q][o]
+// at end b; Q accumulators per register are independent, so the adds overlap.
+template <int Q>
+void gather(const std::int64_t* scatter_idx, const std::uint8_t* scatter_hit,
+            const double* const (&from_a)[Q], const double* const (&from_b)[Q], int groups,
+            Cells (&out)[Q]) {
+  for (Cells& q : out)
+    for (__m512d& r : q.r) r = _mm512_setzero_pd();
+  for (int g = 0; g < groups; ++g) {
+    const int o = g * kLanes;
+    for (int r = 0; r < 4; ++r) {
+      const __m512i idx = load_index(scatter_idx + (g * 4 + r) * kLanes);
+      const __mmask8 hit = scatter_hit[g * 4 + r];
+      for (int q = 0; q < Q; ++q) {
+        const __m512d v = _mm512_permutex2var_pd(_mm512_loadu_pd(from_a[q] + o), idx,
+                                                 _mm512_loadu_pd(from_b[q] + o));
+        out[q].r[r] = _mm512_mask_add_pd(out[q].r[r], hit, out[q].r[r], v);
       }
     }
-    for (int q = 0; q < Q; ++q)
-      store_cells(Cells{{acc[q][0], acc[q][1], acc[q][2], acc[q][3]}}, out[q], n);
-  };
-  gather_into.operator()<2>({ax_.data(), ay_.data()}, {bx_.data(), by_.data()}, num_groups_,
-                            {total.fx.data(), total.fy.data()});
+  }
+}
+
+}  // namespace
+
+void SpringLanes::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac, double* oxx,
+                           double* oxy, double* oyy) {
+  lane_forces(s);
+  const int n = num_cells_;
+  Cells f[2];
+  gather<2>(scatter_idx_.data(), scatter_hit_.data(), {ax_.data(), ay_.data()},
+            {bx_.data(), by_.data()}, num_groups_, f);
+  store_cells(f[0], total.fx.data(), n);
+  store_cells(f[1], total.fy.data(), n);
   if (jac) {
     const double* const g[3] = {gxx_.data(), gxy_.data(), gyy_.data()};
-    gather_into.operator()<3>(g, g, num_drag_groups_,
-                              {jac->xx.data(), jac->xy.data(), jac->yy.data()});
+    Cells j[3];
+    gather<3>(scatter_idx_.data(), scatter_hit_.data(), g, g, num_drag_groups_, j);
+    store_cells(j[0], jac->xx.data(), n);
+    store_cells(j[1], jac->xy.data(), n);
+    store_cells(j[2], jac->yy.data(), n);
   }
   for (std::size_t e = 0; e < outline_lane_.size(); ++e) {
     oxx[e] = gxx_[outline_lane_[e]];
     oxy[e] = gxy_[outline_lane_[e]];
     oyy[e] = gyy_[outline_lane_[e]];
   }
+}
+
+// v' = v + (I + hm D)^-1 hm F, x' = x + h v' per cell register, as DragSolver's cell blocks
+// and NativeBackend's semi-implicit Euler do it: [a b; b d]^-1 = [d -b; -b a] / (a d - b^2).
+void SpringLanes::step_cell_blocks(BodyState& s, double h, double hm) {
+  lane_forces(s);
+  const int n = num_cells_;
+  Cells f[2], j[3];
+  gather<2>(scatter_idx_.data(), scatter_hit_.data(), {ax_.data(), ay_.data()},
+            {bx_.data(), by_.data()}, num_groups_, f);
+  const double* const g[3] = {gxx_.data(), gxy_.data(), gyy_.data()};
+  gather<3>(scatter_idx_.data(), scatter_hit_.data(), g, g, num_drag_groups_, j);
+  Cells x = load_cells(s.x.data(), n), y = load_cells(s.y.data(), n);
+  Cells vx = load_cells(s.vx.data(), n), vy = load_cells(s.vy.data(), n);
+  const __m512d one = _mm512_set1_pd(1.0), vh = _mm512_set1_pd(h), vhm = _mm512_set1_pd(hm);
+  for (int r = 0; r < 4; ++r) {
+    const __m512d axx = _mm512_fmadd_pd(vhm, j[0].r[r], one);
+    const __m512d axy = _mm512_mul_pd(vhm, j[1].r[r]);
+    const __m512d ayy = _mm512_fmadd_pd(vhm, j[2].r[r], one);
+    const __m512d inv_det = _mm512_div_pd(one, _mm512_fmsub_pd(axx, ayy, _mm512_mul_pd(axy, axy)));
+    const __m512d px = _mm512_mul_pd(vhm, f[0].r[r]), py = _mm512_mul_pd(vhm, f[1].r[r]);
+    const __m512d dvx = _mm512_mul_pd(inv_det, _mm512_fmsub_pd(ayy, px, _mm512_mul_pd(axy, py)));
+    const __m512d dvy = _mm512_mul_pd(inv_det, _mm512_fmsub_pd(axx, py, _mm512_mul_pd(axy, px)));
+    vx.r[r] = _mm512_add_pd(vx.r[r], dvx);
+    vy.r[r] = _mm512_add_pd(vy.r[r], dvy);
+    x.r[r] = _mm512_fmadd_pd(vh, vx.r[r], x.r[r]);
+    y.r[r] = _mm512_fmadd_pd(vh, vy.r[r], y.r[r]);
+  }
+  store_cells(x, s.x.data(), n);
+  store_cells(y, s.y.data(), n);
+  store_cells(vx, s.vx.data(), n);
+  store_cells(vy, s.vy.data(), n);
 }
 
 }  // namespace animat

@@ -38,9 +38,15 @@ class SpringLanes {
   // block for the coupled drag solve.
   void evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac, double* oxx, double* oxy,
                 double* oyy);
+  // One semi-implicit Euler step of length h (hm = h / cell mass) with each cell's own drag block
+  // (DragImplicit::kCellBlocks) on an adult body, without leaving the registers between the
+  // forces and the new state. Same result as evaluate + DragSolver + the update to round-off.
+  void step_cell_blocks(BodyState& s, double h, double hm);
 
  private:
   void store_target(int g, __m512d ratio);
+  // Per lane: what each end receives (ax_ .. by_) and the drag blocks (gxx_ .. gyy_).
+  void lane_forces(const BodyState& s);
 
   int num_cells_ = 0, num_groups_ = 0, num_drag_groups_ = 0, num_chamber_groups_ = 0;
   double k_ = 0.0, c_ = 0.0, actuation_max_ = 0.0;

@@ -482,5 +482,48 @@ TEST(NativeForces, LanesEqualThePortableLoops) {
 #endif
 }
 
+// The fused step (forces, cell drag blocks and the update in registers) against the same step
+// through NativeForces::evaluate, DragSolver and the backend's update, the portable loops.
+TEST(NativeBackend, FusedCellBlockStepEqualsTheSeparateOne) {
+#if !defined(__AVX512F__)
+  GTEST_SKIP() << "this build has no AVX-512, so no lanes";
+#else
+  Rng rng(12);
+  PhysicsParams p;
+  p.drag_solve.mode = DragImplicit::kCellBlocks;
+  int compared = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const int n = 3 + trial % 30;
+    BodyState body;
+    body.resize(n);
+    for (int i = 0; i < n; ++i) {
+      body.x[i] = rng.uniform(0, 60);
+      body.y[i] = rng.uniform(0, 40);
+      body.vx[i] = rng.uniform(-2, 2);
+      body.vy[i] = rng.uniform(-2, 2);
+    }
+    BodyScene sc;
+    build_adult_topology(body, sc);
+    if (!SpringLanes::supports(sc)) continue;
+    std::vector<double> act(n);
+    for (double& a : act) a = rng.uniform(-1, 1);
+    NativeBackend fused(p, ForcePath::kFastest), separate(p, ForcePath::kPortable);
+    for (NativeBackend* b : {&fused, &separate}) {
+      b->set_scene(sc, body);
+      b->set_actuation(act);
+      for (int k = 0; k < 3; ++k) b->substep(0.25);
+    }
+    const BodyState &s1 = fused.state(), &s2 = separate.state();
+    const double vscale = 1.0 + s2.vx.abs().maxCoeff() + s2.vy.abs().maxCoeff();
+    EXPECT_LE((s1.x - s2.x).abs().maxCoeff() + (s1.y - s2.y).abs().maxCoeff(), 1e-11 * 60)
+        << "trial " << trial;
+    EXPECT_LE((s1.vx - s2.vx).abs().maxCoeff() + (s1.vy - s2.vy).abs().maxCoeff(), 1e-11 * vscale)
+        << "trial " << trial;
+    ++compared;
+  }
+  EXPECT_GT(compared, 80);
+#endif
+}
+
 }  // namespace
 }  // namespace animat
