@@ -68,6 +68,19 @@ void SpringLanes::prepare(const BodyScene& scene, const PhysicsParams& p) {
   for (int e = 0; e < ns; ++e) (on_outline[e] ? outline_springs : inner_springs).push_back(e);
   auto groups = matchings(scene, outline_springs);
   num_drag_groups_ = static_cast<int>(groups.size());
+  // The drag groups' free lanes take inner springs (drag coefficients 0 there), so the inner
+  // springs need fewer groups of their own.
+  for (auto& g : groups) {
+    std::uint32_t used = 0;
+    for (int e : g) used |= (1u << scene.springs[e].a) | (1u << scene.springs[e].b);
+    std::erase_if(inner_springs, [&](int e) {
+      const std::uint32_t ends = (1u << scene.springs[e].a) | (1u << scene.springs[e].b);
+      if (g.size() >= kLanes || (used & ends)) return false;
+      g.push_back(e);
+      used |= ends;
+      return true;
+    });
+  }
   for (auto& g : matchings(scene, inner_springs)) groups.push_back(std::move(g));
   num_groups_ = static_cast<int>(groups.size());
 
@@ -222,10 +235,6 @@ __m512d lookup64(const __m512d* p, __m512i idx) {
   const __m512d q1 = _mm512_mask_blend_pd(b4, _mm512_permutex2var_pd(p[4], idx, p[5]),
                                           _mm512_permutex2var_pd(p[6], idx, p[7]));
   return _mm512_mask_blend_pd(b5, q0, q1);
-}
-
-__m512i load_index(const std::int32_t* p) {
-  return _mm512_cvtepi32_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
 }
 
 __m512i load_index(const std::int64_t* p) {

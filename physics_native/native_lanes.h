@@ -53,8 +53,7 @@ class SpringLanes {
   // Per lane (group * 8 + lane): spring index (-1 padding; rest_source_ 0), end cells, chamber
   // on either side (63: none), drag coefficients (0 off the outline), rest length (u).
   std::vector<int> spring_, rest_source_;
-  std::vector<std::int32_t> a_, b_;
-  std::vector<std::int64_t> left_, right_;
+  std::vector<std::int64_t> a_, b_, left_, right_;
   std::vector<double> drag_t_, drag_n_, rest_, rest0_;
   // Per group and cell register r (cells 8r..8r+7): for each cell, the lane of the group's
   // 16 ends (0-7 end a, 8-15 end b) that lands on it, and the mask of cells that get one.
