@@ -258,7 +258,7 @@ __m512d inverse_sqrt(__m512d v) {
 
 // Chamber group g's 1 / (2 A0 s^2) from its sums of L_rest / L0 (s = ratio / number of edges;
 // padding lanes s = 1).
-void SpringLanes::store_target(int g, __m512d ratio) {
+inline void SpringLanes::store_target(int g, __m512d ratio) {
   const int o = g * kLanes;
   const __m512d scale = _mm512_fmadd_pd(ratio, _mm512_loadu_pd(inv_count_.data() + o),
                                         _mm512_loadu_pd(scale_offset_.data() + o));
@@ -292,12 +292,16 @@ __attribute__((optimize("no-tree-vectorize"))) void SpringLanes::set_rest_length
 void SpringLanes::set_actuation(std::span<const double> act) {
   const Cells a = load_cells(act.data(), num_cells_);
   const __m512d one = _mm512_set1_pd(1.0), amax = _mm512_set1_pd(actuation_max_);
-  for (int g = 0; g < num_groups_; ++g) {
+  const std::int64_t *ends_a = a_.data(), *ends_b = b_.data();
+  const double* rest0 = rest0_.data();
+  double* rest = rest_.data();
+  const int groups = num_groups_;
+  for (int g = 0; g < groups; ++g) {
     const int o = g * kLanes;
-    const __m512i ia = load_index(a_.data() + o), ib = load_index(b_.data() + o);
+    const __m512i ia = load_index(ends_a + o), ib = load_index(ends_b + o);
     const __m512d sum = _mm512_add_pd(lookup(a, ia, bit(ia, 16)), lookup(a, ib, bit(ib, 16)));
-    _mm512_storeu_pd(rest_.data() + o, _mm512_mul_pd(_mm512_fmadd_pd(amax, sum, one),
-                                                     _mm512_loadu_pd(rest0_.data() + o)));
+    _mm512_storeu_pd(rest + o,
+                     _mm512_mul_pd(_mm512_fmadd_pd(amax, sum, one), _mm512_loadu_pd(rest0 + o)));
   }
   // Around a chamber, sum over edges of (act_a + act_b) = sum over corners of weight * act.
   for (int g = 0; g < num_chamber_groups_; ++g) {
@@ -344,9 +348,16 @@ void SpringLanes::lane_forces(const BodyState& s) {
   const __m512d k = _mm512_set1_pd(k_), c = _mm512_set1_pd(c_), half = _mm512_set1_pd(0.5);
   const __m512d zero = _mm512_setzero_pd();
   const bool chambers = num_chamber_groups_ > 0;
-  for (int g = 0; g < num_groups_; ++g) {
+  // The arrays as local pointers: the vector stores may alias anything, so members read
+  // through `this` would be reloaded after each.
+  const std::int64_t *a = a_.data(), *b = b_.data(), *left = left_.data(), *right = right_.data();
+  const double *rest = rest_.data(), *drag_t = drag_t_.data(), *drag_n = drag_n_.data();
+  double *ax = ax_.data(), *ay = ay_.data(), *bx = bx_.data(), *by = by_.data();
+  double *gxx = gxx_.data(), *gxy = gxy_.data(), *gyy = gyy_.data();
+  const int groups = num_groups_, drag_groups = num_drag_groups_;
+  for (int g = 0; g < groups; ++g) {
     const int o = g * kLanes;
-    const __m512i ia = load_index(a_.data() + o), ib = load_index(b_.data() + o);
+    const __m512i ia = load_index(a + o), ib = load_index(b + o);
     const __mmask8 ha = bit(ia, 16), hb = bit(ib, 16);
     const __m512d xa = lookup(x, ia, ha), ya = lookup(y, ia, ha);
     const __m512d xb = lookup(x, ib, hb), yb = lookup(y, ib, hb);
@@ -363,40 +374,37 @@ void SpringLanes::lane_forces(const BodyState& s) {
     const __m512d tx = _mm512_mul_pd(dx, inv), ty = _mm512_mul_pd(dy, inv);
     const __m512d rel =
         _mm512_fmadd_pd(_mm512_sub_pd(vxb, vxa), tx, _mm512_mul_pd(_mm512_sub_pd(vyb, vya), ty));
-    const __m512d f = _mm512_fmadd_pd(k, _mm512_sub_pd(len, _mm512_loadu_pd(rest_.data() + o)),
-                                      _mm512_mul_pd(c, rel));
+    const __m512d f =
+        _mm512_fmadd_pd(k, _mm512_sub_pd(len, _mm512_loadu_pd(rest + o)), _mm512_mul_pd(c, rel));
     const __m512d sx = _mm512_mul_pd(f, tx), sy = _mm512_mul_pd(f, ty);
     __m512d shx = _mm512_setzero_pd(), shy = _mm512_setzero_pd();
     if (chambers) {
-      const __m512d dp = _mm512_sub_pd(lookup64(pressure, load_index(left_.data() + o)),
-                                       lookup64(pressure, load_index(right_.data() + o)));
+      const __m512d dp = _mm512_sub_pd(lookup64(pressure, load_index(left + o)),
+                                       lookup64(pressure, load_index(right + o)));
       shx = _mm512_mul_pd(dp, dy);
       shy = _mm512_sub_pd(shy, _mm512_mul_pd(dp, dx));
     }
-    if (g < num_drag_groups_) {
+    if (g < drag_groups) {
       // Quadratic drag on the mean velocity of the ends, split between them, and its Jacobian.
       const __m512d mx = _mm512_mul_pd(half, _mm512_add_pd(vxa, vxb));
       const __m512d my = _mm512_mul_pd(half, _mm512_add_pd(vya, vyb));
       const __m512d vt = _mm512_fmadd_pd(mx, tx, _mm512_mul_pd(my, ty));
       const __m512d vn = _mm512_fmsub_pd(my, tx, _mm512_mul_pd(mx, ty));
       const __m512d hl = _mm512_mul_pd(half, len);
-      const __m512d gt =
-          _mm512_mul_pd(_mm512_mul_pd(hl, _mm512_loadu_pd(drag_t_.data() + o)), abs(vt));
-      const __m512d gn =
-          _mm512_mul_pd(_mm512_mul_pd(hl, _mm512_loadu_pd(drag_n_.data() + o)), abs(vn));
+      const __m512d gt = _mm512_mul_pd(_mm512_mul_pd(hl, _mm512_loadu_pd(drag_t + o)), abs(vt));
+      const __m512d gn = _mm512_mul_pd(_mm512_mul_pd(hl, _mm512_loadu_pd(drag_n + o)), abs(vn));
       const __m512d ft = _mm512_mul_pd(gt, vt), fn = _mm512_mul_pd(gn, vn);
       shx = _mm512_sub_pd(shx, _mm512_fmsub_pd(ft, tx, _mm512_mul_pd(fn, ty)));
       shy = _mm512_sub_pd(shy, _mm512_fmadd_pd(ft, ty, _mm512_mul_pd(fn, tx)));
       const __m512d txx = _mm512_mul_pd(tx, tx), tyy = _mm512_mul_pd(ty, ty);
-      _mm512_storeu_pd(gxx_.data() + o, _mm512_fmadd_pd(gt, txx, _mm512_mul_pd(gn, tyy)));
-      _mm512_storeu_pd(gxy_.data() + o,
-                       _mm512_mul_pd(_mm512_sub_pd(gt, gn), _mm512_mul_pd(tx, ty)));
-      _mm512_storeu_pd(gyy_.data() + o, _mm512_fmadd_pd(gt, tyy, _mm512_mul_pd(gn, txx)));
+      _mm512_storeu_pd(gxx + o, _mm512_fmadd_pd(gt, txx, _mm512_mul_pd(gn, tyy)));
+      _mm512_storeu_pd(gxy + o, _mm512_mul_pd(_mm512_sub_pd(gt, gn), _mm512_mul_pd(tx, ty)));
+      _mm512_storeu_pd(gyy + o, _mm512_fmadd_pd(gt, tyy, _mm512_mul_pd(gn, txx)));
     }
-    _mm512_storeu_pd(ax_.data() + o, _mm512_add_pd(shx, sx));
-    _mm512_storeu_pd(ay_.data() + o, _mm512_add_pd(shy, sy));
-    _mm512_storeu_pd(bx_.data() + o, _mm512_sub_pd(shx, sx));
-    _mm512_storeu_pd(by_.data() + o, _mm512_sub_pd(shy, sy));
+    _mm512_storeu_pd(ax + o, _mm512_add_pd(shx, sx));
+    _mm512_storeu_pd(ay + o, _mm512_add_pd(shy, sy));
+    _mm512_storeu_pd(bx + o, _mm512_sub_pd(shx, sx));
+    _mm512_storeu_pd(by + o, _mm512_sub_pd(shy, sy));
   }
 }
 
