@@ -1,16 +1,17 @@
 // GRN dynamics for every cell of a body at once (MODEL.md section 2):
 //   c <- clamp(c + dt * (c_max * tanh(a) - decay * c), 0, c_max),   a = W * [products; inputs].
-// State is structure-of-arrays, one column per cell, rows
-//   [kept products | inputs | outputs | padding]
-// so that the carriers (products, inputs) are one contiguous block for the matrix product and
-// the whole column is updated by one vector expression: input rows have zero weights and an
-// identity update. The row count is padded to a whole number of SIMD packets and storage is
-// aligned, so every row takes the same vector code path and a row's result does not depend on
-// its position: that keeps pruned and unpruned networks bit-identical.
+// State is structure-of-arrays, one row per quantity and one column per cell, rows
+//   [kept products | inputs | outputs],
+// stored row by row: the cells are the vector dimension, so a packet holds one quantity of 16
+// (float) or 8 (double) cells and only the rows that change (products, outputs) are computed.
+// The columns are padded to whole packets and every row starts aligned, so every cell takes the
+// same vector code path and a cell's result depends neither on its position nor on how many
+// cells share the batch; a row's result does not depend on its position either, which keeps
+// pruned and unpruned networks bit-identical.
 #pragma once
 
 #include <Eigen/Core>
-#include <limits>
+#include <algorithm>
 #include <vector>
 
 #include "genome/grn_network.h"
@@ -20,37 +21,37 @@ namespace animat {
 template <typename T>
 class GrnBatch {
  public:
-  using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
-  using Array = Eigen::Array<T, Eigen::Dynamic, 1>;
+  using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   static constexpr int kPacket = Eigen::internal::packet_traits<T>::size;
-  using Packet = Eigen::Matrix<T, kPacket, 1>;
+  using Packet = Eigen::Array<T, kPacket, 1>;
   using PacketMap = Eigen::Map<Packet, Eigen::AlignedMax>;
   using ConstPacketMap = Eigen::Map<const Packet, Eigen::AlignedMax>;
 
   GrnBatch(const Network& net, int max_cells) : max_cells_(max_cells), num_kept_(net.num_kept()) {
     const int nk = num_kept_;
-    const int live = nk + kNumInputs + kNumOutputs;
-    rows_ = (live + kPacket - 1) / kPacket * kPacket;
-    // Network::weights has columns [inputs | products] and rows [products | outputs].
-    weights_ = Matrix::Zero(rows_, nk + kNumInputs);
+    rows_ = nk + kNumInputs + kNumOutputs;
+    updated_ = nk + kNumOutputs;
+    cols_ = std::max(1, (max_cells + kPacket - 1) / kPacket) * kPacket;
+    // Network::weights has columns [inputs | products] and rows [products | outputs]; here
+    // the rows are the updated ones (products, outputs), the columns the carriers in state
+    // order [products | inputs]. Outputs take no input (0 weights).
+    weights_ = Matrix::Zero(updated_, nk + kNumInputs);
     const auto w = net.weights.cast<T>();
     weights_.block(0, 0, nk, nk) = w.block(0, kNumInputs, nk, nk);
     weights_.block(0, nk, nk, kNumInputs) = w.block(0, 0, nk, kNumInputs);
-    weights_.block(output_row(0), 0, kNumOutputs, nk) = w.block(nk, kNumInputs, kNumOutputs, nk);
+    weights_.block(nk, 0, kNumOutputs, nk) = w.block(nk, kNumInputs, kNumOutputs, nk);
 
-    keep_ = Array::Ones(rows_);
-    dt_c_max_ = Array::Zero(rows_);
-    lo_ = Array::Zero(rows_);
-    hi_ = Array::Zero(rows_);
-    const T keep = T(1) - T(net.params.dt * net.params.decay);
-    for (int r = 0; r < nk; ++r) set_row(r, keep, net.params.dt, net.c_max[r]);
-    for (int o = 0; o < kNumOutputs; ++o)
-      set_row(output_row(o), keep, net.params.dt, net.c_max[nk + o]);
-    lo_.segment(nk, kNumInputs).setConstant(-std::numeric_limits<T>::infinity());
-    hi_.segment(nk, kNumInputs).setConstant(std::numeric_limits<T>::infinity());
+    keep_.assign(updated_, T(1) - T(net.params.dt * net.params.decay));
+    dt_c_max_.resize(updated_);
+    c_max_.resize(updated_);
+    for (int u = 0; u < updated_; ++u) {
+      const double c_max = net.c_max[u];
+      dt_c_max_[u] = T(net.params.dt * c_max);
+      c_max_[u] = T(c_max);
+    }
 
-    state_ = Matrix::Zero(rows_, max_cells);
-    activation_ = Matrix::Zero(rows_, max_cells);
+    state_ = Matrix::Zero(rows_, cols_);
+    activation_ = Matrix::Zero(updated_, cols_);
     for (int r = 0; r < nk; ++r)
       if (net.products[net.kept[r]].diffusive) diffusive_rows_.push_back(r);
   }
@@ -79,63 +80,53 @@ class GrnBatch {
   void copy_cell(int from, int to) { state_.col(to) = state_.col(from); }
 
   // One GRN update of every cell. No allocation. Written packet by packet (fixed-size maps over
-  // aligned storage) so the compiler emits one FMA per weight packet and no alignment checks.
-  // Four cells share each weight load and keep four independent FMA chains in flight; each
-  // cell's sum still runs over the carriers in the same order, whatever the grouping.
+  // aligned storage) so the compiler emits one FMA per state packet with the weight broadcast
+  // from memory. Four rows share each state load and keep four independent FMA chains in
+  // flight; each cell's sum still runs over the carriers in the same order, whatever the
+  // grouping.
   void step() {
-    const int n = num_cells_;
-    int j = 0;
-    for (; j + 4 <= n; j += 4) multiply<4>(j);
-    for (; j < n; ++j) multiply<1>(j);
-    auto t = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>, Eigen::AlignedMax>(activation_.data(),
-                                                                               rows_ * n);
-    t = t.tanh();
-    for (int j = 0; j < n; ++j) {
-      T* c = state_.col(j).data();
-      const T* th = activation_.col(j).data();
-      for (int o = 0; o < rows_; o += kPacket) {
-        PacketMap cp(c + o);
-        cp = (ConstPacketMap(keep_.data() + o).array() * cp.array() +
-              ConstPacketMap(dt_c_max_.data() + o).array() * ConstPacketMap(th + o).array())
-                 .max(ConstPacketMap(lo_.data() + o).array())
-                 .min(ConstPacketMap(hi_.data() + o).array())
-                 .matrix();
+    const int width = (num_cells_ + kPacket - 1) / kPacket * kPacket;
+    int u = 0;
+    for (; u + 4 <= updated_; u += 4) multiply<4>(u, width);
+    for (; u < updated_; ++u) multiply<1>(u, width);
+    for (u = 0; u < updated_; ++u) {
+      T* c = state_.row(u < num_kept_ ? u : u + kNumInputs).data();
+      T* th = activation_.row(u).data();
+      for (int o = 0; o < width; o += kPacket) {
+        PacketMap t(th + o), cp(c + o);
+        t = t.tanh();
+        cp = (keep_[u] * cp + dt_c_max_[u] * t).max(T(0)).min(c_max_[u]);
       }
     }
   }
 
  private:
-  // activation(:, j0 .. j0 + G - 1) = weights * state(carriers, j0 .. j0 + G - 1)
-  template <int G>
-  void multiply(int j0) {
+  // activation(u0 .. u0 + R - 1, 0 .. width - 1) = weights(u0 .., :) * state(carriers, ..)
+  template <int R>
+  void multiply(int u0, int width) {
     const int carriers = num_kept_ + kNumInputs;
-    const T* s[G];
-    for (int g = 0; g < G; ++g) s[g] = state_.col(j0 + g).data();
-    for (int o = 0; o < rows_; o += kPacket) {
-      Packet acc[G];
-      for (int g = 0; g < G; ++g) acc[g].setZero();
-      const T* w = weights_.data() + o;
+    for (int o = 0; o < width; o += kPacket) {
+      Packet acc[R];
+      for (int r = 0; r < R; ++r) acc[r].setZero();
       for (int k = 0; k < carriers; ++k) {
-        const ConstPacketMap wk(w + k * rows_);
-        for (int g = 0; g < G; ++g) acc[g] += wk * s[g][k];
+        const ConstPacketMap sk(state_.row(k).data() + o);
+        for (int r = 0; r < R; ++r) acc[r] += sk * weights_(u0 + r, k);
       }
-      for (int g = 0; g < G; ++g) PacketMap(activation_.col(j0 + g).data() + o) = acc[g];
+      for (int r = 0; r < R; ++r) PacketMap(activation_.row(u0 + r).data() + o) = acc[r];
     }
   }
 
   int output_row(int role) const { return num_kept_ + kNumInputs + role; }
-  void set_row(int r, T keep, double dt, double c_max) {
-    keep_[r] = keep;
-    dt_c_max_[r] = T(dt * c_max);
-    hi_[r] = T(c_max);
-  }
 
   int max_cells_ = 0;
   int num_cells_ = 0;
   int num_kept_ = 0;
-  int rows_ = 0;  // kept products + inputs + outputs, padded to a multiple of kPacket
-  Matrix weights_;
-  Array keep_, dt_c_max_, lo_, hi_;  // per row: 1 - dt * decay, dt * c_max, clamp bounds
+  int rows_ = 0;     // kept products + inputs + outputs
+  int updated_ = 0;  // kept products + outputs: the rows a step computes
+  int cols_ = 0;     // max cells, padded to a whole number of packets
+  Matrix weights_;   // updated rows x carriers
+  // Per updated row: 1 - dt * decay, dt * c_max, c_max (the clamp is [0, c_max]).
+  std::vector<T> keep_, dt_c_max_, c_max_;
   Matrix state_, activation_;
   std::vector<int> diffusive_rows_;
 };
