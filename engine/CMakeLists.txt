@@ -7,6 +7,7 @@ add_library(animat_engine STATIC
   body_simulation.cc
   body_topology.cc
   controller_waveform.cc
+  diffusion_lanes.cc
   components.cc
   crossval.cc
   evaluation_locomotion.cc

@@ -4,10 +4,12 @@
 // keeps diffusion conservative to round-off of double.
 #pragma once
 
+#include <type_traits>
 #include <vector>
 
 #include "engine/cell_controller.h"
 #include "engine/diffusion.h"
+#include "engine/diffusion_lanes.h"
 #include "engine/model_params.h"
 #include "genome/grn_batch.h"
 
@@ -32,20 +34,36 @@ class GrnController final : public CellController {
   void step(int, const Eigen::MatrixXd& inputs, std::span<const Edge> springs) override {
     grn_.inputs() = inputs.leftCols(grn_.num_cells()).template cast<T>();
     grn_.step();
-    if (!grn_.diffusive_rows().empty())
-      diffuse(grn_.products(), grn_.diffusive_rows(), springs, diffusion_.rate,
-              std::span<T>(flux_.data(), springs.size()));
+    if (grn_.diffusive_rows().empty()) return;
+#if defined(__AVX512F__)
+    if constexpr (std::is_same_v<T, float>) {
+      if (grn_.num_cells() <= DiffusionLanes::kMaxCells &&
+          springs.size() <= DiffusionLanes::kMaxSprings) {
+        auto products = grn_.products();
+        lanes_.diffuse(products.data(), products.outerStride(), grn_.diffusive_rows(),
+                       grn_.num_cells(), springs, static_cast<float>(diffusion_.rate));
+        return;
+      }
+    }
+#endif
+    diffuse(grn_.products(), grn_.diffusive_rows(), springs, diffusion_.rate,
+            std::span<T>(flux_.data(), springs.size()));
   }
   double output(OutputRole role, int cell) const override {
     return grn_.output(static_cast<int>(role), cell);
   }
 
-  const GrnBatch<T>& grn() const { return grn_; }
+  const GrnBatch<T>& grn() const {
+    return grn_;
+  }
 
  private:
   GrnBatch<T> grn_;
   DiffusionParams diffusion_;
   std::vector<T> flux_;
+#if defined(__AVX512F__)
+  DiffusionLanes lanes_;  // float rows of at most 32 cells: bit-identical to diffuse()
+#endif
 };
 
 }  // namespace animat

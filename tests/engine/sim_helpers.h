@@ -31,6 +31,21 @@ inline BodyState perturbed(BodyState s, Rng& rng, double shift = 3.0, double spe
   return s;
 }
 
+// n cells at random in a 60 x 40 u box, with random velocities of up to `speed` u/step in each
+// direction (none drawn when speed is 0).
+inline BodyState random_cells(Rng& rng, int n, double speed = 0.0) {
+  BodyState body;
+  body.resize(n);
+  for (int i = 0; i < n; ++i) {
+    body.x[i] = rng.uniform(0, 60);
+    body.y[i] = rng.uniform(0, 40);
+    if (speed == 0.0) continue;
+    body.vx[i] = rng.uniform(-speed, speed);
+    body.vy[i] = rng.uniform(-speed, speed);
+  }
+  return body;
+}
+
 inline double centre_x(const BodyState& s) {
   return s.x.mean();
 }

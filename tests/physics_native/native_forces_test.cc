@@ -416,14 +416,7 @@ TEST(NativeForces, LanesEqualThePortableLoops) {
   int compared = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const int n = 1 + trial % 32;
-    BodyState body;
-    body.resize(n);
-    for (int i = 0; i < n; ++i) {
-      body.x[i] = rng.uniform(0, 60);
-      body.y[i] = rng.uniform(0, 40);
-      body.vx[i] = rng.uniform(-2, 2);
-      body.vy[i] = rng.uniform(-2, 2);
-    }
+    BodyState body = random_cells(rng, n, 2.0);
     if (n > 2 && trial % 5 == 0) {  // a zero-length spring candidate
       body.x[1] = body.x[0];
       body.y[1] = body.y[0];
@@ -494,14 +487,7 @@ TEST(NativeBackend, FusedCellBlockStepEqualsTheSeparateOne) {
   int compared = 0;
   for (int trial = 0; trial < 100; ++trial) {
     const int n = 3 + trial % 30;
-    BodyState body;
-    body.resize(n);
-    for (int i = 0; i < n; ++i) {
-      body.x[i] = rng.uniform(0, 60);
-      body.y[i] = rng.uniform(0, 40);
-      body.vx[i] = rng.uniform(-2, 2);
-      body.vy[i] = rng.uniform(-2, 2);
-    }
+    BodyState body = random_cells(rng, n, 2.0);
     BodyScene sc;
     build_adult_topology(body, sc);
     if (!SpringLanes::supports(sc)) continue;
