@@ -26,6 +26,7 @@ BodySimulation::BodySimulation(const ModelParams& params, std::unique_ptr<Physic
   const int max_cells = params_.development.max_cells;
   inputs_ = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
   act_.assign(max_cells, 0.0);
+  contraction_.assign(max_cells, 0.0);
   orient_x_.assign(max_cells, 1.0);
   orient_y_.assign(max_cells, 0.0);
   division_prev_.assign(max_cells, 0.0);
@@ -135,10 +136,11 @@ bool BodySimulation::divide_cells() {
 }
 
 void BodySimulation::actuate() {
-  const int n = scene_.num_cells;
-  for (int i = 0; i < n; ++i)
-    act_[i] = controller_->output(OutputRole::kExpansion, i) -
-              controller_->output(OutputRole::kContraction, i);
+  const std::size_t n = scene_.num_cells;
+  const std::span<double> act(act_.data(), n), contraction(contraction_.data(), n);
+  controller_->outputs(OutputRole::kExpansion, act);
+  controller_->outputs(OutputRole::kContraction, contraction);
+  for (std::size_t i = 0; i < n; ++i) act[i] -= contraction[i];
   backend_->set_actuation(act_);
   rest_from_act_ = true;
 }

@@ -25,6 +25,10 @@ class CellController {
   // whatever the controller exchanges between them (diffusive products). No allocation.
   virtual void step(int step, const Eigen::MatrixXd& inputs, std::span<const Edge> springs) = 0;
   virtual double output(OutputRole role, int cell) const = 0;
+  // output(role, i) of the first out.size() cells, in one call.
+  virtual void outputs(OutputRole role, std::span<double> out) const {
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = output(role, static_cast<int>(i));
+  }
 };
 
 }  // namespace animat

@@ -52,6 +52,10 @@ class GrnController final : public CellController {
   double output(OutputRole role, int cell) const override {
     return grn_.output(static_cast<int>(role), cell);
   }
+  void outputs(OutputRole role, std::span<double> out) const override {
+    const int r = static_cast<int>(role);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = grn_.output(r, static_cast<int>(i));
+  }
 
   const GrnBatch<T>& grn() const {
     return grn_;
