@@ -73,13 +73,19 @@ void NativeBackend::substep(double h) {
 // v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'. G is the drags' Jacobian, so the
 // stiff quadratic drag is damped implicitly while the scheme stays consistent with the true force.
 void NativeBackend::substep_semi_implicit_euler(double h) {
+  const double hm = h / params_.cell_mass;
   if (fast_.fuses_cell_block_step()) {
-    fast_.step_cell_blocks(state_, h, h / params_.cell_mass);
+    fast_.step_cell_blocks(state_, h, hm);
     return;
   }
-  evaluate_total(state_, forces_.total, &jacobian_);
-  drag_solver_.solve(h / params_.cell_mass, jacobian_, fast_.outline_jacobian(), forces_.total,
-                     params_.drag_solve, dv_x_, dv_y_);
+  if (fast_.fuses_assembly()) {
+    fast_.assemble(state_, hm, drag_solver_, dv_x_, dv_y_);
+    drag_solver_.solve_assembled(fast_.outline_jacobian(), params_.drag_solve, dv_x_, dv_y_);
+  } else {
+    evaluate_total(state_, forces_.total, &jacobian_);
+    drag_solver_.solve(hm, jacobian_, fast_.outline_jacobian(), forces_.total, params_.drag_solve,
+                       dv_x_, dv_y_);
+  }
   state_.vx += dv_x_;
   state_.vy += dv_y_;
   state_.x += h * state_.vx;

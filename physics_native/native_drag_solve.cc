@@ -9,6 +9,8 @@ void DragSolver::prepare(const ForceWorkspace& ws, int n) {
   for (Eigen::ArrayXd* v :
        {&rx, &ry, &zx, &zy, &px, &py, &qx, &qy, &axx, &axy, &ayy, &ixx, &ixy, &iyy})
     v->setZero(n);
+  for (Eigen::ArrayXd* v : {&gxx, &gxy, &gyy})
+    v->setZero(static_cast<Eigen::Index>(ws.outline.size()));
 }
 
 // (ox, oy) = (I + hm G) (x, y), from the blocks scaled once per solve.
@@ -35,7 +37,12 @@ void DragSolver::precondition(const Eigen::ArrayXd& x, const Eigen::ArrayXd& y, 
 void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace& ws,
                        const ForceBuffer& force, const DragSolveParams& p, Eigen::ArrayXd& dvx,
                        Eigen::ArrayXd& dvy) {
-  // Right-hand side in (px, py) for the first preconditioning; the diagonal solution is the start.
+  assemble(hm, jac, ws, force, dvx, dvy);
+  solve_assembled(ws, p, dvx, dvy);
+}
+
+void DragSolver::assemble(double hm, const DragJacobian& jac, const ForceWorkspace& ws,
+                          const ForceBuffer& force, Eigen::ArrayXd& dvx, Eigen::ArrayXd& dvy) {
   // Inverse 2x2 blocks: [a b; b d]^-1 = [d -b; -b a] / (a d - b^2).
   axx = 1.0 + hm * jac.xx;
   axy = hm * jac.xy;
@@ -47,9 +54,6 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
   px = hm * force.fx;
   py = hm * force.fy;
   precondition(px, py, dvx, dvy);
-  last_iterations = 0;
-  if (p.mode == DragImplicit::kCellBlocks || ws.outline.empty()) return;
-
   const auto no = static_cast<Eigen::Index>(ws.outline.size());
   if (gxx.size() != no) {  // only when the outline changes size (development)
     gxx.resize(no);
@@ -59,6 +63,13 @@ void DragSolver::solve(double hm, const DragJacobian& jac, const ForceWorkspace&
   gxx = hm * ws.oxx;
   gxy = hm * ws.oxy;
   gyy = hm * ws.oyy;
+}
+
+// Right-hand side in (px, py); the cell-block solution in dv is the start.
+void DragSolver::solve_assembled(const ForceWorkspace& ws, const DragSolveParams& p,
+                                 Eigen::ArrayXd& dvx, Eigen::ArrayXd& dvy) {
+  last_iterations = 0;
+  if (p.mode == DragImplicit::kCellBlocks || ws.outline.empty()) return;
   if (direct.usable()) {
     direct.solve(axx, axy, ayy, gxx, gxy, gyy, px, py, dvx, dvy);
     return;

@@ -26,9 +26,17 @@ struct DragSolver {
   // Sizes the work vectors and prepares the direct solve; called with every new scene.
   void prepare(const ForceWorkspace& ws, int n);
   // dv = (I + hm G)^-1 (hm F). jac holds the per-cell diagonal blocks; ws.oxx/oxy/oyy the
-  // per-outline-edge blocks (the coupling). No allocation.
+  // per-outline-edge blocks (the coupling). No allocation. assemble, then solve_assembled.
   void solve(double hm, const DragJacobian& jac, const ForceWorkspace& ws, const ForceBuffer& force,
              const DragSolveParams& p, Eigen::ArrayXd& dvx, Eigen::ArrayXd& dvy);
+  // The system: a = I + hm D and its inverse i, p = hm F, g = hm G_e per outline edge, and
+  // dv = a^-1 p (each cell's own block only). The native lanes fill the same fields directly.
+  void assemble(double hm, const DragJacobian& jac, const ForceWorkspace& ws,
+                const ForceBuffer& force, Eigen::ArrayXd& dvx, Eigen::ArrayXd& dvy);
+  // The coupled solution from an assembled system (dv holding its cell-block solution), unless
+  // p.mode is DragImplicit::kCellBlocks.
+  void solve_assembled(const ForceWorkspace& ws, const DragSolveParams& p, Eigen::ArrayXd& dvx,
+                       Eigen::ArrayXd& dvy);
 
  private:
   void apply(const ForceWorkspace& ws, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y,

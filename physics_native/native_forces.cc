@@ -140,6 +140,15 @@ void NativeForces::step_cell_blocks(BodyState& s, double h, double hm) {
 #endif
 }
 
+void NativeForces::assemble(const BodyState& s, double hm, DragSolver& sys, Eigen::ArrayXd& dvx,
+                            Eigen::ArrayXd& dvy) {
+#if defined(__AVX512F__)
+  lanes_.assemble(s, hm, sys, dvx, dvy);
+#else
+  (void)s, (void)hm, (void)sys, (void)dvx, (void)dvy;
+#endif
+}
+
 void NativeForces::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jac) {
 #if defined(__AVX512F__)
   if (use_lanes_) {

@@ -11,6 +11,7 @@
 #include "engine/body_scene.h"
 #include "engine/force_laws.h"
 #include "engine/model_params.h"
+#include "physics_native/native_drag_solve.h"
 #include "physics_native/native_lanes.h"
 
 namespace animat {
@@ -39,6 +40,12 @@ class NativeForces {
   // Semi-implicit Euler step of length h (hm = h / cell mass) with per-cell drag blocks, the
   // forces never leaving the registers. Requires fuses_cell_block_step().
   void step_cell_blocks(BodyState& s, double h, double hm);
+  // Whether assemble is available: the lanes and an adult body.
+  bool fuses_assembly() const { return use_lanes_ && !development_; }
+  // The semi-implicit Euler system for DragSolver::solve_assembled, filled straight from the
+  // lanes' registers. Requires fuses_assembly(); outline_jacobian()'s blocks are not updated.
+  void assemble(const BodyState& s, double hm, DragSolver& sys, Eigen::ArrayXd& dvx,
+                Eigen::ArrayXd& dvy);
   // The workspace view the coupled drag solve reads (outline list, end cells, edge blocks).
   const ForceWorkspace& outline_jacobian() const { return ws_; }
 

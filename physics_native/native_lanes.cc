@@ -190,10 +190,7 @@ void SpringLanes::prepare(const BodyScene& scene, const PhysicsParams& p) {
 
 namespace {
 
-// One cell quantity: cells 8r..8r+7 in register r (cells past the body read as 0).
-struct Cells {
-  __m512d r[4];
-};
+using Cells = LaneCells;
 
 Cells load_cells(const double* p, int n) {
   Cells t;
@@ -459,29 +456,56 @@ void SpringLanes::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian*
   }
 }
 
-// v' = v + (I + hm D)^-1 hm F, x' = x + h v' per cell register, as DragSolver's cell blocks
-// and NativeBackend's semi-implicit Euler do it: [a b; b d]^-1 = [d -b; -b a] / (a d - b^2).
-void SpringLanes::step_cell_blocks(BodyState& s, double h, double hm) {
+namespace {
+
+// The implicit step's per-cell part in cell register r, as DragSolver::assemble computes it:
+// a = I + hm D, its inverse i ([a b; b d]^-1 = [d -b; -b a] / (a d - b^2)), p = hm F, and the
+// cell-block solution dv = i p.
+struct CellSystem {
+  __m512d axx, axy, ayy, ixx, ixy, iyy, px, py, dvx, dvy;
+};
+
+CellSystem cell_system(const Cells (&f)[2], const Cells (&j)[3], int r, __m512d hm) {
+  const __m512d one = _mm512_set1_pd(1.0);
+  CellSystem c;
+  c.axx = _mm512_fmadd_pd(hm, j[0].r[r], one);
+  c.axy = _mm512_mul_pd(hm, j[1].r[r]);
+  c.ayy = _mm512_fmadd_pd(hm, j[2].r[r], one);
+  const __m512d inv_det =
+      _mm512_div_pd(one, _mm512_fmsub_pd(c.axx, c.ayy, _mm512_mul_pd(c.axy, c.axy)));
+  c.ixx = _mm512_mul_pd(inv_det, c.ayy);
+  c.ixy = _mm512_sub_pd(_mm512_setzero_pd(), _mm512_mul_pd(inv_det, c.axy));
+  c.iyy = _mm512_mul_pd(inv_det, c.axx);
+  c.px = _mm512_mul_pd(hm, f[0].r[r]);
+  c.py = _mm512_mul_pd(hm, f[1].r[r]);
+  c.dvx = _mm512_fmadd_pd(c.ixx, c.px, _mm512_mul_pd(c.ixy, c.py));
+  c.dvy = _mm512_fmadd_pd(c.ixy, c.px, _mm512_mul_pd(c.iyy, c.py));
+  return c;
+}
+
+}  // namespace
+
+void SpringLanes::gather_forces(const BodyState& s, Cells (&f)[2], Cells (&j)[3]) {
   lane_forces(s);
-  const int n = num_cells_;
-  Cells f[2], j[3];
   gather<2>(scatter_idx_.data(), scatter_hit_.data(), {ax_.data(), ay_.data()},
             {bx_.data(), by_.data()}, num_groups_, f);
   const double* const g[3] = {gxx_.data(), gxy_.data(), gyy_.data()};
   gather<3>(scatter_idx_.data(), scatter_hit_.data(), g, g, num_drag_groups_, j);
+}
+
+// v' = v + (I + hm D)^-1 hm F, x' = x + h v' per cell register, as DragSolver's cell blocks
+// and NativeBackend's semi-implicit Euler do it.
+void SpringLanes::step_cell_blocks(BodyState& s, double h, double hm) {
+  Cells f[2], j[3];
+  gather_forces(s, f, j);
+  const int n = num_cells_;
   Cells x = load_cells(s.x.data(), n), y = load_cells(s.y.data(), n);
   Cells vx = load_cells(s.vx.data(), n), vy = load_cells(s.vy.data(), n);
-  const __m512d one = _mm512_set1_pd(1.0), vh = _mm512_set1_pd(h), vhm = _mm512_set1_pd(hm);
+  const __m512d vh = _mm512_set1_pd(h), vhm = _mm512_set1_pd(hm);
   for (int r = 0; r < 4; ++r) {
-    const __m512d axx = _mm512_fmadd_pd(vhm, j[0].r[r], one);
-    const __m512d axy = _mm512_mul_pd(vhm, j[1].r[r]);
-    const __m512d ayy = _mm512_fmadd_pd(vhm, j[2].r[r], one);
-    const __m512d inv_det = _mm512_div_pd(one, _mm512_fmsub_pd(axx, ayy, _mm512_mul_pd(axy, axy)));
-    const __m512d px = _mm512_mul_pd(vhm, f[0].r[r]), py = _mm512_mul_pd(vhm, f[1].r[r]);
-    const __m512d dvx = _mm512_mul_pd(inv_det, _mm512_fmsub_pd(ayy, px, _mm512_mul_pd(axy, py)));
-    const __m512d dvy = _mm512_mul_pd(inv_det, _mm512_fmsub_pd(axx, py, _mm512_mul_pd(axy, px)));
-    vx.r[r] = _mm512_add_pd(vx.r[r], dvx);
-    vy.r[r] = _mm512_add_pd(vy.r[r], dvy);
+    const CellSystem c = cell_system(f, j, r, vhm);
+    vx.r[r] = _mm512_add_pd(vx.r[r], c.dvx);
+    vy.r[r] = _mm512_add_pd(vy.r[r], c.dvy);
     x.r[r] = _mm512_fmadd_pd(vh, vx.r[r], x.r[r]);
     y.r[r] = _mm512_fmadd_pd(vh, vy.r[r], y.r[r]);
   }
@@ -489,6 +513,33 @@ void SpringLanes::step_cell_blocks(BodyState& s, double h, double hm) {
   store_cells(y, s.y.data(), n);
   store_cells(vx, s.vx.data(), n);
   store_cells(vy, s.vy.data(), n);
+}
+
+void SpringLanes::assemble(const BodyState& s, double hm, DragSolver& sys, Eigen::ArrayXd& dvx,
+                           Eigen::ArrayXd& dvy) {
+  Cells f[2], j[3];
+  gather_forces(s, f, j);
+  const __m512d vhm = _mm512_set1_pd(hm);
+  CellSystem c[4];
+  for (int r = 0; r < 4; ++r) c[r] = cell_system(f, j, r, vhm);
+  auto store = [&](__m512d CellSystem::*field, Eigen::ArrayXd& to) {
+    store_cells(Cells{{c[0].*field, c[1].*field, c[2].*field, c[3].*field}}, to.data(), num_cells_);
+  };
+  store(&CellSystem::axx, sys.axx);
+  store(&CellSystem::axy, sys.axy);
+  store(&CellSystem::ayy, sys.ayy);
+  store(&CellSystem::ixx, sys.ixx);
+  store(&CellSystem::ixy, sys.ixy);
+  store(&CellSystem::iyy, sys.iyy);
+  store(&CellSystem::px, sys.px);
+  store(&CellSystem::py, sys.py);
+  store(&CellSystem::dvx, dvx);
+  store(&CellSystem::dvy, dvy);
+  for (std::size_t e = 0; e < outline_lane_.size(); ++e) {
+    sys.gxx[e] = hm * gxx_[outline_lane_[e]];
+    sys.gxy[e] = hm * gxy_[outline_lane_[e]];
+    sys.gyy[e] = hm * gyy_[outline_lane_[e]];
+  }
 }
 
 }  // namespace animat

@@ -15,11 +15,17 @@
 #include "engine/body_scene.h"
 #include "engine/force_laws.h"
 #include "engine/model_params.h"
+#include "physics_native/native_drag_solve.h"
 
 #if defined(__AVX512F__)
 #include <immintrin.h>
 
 namespace animat {
+
+// One cell quantity: cells 8r..8r+7 in register r (cells past the body read as 0).
+struct LaneCells {
+  __m512d r[4];
+};
 
 class SpringLanes {
  public:
@@ -42,11 +48,18 @@ class SpringLanes {
   // (DragImplicit::kCellBlocks) on an adult body, without leaving the registers between the
   // forces and the new state. Same result as evaluate + DragSolver + the update to round-off.
   void step_cell_blocks(BodyState& s, double h, double hm);
+  // The semi-implicit Euler system of an adult body for DragSolver::solve_assembled: fills
+  // sys's a, i, p, g and dv as DragSolver::assemble would from evaluate's forces and blocks
+  // (to round-off), without the forces and blocks leaving the registers.
+  void assemble(const BodyState& s, double hm, DragSolver& sys, Eigen::ArrayXd& dvx,
+                Eigen::ArrayXd& dvy);
 
  private:
   void store_target(int g, __m512d ratio);
   // Per lane: what each end receives (ax_ .. by_) and the drag blocks (gxx_ .. gyy_).
   void lane_forces(const BodyState& s);
+  // lane_forces, then each cell's total force (f: x, y) and drag block (j: xx, xy, yy).
+  void gather_forces(const BodyState& s, LaneCells (&f)[2], LaneCells (&j)[3]);
 
   int num_cells_ = 0, num_groups_ = 0, num_drag_groups_ = 0, num_chamber_groups_ = 0;
   double k_ = 0.0, c_ = 0.0, actuation_max_ = 0.0;

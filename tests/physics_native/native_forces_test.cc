@@ -475,15 +475,18 @@ TEST(NativeForces, LanesEqualThePortableLoops) {
 #endif
 }
 
-// The fused step (forces, cell drag blocks and the update in registers) against the same step
-// through NativeForces::evaluate, DragSolver and the backend's update, the portable loops.
-TEST(NativeBackend, FusedCellBlockStepEqualsTheSeparateOne) {
+// The fused steps (forces and drag blocks to the step's system, or with cell drag blocks to the
+// new state, in registers) against the same steps through NativeForces::evaluate, DragSolver
+// and the backend's update, the portable loops.
+class FusedStep : public ::testing::TestWithParam<DragImplicit> {};
+
+TEST_P(FusedStep, EqualsTheSeparateOne) {
 #if !defined(__AVX512F__)
   GTEST_SKIP() << "this build has no AVX-512, so no lanes";
 #else
   Rng rng(12);
   PhysicsParams p;
-  p.drag_solve.mode = DragImplicit::kCellBlocks;
+  p.drag_solve.mode = GetParam();
   int compared = 0;
   for (int trial = 0; trial < 100; ++trial) {
     const int n = 3 + trial % 30;
@@ -510,6 +513,9 @@ TEST(NativeBackend, FusedCellBlockStepEqualsTheSeparateOne) {
   EXPECT_GT(compared, 80);
 #endif
 }
+
+INSTANTIATE_TEST_SUITE_P(DragModes, FusedStep,
+                         ::testing::Values(DragImplicit::kCellBlocks, DragImplicit::kCoupled));
 
 }  // namespace
 }  // namespace animat
