@@ -1,5 +1,6 @@
 #include "engine/body_simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -27,6 +28,7 @@ BodySimulation::BodySimulation(const ModelParams& params, std::unique_ptr<Physic
   inputs_ = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
   act_.assign(max_cells, 0.0);
   contraction_.assign(max_cells, 0.0);
+  smell_.assign(max_cells, 0.0);
   orient_x_.assign(max_cells, 1.0);
   orient_y_.assign(max_cells, 0.0);
   division_prev_.assign(max_cells, 0.0);
@@ -87,13 +89,20 @@ void BodySimulation::sense() {
     for (int k = 0; k < kNumMorphogens; ++k)
       inputs_(k, i) = scene_.development ? morphogens_.at(k, s.x[i], s.y[i]) : 0.0;
     inputs_(kBias, i) = 1.0;
-    double c = 0.0;
-    if (smell) {
-      const double dx = s.x[i] - food->x, dy = s.y[i] - food->y;
-      c = std::max(0.0, 1.0 - std::sqrt(dx * dx + dy * dy) / params_.food.range);
-    }
-    inputs_(kFood, i) = c;
   }
+  // The food concentration in a loop of its own, which vectorises (square roots and divisions
+  // eight cells at a time).
+  double* __restrict c = smell_.data();
+  if (smell) {
+    const double fx = food->x, fy = food->y, range = params_.food.range;
+    for (int i = 0; i < n; ++i) {
+      const double dx = s.x[i] - fx, dy = s.y[i] - fy;
+      c[i] = std::max(0.0, 1.0 - std::sqrt(dx * dx + dy * dy) / range);
+    }
+  } else {
+    std::fill_n(c, n, 0.0);
+  }
+  for (int i = 0; i < n; ++i) inputs_(kFood, i) = c[i];
 }
 
 // A cell whose division output crosses the threshold upward divides: its orientation turns by

@@ -88,6 +88,7 @@ class BodySimulation {
   mutable bool rest_from_act_ = false;
   std::vector<double> act_;                  // e - c of every cell
   std::vector<double> contraction_;          // c of every cell (work space of actuate)
+  std::vector<double> smell_;                // food input of every cell (work space of sense)
   std::vector<double> orient_x_, orient_y_;  // unit orientation of every cell (development)
   std::vector<double> division_prev_;        // division output at the previous step
   int step_ = 0;
