@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "genome/rng.h"
 #include "tests/engine/sim_helpers.h"
@@ -372,6 +373,23 @@ TEST(NativeDragSolve, RingOutlineIsSolvedDirectly) {
   EXPECT_TRUE(d.usable());
   EXPECT_TRUE(d.has_cycle());
   EXPECT_EQ(d.num_leaves(), 0);
+}
+
+// Rings of every length from 3 to 33 (odd and even: the cycle is eliminated from both ends,
+// whose chains differ by one step when the length is odd): the cells of a slightly irregular
+// convex polygon, whose outline is the polygon.
+TEST(NativeDragSolve, RingsOfEveryLengthAreSolvedDirectly) {
+  for (int m = 3; m <= 33; ++m) {
+    BodyState b;
+    b.resize(m);
+    for (int i = 0; i < m; ++i) {
+      const double angle = 2 * std::numbers::pi * (i + 0.1 * std::sin(3.0 * i)) / m;
+      b.x[i] = 40 * std::cos(angle);
+      b.y[i] = 30 * std::sin(angle);
+    }
+    const OutlineElimination d = check_drag_solve_against_dense(b);
+    EXPECT_TRUE(d.usable() && d.has_cycle() && d.num_leaves() == 0) << m << " cells";
+  }
 }
 
 TEST(NativeDragSolve, LineOutlineIsSolvedDirectly) {
