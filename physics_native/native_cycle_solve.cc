@@ -1,5 +1,7 @@
 #include "physics_native/native_cycle_solve.h"
 
+#include <emmintrin.h>
+
 #include <utility>
 
 namespace animat {
@@ -101,6 +103,99 @@ Rhs times(const General& m, const Rhs& q) {
   return out;
 }
 
+// Two rows at once, one per vector lane (lane 0 the top chain's row, lane 1 the bottom one's):
+// each entry of a block or right-hand side for both rows in one vector. SSE2 arithmetic only,
+// which every x86-64 has (the compiler fuses multiply-adds where the target has FMA).
+struct Rhs2 {
+  __m128d e[6];  // R (2x3, row-major)
+};
+struct Pair {
+  __m128d c[4];  // C (general 2x2, row-major)
+  Rhs2 r;
+};
+
+__m128d both(double top, double bottom) {
+  return _mm_set_pd(bottom, top);
+}
+__m128d madd(__m128d a, __m128d b, __m128d c) {  // a b + c
+  return _mm_add_pd(_mm_mul_pd(a, b), c);
+}
+
+Rhs2 pack(const Rhs& top, const Rhs& bottom) {
+  Rhs2 out;
+  for (int e = 0; e < 6; ++e) out.e[e] = both(top[e], bottom[e]);
+  return out;
+}
+void unpack(const Rhs2& v, Rhs& top, Rhs& bottom) {
+  for (int e = 0; e < 6; ++e) {
+    _mm_storel_pd(&top[e], v.e[e]);
+    _mm_storeh_pd(&bottom[e], v.e[e]);
+  }
+}
+void unpack(const Pair& v, General& c_top, General& c_bottom, Rhs& r_top, Rhs& r_bottom) {
+  for (int e = 0; e < 4; ++e) {
+    _mm_storel_pd(&c_top[e], v.c[e]);
+    _mm_storeh_pd(&c_bottom[e], v.c[e]);
+  }
+  unpack(v.r, r_top, r_bottom);
+}
+
+// One row of each chain, as the scalar sweep: piv = D - A C_prev, q = r - A R_prev (A the
+// coupling away from the row), then C = piv^-1 T and R = piv^-1 q (T the coupling towards k).
+Pair eliminate_pair(const Pair& prev, const Sym& d_top, const Sym& d_bottom, const Sym& t_top,
+                    const Sym& t_bottom, const Sym& a_top, const Sym& a_bottom, const Rhs& r_top,
+                    const Rhs& r_bottom) {
+  const __m128d axx = both(a_top.xx, a_bottom.xx), axy = both(a_top.xy, a_bottom.xy);
+  const __m128d ayy = both(a_top.yy, a_bottom.yy);
+  const __m128d* c = prev.c;
+  const __m128d p0 =
+      _mm_sub_pd(both(d_top.xx, d_bottom.xx), madd(axx, c[0], _mm_mul_pd(axy, c[2])));
+  const __m128d p1 =
+      _mm_sub_pd(both(d_top.xy, d_bottom.xy), madd(axx, c[1], _mm_mul_pd(axy, c[3])));
+  const __m128d p2 =
+      _mm_sub_pd(both(d_top.xy, d_bottom.xy), madd(axy, c[0], _mm_mul_pd(ayy, c[2])));
+  const __m128d p3 =
+      _mm_sub_pd(both(d_top.yy, d_bottom.yy), madd(axy, c[1], _mm_mul_pd(ayy, c[3])));
+  const Rhs2 r = pack(r_top, r_bottom);
+  __m128d q[6];
+  for (int col = 0; col < 3; ++col) {
+    const __m128d u = prev.r.e[col], w = prev.r.e[3 + col];
+    q[col] = _mm_sub_pd(r.e[col], madd(axx, u, _mm_mul_pd(axy, w)));
+    q[3 + col] = _mm_sub_pd(r.e[3 + col], madd(axy, u, _mm_mul_pd(ayy, w)));
+  }
+  const __m128d inv_det =
+      _mm_div_pd(_mm_set1_pd(1.0), _mm_sub_pd(_mm_mul_pd(p0, p3), _mm_mul_pd(p1, p2)));
+  const __m128d i0 = _mm_mul_pd(inv_det, p3), i3 = _mm_mul_pd(inv_det, p0);
+  const __m128d i1 = _mm_sub_pd(_mm_setzero_pd(), _mm_mul_pd(inv_det, p1));
+  const __m128d i2 = _mm_sub_pd(_mm_setzero_pd(), _mm_mul_pd(inv_det, p2));
+  const __m128d txx = both(t_top.xx, t_bottom.xx), txy = both(t_top.xy, t_bottom.xy);
+  const __m128d tyy = both(t_top.yy, t_bottom.yy);
+  Pair next;
+  next.c[0] = madd(i0, txx, _mm_mul_pd(i1, txy));
+  next.c[1] = madd(i0, txy, _mm_mul_pd(i1, tyy));
+  next.c[2] = madd(i2, txx, _mm_mul_pd(i3, txy));
+  next.c[3] = madd(i2, txy, _mm_mul_pd(i3, tyy));
+  for (int col = 0; col < 3; ++col) {
+    next.r.e[col] = madd(i0, q[col], _mm_mul_pd(i1, q[3 + col]));
+    next.r.e[3 + col] = madd(i2, q[col], _mm_mul_pd(i3, q[3 + col]));
+  }
+  return next;
+}
+
+// The way back for one row of each chain: r -= C r_prev.
+Rhs2 substitute_pair(const Rhs2& prev, const General& c_top, const General& c_bottom,
+                     const Rhs& r_top, const Rhs& r_bottom) {
+  const __m128d c0 = both(c_top[0], c_bottom[0]), c1 = both(c_top[1], c_bottom[1]);
+  const __m128d c2 = both(c_top[2], c_bottom[2]), c3 = both(c_top[3], c_bottom[3]);
+  Rhs2 out = pack(r_top, r_bottom);
+  for (int col = 0; col < 3; ++col) {
+    const __m128d u = prev.e[col], w = prev.e[3 + col];
+    out.e[col] = _mm_sub_pd(out.e[col], madd(c0, u, _mm_mul_pd(c1, w)));
+    out.e[3 + col] = _mm_sub_pd(out.e[3 + col], madd(c2, u, _mm_mul_pd(c3, w)));
+  }
+  return out;
+}
+
 }  // namespace
 
 void OutlineCycle::solve(const Eigen::ArrayXd& dxx, const Eigen::ArrayXd& dxy,
@@ -128,26 +223,32 @@ void OutlineCycle::solve(const Eigen::ArrayXd& dxx, const Eigen::ArrayXd& dxy,
     r_[i][5] += b.yy;
   }
   // Twisted block Thomas: eliminate from both ends at once towards row k (two independent
-  // chains of divisions, half as long as one): above k, y_i = T_i - C_i y_{i+1}; below,
-  // y_i = S_i - E_i y_{i-1}. c_ holds C (i < k) and E (i > k), r_ holds T and S.
+  // chains, half as long as one): above k, y_i = T_i - C_i y_{i+1}; below, y_i = S_i - E_i y_{i-1}.
+  // c_ holds C (i < k) and E (i > k), r_ holds T and S. The chains run side by side in the two
+  // lanes of a vector (lane 0 from the top, lane 1 from the bottom), each carrying its previous
+  // row in registers; an odd cycle's bottom chain has one row more, done alone.
   const int k = m / 2;
-  auto eliminate = [&](int i, int from, const Sym& towards, const Sym& away) {
-    const Sym d = diag(i);
+  const int top = k - 1, bottom = m - 1 - k;  // rows each chain eliminates; bottom - top is 0 or 1
+  {
+    Pair prev{};  // zero before the first rows: nothing to subtract
+    for (int t = 0; t < top; ++t) {
+      const int i = 1 + t, j = m - 1 - t;
+      prev = eliminate_pair(prev, diag(i), diag(j), coupling(i), coupling(j - 1), coupling(i - 1),
+                            coupling(j), r_[i], r_[j]);
+      unpack(prev, c_[i], c_[j], r_[i], r_[j]);
+    }
+  }
+  if (bottom > top) {
+    const int j = m - 1 - top;
+    const Sym d = diag(j), away = coupling(j);
     General piv{d.xx, d.xy, d.xy, d.yy};
-    if (from >= 0) {
-      piv = minus_product(d, away, c_[from]);
-      subtract(r_[i], away, r_[from]);
+    if (j < m - 1) {
+      piv = minus_product(d, away, c_[j + 1]);
+      subtract(r_[j], away, r_[j + 1]);
     }
     const General inv = inverse(piv);
-    c_[i] = times(inv, towards);
-    r_[i] = times(inv, r_[i]);
-  };
-  for (int t = 0;; ++t) {
-    const int i = 1 + t, j = m - 1 - t;
-    const bool top = i<k, bottom = j> k;
-    if (!top && !bottom) break;
-    if (top) eliminate(i, i > 1 ? i - 1 : -1, coupling(i), coupling(i - 1));
-    if (bottom) eliminate(j, j < m - 1 ? j + 1 : -1, coupling(j - 1), coupling(j));
+    c_[j] = times(inv, coupling(j - 1));
+    r_[j] = times(inv, r_[j]);
   }
   // Row k from both sides, then outwards.
   const Sym dk = diag(k);
@@ -161,12 +262,15 @@ void OutlineCycle::solve(const Eigen::ArrayXd& dxx, const Eigen::ArrayXd& dxy,
     subtract(r_[k], coupling(k), r_[k + 1]);
   }
   r_[k] = times(inverse(piv), r_[k]);
-  for (int t = 1;; ++t) {
-    const int i = k - t, j = k + t;
-    const bool top = i >= 1, bottom = j <= m - 1;
-    if (!top && !bottom) break;
-    if (top) subtract(r_[i], c_[i], r_[i + 1]);
-    if (bottom) subtract(r_[j], c_[j], r_[j - 1]);
+  if (bottom > top) subtract(r_[k + 1], c_[k + 1], r_[k]);
+  {
+    const int first_bottom = bottom > top ? k + 2 : k + 1;
+    Rhs2 prev = pack(r_[k], r_[first_bottom - 1]);
+    for (int t = 0; t < top; ++t) {
+      const int i = k - 1 - t, j = first_bottom + t;
+      prev = substitute_pair(prev, c_[i], c_[j], r_[i], r_[j]);
+      unpack(prev, r_[i], r_[j]);
+    }
   }
   // Row 0: (D_0 - B_0 Z_1 - B_{m-1} Z_{m-1}) x_0 = r_0 - B_0 y_1 - B_{m-1} y_{m-1}, with
   // y_i = Y_i - Z_i x_0 held in r_[i] (Y column 0, Z columns 1-2).
