@@ -7,7 +7,9 @@
 // are left to conjugate gradients.
 #pragma once
 
+#include <emmintrin.h>
 #include <Eigen/Core>
+
 #include <array>
 #include <vector>
 
@@ -35,8 +37,25 @@ class OutlineElimination {
   struct Leaf {
     int cell, parent, edge;  // edge: outline index of cell -- parent
   };
+  // A step of the elimination: leaves_[first], or leaves_[first] and leaves_[first + 1] side by
+  // side (pair); carry: the pair's cells are the previous pair's parents, lane for lane.
+  struct Step {
+    int first;
+    bool pair, carry;
+  };
+  // A pair's folds into its parents, lane by lane: D (xx, xy, yy) and r (x, y).
+  struct Fold {
+    __m128d xx, xy, yy, rx, ry;
+  };
+  void pair_leaves();
+  void fold_leaf(int i, const Eigen::ArrayXd& gxx, const Eigen::ArrayXd& gxy,
+                 const Eigen::ArrayXd& gyy);
+  Fold fold_pair(const Step& step, const Fold* in, bool out, const Eigen::ArrayXd& gxx,
+                 const Eigen::ArrayXd& gxy, const Eigen::ArrayXd& gyy);
+
   bool usable_ = false;
   std::vector<Leaf> leaves_;  // in elimination order
+  std::vector<Step> steps_;   // the leaves, one or two at a time
   std::vector<int> roots_;    // outline cells left with no edge: the last of each tree
   OutlineCycle cycle_;        // the core, if any
   Eigen::ArrayXd dxx_, dxy_, dyy_, rx_, ry_;    // the system as reduced by the eliminations

@@ -392,6 +392,16 @@ TEST(NativeDragSolve, RingsOfEveryLengthAreSolvedDirectly) {
   }
 }
 
+// Lines of every length from 2 to 33 cells: eliminated from both ends in pairs of leaves, odd
+// and even lengths meeting differently in the middle.
+TEST(NativeDragSolve, LinesOfEveryLengthAreSolvedDirectly) {
+  for (int m = 2; m <= 33; ++m) {
+    const int row[] = {m};
+    const OutlineElimination d = check_drag_solve_against_dense(rows_body(row, 16.0));
+    EXPECT_TRUE(d.usable() && !d.has_cycle() && d.num_leaves() == m - 1) << m << " cells";
+  }
+}
+
 TEST(NativeDragSolve, LineOutlineIsSolvedDirectly) {
   const int row[] = {9};
   const OutlineElimination d = check_drag_solve_against_dense(rows_body(row, 16.0));
