@@ -3,8 +3,9 @@
 // the outline edges, so eliminating a cell with one remaining outline edge (a leaf) folds it
 // into its neighbour exactly, with no fill-in (block Gaussian elimination on a tree); what
 // remains is either nothing or one simple cycle, solved by OutlineCycle. The elimination order
-// depends on the topology only and is found once per scene. Outlines with more than one cycle
-// are left to conjugate gradients.
+// depends on the topology only and is found once per scene; independent leaves are folded two
+// at a time, one per vector lane. Outlines with more than one cycle are left to conjugate
+// gradients.
 #pragma once
 
 #include <emmintrin.h>
