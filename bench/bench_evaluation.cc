@@ -2,7 +2,8 @@
 // test 1 and the four food tests) of the viable 32-cell genome experiments/genomes/
 // embryo_1015.yaml, on the native backend, one thread. The argument switches one skip off:
 // 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out,
-// 4 skips.reuse_topology, 5 skips.chambers_only_in_adult.
+// 4 skips.reuse_topology, 5 skips.chambers_only_in_adult, 6 skips.silent_inputs,
+// 7 skips.diffusive_products_only.
 #include <benchmark/benchmark.h>
 
 #include "engine/evaluator.h"
@@ -30,6 +31,12 @@ void BM_PaperEvaluation(benchmark::State& state) {
     case 5:
       e.model.development.chambers_only_in_adult = false;
       break;
+    case 6:
+      e.model.inputs.skip_silent = false;
+      break;
+    case 7:
+      e.model.diffusion.diffusive_products_only = false;
+      break;
   }
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   long long steps = 0;
@@ -46,7 +53,7 @@ void BM_PaperEvaluation(benchmark::State& state) {
   state.counters["fitness"] = fitness;
 }
 
-BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
 
 // BM_Development: the development alone (2,000 steps from the zygote to 32 cells) of the same
 // genome on the backend of the second argument (0 native, 1 box2d). The first argument switches

@@ -103,6 +103,11 @@ void BodySimulation::sense() {
     std::fill_n(c, n, 0.0);
   }
   for (int i = 0; i < n; ++i) inputs_(kFood, i) = c[i];
+  // Told every step (a compare where nothing changed), so a restored snapshot needs no care.
+  unsigned silent = smell ? 0u : 1u << kFood;
+  if (!scene_.development)
+    for (int k = 0; k < kNumMorphogens; ++k) silent |= 1u << k;
+  controller_->set_silent_inputs(silent);
 }
 
 // A cell whose division output crosses the threshold upward divides: its orientation turns by

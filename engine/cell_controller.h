@@ -20,6 +20,9 @@ class CellController {
   // A division: the daughter `to` copies the mother's internal state.
   virtual void copy_cell(int from, int to) = 0;
   virtual void set_output(OutputRole role, int cell, double value) = 0;
+  // The inputs whose bit (1 << InputRole) is set are 0 in every cell from the next step until
+  // the next call; a controller may leave them out of its work. Ignoring it is always correct.
+  virtual void set_silent_inputs(unsigned /*mask*/) {}
 
   // One step. inputs: kNumInputs x cells (morphogens, bias, food); springs connect cells for
   // whatever the controller exchanges between them (diffusive products). No allocation.

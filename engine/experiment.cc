@@ -244,6 +244,14 @@ ConfigSchema experiment_schema(Experiment& e) {
   s.add({"skips.chambers_only_in_adult", "",
          "in development, walk only the outer face (outline), not the future chambers",
          &e.model.development.chambers_only_in_adult});
+  s.add({"skips.silent_inputs", "",
+         "leave inputs that are 0 in this phase (morphogens in the adult, food without a particle) "
+         "out of the GRN's sums",
+         &e.model.inputs.skip_silent});
+  s.add({"skips.diffusive_products_only", "",
+         "diffuse only the diffusive products, none at all without any (off: every product, the "
+         "others at rate 0)",
+         &e.model.diffusion.diffusive_products_only});
   s.add({"skips.box2d_point_masses", "",
          "Box2D cells are bodies without fixtures (off: circle fixtures that collide with nothing)",
          &e.model.physics.box2d.point_masses});

@@ -13,7 +13,8 @@ namespace animat {
 std::unique_ptr<CellController> make_grn_controller(const Network& net, const ModelParams& p) {
   const int max_cells = p.development.max_cells;
   // A planar graph on n points has at most 3n - 6 edges.
-  return std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells);
+  return std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells,
+                                                p.inputs);
 }
 
 std::unique_ptr<CellController> make_scene_controller(const Experiment& e, const Components& c) {

@@ -96,6 +96,16 @@ struct DevelopmentParams {
 struct DiffusionParams {
   double rate =
       0.05;  // D: flux = D (c_j - c_i) per spring per step; stable while D * max degree < 0.5
+  // Skip: the diffusion pass covers the diffusive products only, and a genome without any has
+  // no pass; off, every product goes through it, the others at rate 0 (config key
+  // skips.diffusive_products_only).
+  bool diffusive_products_only = true;
+};
+
+// Skip: inputs that are 0 in the current phase (the morphogens after development, the food
+// outside food tests) are left out of the GRN's weighted sums (config key skips.silent_inputs).
+struct InputParams {
+  bool skip_silent = true;
 };
 
 struct FoodParams {
@@ -136,6 +146,7 @@ struct ModelParams {
   PhysicsParams physics;
   DevelopmentParams development;
   DiffusionParams diffusion;
+  InputParams inputs;
   FoodParams food;
   GuardParams guard;
   TestsParams tests;

@@ -52,6 +52,7 @@ class GrnBatch {
 
     state_ = Matrix::Zero(rows_, cols_);
     activation_ = Matrix::Zero(updated_, cols_);
+    set_silent_inputs(0);
     for (int r = 0; r < nk; ++r)
       if (net.products[net.kept[r]].diffusive) diffusive_rows_.push_back(r);
   }
@@ -79,6 +80,24 @@ class GrnBatch {
 
   void copy_cell(int from, int to) { state_.col(to) = state_.col(from); }
 
+  // Inputs whose bit (1 << InputRole) is set are 0 in every cell until the next call and may be
+  // left out of the products W * state. A zero carrier adds +-0 to a sum that starts at +0 and
+  // so is never -0: the result is bit-identical to multiplying it. A step multiplies two runs
+  // of consecutive state rows, the products with the live inputs that follow them, and the
+  // rows from the next live input to the last (a silent one between stays in; the phases'
+  // masks leave none there).
+  void set_silent_inputs(unsigned mask) {
+    const auto live = [&](int i) { return !(mask >> i & 1u); };
+    int i = 0;
+    while (i < kNumInputs && live(i)) ++i;
+    end0_ = num_kept_ + i;
+    while (i < kNumInputs && !live(i)) ++i;
+    int last = kNumInputs;
+    while (last > i && !live(last - 1)) --last;
+    begin1_ = num_kept_ + i;
+    end1_ = num_kept_ + std::max(i, last);
+  }
+
   // One GRN update of every cell. No allocation. Written packet by packet (fixed-size maps over
   // aligned storage) so the compiler emits one FMA per state packet with the weight broadcast
   // from memory. Four rows share each state load and keep four independent FMA chains in
@@ -104,14 +123,16 @@ class GrnBatch {
   // activation(u0 .. u0 + R - 1, 0 .. width - 1) = weights(u0 .., :) * state(carriers, ..)
   template <int R>
   void multiply(int u0, int width) {
-    const int carriers = num_kept_ + kNumInputs;
+    const int end0 = end0_, begin1 = begin1_, end1 = end1_;
     for (int o = 0; o < width; o += kPacket) {
       Packet acc[R];
       for (int r = 0; r < R; ++r) acc[r].setZero();
-      for (int k = 0; k < carriers; ++k) {
+      const auto add = [&](int k) {
         const ConstPacketMap sk(state_.row(k).data() + o);
         for (int r = 0; r < R; ++r) acc[r] += sk * weights_(u0 + r, k);
-      }
+      };
+      for (int k = 0; k < end0; ++k) add(k);
+      for (int k = begin1; k < end1; ++k) add(k);
       for (int r = 0; r < R; ++r) PacketMap(activation_.row(u0 + r).data() + o) = acc[r];
     }
   }
@@ -129,6 +150,8 @@ class GrnBatch {
   std::vector<T> keep_, dt_c_max_, c_max_;
   Matrix state_, activation_;
   std::vector<int> diffusive_rows_;
+  // The state rows a step multiplies: [0, end0_) and [begin1_, end1_), in state order.
+  int end0_ = 0, begin1_ = 0, end1_ = 0;
 };
 
 }  // namespace animat

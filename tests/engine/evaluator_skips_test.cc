@@ -39,13 +39,15 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
     const Evaluation base = evaluate(genomes[g], e, builtin_components(), g);
     viable += base.viable;
     for (int n = 0; n < kNumFoodTests; ++n) reached += base.viable && base.remaining[n] == 0;
-    for (int skip = 0; skip < 5; ++skip) {
+    for (int skip = 0; skip < 7; ++skip) {
       Experiment off = e;
       if (skip == 0) off.skips.prune_grn = false;
       if (skip == 1) off.skips.stop_at_food = false;
       if (skip == 2) off.skips.viability_early_out = false;
       if (skip == 3) off.model.development.reuse_topology = false;
       if (skip == 4) off.model.development.chambers_only_in_adult = false;
+      if (skip == 5) off.model.inputs.skip_silent = false;
+      if (skip == 6) off.model.diffusion.diffusive_products_only = false;
       const Evaluation other = evaluate(genomes[g], off, builtin_components(), g);
       expect_same(base, other, "genome " + std::to_string(g) + ", skip " + std::to_string(skip));
       saved += other.simulated_steps > base.simulated_steps;

@@ -179,6 +179,50 @@ TEST(GrnBatch, PruningLeavesOutputsBitIdenticalFloat) {
   expect_pruning_keeps_outputs_bit_identical<float>(22);
 }
 
+// Leaving inputs that are 0 out of the sums (skips.silent_inputs) changes no bit, whatever the
+// mask, the genome or the precision; and a silent input that is not 0 does change the result,
+// so the mask really removes work.
+template <typename T>
+void expect_silent_inputs_bit_identical(std::uint64_t seed) {
+  using M = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+  constexpr int kCells = 5;
+  int differed = 0;
+  for (int i = 0; i < 100; ++i) {
+    const Network net = decode(random_test_genome(seed, i), GrnParams{});
+    const unsigned mask = 1u + static_cast<unsigned>(i) % ((1u << kNumInputs) - 1);  // not 0
+    GrnBatch<T> all(net, kCells), skipping(net, kCells), wrong(net, kCells);
+    for (GrnBatch<T>* b : {&all, &skipping, &wrong}) b->set_num_cells(kCells);
+    skipping.set_silent_inputs(mask);
+    wrong.set_silent_inputs(mask);
+    Rng rng(derive_seed(seed, {static_cast<std::uint64_t>(i), 2}));
+    for (int j = 0; j < kCells; ++j)
+      for (int k = 0; k < kNumInputs; ++k) {
+        const T v = static_cast<T>(rng.uniform());
+        const T c = mask >> k & 1u ? T(0) : v;
+        all.input(k, j) = skipping.input(k, j) = c;
+        wrong.input(k, j) = v;
+      }
+    for (int s = 0; s < 300; ++s) {
+      all.step();
+      skipping.step();
+      wrong.step();
+      ASSERT_TRUE(bit_identical<T>(M(all.products()), M(skipping.products())))
+          << "genome " << i << " mask " << mask << " step " << s;
+      ASSERT_TRUE(bit_identical<T>(M(all.outputs()), M(skipping.outputs())))
+          << "genome " << i << " mask " << mask << " step " << s;
+    }
+    differed += !bit_identical<T>(M(all.products()), M(wrong.products()));
+  }
+  EXPECT_GT(differed, 10);  // sparse random networks leave many inputs unconnected
+}
+
+TEST(GrnBatch, SilentInputsLeaveTheResultBitIdenticalFloat) {
+  expect_silent_inputs_bit_identical<float>(24);
+}
+TEST(GrnBatch, SilentInputsLeaveTheResultBitIdenticalDouble) {
+  expect_silent_inputs_bit_identical<double>(25);
+}
+
 // A cell's concentrations do not depend on how many cells share the batch or where it sits.
 TEST(GrnBatch, CellResultIndependentOfBatchSizeAndPosition) {
   const Network net = decode(random_test_genome(23, 5), GrnParams{});
