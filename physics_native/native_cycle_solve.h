@@ -3,10 +3,11 @@
 // blocks), solved exactly in O(cells) by eliminating one cell and running the block Thomas
 // algorithm along the rest, from both ends at once (a twisted factorisation), the two chains
 // side by side in the two lanes of a vector: the sweep is bound by its arithmetic, which the
-// lanes halve (BM_CoupledDragSolve 456 -> 370 ns, A/B). Cells off the outline carry no coupling. Other outlines (trees, pinched outlines during development) are left to conjugate
-// gradients.
+// lanes halve (BM_CoupledDragSolve 456 -> 370 ns, A/B). Cells off the outline carry no coupling.
+// Other outlines (trees, pinched outlines during development) are left to conjugate gradients.
 #pragma once
 
+#include <emmintrin.h>
 #include <Eigen/Core>
 #include <array>
 #include <span>
@@ -34,10 +35,14 @@ class OutlineCycle {
  private:
   std::vector<int> cells_;  // c_0 .. c_{m-1} around the outline
   std::vector<int> edges_;  // outline index of the edge c_i -- c_{i+1 mod m}
-  // Per chain cell: the sweep factor (a general 2x2 block, row-major) and the reduced
-  // right-hand side (2x3, row-major: the right-hand side, then x_0's two coefficients).
-  std::vector<std::array<double, 4>> c_;
-  std::vector<std::array<double, 6>> r_;
+  // Two chain rows side by side, one per vector lane: the sweep factor (a general 2x2 block,
+  // row-major) and the reduced right-hand side (2x3, row-major: the right-hand side, then
+  // x_0's two coefficients), entry by entry.
+  struct RowPair {
+    __m128d c[4];
+    __m128d r[6];
+  };
+  std::vector<RowPair> pairs_;
 };
 
 }  // namespace animat
