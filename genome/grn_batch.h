@@ -33,13 +33,31 @@ class GrnBatch {
     updated_ = nk + kNumOutputs;
     cols_ = std::max(1, (max_cells + kPacket - 1) / kPacket) * kPacket;
     // Network::weights has columns [inputs | products] and rows [products | outputs]; here
-    // the rows are the updated ones (products, outputs), the columns the carriers in state
-    // order [products | inputs]. Outputs take no input (0 weights).
-    weights_ = Matrix::Zero(updated_, nk + kNumInputs);
+    // the rows are the activations, the columns the carriers in state order
+    // [products | inputs]. The products of one regulatory unit share its activation (their
+    // rows of Network::weights are the unit's), so it is computed once per unit: one
+    // activation row per kept unit, then one per output. Outputs take no input (0 weights).
+    std::vector<int> unit_row(net.units.size(), -1), source;  // source: a row of net.weights
+    activation_of_.resize(updated_);
+    for (int r = 0; r < nk; ++r) {
+      int& a = unit_row[net.products[net.kept[r]].unit];
+      if (a < 0) {
+        a = static_cast<int>(source.size());
+        source.push_back(r);
+      }
+      activation_of_[r] = a;
+    }
+    for (int o = 0; o < kNumOutputs; ++o) {
+      activation_of_[nk + o] = static_cast<int>(source.size());
+      source.push_back(nk + o);
+    }
+    activations_ = static_cast<int>(source.size());
+    weights_ = Matrix::Zero(activations_, nk + kNumInputs);
     const auto w = net.weights.cast<T>();
-    weights_.block(0, 0, nk, nk) = w.block(0, kNumInputs, nk, nk);
-    weights_.block(0, nk, nk, kNumInputs) = w.block(0, 0, nk, kNumInputs);
-    weights_.block(nk, 0, kNumOutputs, nk) = w.block(nk, kNumInputs, kNumOutputs, nk);
+    for (int a = 0; a < activations_; ++a) {
+      weights_.row(a).head(nk) = w.row(source[a]).segment(kNumInputs, nk);
+      if (source[a] < nk) weights_.row(a).tail(kNumInputs) = w.row(source[a]).head(kNumInputs);
+    }
 
     keep_.assign(updated_, T(1) - T(net.params.dt * net.params.decay));
     dt_c_max_.resize(updated_);
@@ -51,7 +69,7 @@ class GrnBatch {
     }
 
     state_ = Matrix::Zero(rows_, cols_);
-    activation_ = Matrix::Zero(updated_, cols_);
+    activation_ = Matrix::Zero(activations_, cols_);
     set_silent_inputs(0);
     for (int r = 0; r < nk; ++r)
       if (net.products[net.kept[r]].diffusive) diffusive_rows_.push_back(r);
@@ -105,35 +123,42 @@ class GrnBatch {
   // grouping.
   void step() {
     const int width = (num_cells_ + kPacket - 1) / kPacket * kPacket;
-    int u = 0;
-    for (; u + 4 <= updated_; u += 4) multiply<4>(u, width);
-    for (; u < updated_; ++u) multiply<1>(u, width);
-    for (u = 0; u < updated_; ++u) {
-      T* c = state_.row(u < num_kept_ ? u : u + kNumInputs).data();
-      T* th = activation_.row(u).data();
+    int a = 0;
+    for (; a + 4 <= activations_; a += 4) multiply<4>(a, width);
+    for (; a < activations_; ++a) multiply<1>(a, width);
+    for (a = 0; a < activations_; ++a) {
+      T* th = activation_.row(a).data();
       for (int o = 0; o < width; o += kPacket) {
-        PacketMap t(th + o), cp(c + o);
+        PacketMap t(th + o);
         t = t.tanh();
+      }
+    }
+    for (int u = 0; u < updated_; ++u) {
+      T* c = state_.row(u < num_kept_ ? u : u + kNumInputs).data();
+      const T* th = activation_.row(activation_of_[u]).data();
+      for (int o = 0; o < width; o += kPacket) {
+        const ConstPacketMap t(th + o);
+        PacketMap cp(c + o);
         cp = (keep_[u] * cp + dt_c_max_[u] * t).max(T(0)).min(c_max_[u]);
       }
     }
   }
 
  private:
-  // activation(u0 .. u0 + R - 1, 0 .. width - 1) = weights(u0 .., :) * state(carriers, ..)
+  // activation(a0 .. a0 + R - 1, 0 .. width - 1) = weights(a0 .., :) * state(carriers, ..)
   template <int R>
-  void multiply(int u0, int width) {
+  void multiply(int a0, int width) {
     const int end0 = end0_, begin1 = begin1_, end1 = end1_;
     for (int o = 0; o < width; o += kPacket) {
       Packet acc[R];
       for (int r = 0; r < R; ++r) acc[r].setZero();
       const auto add = [&](int k) {
         const ConstPacketMap sk(state_.row(k).data() + o);
-        for (int r = 0; r < R; ++r) acc[r] += sk * weights_(u0 + r, k);
+        for (int r = 0; r < R; ++r) acc[r] += sk * weights_(a0 + r, k);
       };
       for (int k = 0; k < end0; ++k) add(k);
       for (int k = begin1; k < end1; ++k) add(k);
-      for (int r = 0; r < R; ++r) PacketMap(activation_.row(u0 + r).data() + o) = acc[r];
+      for (int r = 0; r < R; ++r) PacketMap(activation_.row(a0 + r).data() + o) = acc[r];
     }
   }
 
@@ -142,10 +167,12 @@ class GrnBatch {
   int max_cells_ = 0;
   int num_cells_ = 0;
   int num_kept_ = 0;
-  int rows_ = 0;     // kept products + inputs + outputs
-  int updated_ = 0;  // kept products + outputs: the rows a step computes
-  int cols_ = 0;     // max cells, padded to a whole number of packets
-  Matrix weights_;   // updated rows x carriers
+  int rows_ = 0;                    // kept products + inputs + outputs
+  int updated_ = 0;                 // kept products + outputs: the rows a step computes
+  int activations_ = 0;             // kept units + outputs: the weighted sums a step computes
+  std::vector<int> activation_of_;  // per updated row, its activation row
+  int cols_ = 0;                    // max cells, padded to a whole number of packets
+  Matrix weights_;                  // activations x carriers
   // Per updated row: 1 - dt * decay, dt * c_max, c_max (the clamp is [0, c_max]).
   std::vector<T> keep_, dt_c_max_, c_max_;
   Matrix state_, activation_;
