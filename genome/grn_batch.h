@@ -4,6 +4,8 @@
 //   [kept products | inputs | outputs],
 // stored row by row: the cells are the vector dimension, so a packet holds one quantity of 16
 // (float) or 8 (double) cells and only the rows that change (products, outputs) are computed.
+// The weighted sum a and tanh(a) are computed once per regulatory unit and shared by its
+// products (their weight rows are the unit's), then once per output.
 // The columns are padded to whole packets and every row starts aligned, so every cell takes the
 // same vector code path and a cell's result depends neither on its position nor on how many
 // cells share the batch; a row's result does not depend on its position either, which keeps

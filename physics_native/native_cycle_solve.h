@@ -2,8 +2,10 @@
 // usual adult body): the system is then block-cyclic-tridiagonal in the outline cells (2x2
 // blocks), solved exactly in O(cells) by eliminating one cell and running the block Thomas
 // algorithm along the rest, from both ends at once (a twisted factorisation), the two chains
-// side by side in the two lanes of a vector: the sweep is bound by its arithmetic, which the
-// lanes halve (BM_CoupledDragSolve 456 -> 370 ns, A/B). Cells off the outline carry no coupling.
+// side by side in the two lanes of a vector (BM_CoupledDragSolve 456 -> 370 ns, A/B), each
+// carrying the adjugate products of its last row and 1/det, so that the chain from row to row
+// is a multiply-add, a determinant and a division, and keeping both chains' rows pair by pair
+// in whole vectors (380 -> 305 ns). Cells off the outline carry no coupling.
 // Other outlines (trees, pinched outlines during development) are left to conjugate gradients.
 #pragma once
 
