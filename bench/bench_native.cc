@@ -78,11 +78,11 @@ void BM_NativeForceEvaluation(benchmark::State& state) {
   }
 }
 
-// The coupled implicit-drag solve alone (the outline cycle of the reference body, direct), at
-// the drag blocks of a moving body.
-void BM_CoupledDragSolve(benchmark::State& state) {
+// The coupled implicit-drag solve alone at the drag blocks of a moving body: the outline cycle
+// of the reference body (BM_CoupledDragSolve), and a line of 32 cells 16 u apart, all outline,
+// solved by folding leaves from both ends (BM_LineDragSolve; the paper genome's body is a line).
+void coupled_drag_solve(benchmark::State& state, BodyState body) {
   PhysicsParams p;
-  BodyState body = reference_body();
   for (int i = 0; i < body.num_cells(); ++i) {
     body.vx[i] = 0.3 * std::sin(1.7 * i);
     body.vy[i] = 0.3 * std::cos(2.3 * i);
@@ -104,6 +104,18 @@ void BM_CoupledDragSolve(benchmark::State& state) {
     benchmark::DoNotOptimize(dvx.data());
   }
   state.counters["direct"] = solver.direct.usable();
+  state.counters["leaves"] = solver.direct.num_leaves();
+}
+
+void BM_CoupledDragSolve(benchmark::State& state) {
+  coupled_drag_solve(state, reference_body());
+}
+
+void BM_LineDragSolve(benchmark::State& state) {
+  BodyState line;
+  for (Eigen::ArrayXd* a : {&line.x, &line.y, &line.vx, &line.vy}) a->setZero(32);
+  for (int i = 0; i < 32; ++i) line.x[i] = 16.0 * i;
+  coupled_drag_solve(state, line);
 }
 
 // The yardstick: the same physics as a first implementation would write it.
@@ -218,6 +230,7 @@ void BM_FullStep(benchmark::State& state) {
 BENCHMARK(BM_NativeAdultStep);
 BENCHMARK(BM_NativeAdultStepCoupled);
 BENCHMARK(BM_CoupledDragSolve);
+BENCHMARK(BM_LineDragSolve);
 BENCHMARK(BM_NativeForceEvaluation)->ArgName("lanes")->Arg(0)->Arg(1);
 BENCHMARK(BM_PlainScalarAdultStep);
 BENCHMARK(BM_FullStep);

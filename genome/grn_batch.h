@@ -54,11 +54,21 @@ class GrnBatch {
       source.push_back(nk + o);
     }
     activations_ = static_cast<int>(source.size());
-    weights_ = Matrix::Zero(activations_, nk + kNumInputs);
+    Matrix weights = Matrix::Zero(activations_, nk + kNumInputs);
     const auto w = net.weights.cast<T>();
     for (int a = 0; a < activations_; ++a) {
-      weights_.row(a).head(nk) = w.row(source[a]).segment(kNumInputs, nk);
-      if (source[a] < nk) weights_.row(a).tail(kNumInputs) = w.row(source[a]).head(kNumInputs);
+      weights.row(a).head(nk) = w.row(source[a]).segment(kNumInputs, nk);
+      if (source[a] < nk) weights.row(a).tail(kNumInputs) = w.row(source[a]).head(kNumInputs);
+    }
+    // The weights by carrier, zeros left out (most carriers regulate few units).
+    col_begin_.assign(nk + kNumInputs + 1, 0);
+    for (int k = 0; k < nk + kNumInputs; ++k) {
+      for (int a = 0; a < activations_; ++a) {
+        if (weights(a, k) == T(0)) continue;
+        row_.push_back(a);
+        value_.push_back(weights(a, k));
+      }
+      col_begin_[k + 1] = static_cast<int>(row_.size());
     }
 
     keep_.assign(updated_, T(1) - T(net.params.dt * net.params.decay));
@@ -119,16 +129,11 @@ class GrnBatch {
   }
 
   // One GRN update of every cell. No allocation. Written packet by packet (fixed-size maps over
-  // aligned storage) so the compiler emits one FMA per state packet with the weight broadcast
-  // from memory. Four rows share each state load and keep four independent FMA chains in
-  // flight; each cell's sum still runs over the carriers in the same order, whatever the
-  // grouping.
+  // aligned storage) so the compiler emits one FMA per state packet with the weight broadcast.
   void step() {
     const int width = (num_cells_ + kPacket - 1) / kPacket * kPacket;
-    int a = 0;
-    for (; a + 4 <= activations_; a += 4) multiply<4>(a, width);
-    for (; a < activations_; ++a) multiply<1>(a, width);
-    for (a = 0; a < activations_; ++a) {
+    multiply(width);
+    for (int a = 0; a < activations_; ++a) {
       T* th = activation_.row(a).data();
       for (int o = 0; o < width; o += kPacket) {
         PacketMap t(th + o);
@@ -147,21 +152,25 @@ class GrnBatch {
   }
 
  private:
-  // activation(a0 .. a0 + R - 1, 0 .. width - 1) = weights(a0 .., :) * state(carriers, ..)
-  template <int R>
-  void multiply(int a0, int width) {
-    const int end0 = end0_, begin1 = begin1_, end1 = end1_;
-    for (int o = 0; o < width; o += kPacket) {
-      Packet acc[R];
-      for (int r = 0; r < R; ++r) acc[r].setZero();
-      const auto add = [&](int k) {
-        const ConstPacketMap sk(state_.row(k).data() + o);
-        for (int r = 0; r < R; ++r) acc[r] += sk * weights_(a0 + r, k);
-      };
-      for (int k = 0; k < end0; ++k) add(k);
-      for (int k = begin1; k < end1; ++k) add(k);
-      for (int r = 0; r < R; ++r) PacketMap(activation_.row(a0 + r).data() + o) = acc[r];
-    }
+  // activation(:, 0 .. width - 1) = weights * state(carriers, ..), carrier by carrier over its
+  // nonzero weights: each activation still sums its terms in carrier order, and a zero weight
+  // adds +-0 to a sum that starts at +0, so leaving it out changes no bit.
+  void multiply(int width) {
+    for (int a = 0; a < activations_; ++a)
+      for (int o = 0; o < width; o += kPacket) PacketMap(activation_.row(a).data() + o).setZero();
+    const auto add = [&](int k) {
+      const T* s = state_.row(k).data();
+      for (int j = col_begin_[k]; j < col_begin_[k + 1]; ++j) {
+        T* acc = activation_.row(row_[j]).data();
+        const T w = value_[j];
+        for (int o = 0; o < width; o += kPacket) {
+          PacketMap sum(acc + o);
+          sum += ConstPacketMap(s + o) * w;
+        }
+      }
+    };
+    for (int k = 0; k < end0_; ++k) add(k);
+    for (int k = begin1_; k < end1_; ++k) add(k);
   }
 
   int output_row(int role) const { return num_kept_ + kNumInputs + role; }
@@ -174,7 +183,10 @@ class GrnBatch {
   int activations_ = 0;             // kept units + outputs: the weighted sums a step computes
   std::vector<int> activation_of_;  // per updated row, its activation row
   int cols_ = 0;                    // max cells, padded to a whole number of packets
-  Matrix weights_;                  // activations x carriers
+  // The weights (activations x carriers) by carrier: column k's nonzero entries are rows
+  // row_[j] with values value_[j], j in [col_begin_[k], col_begin_[k + 1]).
+  std::vector<int> col_begin_, row_;
+  std::vector<T> value_;
   // Per updated row: 1 - dt * decay, dt * c_max, c_max (the clamp is [0, c_max]).
   std::vector<T> keep_, dt_c_max_, c_max_;
   Matrix state_, activation_;

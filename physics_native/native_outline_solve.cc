@@ -188,12 +188,12 @@ __attribute__((always_inline)) inline OutlineElimination::Fold OutlineEliminatio
   __m128d a = both(dxx_[c0], dxx_[c1]), b = both(dxy_[c0], dxy_[c1]);
   __m128d d = both(dyy_[c0], dyy_[c1]), rx = both(rx_[c0], rx_[c1]);
   __m128d ry = both(ry_[c0], ry_[c1]);
-  if (in) {
-    a = _mm_sub_pd(a, in->xx);
-    b = _mm_sub_pd(b, in->xy);
-    d = _mm_sub_pd(d, in->yy);
-    rx = _mm_sub_pd(rx, in->rx);
-    ry = _mm_sub_pd(ry, in->ry);
+  if (in) {  // D -= s K, r -= s K_r: one multiply-add after the previous pair's 1 / det
+    a = _mm_sub_pd(a, _mm_mul_pd(in->s, in->xx));
+    b = _mm_sub_pd(b, _mm_mul_pd(in->s, in->xy));
+    d = _mm_sub_pd(d, _mm_mul_pd(in->s, in->yy));
+    rx = _mm_sub_pd(rx, _mm_mul_pd(in->s, in->rx));
+    ry = _mm_sub_pd(ry, _mm_mul_pd(in->s, in->ry));
     _mm_storel_pd(&rx_[c0], rx);
     _mm_storeh_pd(&rx_[c1], rx);
     _mm_storel_pd(&ry_[c0], ry);
@@ -208,11 +208,12 @@ __attribute__((always_inline)) inline OutlineElimination::Fold OutlineEliminatio
   const __m128d wyx = _mm_sub_pd(_mm_mul_pd(bxy, d), _mm_mul_pd(byy, b));
   const __m128d wyy = _mm_sub_pd(_mm_mul_pd(byy, a), _mm_mul_pd(bxy, b));
   Fold f;
-  f.xx = _mm_mul_pd(inv_det, madd(wxx, bxx, _mm_mul_pd(wxy, bxy)));
-  f.xy = _mm_mul_pd(inv_det, madd(wxx, bxy, _mm_mul_pd(wxy, byy)));
-  f.yy = _mm_mul_pd(inv_det, madd(wyx, bxy, _mm_mul_pd(wyy, byy)));
-  f.rx = _mm_mul_pd(inv_det, madd(wxx, rx, _mm_mul_pd(wxy, ry)));
-  f.ry = _mm_mul_pd(inv_det, madd(wyx, rx, _mm_mul_pd(wyy, ry)));
+  f.xx = madd(wxx, bxx, _mm_mul_pd(wxy, bxy));
+  f.xy = madd(wxx, bxy, _mm_mul_pd(wxy, byy));
+  f.yy = madd(wyx, bxy, _mm_mul_pd(wyy, byy));
+  f.rx = madd(wxx, rx, _mm_mul_pd(wxy, ry));
+  f.ry = madd(wyx, rx, _mm_mul_pd(wyy, ry));
+  f.s = inv_det;
   const __m128d ixx = _mm_mul_pd(inv_det, d), iyy = _mm_mul_pd(inv_det, a);
   const __m128d ixy = _mm_sub_pd(_mm_setzero_pd(), _mm_mul_pd(inv_det, b));
   for (int lane = 0; lane < 2; ++lane) {
@@ -226,8 +227,9 @@ __attribute__((always_inline)) inline OutlineElimination::Fold OutlineEliminatio
     for (const auto& [to, v] :
          {std::pair{&dxx_, f.xx}, std::pair{&dxy_, f.xy}, std::pair{&dyy_, f.yy},
           std::pair{&rx_, f.rx}, std::pair{&ry_, f.ry}}) {
-      (*to)[p0] -= _mm_cvtsd_f64(v);
-      (*to)[p1] -= _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
+      const __m128d sv = _mm_mul_pd(f.s, v);
+      (*to)[p0] -= _mm_cvtsd_f64(sv);
+      (*to)[p1] -= _mm_cvtsd_f64(_mm_unpackhi_pd(sv, sv));
     }
   }
   return f;

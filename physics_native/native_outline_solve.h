@@ -44,9 +44,10 @@ class OutlineElimination {
     int first;
     bool pair, carry;
   };
-  // A pair's folds into its parents, lane by lane: D (xx, xy, yy) and r (x, y).
+  // A pair's folds into its parents, lane by lane: s times D (xx, xy, yy) and r (x, y), s the
+  // leaf's 1 / det, kept apart so that the next pair waits for s at its last multiply-add only.
   struct Fold {
-    __m128d xx, xy, yy, rx, ry;
+    __m128d xx, xy, yy, rx, ry, s;
   };
   void pair_leaves();
   void fold_leaf(int i, const Eigen::ArrayXd& gxx, const Eigen::ArrayXd& gxy,
