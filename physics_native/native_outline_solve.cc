@@ -92,6 +92,10 @@ void OutlineElimination::solve(const Eigen::ArrayXd& dxx, const Eigen::ArrayXd& 
                                const Eigen::ArrayXd& gxy, const Eigen::ArrayXd& gyy,
                                const Eigen::ArrayXd& rx, const Eigen::ArrayXd& ry,
                                Eigen::ArrayXd& x, Eigen::ArrayXd& y) {
+  if (leaves_.empty() && roots_.empty()) {  // a ring: nothing to reduce first
+    cycle_.solve(dxx, dxy, dyy, gxx, gxy, gyy, rx, ry, x, y);
+    return;
+  }
   dxx_ = dxx;
   dxy_ = dxy;
   dyy_ = dyy;
