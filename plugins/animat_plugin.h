@@ -27,7 +27,9 @@
 extern "C" {
 #endif
 
-#define ANIMAT_PLUGIN_ABI_VERSION 1
+#define ANIMAT_PLUGIN_ABI_VERSION 2
+/* ABI 2 appended the callbacks marked "ABI 2" to the backend and controller tables; each may be
+ * NULL. The loader still takes ABI 1 plugins, whose tables end before them. */
 
 typedef enum animat_plugin_kind {
   ANIMAT_PLUGIN_BACKEND = 1,
@@ -76,6 +78,9 @@ typedef struct animat_backend_api {
   void (*substep)(void* self, double h); /* one integration sub-step of h steps */
   void (*get_state)(const void* self, animat_state* out); /* out has num_cells filled in */
   void (*set_state)(void* self, const animat_state* state);
+  /* ABI 2, optional: the cells' actuation e - c (num_cells values), from which the backend
+   * derives the rest lengths (MODEL.md section 5). NULL: the host sends set_rest_lengths. */
+  void (*set_actuation)(void* self, const double* act, int num_cells);
 } animat_backend_api;
 
 /* Inputs per cell (column-major, ANIMAT_NUM_INPUTS x max_cells; the first num_cells columns
@@ -103,6 +108,11 @@ typedef struct animat_controller_api {
   void (*set_output)(void* self, int output, int cell, double value);
   void (*step)(void* self, int step, const double* inputs, const int32_t* springs, int num_springs);
   double (*output)(const void* self, int output, int cell);
+  /* ABI 2, optional: output(output, i) of cells 0 .. num_cells - 1 into out. */
+  void (*outputs)(const void* self, int output, double* out, int num_cells);
+  /* ABI 2, optional: the inputs whose bit (1 << input) is set are 0 in every cell from the next
+   * step until the next call, so the controller may leave them out of its work. */
+  void (*set_silent_inputs)(void* self, uint32_t mask);
 } animat_controller_api;
 
 /* What the evaluation measured: test 1 and the food tests the task asked for. */

@@ -96,8 +96,12 @@ struct BackendExport {
   static void set_state(void* self, const animat_state* state) {
     static_cast<Box*>(self)->backend->set_state(plugin_detail::to_state(state));
   }
-  static constexpr animat_backend_api api{&create, &destroy, &set_scene, &set_rest_lengths,
-                                          &step,   &substep, &get_state, &set_state};
+  static void set_actuation(void* self, const double* act, int n) {
+    static_cast<Box*>(self)->backend->set_actuation(std::span<const double>(act, n));
+  }
+  static constexpr animat_backend_api api{&create,           &destroy,   &set_scene,
+                                          &set_rest_lengths, &step,      &substep,
+                                          &get_state,        &set_state, &set_actuation};
 };
 
 template <ControllerMaker Make>
@@ -152,8 +156,16 @@ struct ControllerExport {
   static double output(const void* self, int output, int cell) {
     return static_cast<const Box*>(self)->controller->output(static_cast<OutputRole>(output), cell);
   }
-  static constexpr animat_controller_api api{&create,    &destroy,    &clone, &set_num_cells,
-                                             &copy_cell, &set_output, &step,  &output};
+  static void outputs(const void* self, int output, double* out, int n) {
+    static_cast<const Box*>(self)->controller->outputs(
+        static_cast<OutputRole>(output), std::span<double>(out, static_cast<std::size_t>(n)));
+  }
+  static void set_silent_inputs(void* self, std::uint32_t mask) {
+    static_cast<Box*>(self)->controller->set_silent_inputs(mask);
+  }
+  static constexpr animat_controller_api api{&create,    &destroy,          &clone, &set_num_cells,
+                                             &copy_cell, &set_output,       &step,  &output,
+                                             &outputs,   &set_silent_inputs};
 };
 
 template <BackendMaker Make>

@@ -3,7 +3,9 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -17,6 +19,17 @@ namespace {
 namespace fs = std::filesystem;
 
 static_assert(sizeof(Edge) == 2 * sizeof(int32_t), "springs cross the ABI as int32 pairs");
+
+constexpr std::uint32_t kOldestAbi = 1;
+
+// A plugin's callback table as this program reads it: an ABI 1 table ends before the ABI 2
+// callbacks, which then read as NULL.
+template <typename Api>
+Api table(const Api* from, std::uint32_t abi, std::size_t abi1_size) {
+  Api api{};
+  std::memcpy(&api, from, abi >= 2 ? sizeof(Api) : abi1_size);
+  return api;
+}
 
 // A backend behind the C table. The state is copied back after every call that changes it,
 // so state() costs nothing.
@@ -53,8 +66,12 @@ class PluginBackend final : public PhysicsBackend {
   void set_rest_lengths(std::span<const double> rest) override {
     api_.set_rest_lengths(self_, rest.data(), static_cast<int>(rest.size()));
   }
-  // The table takes rest lengths only: computed here from the actuation.
+  // A table without set_actuation (ABI 1, or NULL) takes rest lengths computed here.
   void set_actuation(std::span<const double> act) override {
+    if (api_.set_actuation) {
+      api_.set_actuation(self_, act.data(), static_cast<int>(act.size()));
+      return;
+    }
     actuated_rest_lengths(springs_, rest0_, act, actuation_max_, actuated_);
     set_rest_lengths(actuated_);
   }
@@ -111,6 +128,13 @@ class PluginController final : public CellController {
   }
   double output(OutputRole role, int cell) const override {
     return api_.output(self_, static_cast<int>(role), cell);
+  }
+  void outputs(OutputRole role, std::span<double> out) const override {
+    if (!api_.outputs) return CellController::outputs(role, out);
+    api_.outputs(self_, static_cast<int>(role), out.data(), static_cast<int>(out.size()));
+  }
+  void set_silent_inputs(unsigned mask) override {
+    if (api_.set_silent_inputs) api_.set_silent_inputs(self_, mask);
   }
 
  private:
@@ -198,9 +222,9 @@ int PluginRegistry::add(animat_registrar* r, const animat_plugin_descriptor* d) 
     return 1;
   };
   if (!d) return refuse("registered a null descriptor");
-  if (d->abi_version != ANIMAT_PLUGIN_ABI_VERSION)
-    return refuse(fmt::format("ABI version {}, this program needs {}", d->abi_version,
-                              ANIMAT_PLUGIN_ABI_VERSION));
+  if (d->abi_version < kOldestAbi || d->abi_version > ANIMAT_PLUGIN_ABI_VERSION)
+    return refuse(fmt::format("ABI version {}, this program takes {} to {}", d->abi_version,
+                              kOldestAbi, ANIMAT_PLUGIN_ABI_VERSION));
   if (!d->name || !*d->name) return refuse("a plugin without a name");
   const bool complete = (d->kind == ANIMAT_PLUGIN_BACKEND && d->backend) ||
                         (d->kind == ANIMAT_PLUGIN_CONTROLLER && d->controller) ||
@@ -274,8 +298,10 @@ std::unique_ptr<PhysicsBackend> PluginRegistry::backend(std::string_view name,
   const PluginConfig config(e);
   void* self = p.descriptor->backend->create(config.get());
   if (!self) throw InputError(fmt::format("backend '{}': could not be created", name));
-  return std::make_unique<PluginBackend>(p.name, *p.descriptor->backend, self,
-                                         e.model.physics.actuation_max);
+  return std::make_unique<PluginBackend>(p.name,
+                                         table(p.descriptor->backend, p.descriptor->abi_version,
+                                               offsetof(animat_backend_api, set_actuation)),
+                                         self, e.model.physics.actuation_max);
 }
 
 std::unique_ptr<CellController> PluginRegistry::controller(std::string_view name,
@@ -290,7 +316,10 @@ std::unique_ptr<CellController> PluginRegistry::controller(std::string_view name
                                                 static_cast<int>(elements.size()),
                                                 e.model.development.max_cells);
   if (!self) throw InputError(fmt::format("controller '{}': could not be created", name));
-  return std::make_unique<PluginController>(*p.descriptor->controller, self);
+  return std::make_unique<PluginController>(
+      table(p.descriptor->controller, p.descriptor->abi_version,
+            offsetof(animat_controller_api, outputs)),
+      self);
 }
 
 TaskRules PluginRegistry::task(std::string_view name, const Experiment& e) const {

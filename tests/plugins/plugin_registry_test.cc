@@ -77,7 +77,7 @@ TEST(PluginRegistry, BadPluginsAreReportedPerFileAndSkipped) {
   PluginRegistry r;
   r.load({ANIMAT_BINARY_DIR, ANIMAT_BAD_PLUGIN_DIR, dir});
   const auto& problems = r.problems();
-  EXPECT_TRUE(mentions(problems, "bad_abi.so", "ABI version 2, this program needs 1"));
+  EXPECT_TRUE(mentions(problems, "bad_abi.so", "ABI version 3, this program takes 1 to 2"));
   EXPECT_TRUE(mentions(problems, "no_entry.so", "no animat_plugin_register entry point"));
   EXPECT_TRUE(mentions(problems, "duplicate_native.so", "backend 'native' is already provided"));
   EXPECT_TRUE(mentions(problems, "garbage.so", "not loadable"));
@@ -86,6 +86,23 @@ TEST(PluginRegistry, BadPluginsAreReportedPerFileAndSkipped) {
   ASSERT_NE(r.find(ANIMAT_PLUGIN_BACKEND, "native"), nullptr);
   EXPECT_EQ(r.find(ANIMAT_PLUGIN_BACKEND, "native")->file.filename(), "animat_backend_native.so");
   fs::remove_all(dir);
+}
+
+// A plugin built for ABI 1 loads, and the callbacks ABI 2 added read as absent: the batch
+// outputs fall back to one call per cell, the silent-input hint is dropped.
+TEST(PluginRegistry, Abi1PluginLoadsWithoutTheAbi2Callbacks) {
+  PluginRegistry r;
+  r.load({ANIMAT_BINARY_DIR, ANIMAT_BAD_PLUGIN_DIR});
+  ASSERT_NE(r.find(ANIMAT_PLUGIN_CONTROLLER, "abi1"), nullptr);
+  const Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/quick.yaml");
+  const auto c = r.controller("abi1", e, Genome{});
+  c->set_num_cells(3);
+  c->set_silent_inputs(0b10111u);
+  for (int k = 0; k < kNumOutputs; ++k) {
+    std::vector<double> out(3, -1.0);
+    c->outputs(static_cast<OutputRole>(k), out);
+    EXPECT_EQ(out, std::vector<double>(3, 0.25 * k));
+  }
 }
 
 }  // namespace
