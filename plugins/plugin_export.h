@@ -3,6 +3,8 @@
 // cross the ABI: a failed create returns NULL.
 #pragma once
 
+#include <algorithm>
+
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -86,12 +88,11 @@ struct BackendExport {
   static void substep(void* self, double h) { static_cast<Box*>(self)->backend->substep(h); }
   static void get_state(const void* self, animat_state* out) {
     const BodyState& s = static_cast<const Box*>(self)->backend->state();
-    for (int i = 0; i < out->num_cells && i < s.num_cells(); ++i) {
-      out->x[i] = s.x[i];
-      out->y[i] = s.y[i];
-      out->vx[i] = s.vx[i];
-      out->vy[i] = s.vy[i];
-    }
+    const int n = std::min(out->num_cells, s.num_cells());
+    std::copy_n(s.x.data(), n, out->x);
+    std::copy_n(s.y.data(), n, out->y);
+    std::copy_n(s.vx.data(), n, out->vx);
+    std::copy_n(s.vy.data(), n, out->vy);
   }
   static void set_state(void* self, const animat_state* state) {
     static_cast<Box*>(self)->backend->set_state(plugin_detail::to_state(state));
