@@ -45,41 +45,61 @@ void DiffusionLanes::prepare(std::span<const Edge> springs) {
     }
 }
 
+// R rows at once: the same tables for every row, loaded once per step for all of them, and R
+// independent chains of additions in flight; each row gets exactly the one-row operations.
+template <int R>
+void DiffusionLanes::diffuse_rows(float* const (&rows)[R], int num_cells, float rate) const {
+  const __mmask16 mask[2] = {first(num_cells), first(num_cells - kLanes)};
+  const int registers = num_cells > kLanes ? 2 : 1;
+  const __m512 d = _mm512_set1_ps(rate);
+  __m512 old[R][2];
+  for (int i = 0; i < R; ++i) {
+    old[i][0] = _mm512_maskz_loadu_ps(mask[0], rows[i]);
+    old[i][1] = _mm512_maskz_loadu_ps(mask[1], rows[i] + kLanes);
+  }
+  // flux[e] = D (c_b - c_a), sixteen springs per register.
+  __m512 flux[R][kMaxSprings / kLanes];
+  for (int g = 0; g < kMaxSprings / kLanes; ++g) {
+    const __m512i ia = _mm512_loadu_si512(a_.data() + g * kLanes);
+    const __m512i ib = _mm512_loadu_si512(b_.data() + g * kLanes);
+    for (int i = 0; i < R; ++i)
+      flux[i][g] =
+          _mm512_mul_ps(d, _mm512_sub_ps(_mm512_permutex2var_ps(old[i][0], ib, old[i][1]),
+                                         _mm512_permutex2var_ps(old[i][0], ia, old[i][1])));
+  }
+  for (int reg = 0; reg < registers; ++reg) {
+    __m512 c[R];
+    for (int i = 0; i < R; ++i) c[i] = old[i][reg];
+    for (int k = 0; k < steps_; ++k) {
+      const int t = reg * steps_ + k;
+      const __m512i lane = _mm512_loadu_si512(lane_.data() + t * kLanes);
+      const __mmask16 b5 = bit5_[t], b6 = bit6_[t], plus = plus_[t], minus = minus_[t];
+      for (int i = 0; i < R; ++i) {
+        const __m512* fl = flux[i];
+        const __m512 low = _mm512_mask_blend_ps(b5, _mm512_permutex2var_ps(fl[0], lane, fl[1]),
+                                                _mm512_permutex2var_ps(fl[2], lane, fl[3]));
+        const __m512 f = _mm512_mask_blend_ps(b6, low, _mm512_permutex2var_ps(fl[4], lane, fl[5]));
+        c[i] = _mm512_mask_add_ps(c[i], plus, c[i], f);
+        c[i] = _mm512_mask_sub_ps(c[i], minus, c[i], f);
+      }
+    }
+    for (int i = 0; i < R; ++i) _mm512_mask_storeu_ps(rows[i] + reg * kLanes, mask[reg], c[i]);
+  }
+}
+
 void DiffusionLanes::diffuse(float* data, std::ptrdiff_t stride, std::span<const int> rows,
                              int num_cells, std::span<const Edge> springs, float rate) {
   if (springs.empty()) return;  // nothing flows (and no tables were made)
   if (!std::equal(springs.begin(), springs.end(), springs_.begin(), springs_.end()))
     prepare(springs);
-  const __mmask16 mask[2] = {first(num_cells), first(num_cells - kLanes)};
-  const int registers = num_cells > kLanes ? 2 : 1;
-  const __m512 d = _mm512_set1_ps(rate);
-  for (const int r : rows) {
-    float* row = data + r * stride;
-    const __m512 old0 = _mm512_maskz_loadu_ps(mask[0], row);
-    const __m512 old1 = _mm512_maskz_loadu_ps(mask[1], row + kLanes);
-    // flux[e] = D (c_b - c_a), sixteen springs per register.
-    __m512 flux[kMaxSprings / kLanes];
-    for (int g = 0; g < kMaxSprings / kLanes; ++g) {
-      const __m512i ia = _mm512_loadu_si512(a_.data() + g * kLanes);
-      const __m512i ib = _mm512_loadu_si512(b_.data() + g * kLanes);
-      flux[g] = _mm512_mul_ps(d, _mm512_sub_ps(_mm512_permutex2var_ps(old0, ib, old1),
-                                               _mm512_permutex2var_ps(old0, ia, old1)));
-    }
-    for (int reg = 0; reg < registers; ++reg) {
-      __m512 c = reg == 0 ? old0 : old1;
-      for (int k = 0; k < steps_; ++k) {
-        const int t = reg * steps_ + k;
-        const __m512i lane = _mm512_loadu_si512(lane_.data() + t * kLanes);
-        const __m512 low =
-            _mm512_mask_blend_ps(bit5_[t], _mm512_permutex2var_ps(flux[0], lane, flux[1]),
-                                 _mm512_permutex2var_ps(flux[2], lane, flux[3]));
-        const __m512 f =
-            _mm512_mask_blend_ps(bit6_[t], low, _mm512_permutex2var_ps(flux[4], lane, flux[5]));
-        c = _mm512_mask_add_ps(c, plus_[t], c, f);
-        c = _mm512_mask_sub_ps(c, minus_[t], c, f);
-      }
-      _mm512_mask_storeu_ps(row + reg * kLanes, mask[reg], c);
-    }
+  std::size_t i = 0;
+  for (; i + 2 <= rows.size(); i += 2) {
+    float* const two[2] = {data + rows[i] * stride, data + rows[i + 1] * stride};
+    diffuse_rows<2>(two, num_cells, rate);
+  }
+  if (i < rows.size()) {
+    float* const one[1] = {data + rows[i] * stride};
+    diffuse_rows<1>(one, num_cells, rate);
   }
 }
 

@@ -4,7 +4,8 @@
 // loop is bound by each cell's store-to-load chain). Sixteen cells are updated at once, step k
 // adding (or subtracting) each cell's k-th spring in spring order: every cell receives the same
 // additions in the same order as in the scalar loop, so the result is bit-identical to it
-// (tested). Built only where the compiler targets AVX-512.
+// (tested). Rows go two at a time, sharing the tables' loads. Built only where the compiler
+// targets AVX-512.
 #pragma once
 
 #include <cstddef>
@@ -31,6 +32,8 @@ class DiffusionLanes {
 
  private:
   void prepare(std::span<const Edge> springs);
+  template <int R>
+  void diffuse_rows(float* const (&rows)[R], int num_cells, float rate) const;
 
   std::vector<Edge> springs_;  // the springs the tables were made for
   int steps_ = 0;              // the most springs at one cell
