@@ -3,7 +3,7 @@
 // embryo_1015.yaml, on the native backend, one thread. The argument switches one skip off:
 // 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out,
 // 4 skips.reuse_topology, 5 skips.chambers_only_in_adult, 6 skips.silent_inputs,
-// 7 skips.diffusive_products_only.
+// 7 skips.diffusive_products_only, 8 skips.actuation_precheck.
 #include <benchmark/benchmark.h>
 
 #include "engine/evaluator.h"
@@ -37,6 +37,9 @@ void BM_PaperEvaluation(benchmark::State& state) {
     case 7:
       e.model.diffusion.diffusive_products_only = false;
       break;
+    case 8:
+      e.skips.actuation_precheck = false;
+      break;
   }
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   long long steps = 0;
@@ -53,7 +56,7 @@ void BM_PaperEvaluation(benchmark::State& state) {
   state.counters["fitness"] = fitness;
 }
 
-BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 8)->Unit(benchmark::kMillisecond);
 
 // BM_Development: the development alone (2,000 steps from the zygote to 32 cells) of the same
 // genome on the backend of the second argument (0 native, 1 box2d). The first argument switches

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -82,6 +83,10 @@ bool BodySimulation::develop() {
 }
 
 void BodySimulation::sense() {
+  controller_->set_silent_inputs(sense_inputs());
+}
+
+unsigned BodySimulation::sense_inputs() {
   const BodyState& s = backend_->state();
   const int n = scene_.num_cells;
   const bool smell = food && !scene_.development;  // food only after development [paper]
@@ -107,7 +112,7 @@ void BodySimulation::sense() {
   unsigned silent = smell ? 0u : 1u << kFood;
   if (!scene_.development)
     for (int k = 0; k < kNumMorphogens; ++k) silent |= 1u << k;
-  controller_->set_silent_inputs(silent);
+  return silent;
 }
 
 // A cell whose division output crosses the threshold upward divides: its orientation turns by
@@ -202,6 +207,18 @@ SimulationSnapshot BodySimulation::snapshot() const {
   const std::span<const double> rest = rest_lengths();
   return {backend_->state(), std::shared_ptr<const CellController>(controller_->clone()),
           std::vector<double>(rest.begin(), rest.end()), step_};
+}
+
+void BodySimulation::run_controller_ahead(
+    int steps, const std::function<bool(const CellController&)>& after_step) {
+  if (scene_.development || food)
+    throw std::logic_error("run_controller_ahead: only in the adult without food");
+  const std::unique_ptr<CellController> ahead = controller_->clone();
+  ahead->set_silent_inputs(sense_inputs());  // the inputs of every one of these steps
+  for (int s = 0; s < steps; ++s) {
+    ahead->step(step_ + s, inputs_, scene_.springs);
+    if (!after_step(*ahead)) return;
+  }
 }
 
 void BodySimulation::restore(const SimulationSnapshot& snap) {

@@ -67,10 +67,18 @@ class BodySimulation {
   SimulationSnapshot snapshot() const;
   void restore(const SimulationSnapshot& snap);
 
+  // Steps a copy of the controller through the next `steps` steps, as step() would, leaving the
+  // simulation as it is. Only in the adult without food: every input is constant there (no
+  // morphogens, the bias, no food signal), so the controller's future does not depend on the
+  // physics. `after_step` sees the copy after each step; returning false stops.
+  void run_controller_ahead(int steps,
+                            const std::function<bool(const CellController&)>& after_step);
+
  private:
   bool walk_chambers() const { return !params_.development.chambers_only_in_adult; }
   void sense();
-  bool divide_cells();  // whether a cell divided
+  unsigned sense_inputs();  // fills inputs_; returns the silent inputs (a bit per input)
+  bool divide_cells();      // whether a cell divided
   void actuate();
 
   ModelParams params_;

@@ -15,6 +15,32 @@ Centre centre_of_mass(const BodyState& s) {
   return {s.x.mean(), s.y.mean()};  // cells have equal mass
 }
 
+// Viability (iii): per cell, the range of the expansion and contraction outputs seen so far.
+class OutputRange {
+ public:
+  explicit OutputRange(int cells) : lo_(2 * cells, 1e300), hi_(2 * cells, -1e300) {}
+
+  // Takes the outputs after a step; true once some output's range exceeds min_variation.
+  bool add(const CellController& c, double min_variation) {
+    bool varies = false;
+    for (std::size_t i = 0; i < lo_.size() / 2; ++i) {
+      const int cell = static_cast<int>(i);
+      const double e = c.output(OutputRole::kExpansion, cell);
+      const double k = c.output(OutputRole::kContraction, cell);
+      lo_[2 * i] = std::min(lo_[2 * i], e);
+      hi_[2 * i] = std::max(hi_[2 * i], e);
+      lo_[2 * i + 1] = std::min(lo_[2 * i + 1], k);
+      hi_[2 * i + 1] = std::max(hi_[2 * i + 1], k);
+      varies = varies || hi_[2 * i] - lo_[2 * i] > min_variation ||
+               hi_[2 * i + 1] - lo_[2 * i + 1] > min_variation;
+    }
+    return varies;
+  }
+
+ private:
+  std::vector<double> lo_, hi_;  // expansion, contraction of each cell
+};
+
 }  // namespace
 
 bool development_settled(const BodySimulation& sim, const ModelParams& p) {
@@ -26,7 +52,8 @@ LocomotionResult run_locomotion_test(BodySimulation& sim, const ModelParams& p) 
   const int n = sim.num_cells();
   const int steps = p.tests.locomotion_steps;
   const int window = std::min(p.tests.heading_window, steps);
-  std::vector<double> lo(2 * n, 1e300), hi(2 * n, -1e300);  // expansion, contraction per cell
+  OutputRange range(n);
+  bool varies = false;
   const Centre start = centre_of_mass(sim.state());
   Centre heading_from = start;
   for (int s = 0; s < steps; ++s) {
@@ -35,14 +62,7 @@ LocomotionResult run_locomotion_test(BodySimulation& sim, const ModelParams& p) 
       r.instability = sim.instability();
       return r;
     }
-    for (int i = 0; i < n; ++i) {
-      const double e = sim.controller().output(OutputRole::kExpansion, i);
-      const double c = sim.controller().output(OutputRole::kContraction, i);
-      lo[2 * i] = std::min(lo[2 * i], e);
-      hi[2 * i] = std::max(hi[2 * i], e);
-      lo[2 * i + 1] = std::min(lo[2 * i + 1], c);
-      hi[2 * i + 1] = std::max(hi[2 * i + 1], c);
-    }
+    varies = range.add(sim.controller(), p.tests.min_output_variation);
   }
   const Centre end = centre_of_mass(sim.state());
   r.displacement = std::hypot(end.x - start.x, end.y - start.y);
@@ -51,9 +71,18 @@ LocomotionResult run_locomotion_test(BodySimulation& sim, const ModelParams& p) 
     r.heading_x = hx / len;
     r.heading_y = hy / len;
   }
-  for (int k = 0; k < 2 * n; ++k)
-    if (hi[k] - lo[k] > p.tests.min_output_variation) r.outputs_vary = true;
+  r.outputs_vary = varies;
   return r;
+}
+
+bool outputs_vary_in_locomotion_test(BodySimulation& sim, const ModelParams& p) {
+  OutputRange range(sim.num_cells());
+  bool varies = false;
+  sim.run_controller_ahead(p.tests.locomotion_steps, [&](const CellController& c) {
+    varies = range.add(c, p.tests.min_output_variation);
+    return !varies;
+  });
+  return varies;
 }
 
 }  // namespace animat

@@ -26,4 +26,9 @@ bool development_settled(const BodySimulation& sim, const ModelParams& p);
 // Runs tests.locomotion_steps steps of the matured body from its current state.
 LocomotionResult run_locomotion_test(BodySimulation& sim, const ModelParams& p);
 
+// Viability (iii) before test 1, from the controller alone (test 1's inputs do not depend on
+// the physics): the outputs_vary that run_locomotion_test would find, unless the guard stops
+// the test first. Stops at the first step where an output varies; the simulation is unchanged.
+bool outputs_vary_in_locomotion_test(BodySimulation& sim, const ModelParams& p);
+
 }  // namespace animat

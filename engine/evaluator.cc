@@ -8,6 +8,11 @@
 #include "genome/grn_viability.h"
 
 namespace animat {
+namespace {
+
+constexpr const char* kNoActuation = "(iii) expansion and contraction never vary";
+
+}  // namespace
 
 Evaluation evaluate(const Genome& genome, const Experiment& e, const Components& c,
                     std::uint64_t seed, EvaluationObserver* observer) {
@@ -64,6 +69,11 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
   if (!development_settled(sim, p) &&
       failed(fmt::format("(ii) division at step {}", sim.last_division_step())))
     return result();
+  // (iii) before the physics of test 1 when early-outs are on: the same verdict, and a body
+  // that never actuates costs controller steps only.
+  if (e.skips.viability_early_out && e.skips.actuation_precheck &&
+      !outputs_vary_in_locomotion_test(sim, p) && failed(kNoActuation))
+    return result();
   begin("test 1", nullptr);
   const LocomotionResult test1 = run_locomotion_test(sim, p);
   ev.simulated_steps += p.tests.locomotion_steps;
@@ -73,7 +83,7 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
     return result();
   }
   end(fmt::format("displacement {:.4g} u", test1.displacement));
-  if (!test1.outputs_vary && failed("(iii) expansion and contraction never vary")) return result();
+  if (!test1.outputs_vary && failed(kNoActuation)) return result();
   ev.displacement = test1.displacement;
   if (task.food_tests > 0) {
     const SimulationSnapshot end_of_test1 = sim.snapshot();

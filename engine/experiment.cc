@@ -238,6 +238,10 @@ ConfigSchema experiment_schema(Experiment& e) {
          &e.skips.stop_at_food});
   s.add({"skips.viability_early_out", "", "stop evaluating at the first failed viability check",
          &e.skips.viability_early_out});
+  s.add({"skips.actuation_precheck", "",
+         "decide viability (iii) from the controller alone before test 1 (its inputs do not depend "
+         "on the physics), so a body that never actuates is not simulated",
+         &e.skips.actuation_precheck});
   s.add({"skips.reuse_topology", "",
          "in development, rebuild outline and backend scene only when the Gabriel graph changes",
          &e.model.development.reuse_topology});

@@ -59,6 +59,9 @@ struct SkipParams {
   bool prune_grn = true;            // leave out GRN products that cannot reach an output
   bool stop_at_food = true;         // end a food test when the particle is reached
   bool viability_early_out = true;  // stop evaluating at the first failed viability check
+  // With viability_early_out: decide viability (iii) from the controller alone before test 1,
+  // so a body that never actuates is not simulated through it.
+  bool actuation_precheck = true;
 };
 
 struct OutputParams {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/embedded_experiments.h"
+#include "engine/evaluation_locomotion.h"
 #include "engine/evaluator.h"
 #include "genome/genome_file.h"
 #include "genome/genome_random.h"
@@ -39,7 +40,7 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
     const Evaluation base = evaluate(genomes[g], e, builtin_components(), g);
     viable += base.viable;
     for (int n = 0; n < kNumFoodTests; ++n) reached += base.viable && base.remaining[n] == 0;
-    for (int skip = 0; skip < 7; ++skip) {
+    for (int skip = 0; skip < 8; ++skip) {
       Experiment off = e;
       if (skip == 0) off.skips.prune_grn = false;
       if (skip == 1) off.skips.stop_at_food = false;
@@ -48,6 +49,7 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
       if (skip == 4) off.model.development.chambers_only_in_adult = false;
       if (skip == 5) off.model.inputs.skip_silent = false;
       if (skip == 6) off.model.diffusion.diffusive_products_only = false;
+      if (skip == 7) off.skips.actuation_precheck = false;
       const Evaluation other = evaluate(genomes[g], off, builtin_components(), g);
       expect_same(base, other, "genome " + std::to_string(g) + ", skip " + std::to_string(skip));
       saved += other.simulated_steps > base.simulated_steps;
@@ -57,6 +59,42 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
   EXPECT_GT(saved, 0);  // some skip really saved steps on these genomes
   RecordProperty("viable", viable);
   RecordProperty("food_reached", reached);
+}
+
+// skips.actuation_precheck decides viability (iii) from the controller alone: on every matured
+// body its verdict must be the one the simulated test 1 reaches, and running it must leave the
+// simulation as it was (the test that follows is the same to the bit).
+TEST(EvaluatorSkips, ActuationPrecheckAgreesWithTheSimulatedTest) {
+  Experiment e = parse_experiment(kQuickExperiment, "quick", ".");
+  e.model.development.steps = 600;
+  e.model.tests.locomotion_steps = 300;
+  const ModelParams& p = e.model;
+  const Components& c = builtin_components();
+  int actuating = 0, still = 0;
+  for (int i = 0; i < 400 && (actuating < 5 || still < 5); ++i) {
+    const Genome genome = random_genome_at(RandomGenomeParams{}, 3, static_cast<std::uint64_t>(i));
+    auto make = [&] {
+      auto sim = std::make_unique<BodySimulation>(p, c.backend(e.backend, e),
+                                                  c.controller(e.scene.controller, e, genome));
+      sim->start_zygote();
+      return sim;
+    };
+    const auto checked = make(), plain = make();
+    if (!checked->develop() || !plain->develop() || checked->num_cells() < 3) continue;
+    const bool ahead = outputs_vary_in_locomotion_test(*checked, p);
+    const LocomotionResult after = run_locomotion_test(*checked, p);
+    const LocomotionResult alone = run_locomotion_test(*plain, p);
+    ASSERT_FALSE(alone.instability) << "genome " << i;
+    EXPECT_EQ(ahead, alone.outputs_vary) << "genome " << i;
+    EXPECT_EQ(after.outputs_vary, alone.outputs_vary) << "genome " << i;
+    EXPECT_EQ(after.displacement, alone.displacement) << "genome " << i;
+    EXPECT_EQ(checked->state().x[0], plain->state().x[0]) << "genome " << i;
+    (ahead ? actuating : still) += 1;
+  }
+  EXPECT_GE(actuating, 5);
+  EXPECT_GE(still, 5);
+  RecordProperty("actuating", actuating);
+  RecordProperty("still", still);
 }
 
 // The backends rebuild their scene differently (Box2D keeps its joints, and their warm-start
