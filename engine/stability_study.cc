@@ -212,7 +212,7 @@ std::vector<GenomeStability> run_genome_stability(const Experiment& e,
     g.backend = b;
     g.genomes = count;
     const auto begin = std::chrono::steady_clock::now();
-    std::vector<int> kind(count, 0);  // 0 completed, 1 rejected, 2 unstable, 3 crashed
+    std::vector<int> kind(count, 0);  // 0 completed, 1 rejected, 2 unstable, 3 crashed, 4 still
     std::vector<std::string> reason(count);
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < count; ++i) {
@@ -223,6 +223,8 @@ std::vector<GenomeStability> run_genome_stability(const Experiment& e,
         const Evaluation ev = evaluate(genome, x, c, 0);
         if (ev.reason.rfind("(i)", 0) == 0) {
           kind[i] = 1;
+        } else if (ev.reason.rfind("(iii)", 0) == 0) {
+          kind[i] = 4;
         } else if (ev.reason.rfind("unstable", 0) == 0) {
           kind[i] = 2;
           // "... unstable at step 12: speed of cell 3 is 51" -> the guard's quantity.
@@ -239,6 +241,7 @@ std::vector<GenomeStability> run_genome_stability(const Experiment& e,
       g.rejected += kind[i] == 1;
       g.unstable += kind[i] == 2;
       g.crashed += kind[i] == 3;
+      g.still += kind[i] == 4;
       if (kind[i] == 2) ++g.reasons[reason[i]];
     }
     g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -249,15 +252,16 @@ std::vector<GenomeStability> run_genome_stability(const Experiment& e,
 
 std::string genome_stability_report(const std::vector<GenomeStability>& gs) {
   std::string out =
-      fmt::format("{:<8} {:>8} {:>14} {:>10} {:>9} {:>8} {:>9}  {}\n", "backend", "genomes",
-                  "rejected_(i)", "completed", "unstable", "crashed", "seconds", "guard reasons");
+      fmt::format("{:<8} {:>8} {:>14} {:>18} {:>10} {:>9} {:>8} {:>9}  {}\n", "backend",
+                  "genomes", "rejected_(i)", "no_actuation_(iii)", "completed", "unstable",
+                  "crashed", "seconds", "guard reasons");
   for (const GenomeStability& g : gs) {
     std::string reasons;
     for (const auto& [k, v] : g.reasons)
       reasons += fmt::format("{}{}: {}", reasons.empty() ? "" : ", ", k, v);
-    out += fmt::format("{:<8} {:>8} {:>14} {:>10} {:>9} {:>8} {:>9.1f}  {}\n", g.backend, g.genomes,
-                       g.rejected, g.completed, g.unstable, g.crashed, g.seconds,
-                       reasons.empty() ? "-" : reasons);
+    out += fmt::format("{:<8} {:>8} {:>14} {:>18} {:>10} {:>9} {:>8} {:>9.1f}  {}\n", g.backend,
+                       g.genomes, g.rejected, g.still, g.completed, g.unstable, g.crashed,
+                       g.seconds, reasons.empty() ? "-" : reasons);
   }
   return out;
 }

@@ -44,8 +44,11 @@ std::string stability_summary(const std::vector<StabilityRow>& rows);
 struct GenomeStability {
   std::string backend;
   int genomes = 0;
-  int rejected = 0;   // viability (i) fails on the decoded network: nothing simulated
-  int completed = 0;  // development (and test 1 where viable) without a guard stop
+  int rejected = 0;  // viability (i) fails on the decoded network: nothing simulated
+  // Viability (iii): the body never actuates (with skips.actuation_precheck decided before
+  // test 1, whose physics is then not run).
+  int still = 0;
+  int completed = 0;  // development (and test 1 where it is run) without a guard stop
   int unstable = 0;
   int crashed = 0;                     // an exception other than a guard stop (must be 0)
   std::map<std::string, int> reasons;  // guard quantity -> count

@@ -58,7 +58,7 @@ TEST(StabilityStudy, RandomGenomesNeverCrash) {
   ASSERT_EQ(g.size(), 2u);
   for (const GenomeStability& s : g) {
     EXPECT_EQ(s.crashed, 0) << s.backend;
-    EXPECT_EQ(s.rejected + s.completed + s.unstable, 30) << s.backend;
+    EXPECT_EQ(s.rejected + s.still + s.completed + s.unstable, 30) << s.backend;
     EXPECT_GT(s.completed, 0) << s.backend;
   }
 }
