@@ -251,10 +251,9 @@ std::vector<GenomeStability> run_genome_stability(const Experiment& e,
 }
 
 std::string genome_stability_report(const std::vector<GenomeStability>& gs) {
-  std::string out =
-      fmt::format("{:<8} {:>8} {:>14} {:>18} {:>10} {:>9} {:>8} {:>9}  {}\n", "backend",
-                  "genomes", "rejected_(i)", "no_actuation_(iii)", "completed", "unstable",
-                  "crashed", "seconds", "guard reasons");
+  std::string out = fmt::format("{:<8} {:>8} {:>14} {:>18} {:>10} {:>9} {:>8} {:>9}  {}\n",
+                                "backend", "genomes", "rejected_(i)", "no_actuation_(iii)",
+                                "completed", "unstable", "crashed", "seconds", "guard reasons");
   for (const GenomeStability& g : gs) {
     std::string reasons;
     for (const auto& [k, v] : g.reasons)
