@@ -3,6 +3,8 @@
 // BM_PlainScalarAdultStep: the same step written plainly (array of structs, one loop per force,
 // no precomputation), the yardstick BM_NativeAdultStep is measured against.
 // BM_FullStep: one whole simulation step at the default settings (GRN, diffusion, sub-steps).
+// BM_FullStepSettings: the same step at other sub-step counts and drag solves, to show what a
+// cost target means in settings (docs/benchmarks.md, "Speed targets").
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -209,8 +211,8 @@ void BM_PlainScalarAdultStep(benchmark::State& state) {
   }
 }
 
-void BM_FullStep(benchmark::State& state) {
-  const ModelParams p;
+// The reference genome driving the reference body, 200 steps into swimming towards food.
+BodySimulation full_step_simulation(const ModelParams& p) {
   const Network net =
       decode(read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/reference_40.yaml"), p.grn);
   const int max_cells = p.development.max_cells;
@@ -220,11 +222,28 @@ void BM_FullStep(benchmark::State& state) {
   sim.start_adult(reference_body());
   sim.food = FoodParticle{300.0, 100.0};
   for (int s = 0; s < 200; ++s) sim.step();
+  return sim;
+}
+
+void run_full_steps(benchmark::State& state, const ModelParams& p) {
+  BodySimulation sim = full_step_simulation(p);
   for (auto _ : state) {
     if (!sim.step()) state.SkipWithError("the reference body went unstable");
     benchmark::DoNotOptimize(sim.state().x.data());
   }
   state.counters["substeps"] = p.physics.substeps;
+}
+
+void BM_FullStep(benchmark::State& state) {
+  run_full_steps(state, ModelParams{});
+}
+
+// Arguments: sub-steps, and 1 for the cell-block drag solve instead of the coupled one.
+void BM_FullStepSettings(benchmark::State& state) {
+  ModelParams p;
+  p.physics.substeps = static_cast<int>(state.range(0));
+  if (state.range(1)) p.physics.drag_solve.mode = DragImplicit::kCellBlocks;
+  run_full_steps(state, p);
 }
 
 BENCHMARK(BM_NativeAdultStep);
@@ -234,6 +253,10 @@ BENCHMARK(BM_LineDragSolve);
 BENCHMARK(BM_NativeForceEvaluation)->ArgName("lanes")->Arg(0)->Arg(1);
 BENCHMARK(BM_PlainScalarAdultStep);
 BENCHMARK(BM_FullStep);
+BENCHMARK(BM_FullStepSettings)
+    ->ArgNames({"substeps", "cell_blocks"})
+    ->ArgsProduct({{2, 3, 4, 8}, {0}})
+    ->Args({4, 1});
 
 }  // namespace
 }  // namespace animat
