@@ -1,5 +1,6 @@
 # engine/: the backend interface, body topology, the step pipeline, controllers, and the CLI.
 add_library(animat_engine STATIC
+  assay.cc
   body_file.cc
   config_schema.cc
   experiment.cc
@@ -45,7 +46,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${viewer_html})
 file(READ ${viewer_html} ANIMAT_REPLAY_VIEWER_HTML)
 configure_file(embedded_viewer.cc.in embedded_viewer.cc @ONLY)
 
-add_executable(animat cli_main.cc cli_analyze.cc cli_bench.cc cli_champion.cc cli_config.cc
+add_executable(animat cli_main.cc cli_analyze.cc cli_assay.cc cli_bench.cc cli_champion.cc cli_config.cc
   cli_crossval.cc cli_evolve.cc cli_genome.cc cli_plot.cc cli_plugins.cc cli_replay.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_experiments.cc)
 target_link_libraries(animat PRIVATE animat_plugins CLI11::CLI11 fmt::fmt)

@@ -89,7 +89,8 @@ void BodySimulation::sense() {
 unsigned BodySimulation::sense_inputs() {
   const BodyState& s = backend_->state();
   const int n = scene_.num_cells;
-  const bool smell = food && !scene_.development;  // food only after development [paper]
+  // food only after development [paper]
+  const bool smell = food && food_signal && !scene_.development;
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < kNumMorphogens; ++k)
       inputs_(k, i) = scene_.development ? morphogens_.at(k, s.x[i], s.y[i]) : 0.0;

@@ -49,6 +49,9 @@ class BodySimulation {
   bool step();
 
   std::optional<FoodParticle> food;
+  // False: the particle is there (it can be reached) but the cells sense nothing of it, the
+  // food input held at 0 (the assay's blind control).
+  bool food_signal = true;
   // Called after every step when set (a replay recorder); evolution leaves it empty.
   std::function<void(const BodySimulation&)> on_step;
 

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "engine/assay.h"
+#include "engine/cli_champion.h"
 #include "engine/cli_plugins.h"
 #include "engine/embedded_experiments.h"
 #include "engine/evolution_run.h"
@@ -30,6 +32,7 @@ struct EvolveOptions {
   std::optional<int> runs;
   std::optional<int> run_index;
   std::vector<std::string> set;
+  std::string program;  // the program's name as typed (argv[0]), for the hints printed
 };
 
 std::string clock_text(double seconds) {
@@ -68,13 +71,18 @@ std::function<void(const GenerationStats&, const EvolutionState&)> progress(int 
   };
 }
 
-void report(const EvolutionState& s, const std::string& dir) {
+// The run's outcome, the champion's assay verdict, and the commands that show it, with the
+// program named as it was typed.
+void report(const EvolutionState& s, const std::string& dir, const Experiment& e,
+            const std::string& program) {
   const std::filesystem::path d = dir;
+  const std::string champion = (d / "champion.yaml").string();
   fmt::print("{}: {} at generation {}; champion fitness {:.6g} (generation {}) in {}\n", dir,
-             s.stop_reason, s.generation, s.champion.eval.fitness, s.champion_generation,
-             (d / "champion.yaml").string());
-  fmt::print("see it: animat replay {} --html {}; animat plot {} --svg {}\n",
-             (d / "champion.yaml").string(), (d / "replay.html").string(), dir,
+             s.stop_reason, s.generation, s.champion.eval.fitness, s.champion_generation, champion);
+  const Assay a = run_assay(s.champion.genome, e, champion_components(e), s.champion.eval_seed, {});
+  fmt::print("champion {}\n", assay_verdict_line(a));
+  fmt::print("see it: {} assay {}; {} replay {} --html {}; {} plot {} --svg {}\n", program,
+             champion, program, champion, (d / "replay.html").string(), program, dir,
              (d / "fitness.svg").string());
 }
 
@@ -91,7 +99,7 @@ void run(const EvolveOptions& o) {
                   }};
     const EvolutionState s = resume_evolution(ro, plugins_for(e));
     if (!*ran) fmt::print("{}: run already finished, nothing to do\n", o.resume);
-    report(s, o.resume);
+    report(s, o.resume, e, o.program);
     return;
   }
   Experiment e = o.file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
@@ -110,7 +118,8 @@ void run(const EvolveOptions& o) {
     indices.push_back(*o.run_index);
   }
   if (indices.empty()) {
-    report(run_evolution(e, {base, o.force, progress(e.ga.max_generations)}, components), base);
+    report(run_evolution(e, {base, o.force, progress(e.ga.max_generations)}, components), base, e,
+           o.program);
     return;
   }
   for (const int i : indices) {
@@ -120,14 +129,16 @@ void run(const EvolveOptions& o) {
         derive_seed(static_cast<std::uint64_t>(e.seed), {static_cast<std::uint64_t>(i)}) &
         0x7fffffff);
     const std::string dir = fmt::format("{}/run_{:03d}", base, i);
-    report(run_evolution(ei, {dir, o.force, progress(ei.ga.max_generations)}, components), dir);
+    report(run_evolution(ei, {dir, o.force, progress(ei.ga.max_generations)}, components), dir, ei,
+           o.program);
   }
 }
 
 }  // namespace
 
-void add_evolve_command(CLI::App& app) {
+void add_evolve_command(CLI::App& app, std::string program) {
   auto o = std::make_shared<EvolveOptions>();
+  o->program = std::move(program);
   CLI::App* cmd =
       app.add_subcommand("evolve", "Evolve genomes (no FILE: the embedded experiments/quick.yaml)");
   cmd->add_option("file", o->file, "experiment file")->check(CLI::ExistingFile);

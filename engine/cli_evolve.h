@@ -4,9 +4,11 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace animat {
 
-void add_evolve_command(CLI::App& app);
+// `program`: argv[0], so that the commands it suggests read as the user would type them.
+void add_evolve_command(CLI::App& app, std::string program);
 
 }  // namespace animat

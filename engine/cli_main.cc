@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "engine/cli_analyze.h"
+#include "engine/cli_assay.h"
 #include "engine/cli_bench.h"
 #include "engine/cli_config.h"
 #include "engine/cli_crossval.h"
@@ -23,9 +24,10 @@ int main(int argc, char** argv) {
   animat::add_bench_commands(app);
   animat::add_config_commands(app);
   animat::add_crossval_command(app);
-  animat::add_evolve_command(app);
+  animat::add_evolve_command(app, argc > 0 ? argv[0] : "animat");
   animat::add_replay_command(app);
   animat::add_analyze_command(app);
+  animat::add_assay_command(app);
   animat::add_plot_command(app);
   try {
     app.parse(argc, argv);

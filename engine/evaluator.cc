@@ -37,14 +37,18 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
     }
     return ev;
   };
-  const Network net = decode(genome, p.grn);
-  if (!has_input_output_paths(net) &&
+  // (i) is a property of the genome's network: a prescribed controller reads no genome.
+  if (e.scene.controller == "grn" && !has_input_output_paths(decode(genome, p.grn)) &&
       failed("(i) no path from an input to the division and actuation outputs"))
     return result();
   failed_before_development = !ev.reason.empty();
   const TaskRules task = c.task(e.task, e);
   BodySimulation sim(p, c.backend(e.backend, e), c.controller(e.scene.controller, e, genome));
-  sim.start_zygote();
+  const bool grows = e.scene.start == SceneStart::kZygote;
+  if (grows)
+    sim.start_zygote();
+  else
+    sim.start_adult(scene_body(e));  // a given adult body: no development, no (ii)
   // The observer's view: each phase opened at its first state and closed with its outcome.
   const auto begin = [&](std::string_view name, const FoodParticle* food) {
     if (observer) observer->begin_phase(name, sim, food);
@@ -53,8 +57,8 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
     if (observer) observer->end_phase(sim, summary);
   };
   if (observer) sim.on_step = [observer](const BodySimulation& s) { observer->after_step(s); };
-  begin("development", nullptr);
-  const bool developed = sim.develop();
+  if (grows) begin("development", nullptr);
+  const bool developed = !grows || sim.develop();
   ev.simulated_steps = sim.steps_done();
   ev.cells = sim.num_cells();
   if (!developed) {
@@ -62,11 +66,12 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
     end(ev.reason);
     return result();
   }
-  end(fmt::format("{} cells, last division at step {}", ev.cells, sim.last_division_step()));
+  if (grows)
+    end(fmt::format("{} cells, last division at step {}", ev.cells, sim.last_division_step()));
   if (ev.cells < p.tests.min_cells &&
       failed(fmt::format("{} cells, fewer than tests.min_cells", ev.cells)))
     return result();
-  if (!development_settled(sim, p) &&
+  if (grows && !development_settled(sim, p) &&
       failed(fmt::format("(ii) division at step {}", sim.last_division_step())))
     return result();
   // (iii) before the physics of test 1 when early-outs are on: the same verdict, and a body
@@ -89,19 +94,25 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Components&
     const SimulationSnapshot end_of_test1 = sim.snapshot();
     for (int n = 0; n < std::min(task.food_tests, kNumFoodTests); ++n) {
       Rng rng(derive_seed(seed, {static_cast<std::uint64_t>(n)}));
-      const FoodParticle food = place_food(end_of_test1.state, test1, n, p.tests, rng);
+      const FoodPlacement placed = place_food(end_of_test1.state, test1, n, p, rng);
       sim.restore(end_of_test1);
-      begin(fmt::format("test {}", n + 2), &food);
-      const FoodTestResult r = run_food_test(sim, food, p, e.skips.stop_at_food);
+      begin(fmt::format("test {}", n + 2), &placed.food);
+      const FoodTestResult r = placed.clear
+                                   ? run_food_test(sim, placed.food, p, e.skips.stop_at_food)
+                                   : unplaceable_food_test(sim.state(), placed.food, p);
       ev.simulated_steps += r.simulated;
       if (r.instability) {
         failed(fmt::format("unstable in test {}: {}", n + 2, r.instability->describe()));
         end(ev.reason);
         return result();
       }
-      end(r.reached
-              ? fmt::format("reached food after {} steps", r.steps)
-              : fmt::format("food not reached in {} steps, {:.4g} u left", r.steps, r.remaining));
+      if (!placed.clear)
+        end(fmt::format("every placement touched the body: not reached, {:.4g} u", r.remaining));
+      else
+        end(r.reached
+                ? fmt::format("reached food after {} steps", r.steps)
+                : fmt::format("food not reached in {} steps, {:.4g} u from the centre of mass",
+                              r.steps, r.remaining));
       ev.remaining[n] = r.remaining;
       ev.food_steps[n] = r.steps;
     }

@@ -45,6 +45,11 @@ std::uint64_t Evolution::slot_seed(int generation, int slot, int attempt) const 
                       static_cast<std::uint64_t>(slot), static_cast<std::uint64_t>(attempt)});
 }
 
+std::uint64_t Evolution::evaluation_seed(int generation, Rng& rng) const {
+  const std::uint64_t own = rng.next();  // drawn in both modes: the offspring stream is the same
+  return shared_placements() ? generation_seed(generation) : own;
+}
+
 std::vector<int> Evolution::ranking(const std::vector<Individual>& pop) {
   std::vector<int> order(pop.size());
   std::iota(order.begin(), order.end(), 0);
@@ -53,11 +58,25 @@ std::vector<int> Evolution::ranking(const std::vector<Individual>& pop) {
   return order;
 }
 
+bool Evolution::shared_placements() const {
+  return e_.ga.placements == FoodPlacements::kGeneration;
+}
+
+std::uint64_t Evolution::generation_seed(int generation) const {
+  return derive_seed(static_cast<std::uint64_t>(e_.seed),
+                     {kEvaluation, static_cast<std::uint64_t>(generation)});
+}
+
+// Shared placements: the best of this generation, on its placements; champion_generation is
+// when that genome became the best (a plateau is a best individual that nothing displaces).
+// Own placements: the best fitness ever recorded.
 void Evolution::update_champion(EvolutionState& s) const {
-  const int best = ranking(s.population)[0];
-  if (s.champion.genome.elements.empty() ||
-      s.population[best].eval.fitness > s.champion.eval.fitness) {
-    s.champion = s.population[best];
+  const Individual& best = s.population[ranking(s.population)[0]];
+  if (shared_placements()) {
+    if (best.genome != s.champion.genome) s.champion_generation = s.generation;
+    s.champion = best;
+  } else if (s.champion.genome.elements.empty() || best.eval.fitness > s.champion.eval.fitness) {
+    s.champion = best;
     s.champion_generation = s.generation;
   }
 }
@@ -118,6 +137,11 @@ GenerationStats Evolution::start(EvolutionState& s) const {
                                  e_.source, ga.seed_trials));
   s = EvolutionState{};
   s.seed_trial = found;
+  if (shared_placements()) {  // the seed genome too is measured on the generation's placements
+    seed.eval_seed = generation_seed(0);
+    seed.eval = evaluate(seed.genome, e_, make_, seed.eval_seed);
+    ++evaluations;
+  }
   s.population.assign(ga.population, seed);
   std::vector<long long> evals(ga.population, 0), ok(ga.population, 0);
 #pragma omp parallel for schedule(dynamic)
@@ -126,7 +150,7 @@ GenerationStats Evolution::start(EvolutionState& s) const {
       Rng rng(slot_seed(0, i, a));
       Individual child{seed.genome, {}};
       mutate(child.genome, ga.mutation, rng);
-      child.eval_seed = rng.next();
+      child.eval_seed = evaluation_seed(0, rng);
       child.eval = evaluate(child.genome, e_, make_, child.eval_seed);
       ++evals[i];
       s.population[i] = std::move(child);
@@ -151,8 +175,16 @@ GenerationStats Evolution::next(EvolutionState& s) const {
   std::vector<Individual> children(ga.population);
   for (int i = 0; i < ga.elitism; ++i) children[i] = parents[order[i]];
   std::vector<long long> evals(ga.population, 0), ok(ga.population, 0);
+  const bool reevaluate = shared_placements();
 #pragma omp parallel for schedule(dynamic)
-  for (int i = ga.elitism; i < ga.population; ++i) {
+  for (int i = reevaluate ? 0 : ga.elitism; i < ga.population; ++i) {
+    if (i < ga.elitism) {  // an elite, measured again on this generation's placements
+      children[i].eval_seed = generation_seed(g);
+      children[i].eval = evaluate(children[i].genome, e_, make_, children[i].eval_seed);
+      ++evals[i];
+      ok[i] += children[i].eval.viable;
+      continue;
+    }
     for (int a = 0; a < ga.offspring_attempts; ++a) {
       Rng rng(slot_seed(g, i, a));
       Individual child;
@@ -164,7 +196,7 @@ GenerationStats Evolution::next(EvolutionState& s) const {
         child.genome = parents[p1].genome;
       }
       mutate(child.genome, ga.mutation, rng);
-      child.eval_seed = rng.next();
+      child.eval_seed = evaluation_seed(g, rng);
       child.eval = evaluate(child.genome, e_, make_, child.eval_seed);
       ++evals[i];
       children[i] = std::move(child);

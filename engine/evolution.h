@@ -55,6 +55,11 @@ class Evolution {
 
  private:
   std::uint64_t slot_seed(int generation, int slot, int attempt) const;
+  bool shared_placements() const;
+  // The seed that places a generation's food particles when they are shared.
+  std::uint64_t generation_seed(int generation) const;
+  // An offspring's evaluation seed: the generation's, or its own from `rng`.
+  std::uint64_t evaluation_seed(int generation, Rng& rng) const;
   GenerationStats stats(const EvolutionState& s, long long evaluations, long long viable,
                         double seconds) const;
   void update_champion(EvolutionState& s) const;

@@ -186,6 +186,11 @@ void add_ga(ConfigSchema& s, GaParams& g) {
          &g.seed_trials, 1, 100000000});
   s.add({"ga.offspring_attempts", "", "tries to replace a non-viable offspring",
          &g.offspring_attempts, 1, 100000});
+  s.add({"ga.placements", "",
+         "food placements: generation (the same for all of a generation, elites re-evaluated, "
+         "champion the best of the latest generation) or individual (each its own, elites keep "
+         "their fitness, champion the best ever recorded)",
+         enum_binding(g.placements, {"individual", "generation"})});
   MutationParams& m = g.mutation;
   s.add({"ga.mutation.p_duplication", "", "per offspring: duplicate a segment", &m.p_duplication, 0,
          1});

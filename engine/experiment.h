@@ -38,6 +38,17 @@ struct SceneParams {
   WaveformParams waveform;
 };
 
+// Where the food particles of an evaluation come from.
+enum class FoodPlacements : std::uint8_t {
+  // Each individual draws its own; elites keep the evaluation they were copied with, and the
+  // champion is the best fitness ever recorded (the paper does not say more).
+  kIndividual,
+  // One set of draws per generation, the same for every individual of it (new ones each
+  // generation); elites are re-evaluated on it, and the champion is the best of the latest
+  // generation: fitness compares bodies, not luck.
+  kGeneration,
+};
+
 // The generational GA of MODEL.md section 7.
 struct GaParams {
   int population = 100;           // individuals per generation [paper]
@@ -49,6 +60,7 @@ struct GaParams {
   int seed_trials = 5000;         // random genomes tried to find the viable seed genome
   int offspring_attempts = 20;    // tries to replace a non-viable offspring before the slot
                                   // keeps a non-viable one (fitness 0)
+  FoodPlacements placements = FoodPlacements::kGeneration;
   MutationParams mutation;
   RandomGenomeParams random_genome;
 };

@@ -51,7 +51,7 @@ add_executable(conformance_tests engine/conformance_test.cc)
 target_link_libraries(conformance_tests PRIVATE animat_physics_box2d animat_physics_native GTest::gtest_main)
 gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(experiment_tests engine/experiment_test.cc engine/crossval_test.cc
+add_executable(experiment_tests engine/assay_test.cc engine/experiment_test.cc engine/crossval_test.cc
   engine/evaluator_skips_test.cc engine/evolution_test.cc engine/stability_study_test.cc
   engine/replay_test.cc engine/turning_analysis_test.cc
   ${PROJECT_BINARY_DIR}/engine/embedded_experiments.cc)
