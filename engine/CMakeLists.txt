@@ -1,6 +1,7 @@
 # engine/: the backend interface, body topology, the step pipeline, controllers, and the CLI.
 add_library(animat_engine STATIC
   assay.cc
+  behaviour_class.cc
   body_file.cc
   config_schema.cc
   experiment.cc

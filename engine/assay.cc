@@ -149,6 +149,36 @@ int forage(Adult& a, const Experiment& e, const AssayParams& ap, bool signal, Tr
   return reached;
 }
 
+// Activation of every cell over free swimming from the end of test 1, and where each cell sits
+// along and across the main axis; the simulation is restored afterwards.
+ActivationTrace free_swimming_trace(Adult& a, int steps) {
+  BodySimulation& sim = *a.sim;
+  sim.restore(a.end_of_test1);
+  ActivationTrace t;
+  t.cells = sim.num_cells();
+  const BodyState& s = sim.state();
+  const double hx = a.test1.heading_x, hy = a.test1.heading_y;
+  const double cx = s.x.mean(), cy = s.y.mean();
+  std::vector<double> along(t.cells), across(t.cells);
+  for (int i = 0; i < t.cells; ++i) {
+    along[i] = (s.x[i] - cx) * hx + (s.y[i] - cy) * hy;
+    across[i] = std::abs(-(s.x[i] - cx) * hy + (s.y[i] - cy) * hx);
+  }
+  const auto [lo, hi] = std::minmax_element(along.begin(), along.end());
+  const double len = *hi - *lo, wide = *std::max_element(across.begin(), across.end());
+  for (int i = 0; i < t.cells; ++i) {
+    t.along.push_back(len > 0 ? (along[i] - *lo) / len : 0.5);
+    t.across.push_back(wide > 0 ? across[i] / wide : 0.0);
+  }
+  t.activation.reserve(static_cast<std::size_t>(steps) * t.cells);
+  for (int k = 0; k < steps && sim.step(); ++k)
+    for (int i = 0; i < t.cells; ++i)
+      t.activation.push_back(sim.controller().output(OutputRole::kExpansion, i) -
+                             sim.controller().output(OutputRole::kContraction, i));
+  sim.restore(a.end_of_test1);
+  return t;
+}
+
 AssaySide side_summary(const std::vector<AssayPlacement>& pls, int side) {
   AssaySide s;
   for (const AssayPlacement& pl : pls) {
@@ -191,6 +221,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   const BodyState& s = first.end_of_test1.state;
   out.body_length = body_length(s, p.physics.cell_radius);
   out.swims = ev.displacement >= out.body_length;
+  out.behaviour = classify_behaviour(free_swimming_trace(first, ap.behaviour_steps));
   // The held-out placements, drawn in order from the assay's own stream.
   Rng rng(derive_seed(ap.seed, {kAssayPlacements}));
   std::vector<FoodParticle> foods;
@@ -264,6 +295,10 @@ std::string assay_report(const Assay& a, const AssayParams& p) {
   if (a.placements.empty()) return out + assay_verdict_line(a) + "\n";
   out += fmt::format("body: {} cells, {:.4g} u long; swims if d >= its length\n", ev.cells,
                      a.body_length);
+  out +=
+      fmt::format("behaviour: {}{} (synchrony {:.2f}, mean activation rising {:.2f} of the time)\n",
+                  a.behaviour.name, a.behaviour.detail.empty() ? "" : ", " + a.behaviour.detail,
+                  a.behaviour.synchrony, a.behaviour.rise_fraction);
   int unclear = 0;
   for (const AssayPlacement& pl : a.placements) unclear += !pl.clear;
   out += fmt::format(

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/behaviour_class.h"
 #include "engine/components.h"
 #include "engine/evaluation_result.h"
 #include "engine/experiment.h"
@@ -23,6 +24,7 @@ struct AssayParams {
   double min_reach = 0.5;       // chemotactic: on each side, reached with the signal at least this
   double min_advantage = 0.25;  // and at least this much more often than blind
   int forage_tests = 4;         // the foraging run lasts this many times tests.food_steps
+  int behaviour_steps = 1000;   // steps of free swimming after test 1 that are classified
 };
 
 // One food test of the assay, with or without the signal.
@@ -57,7 +59,8 @@ struct Assay {
   std::array<AssaySide, 2> sides;           // left, right
   int forage_signal = 0, forage_blind = 0;  // particles reached in the foraging run
   int forage_steps = 0;
-  bool swims = false;  // test-1 displacement of at least one body length
+  BehaviourClass behaviour;  // of free swimming after test 1
+  bool swims = false;        // test-1 displacement of at least one body length
   bool chemotactic = false;
   std::string verdict;  // "swims, chemotactic", "does not swim", ...
 };

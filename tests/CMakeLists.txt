@@ -20,6 +20,7 @@ add_dependencies(cli_tests animat)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(engine_tests
+  engine/behaviour_class_test.cc
   engine/body_simulation_test.cc
   engine/body_svg_test.cc
   engine/diffusion_test.cc
