@@ -78,7 +78,8 @@ class Run {
   void after_generation(EvolutionState& s, const GenerationStats& g) {
     csv_ += generations_csv_row(g);
     write_file_atomic(o_.dir / "generations.csv", csv_);
-    if (s.champion_generation == s.generation) {
+    // With shared placements the champion is measured again every generation.
+    if (s.champion_generation == s.generation || e_.ga.placements == FoodPlacements::kGeneration) {
       const GenomeOrigin origin{{"experiment_hash", hash_},
                                 {"generation", std::to_string(s.champion_generation)},
                                 {"fitness", fmt::format("{:.17g}", s.champion.eval.fitness)},

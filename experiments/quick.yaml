@@ -1,6 +1,7 @@
-# The embedded default experiment (`animat evolve` with no FILE): the paper's chemotaxis task
-# scaled down so that best fitness visibly rises within about a minute on 2 cores. Bodies of
-# up to 16 cells, shortened development and tests, food closer, a population of 32.
+# The embedded default experiment (`animat evolve` with no FILE): experiments/chemotaxis_small.yaml
+# cut to 110 generations, with test 1's displacement weighted twice as much (c_m 25 instead of
+# 50), the first stage of the paper's scaffolding: its champion swims (about 2 minutes on
+# 2 cores). Bodies of up to 12 cells, food 60-100 u away, a population of 60.
 format: animat-experiment
 version: 1
 name: quick
@@ -8,23 +9,30 @@ task: chemotaxis
 seed: 1
 development:
   steps: 600
-  max_cells: 16
+  max_cells: 12
+food:
+  range: 150
 tests:
-  locomotion_steps: 1000
+  locomotion_steps: 2000
   settle_steps: 50
-  food_steps: 1500
-  food_distance_min: 100
-  food_distance_max: 200
+  food_steps: 3700
+  food_angle_min_deg: 30
+  food_angle_max_deg: 90
+  food_distance_min: 60
+  food_distance_max: 100
 fitness:
-  c_m: 20
-  c_f: 200
-  t_max: 1500
+  c_m: 25
+  c_f: 100
+  t_max: 3700
+  s_r: 4
 ga:
-  population: 32
-  tournament: 3
-  elitism: 2
-  max_generations: 60
-  plateau_generations: 30
-  seed_trials: 2000
+  population: 60
+  tournament: 5
+  elitism: 3
+  crossover_share: 0.2
+  max_generations: 110
+  plateau_generations: 110
+  seed_trials: 3000
+  placements: generation
 output:
-  checkpoint_every: 5
+  checkpoint_every: 10

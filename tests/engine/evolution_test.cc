@@ -52,6 +52,50 @@ TEST(Evolution, FitnessIsEquationOne) {
   EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 0), 0.5);
 }
 
+// ga.placements: generation: every individual of a generation is measured on the same food
+// placements, elites included (re-evaluated), and the champion is that generation's best.
+TEST(Evolution, SharedPlacementsMeasureEveryIndividualOnTheGenerationsFood) {
+  Experiment e = tiny();
+  e.ga.placements = FoodPlacements::kGeneration;
+  e.ga.elitism = 2;
+  const Evolution evo(e, make);
+  EvolutionState s;
+  evo.start(s);
+  for (int g = 1; g <= 2; ++g) {
+    const EvolutionState before = s;
+    evo.next(s);
+    const std::uint64_t seed = s.population[0].eval_seed;
+    for (const Individual& ind : s.population) EXPECT_EQ(ind.eval_seed, seed) << g;
+    EXPECT_NE(seed, before.population[0].eval_seed) << "new placements every generation";
+    const std::vector<int> order = Evolution::ranking(before.population);
+    for (int i = 0; i < e.ga.elitism; ++i) {
+      EXPECT_EQ(s.population[i].genome, before.population[order[i]].genome);
+      const Evaluation again = evaluate(s.population[i].genome, e, make, seed);
+      EXPECT_EQ(s.population[i].eval.fitness, again.fitness) << "elite " << i << " re-evaluated";
+    }
+    EXPECT_EQ(s.champion.eval.fitness,
+              s.population[Evolution::ranking(s.population)[0]].eval.fitness);
+  }
+}
+
+// ga.placements: individual: each offspring draws its own placements; elites keep theirs.
+TEST(Evolution, OwnPlacementsKeepTheElitesEvaluation) {
+  Experiment e = tiny();
+  e.ga.placements = FoodPlacements::kIndividual;
+  e.ga.elitism = 2;
+  const Evolution evo(e, make);
+  EvolutionState s;
+  evo.start(s);
+  const EvolutionState before = s;
+  evo.next(s);
+  const std::vector<int> order = Evolution::ranking(before.population);
+  for (int i = 0; i < e.ga.elitism; ++i) {
+    EXPECT_EQ(s.population[i].eval_seed, before.population[order[i]].eval_seed);
+    EXPECT_EQ(s.population[i].eval.fitness, before.population[order[i]].eval.fitness);
+  }
+  EXPECT_NE(s.population[e.ga.elitism].eval_seed, s.population[e.ga.elitism + 1].eval_seed);
+}
+
 TEST(Evolution, CheckpointRoundTripsExactly) {
   const Experiment e = tiny();
   const Evolution evo(e, make);
