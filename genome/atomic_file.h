@@ -1,9 +1,13 @@
 // Output files are replaced atomically: write a temporary file beside the target, fsync it,
 // rename it over the target, fsync the folder. A crash leaves the old file or the new one,
-// never a partial one.
+// never a partial one. A symbolic link to a regular file replaces the file it points to (the
+// link stays); a target that is not a regular file (a device, a FIFO, /dev/stdout) is written
+// to directly and never replaced.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -16,7 +20,14 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 // cannot.
 void create_output_dir(const std::filesystem::path& dir);
 
-// Reads a whole regular file; throws InputError naming the path when it cannot.
-std::string read_file(const std::filesystem::path& path);
+// Reads a whole regular file; throws InputError naming the path when it cannot, or when it
+// holds more than max_bytes ("PATH:1:1: file: N bytes is more than the limit of M", checked
+// before reading).
+std::string read_file(const std::filesystem::path& path,
+                      std::size_t max_bytes = std::numeric_limits<std::size_t>::max());
+
+// The name of the file whose temporary file `file_name` is (write_file_atomic names them
+// ".NAME.tmp.XXXXXX"), or "" when it is not one.
+std::string_view atomic_temp_target(std::string_view file_name);
 
 }  // namespace animat

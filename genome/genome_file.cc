@@ -104,7 +104,11 @@ void write_genome_file(const std::filesystem::path& path, const Genome& genome) 
   write_file_atomic(path, genome_to_yaml(genome));
 }
 
-Genome parse_genome(std::string_view text, std::string_view source, GenomeOrigin* origin) {
+Genome parse_genome(std::string_view text, std::string_view source, GenomeOrigin* origin,
+                    std::vector<std::string>* origin_at) {
+  if (text.size() > kMaxGenomeBytes)
+    throw InputError(fmt::format("{}:1:1: file: {} bytes is more than the limit of {}", source,
+                                 text.size(), kMaxGenomeBytes));
   const Reader rd(source);
   const YAML::Node root = rd.load(text);
   if (!root.IsMap())
@@ -113,10 +117,14 @@ Genome parse_genome(std::string_view text, std::string_view source, GenomeOrigin
   rd.check_header(root, "animat-genome", kGenomeFormatVersion);
   if (const YAML::Node o = root["origin"]) {
     if (!o.IsMap()) rd.fail(o.Mark(), "origin", "expected a mapping of names to values");
+    rd.check_unique_keys(o, "origin");
     for (const auto& kv : o) {
       const std::string k = rd.scalar(kv.first, "origin");
       const std::string v = rd.scalar(kv.second, "origin." + k);
       if (origin) origin->emplace_back(k, v);
+      if (origin_at)
+        origin_at->push_back(fmt::format("{}:{}:{}", source, kv.second.Mark().line + 1,
+                                         kv.second.Mark().column + 1));
     }
   }
   const YAML::Node elements = root["elements"];
@@ -132,7 +140,7 @@ Genome parse_genome(std::string_view text, std::string_view source, GenomeOrigin
 }
 
 Genome read_genome_file(const std::filesystem::path& path) {
-  return parse_genome(read_file(path), path.string());
+  return parse_genome(read_file(path, kMaxGenomeBytes), path.string());
 }
 
 }  // namespace animat

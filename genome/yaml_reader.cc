@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -41,8 +42,19 @@ YAML::Node YamlReader::load(std::string_view text) const {
   return root;
 }
 
+void YamlReader::check_unique_keys(const YAML::Node& map, std::string_view key) const {
+  std::set<std::string> seen;
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) continue;
+    const std::string& k = kv.first.Scalar();
+    if (!seen.insert(k).second)
+      fail(kv.first.Mark(), key.empty() ? k : fmt::format("{}.{}", key, k), "duplicate key");
+  }
+}
+
 void YamlReader::check_keys(const YAML::Node& map, std::string_view key,
                             std::initializer_list<std::string_view> allowed) const {
+  check_unique_keys(map, key);
   for (const auto& kv : map) {
     const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
     if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;

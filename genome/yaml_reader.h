@@ -18,9 +18,12 @@ class YamlReader {
 
   // Parses text; refuses NUL bytes (binary files), invalid YAML and an empty document.
   YAML::Node load(std::string_view text) const;
-  // Fails on any key of the mapping not in `allowed`.
+  // Fails on any key of the mapping not in `allowed`, and on a key given twice.
   void check_keys(const YAML::Node& map, std::string_view key,
                   std::initializer_list<std::string_view> allowed) const;
+
+  // Fails on a key given twice (yaml-cpp keeps both), naming it as KEY.NAME.
+  void check_unique_keys(const YAML::Node& map, std::string_view key) const;
 
   std::string scalar(const YAML::Node& n, std::string_view key) const;
   // A finite number, parsed exactly (std::from_chars), so shortest round-trip output reads back.
