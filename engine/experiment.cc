@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "genome/atomic_file.h"
+#include "genome/input_error.h"
 #include "genome/yaml_reader.h"
 
 namespace animat {
@@ -200,8 +201,9 @@ void add_ga(ConfigSchema& s, GaParams& g) {
          &m.coord_sigma, 0, 1e6});
   s.add({"ga.mutation.crossover_points", "", "cut points of multipoint crossover",
          &m.crossover_points, 1, 1000});
+  // 8000 elements of at most 105 bytes a line keep a genome file below kMaxGenomeBytes.
   s.add({"ga.mutation.max_elements", "elements", "genomes never grow beyond this",
-         &m.limits.max_elements, 1, 1000000});
+         &m.limits.max_elements, 1, 8000});
   RandomGenomeParams& r = g.random_genome;
   s.add({"ga.random_genome.units", "", "regulatory units of a random genome", &r.units, 1, 1000});
   s.add({"ga.random_genome.p_diffusive", "", "probability that a gene is D rather than T",
@@ -227,7 +229,7 @@ ConfigSchema experiment_schema(Experiment& e) {
   s.add(
       {"task", "", "task plugin: chemotaxis (test 1 + 4 food tests, Eq. 1), locomotion", &e.task});
   s.add({"plugin_dirs", "", "more plugin directories (relative to this file)", &e.plugin_dirs});
-  s.add({"seed", "", "the run's seed; every random number derives from it", &e.seed, 0, 2e9});
+  s.add({"seed", "", "the run's seed; every random number derives from it", &e.seed, 0, kMaxSeed});
   add_scene(s, e.scene);
   add_model(s, e.model);
   add_ga(s, e.ga);
@@ -291,42 +293,91 @@ Experiment parse_experiment(std::string_view text, std::string_view source,
   e.base_dir = base_dir;
   e.source = source;
   experiment_schema(e).read(root, rd, {"format", "version"}, &e.where);
-  // Points at the key's value if given, else at the deepest section present.
-  const auto fail_at = [&](const std::string& key, const std::string& what) {
-    YAML::Node n;
-    n.reset(root);  // yaml-cpp's operator= would overwrite the node's content
-    for (std::size_t b = 0, e; b < key.size(); b = e + 1) {
-      e = std::min(key.find('.', b), key.size());
-      const YAML::Node& parent = n;
-      const YAML::Node child = parent.IsMap() ? parent[key.substr(b, e - b)] : YAML::Node();
-      if (!child) break;
-      n.reset(child);
-    }
-    rd.fail(n.Mark(), key, what);
-  };
-  if (e.scene.start == SceneStart::kZygote && e.scene.controller == "waveform")
-    fail_at("scene.controller", "a zygote needs the GRN controller (waveforms never divide)");
-  if (e.scene.start == SceneStart::kBody && e.scene.body.empty() && e.scene.rows.empty())
-    fail_at("scene.rows", "empty (an adult body needs scene.body or scene.rows)");
-  if (e.crossval.backends.size() < 2) fail_at("crossval.backends", "needs at least two backends");
-  if (e.ga.elitism >= e.ga.population) fail_at("ga.elitism", "must be smaller than ga.population");
-  if (e.ga.tournament > e.ga.population) fail_at("ga.tournament", "must not exceed ga.population");
-  if (e.model.tests.food_angle_min_deg > e.model.tests.food_angle_max_deg)
-    fail_at("tests.food_angle_min_deg", "is above tests.food_angle_max_deg");
-  if (e.model.tests.food_distance_min > e.model.tests.food_distance_max)
-    fail_at("tests.food_distance_min", "is above tests.food_distance_max");
-  if (e.model.tests.settle_steps > e.model.development.steps)
-    fail_at("tests.settle_steps", "is longer than development.steps");
+  check_experiment(e);
   return e;
 }
 
 Experiment read_experiment_file(const std::filesystem::path& path) {
-  return parse_experiment(read_file(path), path.string(), path.parent_path());
+  return parse_experiment(read_file(path, kMaxExperimentBytes), path.string(), path.parent_path());
 }
 
 void apply_overrides(Experiment& e, const std::vector<std::string>& assignments) {
   const ConfigSchema schema = experiment_schema(e);
-  for (const std::string& a : assignments) schema.assign(a, "--set");
+  for (const std::string& a : assignments) {
+    schema.assign(a, "--set");
+    e.where[a.substr(0, a.find('='))] = "--set";
+  }
+  check_experiment(e);
+}
+
+void check_experiment(const Experiment& e) {
+  const auto given = [&](const std::string& key) {
+    const auto it = e.where.find(key);
+    return it != e.where.end() ? it->second : std::string();
+  };
+  // Points at an override among the keys (what broke a valid file), else at the first key given
+  // in the file, else at the deepest section of the first key present, else at the file.
+  const auto fail = [&](std::initializer_list<std::string> keys, const std::string& what) {
+    std::string key = *keys.begin(), at;
+    for (const std::string& k : keys)
+      if (given(k).rfind("--", 0) == 0) {
+        key = k, at = given(k);
+        break;
+      }
+    for (auto k = keys.begin(); at.empty() && k != keys.end(); ++k)
+      if (!given(*k).empty()) key = *k, at = given(*k);
+    for (std::string s = key; at.empty();) {
+      const std::size_t dot = s.rfind('.');
+      if (dot == std::string::npos) break;
+      s.resize(dot);
+      at = given(s);
+    }
+    if (at.empty()) at = e.source + ":1:1";
+    throw InputError(fmt::format("{}: {}: {}", at, key, what));
+  };
+  const GaParams& ga = e.ga;
+  const TestsParams& t = e.model.tests;
+  if (e.scene.start == SceneStart::kZygote && e.scene.controller == "waveform")
+    fail({"scene.controller", "scene.start"},
+         "a zygote needs the GRN controller (waveforms never divide)");
+  if (e.scene.start == SceneStart::kBody && e.scene.body.empty() && e.scene.rows.empty())
+    fail({"scene.rows", "scene.body", "scene.start"},
+         "empty (an adult body needs scene.body or scene.rows)");
+  if (e.crossval.backends.size() < 2) fail({"crossval.backends"}, "needs at least two backends");
+  if (ga.elitism >= ga.population)
+    fail({"ga.elitism", "ga.population"},
+         fmt::format("ga.elitism ({}) must be smaller than ga.population ({})", ga.elitism,
+                     ga.population));
+  if (ga.tournament > ga.population)
+    fail({"ga.tournament", "ga.population"},
+         fmt::format("ga.tournament ({}) must not exceed ga.population ({})", ga.tournament,
+                     ga.population));
+  if (t.food_angle_min_deg > t.food_angle_max_deg)
+    fail({"tests.food_angle_min_deg", "tests.food_angle_max_deg"},
+         fmt::format("tests.food_angle_min_deg ({}) is above tests.food_angle_max_deg ({})",
+                     t.food_angle_min_deg, t.food_angle_max_deg));
+  if (t.food_distance_min > t.food_distance_max)
+    fail({"tests.food_distance_min", "tests.food_distance_max"},
+         fmt::format("tests.food_distance_min ({}) is above tests.food_distance_max ({})",
+                     t.food_distance_min, t.food_distance_max));
+  if (t.settle_steps > e.model.development.steps)
+    fail({"tests.settle_steps", "development.steps"},
+         fmt::format("tests.settle_steps ({}) is longer than development.steps ({})",
+                     t.settle_steps, e.model.development.steps));
+}
+
+Experiment with_absolute_paths(const Experiment& e) {
+  Experiment out = e;
+  const auto absolute = [&](std::string& file) {
+    std::error_code ec;
+    if (file.empty()) return;
+    const std::filesystem::path p = std::filesystem::absolute(e.resolve(file), ec);
+    if (!ec) file = p.lexically_normal().string();
+  };
+  for (std::string& d : out.plugin_dirs) absolute(d);
+  absolute(out.scene.body);
+  absolute(out.scene.genome);
+  return out;
 }
 
 std::string experiment_to_yaml(const Experiment& e) {

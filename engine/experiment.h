@@ -21,6 +21,8 @@ namespace animat {
 inline constexpr int kExperimentFormatVersion = 1;
 inline constexpr std::size_t kMaxExperimentBytes = 1 << 20;
 inline constexpr int kMaxExperimentDepth = 32;
+// The largest `seed`: 31 bits, the range of the seeds --run-index derives.
+inline constexpr int kMaxSeed = 0x7fffffff;
 
 enum class SceneStart : std::uint8_t {
   kZygote,  // one cell, developing under the controller, then matured
@@ -94,7 +96,9 @@ struct Experiment {
   CrossvalParams crossval;
   std::filesystem::path base_dir;     // where relative file names resolve (the file's folder)
   std::string source = "<defaults>";  // the file it was read from, for error messages
-  std::map<std::string, std::string> where;  // "FILE:LINE:COL" of each key given in the file
+  // "FILE:LINE:COL" of each key (and section) given in the file, or the command-line option
+  // that set it ("--set", "--seed", "--generations").
+  std::map<std::string, std::string> where;
 
   // Where a key was given ("FILE:LINE:COL"), or the file's name when it was not.
   std::string location(const std::string& key) const;
@@ -109,8 +113,17 @@ ConfigSchema experiment_schema(Experiment& e);
 Experiment parse_experiment(std::string_view text, std::string_view source,
                             const std::filesystem::path& base_dir);
 Experiment read_experiment_file(const std::filesystem::path& path);
-// Applies `key.path=value` overrides (`--set`) in order.
+// Applies `key.path=value` overrides (`--set`) in order (each key's `where` becomes "--set"),
+// then check_experiment.
 void apply_overrides(Experiment& e, const std::vector<std::string>& assignments);
+// The checks between keys (ga.elitism below ga.population, ...), whatever set them: a file, an
+// override or a command-line option. Throws InputError "WHERE: key: problem", WHERE being the
+// key's "FILE:LINE:COL" or the option that set it (e.where).
+void check_experiment(const Experiment& e);
+
+// The experiment with its file names (plugin_dirs, scene.body, scene.genome) made absolute,
+// as a run directory keeps it: the same files wherever it is read from.
+Experiment with_absolute_paths(const Experiment& e);
 
 // The complete experiment as YAML, every key commented with its unit and meaning.
 std::string experiment_to_yaml(const Experiment& e);
