@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "engine/embedded_viewer.h"
+#include "engine/svg_chart.h"
 
 namespace animat {
 namespace {
@@ -34,10 +35,11 @@ std::string base64(const std::vector<float>& v) {
   return base64({reinterpret_cast<const std::uint8_t*>(v.data()), v.size() * sizeof(float)});
 }
 
-// A JSON string; '<' escaped so that no text can close the page's <script> element.
-std::string json_string(std::string_view s) {
+// A JSON string; '<' escaped so that no text can close the page's <script> element, and
+// invalid UTF-8 replaced (JSON is UTF-8).
+std::string json_string(std::string_view text) {
   std::string out = "\"";
-  for (const char ch : s) {
+  for (const char ch : valid_utf8(text)) {
     const auto u = static_cast<unsigned char>(ch);
     if (ch == '"' || ch == '\\')
       out += {'\\', ch};

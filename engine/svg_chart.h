@@ -54,8 +54,11 @@ AxisTicks nice_ticks(double lo, double hi, bool log);
 // The ticks the chart is drawn with: over its finite points and its reference lines.
 AxisTicks chart_ticks(const Chart& c, bool y_axis);
 
-// Text for SVG/XML content and attributes: & < > " escaped.
+// Text for SVG/XML content and attributes: & < > " escaped, and what XML cannot hold (invalid
+// UTF-8, control characters) replaced by U+FFFD.
 std::string xml_escaped(std::string_view s);
+// The text with every byte that is not part of valid UTF-8 replaced by U+FFFD.
+std::string valid_utf8(std::string_view s);
 
 // The whole SVG document, ending with "</svg>\n". A non-finite point leaves a gap in its line.
 std::string chart_svg(const Chart& c);
