@@ -267,10 +267,24 @@ void PluginRegistry::load_file(const fs::path& file) {
 
 void PluginRegistry::load(const std::vector<fs::path>& directories) {
   for (const fs::path& dir : directories) {
+    // error_code overloads throughout: a folder that cannot be read, or an entry that cannot be
+    // followed (a symbolic link loop), is reported and skipped, never thrown.
     std::error_code ec;
     std::vector<fs::path> files;
-    for (const auto& f : fs::directory_iterator(dir, ec))
-      if (f.path().extension() == ".so" && !f.is_directory()) files.push_back(f.path());
+    fs::directory_iterator it(dir, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+      problems_.push_back(
+          fmt::format("{}: cannot read the folder: {}", dir.string(), ec.message()));
+    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      if (it->path().extension() != ".so") continue;
+      std::error_code type_ec;
+      const fs::file_status st = it->status(type_ec);
+      if (type_ec)
+        problems_.push_back(
+            fmt::format("{}: cannot follow: {}", it->path().string(), type_ec.message()));
+      else if (!fs::is_directory(st))
+        files.push_back(it->path());
+    }
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) load_file(f);
   }
