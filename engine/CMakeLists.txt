@@ -23,6 +23,7 @@ add_library(animat_engine STATIC
   replay.cc
   replay_html.cc
   replay_recorder.cc
+  run_directory.cc
   svg_chart.cc
   turning_analysis.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_viewer.cc

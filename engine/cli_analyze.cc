@@ -109,6 +109,15 @@ void run_analyze(const AnalyzeOptions& o) {
 
 }  // namespace
 
+// CLI::Range lets NaN through (every comparison with it is false).
+const CLI::Validator kFinite(
+    [](std::string& text) {
+      double v = 0;
+      return CLI::detail::lexical_cast(text, v) && std::isfinite(v) ? std::string()
+                                                                    : "not a finite number";
+    },
+    "FINITE");
+
 void add_analyze_command(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   CLI::App* cmd = app.add_subcommand(
@@ -121,9 +130,9 @@ void add_analyze_command(CLI::App& app) {
                   "steps averaged with each food particle")
       ->check(CLI::Range(1, 10000000));
   cmd->add_option("--distance", o->turning.distance, "u, food distance from the centre of mass")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(kFinite & CLI::Range(0.0, 1e6));
   cmd->add_option("--angle", o->turning.angle_deg, "degrees left and right of the main axis")
-      ->check(CLI::Range(0.0, 180.0));
+      ->check(kFinite & CLI::Range(0.0, 180.0));
   cmd->add_option("--window", o->window, "steps of the turn drawn in turn_correlation.svg")
       ->check(CLI::Range(1, 10000000));
   cmd->callback([o] { run_analyze(*o); });

@@ -113,6 +113,7 @@ void add_bench_commands(CLI::App& app) {
   st->add_option("--embryo", o->embryo, "developing scene (and the genome test's settings)")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
+  add_allow_plugin_dirs_flag(*st);
   st->callback([o] { run_stability(*o); });
 
   auto po = std::make_shared<PrecisionOptions>();
@@ -134,6 +135,7 @@ void add_bench_commands(CLI::App& app) {
   pr->add_option("--genome-scene", po->genome_scene, "their experiment (development, test 1)")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
+  add_allow_plugin_dirs_flag(*pr);
   pr->callback([po] { run_precision(*po); });
 }
 

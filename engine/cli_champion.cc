@@ -18,9 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::optional<std::string> origin_value(const GenomeOrigin& origin, std::string_view key) {
-  for (const auto& [k, v] : origin)
-    if (k == key) return v;
+// The value of an origin key, and where it is in the file.
+struct OriginValue {
+  std::string value, at;
+};
+
+std::optional<OriginValue> origin_value(const GenomeOrigin& origin,
+                                        const std::vector<std::string>& at, std::string_view key) {
+  for (std::size_t i = 0; i < origin.size(); ++i)
+    if (origin[i].first == key) return OriginValue{origin[i].second, at[i]};
   return std::nullopt;
 }
 
@@ -58,12 +64,14 @@ void add_champion_options(CLI::App& cmd, ChampionOptions& o) {
   cmd.add_option("--set", o.set, "override an experiment key, KEY=VALUE (repeatable)");
   cmd.add_option("--eval-seed", o.eval_seed,
                  "seed placing the food particles (default: the champion's evaluation_seed)");
+  add_allow_plugin_dirs_flag(cmd);
 }
 
 Champion load_champion(const ChampionOptions& o) {
   Champion c;
   GenomeOrigin origin;
-  c.genome = parse_genome(read_file(o.genome), o.genome, &origin);
+  std::vector<std::string> at;
+  c.genome = parse_genome(read_file(o.genome, kMaxGenomeBytes), o.genome, &origin, &at);
   const fs::path beside = fs::path(o.genome).parent_path() / "experiment.yaml";
   if (!o.experiment.empty())
     c.experiment = read_experiment_file(o.experiment);
@@ -73,24 +81,30 @@ Champion load_champion(const ChampionOptions& o) {
     c.experiment = parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".");
   apply_overrides(c.experiment, o.set);
   check_plugin_names(c.experiment);
-  if (const auto seed = origin_value(origin, "evaluation_seed")) {
-    const auto [end, ec] = std::from_chars(seed->data(), seed->data() + seed->size(), c.eval_seed);
-    if (ec != std::errc() || end != seed->data() + seed->size())
-      throw InputError(fmt::format("{}: origin.evaluation_seed: expected a whole number, got '{}'",
-                                   o.genome, *seed));
+  if (const auto seed = origin_value(origin, at, "evaluation_seed")) {
+    const std::string& v = seed->value;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), c.eval_seed);
+    if (ec != std::errc() || end != v.data() + v.size())
+      throw InputError(
+          fmt::format("{}: origin.evaluation_seed: expected a whole number in [0, 2^64), got '{}'",
+                      seed->at, v));
   }
   if (o.eval_seed) c.eval_seed = *o.eval_seed;
-  const auto hash = origin_value(origin, "experiment_hash");
-  const auto fitness = origin_value(origin, "fitness");
-  if (hash && *hash != experiment_hash(c.experiment)) {
+  const auto hash = origin_value(origin, at, "experiment_hash");
+  const auto fitness = origin_value(origin, at, "fitness");
+  // The evaluation hash leaves out when the GA stops (a --generations run's champion replays
+  // under its experiment); champions written before it carry the whole experiment's hash.
+  if (hash && hash->value != evaluation_hash(c.experiment) &&
+      hash->value != experiment_hash(c.experiment)) {
     fmt::print(stderr,
                "animat: note: {} was evolved under another experiment than {}; its recorded "
                "fitness does not apply\n",
                o.genome, c.experiment.source);
   } else if (fitness && !o.eval_seed) {
     double f = 0;
-    const auto [end, ec] = std::from_chars(fitness->data(), fitness->data() + fitness->size(), f);
-    if (ec == std::errc() && end == fitness->data() + fitness->size()) c.recorded_fitness = f;
+    const std::string& v = fitness->value;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), f);
+    if (ec == std::errc() && end == v.data() + v.size()) c.recorded_fitness = f;
   }
   return c;
 }

@@ -22,9 +22,15 @@ void add_config_commands(CLI::App& app) {
   CLI::App* validate = app.add_subcommand("validate", "Check an experiment file (exit 0 or 2)");
   validate->add_option("file", *file, "experiment file")->required()->check(CLI::ExistingFile);
   validate->callback([file] {
+    // Nothing of plugin_dirs is loaded here: validating a file never runs code it names.
     const Experiment e = read_experiment_file(*file);
-    check_plugin_names(e);
+    const std::vector<std::string> unchecked = check_plugin_names_unloaded(e);
     fmt::print("{}: valid experiment '{}'\n", *file, e.name);
+    for (const std::string& u : unchecked)
+      fmt::print(
+          "{}: {} is in none of the default plugin directories; it may be in plugin_dirs, "
+          "which validate does not load\n",
+          *file, u);
   });
 }
 

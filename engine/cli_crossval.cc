@@ -58,6 +58,7 @@ void add_crossval_command(CLI::App& app) {
   cmd->add_option("--set", o->set,
                   "override a key of every file, e.g. --set physics.box2d.substeps=64 "
                   "(repeatable)");
+  add_allow_plugin_dirs_flag(*cmd);
   cmd->callback([o] { run(*o); });
 }
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -14,7 +15,6 @@
 #include "engine/embedded_experiments.h"
 #include "engine/evolution_run.h"
 #include "genome/input_error.h"
-#include "genome/rng.h"
 
 namespace animat {
 namespace {
@@ -78,28 +78,76 @@ void report(const EvolutionState& s, const std::string& dir) {
              (d / "fitness.svg").string());
 }
 
+// SIGINT and SIGTERM: once the run writes its directory, it ends after the current generation
+// with a checkpoint of it (Interrupted); before, nothing is lost by ending at once. A second
+// signal ends the process at once (SA_RESETHAND); every file is replaced atomically anyway.
+StopRequest stop_request;
+
+extern "C" void on_stop_signal(int sig) {
+  stop_request.signal = sig;
+  if (!stop_request.writing) {
+    constexpr char msg[] = "animat: interrupted before the run began writing; nothing was saved\n";
+    (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
+    ::_exit(128 + sig);
+  }
+  constexpr char msg[] =
+      "animat: stopping after this generation, with a checkpoint (again: stop at once)\n";
+  (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
+}
+
+void handle_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+void note(const std::string& n) {
+  fmt::print(stderr, "animat: note: {}\n", n);
+}
+
+RunOptions run_options(const std::string& dir, bool force, int max_generations) {
+  RunOptions ro;
+  ro.dir = dir;
+  ro.force = force;
+  ro.on_generation = progress(max_generations);
+  ro.stop = &stop_request;
+  ro.on_note = note;
+  return ro;
+}
+
+void resume(const EvolveOptions& o) {
+  const std::filesystem::path dir = o.resume;
+  const Experiment e = read_run_experiment(dir);
+  check_plugin_names(e);
+  auto ran = std::make_shared<bool>(false);
+  const auto show = progress(o.generations.value_or(e.ga.max_generations));
+  RunOptions ro = run_options(dir, false, 0);
+  ro.on_generation = [=](const GenerationStats& g, const EvolutionState& s) {
+    *ran = true;
+    show(g, s);
+  };
+  ro.generations = o.generations;
+  const EvolutionState s = resume_evolution(e, ro, plugins_for(e));
+  if (!*ran) fmt::print("{}: run already finished, nothing to do\n", o.resume);
+  report(s, o.resume);
+}
+
 void run(const EvolveOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  if (!o.resume.empty()) {
-    const std::filesystem::path dir = o.resume;
-    const Experiment e = read_experiment_file(dir / "experiment.yaml");
-    auto ran = std::make_shared<bool>(false);
-    const auto show = progress(e.ga.max_generations);
-    RunOptions ro{dir, false, [=](const GenerationStats& g, const EvolutionState& s) {
-                    *ran = true;
-                    show(g, s);
-                  }};
-    const EvolutionState s = resume_evolution(ro, plugins_for(e));
-    if (!*ran) fmt::print("{}: run already finished, nothing to do\n", o.resume);
-    report(s, o.resume);
-    return;
-  }
+  handle_stop_signals();
+  if (!o.resume.empty()) return resume(o);
   Experiment e = o.file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
                                 : read_experiment_file(o.file);
   apply_overrides(e, o.set);
-  if (o.seed) e.seed = *o.seed;
-  if (o.generations) e.ga.max_generations = *o.generations;
-  // An unknown backend, controller or task stops here, before any output.
+  if (o.seed) e.seed = *o.seed, e.where["seed"] = "--seed";
+  if (o.generations)
+    e.ga.max_generations = *o.generations, e.where["ga.max_generations"] = "--generations";
+  // Every check, whatever set the keys, and an unknown backend, controller or task stop here,
+  // before any output.
+  check_experiment(e);
   check_plugin_names(e);
   const PluginRegistry& components = plugins_for(e);
   const std::string base = o.out.empty() ? fmt::format("runs/{}-seed{}", e.name, e.seed) : o.out;
@@ -110,17 +158,24 @@ void run(const EvolveOptions& o) {
     indices.push_back(*o.run_index);
   }
   if (indices.empty()) {
-    report(run_evolution(e, {base, o.force, progress(e.ga.max_generations)}, components), base);
+    report(run_evolution(e, run_options(base, o.force, e.ga.max_generations), components), base);
     return;
   }
-  for (const int i : indices) {
+  const auto run_dir = [&](int i) { return fmt::format("{}/run_{:03d}", base, i); };
+  for (const int i : indices) check_new_run_dir(run_dir(i), o.force);  // before any run begins
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    const int i = indices[k];
+    if (k > 0 && stop_request.signal)
+      throw Interrupted(
+          stop_request.signal, {},
+          fmt::format("interrupted after {} finished; {} was not begun (start it with "
+                      "--run-index {})",
+                      run_dir(indices[k - 1]), run_dir(i), i));
     // Run i's seed derives from the base seed and the index (a SLURM array task's index).
     Experiment ei = e;
-    ei.seed = static_cast<int>(
-        derive_seed(static_cast<std::uint64_t>(e.seed), {static_cast<std::uint64_t>(i)}) &
-        0x7fffffff);
-    const std::string dir = fmt::format("{}/run_{:03d}", base, i);
-    report(run_evolution(ei, {dir, o.force, progress(ei.ga.max_generations)}, components), dir);
+    ei.seed = run_index_seed(e.seed, i);
+    const std::string dir = run_dir(i);
+    report(run_evolution(ei, run_options(dir, o.force, ei.ga.max_generations), components), dir);
   }
 }
 
@@ -135,12 +190,15 @@ void add_evolve_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--seed", o->seed, "the run's seed (overrides the experiment's)")
-      ->check(CLI::Range(0, 2000000000));
-  cmd->add_option("--generations", o->generations, "stop after G generations at the latest")
+      ->check(CLI::Range(0, kMaxSeed));
+  cmd->add_option("--generations", o->generations,
+                  "stop after G generations at the latest (with --resume: sets the run's "
+                  "ga.max_generations, e.g. to run a finished run further)")
       ->check(CLI::Range(1, 100000000));
   auto* resume = cmd->add_option("--resume", o->resume, "continue the run in DIR")
                      ->check(CLI::ExistingDirectory);
-  cmd->add_flag("--force", o->force, "replace an existing run directory");
+  cmd->add_flag("--force", o->force,
+                "replace an existing run directory (only one; once the new run begins)");
   auto* runs = cmd->add_option("--runs", o->runs, "N independent runs, DIR/run_000 ...")
                    ->check(CLI::Range(1, 100000));
   auto* index = cmd->add_option("--run-index", o->run_index,
@@ -149,10 +207,14 @@ void add_evolve_command(CLI::App& app) {
   cmd->add_option("--set", o->set, "override a key, e.g. --set ga.population=50 (repeatable)");
   runs->excludes(index);
   resume->excludes(runs)->excludes(index);
+  add_allow_plugin_dirs_flag(*cmd);
   cmd->callback([o] {
-    if (!o->resume.empty() && (!o->file.empty() || !o->out.empty() || o->seed || o->generations ||
-                               !o->set.empty() || o->force))
-      throw CLI::ValidationError("--resume", "continues a run as it was set up; give it alone");
+    if (!o->resume.empty() &&
+        (!o->file.empty() || !o->out.empty() || o->seed || !o->set.empty() || o->force))
+      throw CLI::ValidationError(
+          "--resume",
+          "continues a run as it was set up; only --generations, --threads and "
+          "--allow-plugin-dirs go with it");
     run(*o);
   });
 }

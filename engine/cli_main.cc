@@ -1,5 +1,6 @@
 // build/animat: the command-line entry point. Bad input of any kind ends with one line on
-// stderr and exit code 2.
+// stderr and exit code 2; no exception leaves main. An evolve stopped by SIGINT or SIGTERM
+// ends with a line saying what was saved, and exit code 128 + the signal.
 #include <CLI/CLI.hpp>
 
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include "engine/cli_plot.h"
 #include "engine/cli_plugins.h"
 #include "engine/cli_replay.h"
+#include "engine/evolution_run.h"
 #include "genome/input_error.h"
 
 int main(int argc, char** argv) {
@@ -38,6 +40,19 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const animat::InputError& e) {
     fmt::print(stderr, "animat: {}\n", e.what());
+    return 2;
+  } catch (const animat::Interrupted& e) {
+    if (e.dir().empty())
+      fmt::print(stderr, "animat: {}\n", e.what());
+    else
+      fmt::print(stderr, "animat: {}; continue with: {} evolve --resume {}\n", e.what(), argv[0],
+                 e.dir().string());
+    return 128 + e.signal();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "animat: {}\n", e.what());
+    return 2;
+  } catch (...) {
+    fmt::print(stderr, "animat: stopped by an unknown error\n");
     return 2;
   }
   return 0;

@@ -4,17 +4,31 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+#include <vector>
+
 #include "engine/experiment.h"
 #include "plugins/plugin_registry.h"
 
 namespace animat {
 
-// The registry with the default plugin directories and those of `e` loaded.
+// Adds --allow-plugin-dirs to a command: the user's consent to load the plugin libraries that
+// an experiment file's plugin_dirs name (code chosen by a file runs only with it).
+void add_allow_plugin_dirs_flag(CLI::App& cmd);
+
+// The registry with the default plugin directories and those of `e` loaded. Throws InputError
+// "FILE:LINE:COL: plugin_dirs: ..." when `e` names plugin_dirs and --allow-plugin-dirs was not
+// given.
 const PluginRegistry& plugins_for(const Experiment& e);
 
 // Every plugin the experiment names (backend, scene.controller, task, crossval.backends)
 // exists, else InputError "FILE:LINE:COL: key: unknown ... (known: ...)".
 void check_plugin_names(const Experiment& e);
+
+// The same without loading anything of plugin_dirs (`animat validate`): a name found in none
+// of the default plugin directories is an error without plugin_dirs, else returned as
+// "key 'name'" (it may come from there).
+std::vector<std::string> check_plugin_names_unloaded(const Experiment& e);
 
 void add_plugins_commands(CLI::App& app);
 

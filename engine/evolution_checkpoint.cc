@@ -113,7 +113,15 @@ class Reader : public YamlReader {
   }
 };
 
+constexpr std::string_view kChecksumKey = "checksum: ";
+
 }  // namespace
+
+std::string content_hash(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
 
 std::string checkpoint_to_yaml(const Checkpoint& c) {
   const EvolutionState& s = c.state;
@@ -131,18 +139,29 @@ std::string checkpoint_to_yaml(const Checkpoint& c) {
     out += one;
   }
   out += "generations_csv: " + block(c.generations_csv, 2);
-  return out;
+  // Of everything above it, so a file edited by hand or damaged is refused.
+  return out + std::string(kChecksumKey) + content_hash(out) + "\n";
 }
 
 Checkpoint parse_checkpoint(std::string_view text, std::string_view source) {
   const Reader rd(source);
   const YAML::Node root = rd.load(text);
   if (!root.IsMap()) rd.fail(root.Mark(), "file", "expected a checkpoint mapping");
-  rd.check_keys(
-      root, "",
-      {"format", "version", "experiment_hash", "generation", "seed_trial", "finished",
-       "stop_reason", "champion_generation", "champion", "population", "generations_csv"});
+  rd.check_keys(root, "",
+                {"format", "version", "experiment_hash", "generation", "seed_trial", "finished",
+                 "stop_reason", "champion_generation", "champion", "population", "generations_csv",
+                 "checksum"});
   rd.check_header(root, "animat-checkpoint", kCheckpointFormatVersion);
+  if (rd.number(root["version"], "version") >= 3) {
+    const YAML::Node sum = rd.need(root, "checksum", "checksum");
+    const std::size_t at = text.rfind(std::string("\n") + std::string(kChecksumKey));
+    if (at == std::string_view::npos) rd.fail(sum.Mark(), "checksum", "expected as the last line");
+    const std::string expected = content_hash(text.substr(0, at + 1));
+    if (rd.scalar(sum, "checksum") != expected)
+      rd.fail(sum.Mark(), "checksum",
+              fmt::format("{} does not match the content ({}): the file was edited or damaged",
+                          sum.Scalar(), expected));
+  }
   Checkpoint c;
   EvolutionState& s = c.state;
   c.experiment_hash =
@@ -161,6 +180,10 @@ Checkpoint parse_checkpoint(std::string_view text, std::string_view source) {
     s.population.push_back(rd.individual(pop[i], fmt::format("population[{}]", i)));
   c.generations_csv =
       rd.scalar(rd.need(root, "generations_csv", "generations_csv"), "generations_csv");
+  if (s.generation < 0) rd.fail(root["generation"].Mark(), "generation", "is negative");
+  if (s.champion_generation < 0 || s.champion_generation > s.generation)
+    rd.fail(root["champion_generation"].Mark(), "champion_generation",
+            "is not between 0 and generation");
   return c;
 }
 

@@ -10,7 +10,8 @@
 
 namespace animat {
 
-inline constexpr int kCheckpointFormatVersion = 2;  // 2: individuals keep eval_seed
+// 2: individuals keep eval_seed; 3: a checksum of the content, the last line.
+inline constexpr int kCheckpointFormatVersion = 3;
 
 struct Checkpoint {
   std::string experiment_hash;
@@ -18,8 +19,12 @@ struct Checkpoint {
   std::string generations_csv;  // header and one row per completed generation
 };
 
+// FNV-1a of the text, as 16 hex digits.
+std::string content_hash(std::string_view text);
+
 std::string checkpoint_to_yaml(const Checkpoint& c);
-// Throws InputError "SOURCE:LINE:COL: key: problem".
+// Throws InputError "SOURCE:LINE:COL: key: problem", also when the content does not match its
+// checksum (a file edited or damaged; version 2 files have none).
 Checkpoint parse_checkpoint(std::string_view text, std::string_view source);
 
 }  // namespace animat

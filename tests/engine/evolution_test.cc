@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 
 #include "engine/embedded_experiments.h"
 #include "engine/evolution_checkpoint.h"
@@ -34,6 +35,14 @@ Experiment tiny() {
   return e;
 }
 
+RunOptions in(const fs::path& dir,
+              std::function<void(const GenerationStats&, const EvolutionState&)> on = {}) {
+  RunOptions o;
+  o.dir = dir;
+  o.on_generation = std::move(on);
+  return o;
+}
+
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() /
                      ("animat_evolution_test_" + std::to_string(::getpid()) + "_" + name);
@@ -52,12 +61,17 @@ TEST(Evolution, FitnessIsEquationOne) {
   EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 0), 0.5);
 }
 
-TEST(Evolution, CheckpointRoundTripsExactly) {
-  const Experiment e = tiny();
-  const Evolution evo(e, make);
+// The state of the tiny experiment after generation 1.
+EvolutionState after_generation_one() {
+  const Evolution evo(tiny(), make);
   EvolutionState s;
   evo.start(s);
   evo.next(s);
+  return s;
+}
+
+TEST(Evolution, CheckpointRoundTripsExactly) {
+  EvolutionState s = after_generation_one();
   s.population[0].eval.reason = "a \"quoted\" reason: with \\ and :";
   const Checkpoint c{"0123456789abcdef", s, "generation,best\n0,1\n"};
   const Checkpoint back = parse_checkpoint(checkpoint_to_yaml(c), "checkpoint");
@@ -91,24 +105,24 @@ TEST(Evolution, SamePopulationForOneAndTwoThreads) {
 TEST(Evolution, ResumeFromACheckpointMatchesTheUninterruptedRun) {
   const Experiment e = tiny();
   const fs::path whole = temp_dir("whole");
-  const EvolutionState ref = run_evolution(e, {whole, false, {}}, make);
+  const EvolutionState ref = run_evolution(e, in(whole), make);
   ASSERT_TRUE(ref.finished);
   for (int stop_after = 0; stop_after < e.ga.max_generations; ++stop_after) {
     const fs::path dir = temp_dir("stopped" + std::to_string(stop_after));
     // Stop the run by throwing from the progress callback after `stop_after` generations.
     struct Stop {};
-    RunOptions o{dir, false, [&](const GenerationStats& g, const EvolutionState&) {
-                   if (g.generation == stop_after) throw Stop{};
-                 }};
+    const RunOptions o = in(dir, [&](const GenerationStats& g, const EvolutionState&) {
+      if (g.generation == stop_after) throw Stop{};
+    });
     EXPECT_THROW(run_evolution(e, o, make), Stop);
-    const EvolutionState s = resume_evolution({dir, false, {}}, make);
+    const EvolutionState s = resume_evolution(read_run_experiment(dir), in(dir), make);
     EXPECT_NE(read_file(dir / "evolve.log").find("resumed at generation"), std::string::npos);
     EXPECT_EQ(population_hash(s.population), population_hash(ref.population)) << stop_after;
     EXPECT_EQ(read_file(dir / "champion.yaml"), read_file(whole / "champion.yaml"));
     fs::remove_all(dir);
   }
   // A finished run resumes to itself without running anything.
-  const EvolutionState again = resume_evolution({whole, false, {}}, make);
+  const EvolutionState again = resume_evolution(read_run_experiment(whole), in(whole), make);
   EXPECT_TRUE(again.finished);
   EXPECT_EQ(population_hash(again.population), population_hash(ref.population));
   fs::remove_all(whole);
@@ -118,9 +132,50 @@ TEST(Evolution, ExistingRunDirectoryIsNotOverwritten) {
   const fs::path dir = temp_dir("existing");
   fs::create_directories(dir);
   write_file_atomic(dir / "keep.txt", "x");
-  EXPECT_THROW(run_evolution(tiny(), {dir, false, {}}, make), InputError);
+  EXPECT_THROW(run_evolution(tiny(), in(dir), make), InputError);
+  RunOptions force = in(dir);
+  force.force = true;  // replaces only a run directory: this one is not
+  EXPECT_THROW(run_evolution(tiny(), force, make), InputError);
   EXPECT_TRUE(fs::exists(dir / "keep.txt"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   fs::remove_all(dir);
+}
+
+TEST(Evolution, EditedCheckpointIsRefusedByItsChecksum) {
+  const EvolutionState s = after_generation_one();
+  const std::string text = checkpoint_to_yaml({"0123456789abcdef", s, "generation\n0\n1\n"});
+  EXPECT_NO_THROW(parse_checkpoint(text, "c.yaml"));
+  std::string edited = text;
+  const std::size_t at = edited.find("\ngeneration: 1\n");
+  ASSERT_NE(at, std::string::npos);
+  edited.replace(at, 15, "\ngeneration: -1\n");
+  try {
+    parse_checkpoint(edited, "c.yaml");
+    ADD_FAILURE() << "an edited checkpoint was accepted";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("checksum: "), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("edited or damaged"), std::string::npos) << err.what();
+  }
+  // Without its checksum line, or truncated, it is refused as well.
+  EXPECT_THROW(parse_checkpoint(text.substr(0, text.rfind("checksum: ")), "c.yaml"), InputError);
+  EXPECT_THROW(parse_checkpoint(text.substr(0, text.size() / 2), "c.yaml"), InputError);
+}
+
+// Every run of the README's 40-run array gets a seed its own experiment.yaml accepts.
+TEST(Evolution, RunIndexSeedsAreValidSeeds) {
+  const Experiment paper =
+      read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
+  for (int i = 0; i < 40; ++i) {
+    Experiment e = paper;
+    e.seed = run_index_seed(paper.seed, i);
+    EXPECT_GE(e.seed, 0) << i;
+    const Experiment back = parse_experiment(experiment_to_yaml(e), "run.yaml", ".");
+    EXPECT_EQ(back.seed, e.seed) << i;
+  }
+  // The seeds that lie above 2e9 (runs 8, 17, 21, 33 and 34 of the array) are among them.
+  int above = 0;
+  for (int i = 0; i < 40; ++i) above += run_index_seed(paper.seed, i) > 2000000000;
+  EXPECT_GE(above, 1);
 }
 
 }  // namespace
