@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <filesystem>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -75,7 +76,7 @@ Champion load_champion(const ChampionOptions& o) {
   const fs::path beside = fs::path(o.genome).parent_path() / "experiment.yaml";
   if (!o.experiment.empty())
     c.experiment = read_experiment_file(o.experiment);
-  else if (fs::exists(beside))
+  else if (std::error_code ec; fs::exists(beside, ec))
     c.experiment = read_experiment_file(beside);
   else
     c.experiment = parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".");

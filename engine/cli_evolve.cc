@@ -123,9 +123,9 @@ void resume(const EvolveOptions& o) {
   const Experiment e = read_run_experiment(dir);
   check_plugin_names(e);
   auto ran = std::make_shared<bool>(false);
-  const auto show = progress(o.generations.value_or(e.ga.max_generations));
-  RunOptions ro = run_options(dir, false, 0);
-  ro.on_generation = [=](const GenerationStats& g, const EvolutionState& s) {
+  RunOptions ro = run_options(dir, false, o.generations.value_or(e.ga.max_generations));
+  ro.on_generation = [ran, show = ro.on_generation](const GenerationStats& g,
+                                                    const EvolutionState& s) {
     *ran = true;
     show(g, s);
   };

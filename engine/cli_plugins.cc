@@ -63,7 +63,8 @@ void add_allow_plugin_dirs_flag(CLI::App& cmd) {
 }
 
 const PluginRegistry& plugins_for(const Experiment& e) {
-  if (!e.plugin_dirs.empty() && !allow_plugin_dirs)
+  // plugin_dirs set by --set came from the command line itself.
+  if (!e.plugin_dirs.empty() && !allow_plugin_dirs && e.location("plugin_dirs") != "--set")
     throw InputError(fmt::format(
         "{}: plugin_dirs: the experiment asks to load plugin libraries (run their code) from {}; "
         "give --allow-plugin-dirs to allow it",

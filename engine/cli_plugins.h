@@ -17,8 +17,8 @@ namespace animat {
 void add_allow_plugin_dirs_flag(CLI::App& cmd);
 
 // The registry with the default plugin directories and those of `e` loaded. Throws InputError
-// "FILE:LINE:COL: plugin_dirs: ..." when `e` names plugin_dirs and --allow-plugin-dirs was not
-// given.
+// "FILE:LINE:COL: plugin_dirs: ..." when a file gave plugin_dirs (not --set) and
+// --allow-plugin-dirs was not given.
 const PluginRegistry& plugins_for(const Experiment& e);
 
 // Every plugin the experiment names (backend, scene.controller, task, crossval.backends)

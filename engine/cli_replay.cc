@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -79,7 +80,8 @@ void run_replay(const ReplayOptions& o) {
   if (!o.svg_frames.empty() && o.out.empty())
     throw InputError("replay: --svg-frames needs --out DIR");
   const fs::path html_dir = fs::path(o.html).parent_path();
-  if (!o.html.empty() && !html_dir.empty() && !fs::is_directory(html_dir))
+  std::error_code ec;
+  if (!o.html.empty() && !html_dir.empty() && !fs::is_directory(html_dir, ec))
     throw InputError(fmt::format("{}: no such folder for --html", html_dir.string()));
   const Champion c = load_champion(o.champion);
   // SVG snapshots are of exact steps: record every step unless told otherwise.

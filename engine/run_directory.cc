@@ -42,25 +42,15 @@ bool is_run_directory(const fs::path& dir) {
 RunLock RunLock::lock(int fd, const fs::path& dir) {
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
-    char buf[128] = {};
-    const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
     ::close(fd);
-    if (err != EWOULDBLOCK)
-      throw InputError(
-          fmt::format("{}: cannot lock {}: {}", dir.string(), kRunMarker, std::strerror(err)));
-    std::string who(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
-    const std::size_t at = who.find("process ");
-    who = at == std::string::npos ? "another animat process"
-                                  : who.substr(at, who.find_first_of(";\n", at) - at);
-    throw InputError(fmt::format(
-        "{}: the run directory is in use by {} (one process at a time); wait for it to end",
-        dir.string(), who));
+    if (err == EWOULDBLOCK)
+      throw InputError(fmt::format(
+          "{}: the run directory is in use by another animat process (one at a time); wait for "
+          "it to end",
+          dir.string()));
+    throw InputError(
+        fmt::format("{}: cannot lock {}: {}", dir.string(), kRunMarker, std::strerror(err)));
   }
-  const std::string text =
-      fmt::format("animat run directory; locked by process {}\n", static_cast<long>(::getpid()));
-  const bool recorded =
-      ::ftruncate(fd, 0) == 0 && ::pwrite(fd, text.data(), text.size(), 0) == std::ssize(text);
-  (void)recorded;  // informational: the lock holds without it
   return RunLock(fd);
 }
 
@@ -89,7 +79,11 @@ RunLock RunLock::create(const fs::path& dir) {
   const int fd = ::open(marker.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0)
     throw InputError(fmt::format("{}: cannot create: {}", marker.string(), std::strerror(errno)));
-  return lock(fd, dir);
+  RunLock locked = lock(fd, dir);
+  constexpr std::string_view text = "animat run directory (animat evolve); also its lock\n";
+  if (::write(fd, text.data(), text.size()) != std::ssize(text))
+    throw InputError(fmt::format("{}: cannot write: {}", marker.string(), std::strerror(errno)));
+  return locked;
 }
 
 RunLock::~RunLock() {
