@@ -12,11 +12,17 @@ add_executable(genome_tests
 target_link_libraries(genome_tests PRIVATE animat_genome GTest::gtest_main)
 gtest_discover_tests(genome_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(cli_tests engine/cli_test.cc)
+# A library whose constructor leaves a marker file: proof of whether a plugin folder was loaded.
+add_library(constructor_marker MODULE plugins/constructor_marker.c)
+set_target_properties(constructor_marker PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/marker_plugin)
+
+add_executable(cli_tests engine/cli_test.cc engine/cli_safety_test.cc)
 target_link_libraries(cli_tests PRIVATE animat_flags GTest::gtest_main)
 target_compile_definitions(cli_tests
-  PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(cli_tests animat)
+  PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ANIMAT_MARKER_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/marker_plugin")
+add_dependencies(cli_tests animat constructor_marker example_task)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(engine_tests

@@ -15,46 +15,11 @@
 #include <sstream>
 #include <string>
 
+#include "tests/engine/cli_fixture.h"
+
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("animat_cli_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result run(const std::string& args, const std::string& env = "") {
-    const std::string cmd = env + (env.empty() ? "" : " ") + std::string(ANIMAT_BINARY) + " " +
-                            args + " >" + (dir_ / "out").string() + " 2>" + (dir_ / "err").string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "out"), slurp(dir_ / "err")};
-  }
-  fs::path write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return dir_ / name;
-  }
-  fs::path dir_;
-};
-
-int lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
+using namespace animat_test;
 
 TEST_F(Cli, RandomGenomeFileRoundTripsThroughTheDecoder) {
   const fs::path g = dir_ / "g.yaml";
@@ -113,12 +78,16 @@ TEST_F(Cli, PluginsListsEveryKindAndFindsPluginDirectories) {
   const std::string examples = fs::path(ANIMAT_BINARY).parent_path() / "plugin_examples";
   const Result env = run("plugins", "ANIMAT_PLUGIN_PATH=" + examples);
   EXPECT_NE(env.out.find("distance    task"), std::string::npos) << env.out;
-  // An experiment's plugin_dirs make its task available to validate and evolve.
+  // An experiment's plugin_dirs may name its task; validate does not load them to check it.
   const fs::path e = write("e.yaml",
                            "format: animat-experiment\nversion: 1\ntask: distance\n"
                            "plugin_dirs: [" +
                                examples + "]\n");
-  EXPECT_EQ(run("validate " + e.string()).code, 0);
+  const Result named = run("validate " + e.string());
+  EXPECT_EQ(named.code, 0) << named.err;
+  EXPECT_NE(named.out.find("task 'distance' is in none of the default plugin directories"),
+            std::string::npos)
+      << named.out;
   const fs::path no = write("no.yaml", "format: animat-experiment\nversion: 1\ntask: distance\n");
   const Result v = run("validate " + no.string());
   EXPECT_EQ(v.code, 2);
@@ -304,18 +273,6 @@ TEST_F(Cli, CrossvalWritesItsTableAndCsv) {
   EXPECT_NE(typo.err.find("did you mean 'physics.spring_k'"), std::string::npos) << typo.err;
 }
 
-// Only the columns that do not measure time: the uninterrupted and the resumed run must agree.
-std::string untimed_columns(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    std::size_t cut = 0;
-    for (int k = 0; k < 8 && cut != std::string::npos; ++k) cut = line.find(',', cut + 1);
-    out += line.substr(0, cut) + "\n";
-  }
-  return out;
-}
-
 TEST_F(Cli, EvolveKilledAtAnyMomentResumesToTheUninterruptedRun) {
   const fs::path exp = write("tiny.yaml",
                              "format: animat-experiment\nversion: 1\nname: tiny\n"
@@ -349,8 +306,8 @@ TEST_F(Cli, EvolveKilledAtAnyMomentResumesToTheUninterruptedRun) {
     ASSERT_EQ(r.code, 0) << r.err;
     resumed += slurp(dir / "evolve.log").find("resumed at generation") != std::string::npos;
     EXPECT_EQ(slurp(dir / "champion.yaml"), slurp(whole / "champion.yaml")) << fraction;
-    EXPECT_EQ(untimed_columns(slurp(dir / "generations.csv")),
-              untimed_columns(slurp(whole / "generations.csv")))
+    EXPECT_EQ(untimed(slurp(dir / "generations.csv")),
+              untimed(slurp(whole / "generations.csv")))
         << fraction;
   }
   EXPECT_GE(resumed, 1);

@@ -97,6 +97,32 @@ const BadCase kBad[] = {
 INSTANTIATE_TEST_SUITE_P(Cases, BadExperiment, ::testing::ValuesIn(kBad),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// The checks between keys hold whatever set them, and point at what broke them.
+TEST(Experiment, OverridesAreCheckedLikeTheFile) {
+  const std::string text = kHeader + "ga:\n  population: 10\n  elitism: 4\n";
+  const auto error = [&](const std::vector<std::string>& set) {
+    Experiment e = parse_experiment(text, "e.yaml", ".");
+    try {
+      apply_overrides(e, set);
+    } catch (const InputError& err) {
+      return std::string(err.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error({"ga.elitism=100"}),
+            "--set: ga.elitism: ga.elitism (100) must be smaller than ga.population (10)");
+  EXPECT_EQ(error({"ga.population=4"}),
+            "--set: ga.population: ga.elitism (4) must be smaller than ga.population (4)");
+  EXPECT_EQ(error({"ga.tournament=11"}).rfind("--set: ga.tournament: ", 0), 0u);
+  EXPECT_EQ(error({"tests.food_distance_min=401"}).rfind("--set: tests.food_distance_min: ", 0),
+            0u);
+  EXPECT_EQ(error({"ga.population=20", "ga.elitism=19"}), "");
+  // Given in the file: located there.
+  const std::string in_file = error_of(kHeader + "ga:\n  population: 10\n  elitism: 10\n");
+  EXPECT_EQ(in_file.rfind("e.yaml:5:12: ga.elitism: ga.elitism (10) must be smaller", 0), 0u)
+      << in_file;
+}
+
 TEST(Experiment, WrongHeaderIsRejected) {
   EXPECT_NE(error_of("format: animat-genome\nversion: 1\n").find("format"), std::string::npos);
   EXPECT_NE(error_of("format: animat-experiment\nversion: 9\n").find("newer"), std::string::npos);

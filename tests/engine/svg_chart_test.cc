@@ -175,5 +175,17 @@ TEST(SvgChart, ChartTicksCoverTheFinitePointsOnly) {
   EXPECT_LT(y.hi - y.lo, 20);
 }
 
+TEST(SvgChart, TextIsValidUtf8WithoutControlCharacters) {
+  const std::string fffd = "\xEF\xBF\xBD";
+  EXPECT_EQ(valid_utf8("caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x90\x9F"),
+            "caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x90\x9F");                // kept as they are
+  EXPECT_EQ(valid_utf8("caf\xE9"), "caf" + fffd);                        // Latin-1
+  EXPECT_EQ(valid_utf8("\xC0\xAF"), fffd + fffd);                        // overlong '/'
+  EXPECT_EQ(valid_utf8("\xED\xA0\x80"), fffd + fffd + fffd);             // a surrogate
+  EXPECT_EQ(valid_utf8("\xF4\x90\x80\x80"), fffd + fffd + fffd + fffd);  // above U+10FFFF
+  EXPECT_EQ(valid_utf8("\xE2\x82"), fffd + fffd);                        // cut short
+  EXPECT_EQ(xml_escaped("a\x01<\xFF>"), "a" + fffd + "&lt;" + fffd + "&gt;");
+}
+
 }  // namespace
 }  // namespace animat
