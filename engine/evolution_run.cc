@@ -170,18 +170,20 @@ class Run {
   std::shared_ptr<spdlog::logger> logger_;
 };
 
-// A new run in `dir`, locked by `lock` when it exists (its run files are then replaced once
-// the seed genome is found), else created then.
+// A new run in `dir`, locked by `lock` when it exists, else created once the seed genome is
+// found. An existing run's files are then removed (`replace`: --force) or overwritten as the
+// new run writes them (a resumed run that had no checkpoint).
 EvolutionState start_run(const Experiment& e, const RunOptions& o, const Components& make,
-                         std::optional<RunLock> lock, const std::vector<std::string>& notes) {
+                         std::optional<RunLock> lock, bool replace,
+                         const std::vector<std::string>& notes) {
   Run run(e, o, make);
   EvolutionState s;
   const GenerationStats g = run.begin(s);
   const Writing writing(o.stop);
-  if (lock)
-    remove_run_files(o.dir, true);
-  else
+  if (!lock)
     lock.emplace(RunLock::create(o.dir));
+  else if (replace)
+    remove_run_files(o.dir, true);
   write_file_atomic(o.dir / "experiment.yaml", experiment_to_yaml(e));
   return run.fresh(std::move(s), g, notes);
 }
@@ -264,7 +266,7 @@ EvolutionState run_evolution(const Experiment& e, const RunOptions& o, const Com
   std::optional<RunLock> lock;
   // The old run stays as it is until the new one begins, locked against other processes.
   if (fs::exists(fs::symlink_status(o.dir, ec))) lock.emplace(RunLock::acquire(o.dir));
-  return start_run(with_absolute_paths(e), o, make, std::move(lock), {});
+  return start_run(with_absolute_paths(e), o, make, std::move(lock), true, {});
 }
 
 Experiment read_run_experiment(const fs::path& dir) {
@@ -329,7 +331,7 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
   }
   // Killed before its first checkpoint: nothing of the run can be kept, so it begins again.
   note("no checkpoint yet (stopped before the first one): the run begins again");
-  return start_run(run_e, o, make, std::move(lock), notes);
+  return start_run(run_e, o, make, std::move(lock), false, notes);
 }
 
 }  // namespace animat

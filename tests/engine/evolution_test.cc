@@ -141,6 +141,26 @@ TEST(Evolution, ExistingRunDirectoryIsNotOverwritten) {
   fs::remove_all(dir);
 }
 
+// Stopped before its first checkpoint: the run begins again where it is, removing nothing.
+TEST(Evolution, ARunWithoutACheckpointBeginsAgainInPlace) {
+  const fs::path dir = temp_dir("no_checkpoint");
+  run_evolution(tiny(), in(dir), make);
+  const std::string champion = read_file(dir / "champion.yaml");
+  for (const auto& f : fs::directory_iterator(dir))
+    if (f.path().filename().string().rfind("checkpoint_", 0) == 0) fs::remove(f.path());
+  write_file_atomic(dir / "notes.txt", "mine");
+  std::vector<std::string> notes;
+  RunOptions o = in(dir);
+  o.on_note = [&](const std::string& n) { notes.push_back(n); };
+  const EvolutionState s = resume_evolution(read_run_experiment(dir), o, make);
+  EXPECT_TRUE(s.finished);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("begins again"), std::string::npos) << notes[0];
+  EXPECT_EQ(read_file(dir / "champion.yaml"), champion);
+  EXPECT_EQ(read_file(dir / "notes.txt"), "mine");
+  fs::remove_all(dir);
+}
+
 TEST(Evolution, EditedCheckpointIsRefusedByItsChecksum) {
   const EvolutionState s = after_generation_one();
   const std::string text = checkpoint_to_yaml({"0123456789abcdef", s, "generation\n0\n1\n"});
