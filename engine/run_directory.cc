@@ -67,7 +67,10 @@ RunLock RunLock::acquire(const fs::path& dir) {
 
 RunLock RunLock::create(const fs::path& dir) {
   std::error_code ec;
-  if (dir.has_parent_path()) fs::create_directories(dir.parent_path(), ec);
+  // "runs/x/" and "runs/x/." name runs/x: its parent is runs.
+  fs::path folder = dir.lexically_normal();
+  if (!folder.has_filename()) folder = folder.parent_path();
+  if (folder.has_parent_path()) fs::create_directories(folder.parent_path(), ec);
   if (::mkdir(dir.c_str(), 0777) != 0) {
     const int err = errno;
     if (err == EEXIST)

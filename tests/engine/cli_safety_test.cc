@@ -182,7 +182,7 @@ TEST_F(Cli, ForceReplacesOnlyARunDirectoryAndOnlyOnceTheNewRunBegins) {
 
   // A failing check (no viable seed genome) leaves the old run as it was.
   const fs::path run_dir = dir_ / "run";
-  ASSERT_EQ(run("evolve " + exp.string() + " --out " + run_dir.string()).code, 0);
+  ASSERT_EQ(run("evolve " + exp.string() + " --out " + run_dir.string() + "/").code, 0);
   write("run/mine.txt", "not a run file\n");
   const auto before = tree(run_dir);
   const Result bad = run("evolve " + exp.string() + " --force --out " + run_dir.string() +
