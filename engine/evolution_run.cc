@@ -188,12 +188,9 @@ EvolutionState start_run(const Experiment& e, const RunOptions& o, const Compone
   return run.fresh(std::move(s), g, notes);
 }
 
-// Sets ga.max_generations of a resumed run (--generations): the checkpoint is rewritten for the
-// new experiment first, then experiment.yaml, so a crash between the two loses nothing.
-void extend(Checkpoint& c, const fs::path& file, const Experiment& from, const Experiment& to,
-            const RunOptions& o) {
-  EvolutionState& s = c.state;
-  const fs::path& dir = o.dir;
+// Whether the run of checkpoint state `s` can go on under `to` (--generations); InputError
+// saying why not.
+void check_extension(const EvolutionState& s, const Experiment& to, const fs::path& dir) {
   const int g = to.ga.max_generations;
   if (s.finished && s.generation - s.champion_generation >= to.ga.plateau_generations)
     throw InputError(fmt::format(
@@ -204,6 +201,15 @@ void extend(Checkpoint& c, const fs::path& file, const Experiment& from, const E
     throw InputError(
         fmt::format("{}: --generations {}: the run has reached generation {}; nothing changed",
                     dir.string(), g, s.generation));
+}
+
+// Sets ga.max_generations of a resumed run (--generations): the checkpoint is rewritten for the
+// new experiment first, then experiment.yaml, so a crash between the two loses nothing.
+void extend(Checkpoint& c, const fs::path& file, const Experiment& from, const Experiment& to,
+            const RunOptions& o) {
+  EvolutionState& s = c.state;
+  const fs::path& dir = o.dir;
+  const int g = to.ga.max_generations;
   s.finished = false;
   s.stop_reason.clear();
   c.experiment_hash = experiment_hash(to);
@@ -288,8 +294,12 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
     notes.push_back(n);
     if (o.on_note) o.on_note(n);
   };
-  if (const int n = remove_run_files(o.dir, false))
-    note(fmt::format("removed {} temporary file{} left by a killed process", n, n > 1 ? "s" : ""));
+  // Once the run goes on (a refusal changes nothing).
+  const auto remove_stale_temporary_files = [&] {
+    if (const int n = remove_run_files(o.dir, false))
+      note(
+          fmt::format("removed {} temporary file{} left by a killed process", n, n > 1 ? "s" : ""));
+  };
   Experiment run_e = e;
   if (o.generations) run_e.ga.max_generations = *o.generations;
   const std::string hash = experiment_hash(e), extended_hash = experiment_hash(run_e);
@@ -309,10 +319,14 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
       unusable.push_back(it->string() + ": written under another experiment than experiment.yaml");
       continue;
     }
+    const bool extending =
+        run_e.ga.max_generations != e.ga.max_generations || c.experiment_hash != hash;
+    if (extending) check_extension(c.state, run_e, o.dir);
     for (const std::string& u : unusable) note("skipped " + u);
-    RunOptions ro = o;
-    ro.on_note = note;
-    if (run_e.ga.max_generations != e.ga.max_generations || c.experiment_hash != hash) {
+    remove_stale_temporary_files();
+    if (extending) {
+      RunOptions ro = o;
+      ro.on_note = note;
       const Writing writing(o.stop);
       extend(c, *it, e, run_e, ro);
     }
@@ -330,6 +344,7 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
                          : ""));
   }
   // Killed before its first checkpoint: nothing of the run can be kept, so it begins again.
+  remove_stale_temporary_files();
   note("no checkpoint yet (stopped before the first one): the run begins again");
   return start_run(run_e, o, make, std::move(lock), false, notes);
 }

@@ -121,6 +121,7 @@ TEST_F(Cli, ResumeOfAnEditedOrDamagedRunRefusesAndChangesNothing) {
   const fs::path exp = write("tiny.yaml", kTiny), run_dir = dir_ / "run";
   ASSERT_EQ(run("evolve " + exp.string() + " --out " + run_dir.string()).code, 0);
   const std::string original = slurp(run_dir / "experiment.yaml");
+  write("run/.generations.csv.tmp.Ab12Cd", "left by a killed process");  // kept when refused
   const auto refused = [&](const std::string& why) {
     const auto before = tree(run_dir);
     const Result r = run("evolve --resume " + run_dir.string());
