@@ -115,7 +115,7 @@ GenerationStats Evolution::start(EvolutionState& s) const {
   }
   if (found < 0)
     throw InputError(fmt::format("{}: ga.seed_trials: no viable seed genome in {} random genomes",
-                                 e_.source, ga.seed_trials));
+                                 e_.location("ga.seed_trials"), ga.seed_trials));
   s = EvolutionState{};
   s.seed_trial = found;
   s.population.assign(ga.population, seed);

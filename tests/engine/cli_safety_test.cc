@@ -189,7 +189,7 @@ TEST_F(Cli, ForceReplacesOnlyARunDirectoryAndOnlyOnceTheNewRunBegins) {
   const Result bad = run("evolve " + exp.string() + " --force --out " + run_dir.string() +
                          " --set ga.seed_trials=1 --set tests.min_cells=32");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_TRUE(has(bad.err, "no viable seed genome")) << bad.err;
+  EXPECT_TRUE(has(bad.err, "animat: --set: ga.seed_trials: no viable seed genome")) << bad.err;
   EXPECT_EQ(tree(run_dir), before);
   // A run that begins replaces the run files, and only those.
   const Result ok =
