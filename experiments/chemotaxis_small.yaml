@@ -22,7 +22,7 @@ tests:
   food_distance_min: 60
   food_distance_max: 100
 fitness:
-  c_m: 50
+  c_m: 25
   c_f: 100
   t_max: 3700
   s_r: 4

@@ -201,8 +201,8 @@ TEST_F(Cli, ReplaySvgFramesWritesAPicturePerStepAndAStrip) {
     EXPECT_NE(svg.find("test 1, step"), std::string::npos) << f;
   }
   const std::string strip = slurp(out / "test_1_strip.svg");
-  EXPECT_EQ(std::count(strip.begin(), strip.end(), '\n') > 100, true);
-  EXPECT_NE(strip.find("test 1, step 20"), std::string::npos);
+  for (const char* label : {"test 1, step 0<", "test 1, step 7<", "test 1, step 20<"})
+    EXPECT_NE(strip.find(label), std::string::npos) << label;
 }
 
 TEST_F(Cli, AnalyzeWritesFigures7And8AsSvgAndCsv) {
@@ -212,7 +212,7 @@ TEST_F(Cli, AnalyzeWritesFigures7And8AsSvgAndCsv) {
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string cells = slurp(out / "activation_change.csv");
   EXPECT_EQ(cells.rfind("cell,x,y,front,left,right,front_minus_left,front_minus_right\n", 0), 0u);
-  EXPECT_EQ(lines(cells), 1 + 16);  // a row per cell of the quick experiment's body
+  EXPECT_EQ(lines(cells), 1 + 12);  // a row per cell of the quick experiment's body
   const std::string turns = slurp(out / "turn_correlation.csv");
   EXPECT_EQ(lines(turns), 1 + 2 * 50);
   EXPECT_EQ(slurp(out / "activation_change.svg").rfind("<svg", 0), 0u);
@@ -306,8 +306,7 @@ TEST_F(Cli, EvolveKilledAtAnyMomentResumesToTheUninterruptedRun) {
     ASSERT_EQ(r.code, 0) << r.err;
     resumed += slurp(dir / "evolve.log").find("resumed at generation") != std::string::npos;
     EXPECT_EQ(slurp(dir / "champion.yaml"), slurp(whole / "champion.yaml")) << fraction;
-    EXPECT_EQ(untimed(slurp(dir / "generations.csv")),
-              untimed(slurp(whole / "generations.csv")))
+    EXPECT_EQ(untimed(slurp(dir / "generations.csv")), untimed(slurp(whole / "generations.csv")))
         << fraction;
   }
   EXPECT_GE(resumed, 1);

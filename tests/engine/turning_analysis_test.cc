@@ -47,6 +47,7 @@ class FoodFollower final : public CellController {
 Experiment experiment() {
   Experiment e = parse_experiment(kQuickExperiment, "quick", ".");
   e.model.development.max_cells = 32;
+  e.model.food.range = 400;  // the paper's: the particles of these tests are sensed by every cell
   return e;
 }
 
