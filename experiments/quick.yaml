@@ -1,7 +1,8 @@
 # The embedded default experiment (`animat evolve` with no FILE): experiments/chemotaxis_small.yaml
-# cut to 110 generations, with test 1's displacement weighted twice as much (c_m 25 instead of
-# 50), the first stage of the paper's scaffolding: its champion swims (about 2 minutes on
-# 2 cores). Bodies of up to 12 cells, food 60-100 u away, a population of 60.
+# stopped after 123 generations, a few minutes on 2 cores. With seed 1 its champion swims (the
+# assay's verdict: a pulsating body that covers several body lengths in test 1); chemotaxis
+# takes the whole of chemotaxis_small.yaml (docs/reproduction.md). Bodies of up to 12 cells,
+# food 60-100 u away, a population of 60.
 format: animat-experiment
 version: 1
 name: quick
@@ -30,8 +31,8 @@ ga:
   tournament: 5
   elitism: 3
   crossover_share: 0.2
-  max_generations: 110
-  plateau_generations: 110
+  max_generations: 123
+  plateau_generations: 123
   seed_trials: 3000
   placements: generation
 output:
