@@ -41,11 +41,13 @@ if(ANIMAT_NATIVE_ARCH)
 endif()
 target_include_directories(animat_flags INTERFACE ${PROJECT_SOURCE_DIR})
 
+add_subdirectory(base)
 add_subdirectory(genome)
 add_subdirectory(engine)
 add_subdirectory(physics_native)
 add_subdirectory(physics_box2d)
 add_subdirectory(plugins)
+add_subdirectory(engine/cli)
 
 if(ANIMAT_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -4,8 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/bench_scenes.h"
-#include "engine/body_topology.h"
-#include "engine/force_laws.h"
+#include "engine/body/body_topology.h"
+#include "engine/model/force_laws.h"
 #include "physics_box2d/box2d_backend.h"
 
 namespace animat {

@@ -6,9 +6,9 @@
 // 7 skips.diffusive_products_only, 8 skips.actuation_precheck.
 #include <benchmark/benchmark.h>
 
-#include "engine/evaluator.h"
+#include "engine/evaluation/evaluator.h"
 #include "genome/genome_file.h"
-#include "plugins/builtin_components.h"
+#include "plugins/first_party.h"
 
 namespace animat {
 namespace {
@@ -45,7 +45,7 @@ void BM_PaperEvaluation(benchmark::State& state) {
   long long steps = 0;
   double fitness = 0.0;
   for (auto _ : state) {
-    const Evaluation ev = evaluate(g, e, builtin_components(), 1);
+    const Evaluation ev = evaluate(g, e, first_party_components(), 1);
     if (!ev.viable)
       state.SkipWithError(("the reference genome is not viable: " + ev.reason).c_str());
     steps = ev.simulated_steps;
@@ -68,7 +68,7 @@ void BM_Development(benchmark::State& state) {
   e.model.development.chambers_only_in_adult = state.range(0) != 2;
   e.model.physics.box2d.point_masses = state.range(0) != 3;
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
-  const Components& c = builtin_components();
+  const Components& c = first_party_components();
   const char* backend = state.range(1) == 0 ? "native" : "box2d";
   int cells = 0;
   for (auto _ : state) {

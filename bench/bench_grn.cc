@@ -2,9 +2,9 @@
 // genome. Variants show what precision, pruning and the inputs that are 0 in test 1 cost.
 #include <benchmark/benchmark.h>
 
+#include "base/rng.h"
 #include "genome/genome_file.h"
 #include "genome/grn_batch.h"
-#include "genome/rng.h"
 
 namespace animat {
 namespace {

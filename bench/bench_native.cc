@@ -11,12 +11,12 @@
 #include <vector>
 
 #include "bench/bench_scenes.h"
-#include "engine/body_file.h"
-#include "engine/body_simulation.h"
-#include "engine/body_topology.h"
-#include "engine/controller_grn.h"
-#include "engine/controller_waveform.h"
-#include "engine/force_laws.h"
+#include "engine/body/body_file.h"
+#include "engine/body/body_simulation.h"
+#include "engine/body/body_topology.h"
+#include "engine/body/controller_grn.h"
+#include "engine/body/controller_waveform.h"
+#include "engine/model/force_laws.h"
 #include "genome/genome_file.h"
 #include "physics_native/native_backend.h"
 #include "physics_native/native_drag_solve.h"

@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "engine/body_file.h"
-#include "engine/controller_waveform.h"
+#include "engine/body/body_file.h"
+#include "engine/body/controller_waveform.h"
 
 namespace animat {
 

@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "engine/topology_faces.h"
-#include "engine/topology_gabriel.h"
-#include "genome/rng.h"
+#include "base/rng.h"
+#include "engine/topology/topology_faces.h"
+#include "engine/topology/topology_gabriel.h"
 
 namespace animat {
 namespace {

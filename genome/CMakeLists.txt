@@ -1,7 +1,6 @@
 # genome/: elements, genomes, decoding to a GRN, GRN dynamics, genetic operators, genome files.
-# Knows nothing of physics or experiments.
+# Knows nothing of physics or experiments; includes only base/.
 add_library(animat_genome STATIC
-  atomic_file.cc
   genome.cc
   genome_element.cc
   genome_file.cc
@@ -11,7 +10,5 @@ add_library(animat_genome STATIC
   grn_describe.cc
   grn_network.cc
   grn_viability.cc
-  yaml_reader.cc
 )
-target_link_libraries(animat_genome
-  PUBLIC animat_flags Eigen3::Eigen fmt::fmt yaml-cpp)
+target_link_libraries(animat_genome PUBLIC animat_base Eigen3::Eigen)

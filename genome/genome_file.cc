@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "genome/atomic_file.h"
-#include "genome/input_error.h"
-#include "genome/yaml_reader.h"
+#include "base/atomic_file.h"
+#include "base/input_error.h"
+#include "base/yaml_reader.h"
 
 namespace animat {
 namespace {

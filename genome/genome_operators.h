@@ -2,8 +2,8 @@
 // sign and coordinates, and multipoint crossover. Every result passes find_invalid().
 #pragma once
 
+#include "base/rng.h"
 #include "genome/genome.h"
-#include "genome/rng.h"
 
 namespace animat {
 

@@ -2,8 +2,8 @@
 // one input and one output of every role placed between units.
 #pragma once
 
+#include "base/rng.h"
 #include "genome/genome.h"
-#include "genome/rng.h"
 
 namespace animat {
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "engine/force_laws.h"
+#include "engine/model/force_laws.h"
 
 namespace animat {
 namespace {

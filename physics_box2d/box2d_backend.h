@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "engine/physics_backend.h"
+#include "engine/model/physics_backend.h"
 
 namespace animat {
 

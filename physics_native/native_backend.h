@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "engine/force_laws.h"
-#include "engine/physics_backend.h"
+#include "engine/model/force_laws.h"
+#include "engine/model/physics_backend.h"
 #include "physics_native/native_drag_solve.h"
 #include "physics_native/native_forces.h"
 

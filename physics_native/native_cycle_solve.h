@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-#include "engine/force_laws.h"
+#include "engine/model/force_laws.h"
 
 namespace animat {
 

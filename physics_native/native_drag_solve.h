@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/force_laws.h"
+#include "engine/model/force_laws.h"
 #include "physics_native/native_outline_solve.h"
 
 namespace animat {

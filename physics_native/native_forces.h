@@ -1,6 +1,6 @@
 // The native solver's hot path: every force source of the current phase summed in one pass over
 // the springs, so each cell is written once per spring instead of once per source. It computes
-// the same forces as the shared force laws (engine/force_laws.h), which remain the per-source
+// the same forces as the shared force laws (engine/model/force_laws.h), which remain the per-source
 // reference; a test holds the two equal to round-off.
 #pragma once
 
@@ -8,9 +8,9 @@
 #include <span>
 #include <vector>
 
-#include "engine/body_scene.h"
-#include "engine/force_laws.h"
-#include "engine/model_params.h"
+#include "engine/model/body_scene.h"
+#include "engine/model/force_laws.h"
+#include "engine/model/model_params.h"
 #include "physics_native/native_drag_solve.h"
 #include "physics_native/native_lanes.h"
 

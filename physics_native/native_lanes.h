@@ -12,9 +12,9 @@
 #include <span>
 #include <vector>
 
-#include "engine/body_scene.h"
-#include "engine/force_laws.h"
-#include "engine/model_params.h"
+#include "engine/model/body_scene.h"
+#include "engine/model/force_laws.h"
+#include "engine/model/model_params.h"
 #include "physics_native/native_drag_solve.h"
 
 #if defined(__AVX512F__)

@@ -14,7 +14,7 @@
 #include <array>
 #include <vector>
 
-#include "engine/force_laws.h"
+#include "engine/model/force_laws.h"
 #include "physics_native/native_cycle_solve.h"
 
 namespace animat {

@@ -1,4 +1,4 @@
-/* The animat plugin ABI, version 1: everything a plugin library needs, and nothing else.
+/* The animat plugin ABI, version 3: everything a plugin library needs, and nothing else.
  *
  * A plugin is a shared library (CMake MODULE) exporting one C function,
  *
@@ -27,9 +27,11 @@
 extern "C" {
 #endif
 
-#define ANIMAT_PLUGIN_ABI_VERSION 2
-/* ABI 2 appended the callbacks marked "ABI 2" to the backend and controller tables; each may be
- * NULL. The loader still takes ABI 1 plugins, whose tables end before them. */
+#define ANIMAT_PLUGIN_ABI_VERSION 3
+/* Callbacks marked "ABI 2" or "ABI 3" are appended to their tables and may be NULL. The loader
+ * takes plugins of ABI 1 and 2 too: their tables end before the later callbacks, which then
+ * read as NULL. A plugin of ABI 1 or 2 reads numbers only; a list or text key among its
+ * config_keys that the experiment sets is refused with the key's place in the file. */
 
 typedef enum animat_plugin_kind {
   ANIMAT_PLUGIN_BACKEND = 1,
@@ -37,11 +39,27 @@ typedef enum animat_plugin_kind {
   ANIMAT_PLUGIN_TASK = 3
 } animat_plugin_kind;
 
-/* The experiment's settings as the plugin sees them: get(key) returns 1 and the value of a
- * dotted key (e.g. "physics.spring_k", "scene.waveform.period"), 0 if there is none. */
+/* The experiment's settings as the plugin sees them, every key by its dotted path (e.g.
+ * "physics.spring_k", "scene.waveform.phase"). Every pointer returned stays valid as long as
+ * the config does: for the call it is passed to, or until the release of what configure made. */
 typedef struct animat_config {
   const void* host;
+  /* 1 and the value of a number, whole number, boolean (0 or 1) or enumeration (its index);
+   * 0 if the key is none of these. */
   int (*get_number)(const struct animat_config* c, const char* key, double* value);
+  /* ABI 3. The number of elements of a list key, -1 if the key is not a list. */
+  int (*get_size)(const struct animat_config* c, const char* key);
+  /* ABI 3. 1 and element i of a list of numbers, 0 if there is none. */
+  int (*get_number_at)(const struct animat_config* c, const char* key, int i, double* value);
+  /* ABI 3. A text: with i = -1 the value of a text key (an enumeration as its name), with
+   * i >= 0 element i of a list of texts; NULL if there is none. */
+  const char* (*get_text)(const struct animat_config* c, const char* key, int i);
+  /* ABI 3. Key i of all the host's keys (0, 1, ... until NULL): a plugin may refuse a key it
+   * does not know instead of ignoring it. */
+  const char* (*key_at)(const struct animat_config* c, int i);
+  /* ABI 3. Why the call in progress fails (a create or configure about to return NULL), with
+   * the key at fault or NULL: the host reports it, with the key's place in the file. */
+  void (*report)(const struct animat_config* c, const char* key, const char* message);
 } animat_config;
 
 /* A body's topology, frozen between set_scene calls. */
@@ -79,8 +97,15 @@ typedef struct animat_backend_api {
   void (*get_state)(const void* self, animat_state* out); /* out has num_cells filled in */
   void (*set_state)(void* self, const animat_state* state);
   /* ABI 2, optional: the cells' actuation e - c (num_cells values), from which the backend
-   * derives the rest lengths (MODEL.md section 5). NULL: the host sends set_rest_lengths. */
+   * derives the rest lengths (docs/model.md, actuation). NULL: the host sends
+   * set_rest_lengths. */
   void (*set_actuation)(void* self, const double* act, int num_cells);
+  /* ABI 3, optional (all three or none): read the config once per run into a configuration
+   * (NULL on failure, after report), create any number of backends from it (from several
+   * threads at once), and release it after the last. */
+  void* (*configure)(const animat_config* config);
+  void (*release)(void* configured);
+  void* (*create_configured)(const void* configured);
 } animat_backend_api;
 
 /* Inputs per cell (column-major, ANIMAT_NUM_INPUTS x max_cells; the first num_cells columns
@@ -113,6 +138,11 @@ typedef struct animat_controller_api {
   /* ABI 2, optional: the inputs whose bit (1 << input) is set are 0 in every cell from the next
    * step until the next call, so the controller may leave them out of its work. */
   void (*set_silent_inputs)(void* self, uint32_t mask);
+  /* ABI 3, optional (all three or none): as for backends, the config read once per run. */
+  void* (*configure)(const animat_config* config);
+  void (*release)(void* configured);
+  void* (*create_configured)(const void* configured, const animat_element* genome, int num_elements,
+                             int max_cells);
 } animat_controller_api;
 
 /* What the evaluation measured: test 1 and the food tests the task asked for. */
@@ -126,6 +156,11 @@ typedef struct animat_test_results {
 typedef struct animat_task_api {
   int food_tests; /* food tests to run after test 1 (0 .. 4) */
   double (*fitness)(const animat_config* config, const animat_test_results* results);
+  /* ABI 3, optional (all three or none): the config read once per run; fitness_configured is
+   * then called instead of fitness, from several threads at once. */
+  void* (*configure)(const animat_config* config);
+  void (*release)(void* configured);
+  double (*fitness_configured)(const void* configured, const animat_test_results* results);
 } animat_task_api;
 
 typedef struct animat_plugin_descriptor {

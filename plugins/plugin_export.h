@@ -1,27 +1,57 @@
 // For first-party plugins written in C++: the C callback tables of plugins/animat_plugin.h
-// around the engine's own PhysicsBackend and CellController implementations. Exceptions never
-// cross the ABI: a failed create returns NULL.
+// around the engine's own PhysicsBackend, CellController and TaskRules makers. Exceptions
+// never cross the ABI: a create or configure that fails reports why (animat_config::report)
+// and returns NULL.
 #pragma once
 
 #include <algorithm>
-
-#include <Eigen/Core>
+#include <exception>
+#include <limits>
 #include <memory>
 #include <vector>
 
-#include "engine/cell_controller.h"
-#include "engine/experiment.h"
-#include "engine/physics_backend.h"
-#include "genome/genome.h"
+#include <fmt/format.h>
+#include <Eigen/Core>
+
+#include "base/input_error.h"
+#include "engine/evaluation/components.h"
 #include "plugins/animat_plugin.h"
-#include "plugins/plugin_registry.h"
+#include "plugins/plugin_config.h"
 
 namespace animat {
 
 using BackendMaker = std::unique_ptr<PhysicsBackend> (*)(const Experiment&);
 using ControllerMaker = std::unique_ptr<CellController> (*)(const Experiment&, const Genome&);
+using TaskMaker = TaskRules (*)(const Experiment&);
 
 namespace plugin_detail {
+
+// Runs `make`; an exception becomes a report to the host and a NULL result.
+template <typename Make>
+void* reporting(const animat_config* c, Make&& make) {
+  try {
+    return make();
+  } catch (const ConfigKeyError& e) {
+    c->report(c, e.key.c_str(), e.what());
+  } catch (const std::exception& e) {
+    c->report(c, nullptr, e.what());
+  } catch (...) {
+    c->report(c, nullptr, "an exception that is not a std::exception");
+  }
+  return nullptr;
+}
+
+// What configure makes: the experiment, read from the config once.
+struct Configured {
+  Experiment experiment;
+};
+
+inline void release(void* configured) {
+  delete static_cast<Configured*>(configured);
+}
+inline void* configure(const animat_config* c) {
+  return reporting(c, [&] { return new Configured{experiment_from_config(c)}; });
+}
 
 struct BackendBox {
   std::unique_ptr<PhysicsBackend> backend;
@@ -56,24 +86,53 @@ inline BodyScene to_scene(const animat_scene* c) {
   return s;
 }
 
+inline Genome to_genome(const animat_element* genome, int n) {
+  Genome g;
+  for (int i = 0; i < n; ++i) {
+    const auto type = type_from_letter(std::string(1, genome[i].type));
+    if (!type)
+      throw InputError(fmt::format("genome element {}: unknown type '{}'", i, genome[i].type));
+    Element e;
+    e.type = *type;
+    e.sign = genome[i].sign;
+    e.role = genome[i].role;
+    e.coords = {genome[i].x, genome[i].y};
+    g.elements.push_back(e);
+  }
+  return g;
+}
+
 struct ControllerBox {
   std::unique_ptr<CellController> controller;
   Eigen::MatrixXd inputs;  // kNumInputs x max cells, reused every step
 };
+
+inline Evaluation to_evaluation(const animat_test_results* r) {
+  Evaluation ev;
+  ev.displacement = r->displacement;
+  for (int n = 0; n < std::min(r->num_food_tests, kNumFoodTests); ++n) {
+    ev.remaining[n] = r->remaining[n];
+    ev.food_steps[n] = r->steps[n];
+  }
+  return ev;
+}
 
 }  // namespace plugin_detail
 
 template <BackendMaker Make>
 struct BackendExport {
   using Box = plugin_detail::BackendBox;
+  static void* made(const Experiment& e) {
+    auto box = std::make_unique<Box>();
+    box->backend = Make(e);
+    return box.release();
+  }
   static void* create(const animat_config* c) {
-    try {
-      auto box = std::make_unique<Box>();
-      box->backend = Make(experiment_from_config(c));
-      return box.release();
-    } catch (...) {
-      return nullptr;
-    }
+    return plugin_detail::reporting(c, [&] { return made(experiment_from_config(c)); });
+  }
+  // Nothing can fail after configure: the experiment is read and the maker throws only on it.
+  static void* create_configured(const void* configured) {
+    return made(static_cast<const plugin_detail::Configured*>(configured)->experiment);
   }
   static void destroy(void* self) { delete static_cast<Box*>(self); }
   static void set_scene(void* self, const animat_scene* scene, const animat_state* state) {
@@ -100,34 +159,38 @@ struct BackendExport {
   static void set_actuation(void* self, const double* act, int n) {
     static_cast<Box*>(self)->backend->set_actuation(std::span<const double>(act, n));
   }
-  static constexpr animat_backend_api api{&create,           &destroy,   &set_scene,
-                                          &set_rest_lengths, &step,      &substep,
-                                          &get_state,        &set_state, &set_actuation};
+  static constexpr animat_backend_api api{&create,
+                                          &destroy,
+                                          &set_scene,
+                                          &set_rest_lengths,
+                                          &step,
+                                          &substep,
+                                          &get_state,
+                                          &set_state,
+                                          &set_actuation,
+                                          &plugin_detail::configure,
+                                          &plugin_detail::release,
+                                          &create_configured};
 };
 
 template <ControllerMaker Make>
 struct ControllerExport {
   using Box = plugin_detail::ControllerBox;
+  static void* made(const Experiment& e, const animat_element* genome, int n, int max_cells) {
+    auto box = std::make_unique<Box>();
+    box->controller = Make(e, plugin_detail::to_genome(genome, n));
+    box->inputs = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
+    return box.release();
+  }
   static void* create(const animat_config* c, const animat_element* genome, int n, int max_cells) {
-    try {
-      Genome g;
-      for (int i = 0; i < n; ++i) {
-        const auto type = type_from_letter(std::string(1, genome[i].type));
-        if (!type) return nullptr;
-        Element e;
-        e.type = *type;
-        e.sign = genome[i].sign;
-        e.role = genome[i].role;
-        e.coords = {genome[i].x, genome[i].y};
-        g.elements.push_back(e);
-      }
-      auto box = std::make_unique<Box>();
-      box->controller = Make(experiment_from_config(c), g);
-      box->inputs = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
-      return box.release();
-    } catch (...) {
-      return nullptr;
-    }
+    return plugin_detail::reporting(
+        c, [&] { return made(experiment_from_config(c), genome, n, max_cells); });
+  }
+  // The genome is the host's, already checked: nothing can fail here.
+  static void* create_configured(const void* configured, const animat_element* genome, int n,
+                                 int max_cells) {
+    return made(static_cast<const plugin_detail::Configured*>(configured)->experiment, genome, n,
+                max_cells);
   }
   static void destroy(void* self) { delete static_cast<Box*>(self); }
   static void* clone(const void* self) {
@@ -164,19 +227,46 @@ struct ControllerExport {
   static void set_silent_inputs(void* self, std::uint32_t mask) {
     static_cast<Box*>(self)->controller->set_silent_inputs(mask);
   }
-  static constexpr animat_controller_api api{&create,    &destroy,          &clone, &set_num_cells,
-                                             &copy_cell, &set_output,       &step,  &output,
-                                             &outputs,   &set_silent_inputs};
+  static constexpr animat_controller_api api{&create,
+                                             &destroy,
+                                             &clone,
+                                             &set_num_cells,
+                                             &copy_cell,
+                                             &set_output,
+                                             &step,
+                                             &output,
+                                             &outputs,
+                                             &set_silent_inputs,
+                                             &plugin_detail::configure,
+                                             &plugin_detail::release,
+                                             &create_configured};
 };
 
-template <BackendMaker Make>
-const animat_backend_api* backend_api() {
-  return &BackendExport<Make>::api;
-}
-
-template <ControllerMaker Make>
-const animat_controller_api* controller_api() {
-  return &ControllerExport<Make>::api;
-}
+// A task's rules read once (configure), or for one call (fitness without configure).
+template <TaskMaker Make, int FoodTests>
+struct TaskExport {
+  struct Rules {
+    TaskRules rules;
+  };
+  static void* configure(const animat_config* c) {
+    return plugin_detail::reporting(c, [&] { return new Rules{Make(experiment_from_config(c))}; });
+  }
+  static void release(void* configured) { delete static_cast<Rules*>(configured); }
+  static double fitness_configured(const void* configured, const animat_test_results* r) {
+    return static_cast<const Rules*>(configured)->rules.fitness(plugin_detail::to_evaluation(r));
+  }
+  // A host without configure reads the config at every call; a failure is reported and the
+  // fitness is NaN.
+  static double fitness(const animat_config* c, const animat_test_results* r) {
+    double f = std::numeric_limits<double>::quiet_NaN();
+    plugin_detail::reporting(c, [&]() -> void* {
+      f = Make(experiment_from_config(c)).fitness(plugin_detail::to_evaluation(r));
+      return nullptr;
+    });
+    return f;
+  }
+  static constexpr animat_task_api api{FoodTests, &fitness, &configure, &release,
+                                       &fitness_configured};
+};
 
 }  // namespace animat

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -10,8 +11,8 @@
 
 #include <fmt/format.h>
 
-#include "engine/force_laws.h"
-#include "genome/input_error.h"
+#include "base/input_error.h"
+#include "engine/model/force_laws.h"
 
 namespace animat {
 namespace {
@@ -22,14 +23,59 @@ static_assert(sizeof(Edge) == 2 * sizeof(int32_t), "springs cross the ABI as int
 
 constexpr std::uint32_t kOldestAbi = 1;
 
-// A plugin's callback table as this program reads it: an ABI 1 table ends before the ABI 2
-// callbacks, which then read as NULL.
+// A plugin's callback table as this program reads it: an older ABI's table ends before the
+// callbacks added later, which then read as NULL. size_before[k] is the table's size in ABI
+// k + 1 (k = 0, 1).
 template <typename Api>
-Api table(const Api* from, std::uint32_t abi, std::size_t abi1_size) {
+Api table(const Api* from, std::uint32_t abi, std::array<std::size_t, 2> size_before) {
   Api api{};
-  std::memcpy(&api, from, abi >= 2 ? sizeof(Api) : abi1_size);
+  std::memcpy(&api, from, abi >= 3 ? sizeof(Api) : size_before[abi - 1]);
   return api;
 }
+
+animat_backend_api backend_table(const animat_plugin_descriptor& d) {
+  constexpr std::size_t v1 = offsetof(animat_backend_api, set_actuation);
+  constexpr std::size_t v2 = offsetof(animat_backend_api, configure);
+  return table(d.backend, d.abi_version, {v1, v2});
+}
+animat_controller_api controller_table(const animat_plugin_descriptor& d) {
+  constexpr std::size_t v1 = offsetof(animat_controller_api, outputs);
+  constexpr std::size_t v2 = offsetof(animat_controller_api, configure);
+  return table(d.controller, d.abi_version, {v1, v2});
+}
+animat_task_api task_table(const animat_plugin_descriptor& d) {
+  constexpr std::size_t v2 = offsetof(animat_task_api, configure);
+  return table(d.task, d.abi_version, {v2, v2});
+}
+
+// A plugin's configuration (ABI 3 configure), released with the parts that made it.
+class Configured {
+ public:
+  Configured(void* (*configure)(const animat_config*), void (*release)(void*),
+             const PluginConfig& config, std::string_view what)
+      : release_(release) {
+    if (!configure) return;
+    self_ = configure(config.get());
+    if (!self_) throw InputError(could_not(what, "be configured", config));
+  }
+  ~Configured() {
+    if (self_) release_(self_);
+  }
+  Configured(const Configured&) = delete;
+  Configured& operator=(const Configured&) = delete;
+  const void* get() const { return self_; }
+
+  static std::string could_not(std::string_view what, std::string_view verb,
+                               const PluginConfig& config) {
+    const std::string why = config.take_report();
+    return why.empty() ? fmt::format("{}: could not {}", what, verb)
+                       : fmt::format("{} (plugin {}: could not {})", why, what, verb);
+  }
+
+ private:
+  void (*release_)(void*) = nullptr;
+  void* self_ = nullptr;
+};
 
 // A backend behind the C table. The state is copied back after every call that changes it,
 // so state() costs nothing.
@@ -175,46 +221,6 @@ std::vector<fs::path> plugin_directories(const std::vector<fs::path>& extra) {
   return dirs;
 }
 
-PluginConfig::PluginConfig(const Experiment& e)
-    : experiment_(e), schema_(experiment_schema(experiment_)), config_{this, &get_number} {}
-
-int PluginConfig::get_number(const animat_config* c, const char* key, double* value) {
-  const auto* self = static_cast<const PluginConfig*>(c->host);
-  for (const ConfigField& f : self->schema_.fields()) {
-    if (f.path != key) continue;
-    if (const auto* d = std::get_if<double*>(&f.target))
-      *value = **d;
-    else if (const auto* i = std::get_if<int*>(&f.target))
-      *value = **i;
-    else if (const auto* b = std::get_if<bool*>(&f.target))
-      *value = **b ? 1.0 : 0.0;
-    else if (const auto* en = std::get_if<EnumBinding>(&f.target))
-      *value = en->get();
-    else
-      return 0;
-    return 1;
-  }
-  return 0;
-}
-
-Experiment experiment_from_config(const animat_config* config) {
-  Experiment e;
-  ConfigSchema schema = experiment_schema(e);
-  for (const ConfigField& f : schema.fields()) {
-    double v = 0;
-    if (!config->get_number(config, f.path.c_str(), &v)) continue;
-    if (const auto* d = std::get_if<double*>(&f.target))
-      **d = v;
-    else if (const auto* i = std::get_if<int*>(&f.target))
-      **i = static_cast<int>(v);
-    else if (const auto* b = std::get_if<bool*>(&f.target))
-      **b = v != 0;
-    else if (const auto* en = std::get_if<EnumBinding>(&f.target))
-      en->set(static_cast<int>(v));
-  }
-  return e;
-}
-
 int PluginRegistry::add(animat_registrar* r, const animat_plugin_descriptor* d) {
   auto* self = static_cast<PluginRegistry*>(r->host);
   const auto refuse = [&](std::string why) {
@@ -306,44 +312,115 @@ const PluginInfo& PluginRegistry::require(animat_plugin_kind kind, std::string_v
                                known.empty() ? "none loaded" : known));
 }
 
-std::unique_ptr<PhysicsBackend> PluginRegistry::backend(std::string_view name,
-                                                        const Experiment& e) const {
-  const PluginInfo& p = require(ANIMAT_PLUGIN_BACKEND, name);
-  const PluginConfig config(e);
-  void* self = p.descriptor->backend->create(config.get());
-  if (!self) throw InputError(fmt::format("backend '{}': could not be created", name));
-  return std::make_unique<PluginBackend>(p.name,
-                                         table(p.descriptor->backend, p.descriptor->abi_version,
-                                               offsetof(animat_backend_api, set_actuation)),
-                                         self, e.model.physics.actuation_max);
+namespace {
+
+// Does a plugin's config key pattern ("physics.spring_k", "grn.*", "*") take this key?
+bool matches(std::string_view pattern, std::string_view key) {
+  if (pattern.ends_with('*')) return key.starts_with(pattern.substr(0, pattern.size() - 1));
+  return pattern == key;
 }
 
-std::unique_ptr<CellController> PluginRegistry::controller(std::string_view name,
-                                                           const Experiment& e,
-                                                           const Genome& genome) const {
-  const PluginInfo& p = require(ANIMAT_PLUGIN_CONTROLLER, name);
-  std::vector<animat_element> elements;
-  for (const Element& el : genome.elements)
-    elements.push_back({type_letter(el.type), el.sign, el.role, el.coords[0], el.coords[1]});
-  const PluginConfig config(e);
-  void* self = p.descriptor->controller->create(config.get(), elements.data(),
-                                                static_cast<int>(elements.size()),
-                                                e.model.development.max_cells);
-  if (!self) throw InputError(fmt::format("controller '{}': could not be created", name));
-  return std::make_unique<PluginController>(
-      table(p.descriptor->controller, p.descriptor->abi_version,
-            offsetof(animat_controller_api, outputs)),
-      self);
+// A plugin of ABI 1 or 2 reads numbers only: the lists and texts among its keys that the
+// experiment sets would be lost, so they are refused.
+void check_numbers_only(const PluginInfo& p, const Experiment& e) {
+  if (p.descriptor->abi_version >= 3) return;
+  Experiment copy = e;
+  const ConfigSchema schema = experiment_schema(copy);
+  for (const ConfigField& f : schema.fields()) {
+    const bool number =
+        std::holds_alternative<double*>(f.target) || std::holds_alternative<int*>(f.target) ||
+        std::holds_alternative<bool*>(f.target) || std::holds_alternative<EnumBinding>(f.target);
+    if (number || !e.where.contains(f.path)) continue;
+    for (const std::string& k : p.config_keys)
+      if (matches(k, f.path))
+        throw InputError(fmt::format(
+            "{}: {}: {} '{}' was built for ABI {}, which carries numbers only; it cannot read this "
+            "key (rebuild it against ABI {})",
+            e.location(f.path), f.path, plugin_kind_name(p.kind), p.name, p.descriptor->abi_version,
+            ANIMAT_PLUGIN_ABI_VERSION));
+  }
 }
 
-TaskRules PluginRegistry::task(std::string_view name, const Experiment& e) const {
-  const animat_task_api* api = require(ANIMAT_PLUGIN_TASK, name).descriptor->task;
-  auto config = std::make_shared<PluginConfig>(e);
-  return {std::clamp(api->food_tests, 0, kNumFoodTests), [api, config](const Evaluation& ev) {
-            const animat_test_results r{ev.displacement, kNumFoodTests, ev.remaining.data(),
-                                        ev.food_steps.data()};
-            return api->fitness(config->get(), &r);
-          }};
+class PluginParts final : public Parts {
+ public:
+  PluginParts(const PluginInfo& backend, const PluginInfo& controller, const PluginInfo& task,
+              const Experiment& e)
+      : config_(std::make_shared<PluginConfig>(e)),
+        backend_name_(backend.name),
+        controller_name_(controller.name),
+        backend_api_(backend_table(*backend.descriptor)),
+        controller_api_(controller_table(*controller.descriptor)),
+        task_api_(task_table(*task.descriptor)),
+        actuation_max_(e.model.physics.actuation_max),
+        max_cells_(e.model.development.max_cells),
+        backend_config_(backend_api_.create_configured ? backend_api_.configure : nullptr,
+                        backend_api_.release, *config_, "backend '" + backend.name + "'"),
+        controller_config_(controller_api_.create_configured ? controller_api_.configure : nullptr,
+                           controller_api_.release, *config_,
+                           "controller '" + controller.name + "'"),
+        task_config_(std::make_shared<Configured>(
+            task_api_.fitness_configured ? task_api_.configure : nullptr, task_api_.release,
+            *config_, "task '" + task.name + "'")) {
+    const animat_task_api api = task_api_;
+    const std::shared_ptr<const PluginConfig> config = config_;
+    const std::shared_ptr<const Configured> configured = task_config_;
+    task_.food_tests = std::clamp(api.food_tests, 0, kNumFoodTests);
+    task_.fitness = [api, config, configured](const Evaluation& ev) {
+      const animat_test_results r{ev.displacement, kNumFoodTests, ev.remaining.data(),
+                                  ev.food_steps.data()};
+      return configured->get() ? api.fitness_configured(configured->get(), &r)
+                               : api.fitness(config->get(), &r);
+    };
+  }
+
+  std::unique_ptr<PhysicsBackend> backend() const override {
+    void* self = backend_config_.get() ? backend_api_.create_configured(backend_config_.get())
+                                       : backend_api_.create(config_->get());
+    if (!self)
+      throw InputError(
+          Configured::could_not("backend '" + backend_name_ + "'", "create one", *config_));
+    return std::make_unique<PluginBackend>(backend_name_, backend_api_, self, actuation_max_);
+  }
+
+  std::unique_ptr<CellController> controller(const Genome& genome) const override {
+    std::vector<animat_element> elements;
+    elements.reserve(genome.elements.size());
+    for (const Element& el : genome.elements)
+      elements.push_back({type_letter(el.type), el.sign, el.role, el.coords[0], el.coords[1]});
+    const int n = static_cast<int>(elements.size());
+    void* self = controller_config_.get()
+                     ? controller_api_.create_configured(controller_config_.get(), elements.data(),
+                                                         n, max_cells_)
+                     : controller_api_.create(config_->get(), elements.data(), n, max_cells_);
+    if (!self)
+      throw InputError(
+          Configured::could_not("controller '" + controller_name_ + "'", "create one", *config_));
+    return std::make_unique<PluginController>(controller_api_, self);
+  }
+
+  const TaskRules& task() const override { return task_; }
+
+ private:
+  std::shared_ptr<const PluginConfig> config_;  // the tasks' fitness holds it too
+  std::string backend_name_, controller_name_;
+  animat_backend_api backend_api_;
+  animat_controller_api controller_api_;
+  animat_task_api task_api_;
+  double actuation_max_;
+  int max_cells_;
+  Configured backend_config_, controller_config_;
+  std::shared_ptr<const Configured> task_config_;
+  TaskRules task_;
+};
+
+}  // namespace
+
+std::unique_ptr<const Parts> PluginRegistry::parts(const Experiment& e) const {
+  const PluginInfo& backend = require(ANIMAT_PLUGIN_BACKEND, e.backend);
+  const PluginInfo& controller = require(ANIMAT_PLUGIN_CONTROLLER, e.scene.controller);
+  const PluginInfo& task = require(ANIMAT_PLUGIN_TASK, e.task);
+  for (const PluginInfo* p : {&backend, &controller, &task}) check_numbers_only(*p, e);
+  return std::make_unique<PluginParts>(backend, controller, task, e);
 }
 
 }  // namespace animat

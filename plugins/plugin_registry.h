@@ -10,8 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/components.h"
+#include "engine/evaluation/components.h"
 #include "plugins/animat_plugin.h"
+#include "plugins/plugin_config.h"
 
 namespace animat {
 
@@ -32,26 +33,6 @@ const char* plugin_kind_name(animat_plugin_kind kind);
 std::vector<std::filesystem::path> plugin_directories(
     const std::vector<std::filesystem::path>& extra = {});
 
-// The experiment's settings as plugins read them (animat_config): every numeric, boolean and
-// enumeration key of the schema by its dotted path (an enumeration as its index).
-class PluginConfig {
- public:
-  explicit PluginConfig(const Experiment& e);
-  PluginConfig(const PluginConfig&) = delete;  // the schema points into experiment_
-  PluginConfig& operator=(const PluginConfig&) = delete;
-  const animat_config* get() const { return &config_; }
-
- private:
-  static int get_number(const animat_config* c, const char* key, double* value);
-  Experiment experiment_;
-  ConfigSchema schema_;
-  animat_config config_;
-};
-
-// An experiment rebuilt from a plugin's config: what first-party plugins use to recover the
-// model's parameters from the host.
-Experiment experiment_from_config(const animat_config* config);
-
 class PluginRegistry final : public Components {
  public:
   PluginRegistry() = default;
@@ -68,11 +49,10 @@ class PluginRegistry final : public Components {
   // The plugin, or InputError naming the known ones of that kind.
   const PluginInfo& require(animat_plugin_kind kind, std::string_view name) const;
 
-  std::unique_ptr<PhysicsBackend> backend(std::string_view name,
-                                          const Experiment& e) const override;
-  std::unique_ptr<CellController> controller(std::string_view name, const Experiment& e,
-                                             const Genome& genome) const override;
-  TaskRules task(std::string_view name, const Experiment& e) const override;
+  // The experiment's parts from their plugins, the config built once for all of them. A
+  // plugin of ABI 1 or 2 among them whose config_keys name a list or text key the experiment
+  // sets is refused with the key's place: it could read numbers only.
+  std::unique_ptr<const Parts> parts(const Experiment& e) const override;
 
  private:
   static int add(animat_registrar* r, const animat_plugin_descriptor* d);

@@ -17,7 +17,7 @@ add_library(constructor_marker MODULE plugins/constructor_marker.c)
 set_target_properties(constructor_marker PROPERTIES PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/marker_plugin)
 
-add_executable(cli_tests engine/cli_test.cc engine/cli_safety_test.cc)
+add_executable(cli_tests engine/cli/cli_test.cc engine/cli/cli_safety_test.cc)
 target_link_libraries(cli_tests PRIVATE animat_flags GTest::gtest_main)
 target_compile_definitions(cli_tests
   PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -26,15 +26,15 @@ add_dependencies(cli_tests animat constructor_marker example_task)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(engine_tests
-  engine/behaviour_class_test.cc
-  engine/body_simulation_test.cc
-  engine/body_svg_test.cc
-  engine/diffusion_test.cc
-  engine/fitness_plot_test.cc
-  engine/instability_guard_test.cc
-  engine/svg_chart_test.cc
+  engine/body/body_simulation_test.cc
+  engine/body/diffusion_test.cc
+  engine/evaluation/behaviour_class_test.cc
+  engine/model/instability_guard_test.cc
+  engine/view/body_svg_test.cc
+  engine/view/fitness_plot_test.cc
+  engine/view/svg_chart_test.cc
 )
-target_link_libraries(engine_tests PRIVATE animat_physics_native GTest::gtest_main)
+target_link_libraries(engine_tests PRIVATE animat_view animat_physics_native GTest::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(physics_native_tests
@@ -42,27 +42,35 @@ add_executable(physics_native_tests
   physics_native/native_forces_test.cc
   physics_native/native_invariants_test.cc
 )
-target_link_libraries(physics_native_tests PRIVATE animat_physics_native GTest::gtest_main)
+target_link_libraries(physics_native_tests PRIVATE animat_body animat_physics_native GTest::gtest_main)
 gtest_discover_tests(physics_native_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(topology_tests engine/topology_gabriel_test.cc engine/topology_faces_test.cc)
+add_executable(topology_tests engine/topology/topology_gabriel_test.cc
+  engine/topology/topology_faces_test.cc)
 target_link_libraries(topology_tests PRIVATE animat_topology animat_genome GTest::gtest_main)
 gtest_discover_tests(topology_tests DISCOVERY_TIMEOUT 60)
 
 # Its own executable: it replaces the global operator new to count allocations.
-add_executable(allocation_tests engine/allocation_test.cc)
-target_link_libraries(allocation_tests PRIVATE animat_physics_native GTest::gtest_main)
+add_executable(allocation_tests engine/body/allocation_test.cc)
+target_link_libraries(allocation_tests PRIVATE animat_config animat_physics_native GTest::gtest_main)
 gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(conformance_tests engine/conformance_test.cc)
-target_link_libraries(conformance_tests PRIVATE animat_physics_box2d animat_physics_native GTest::gtest_main)
+add_executable(conformance_tests engine/model/conformance_test.cc)
+target_link_libraries(conformance_tests PRIVATE animat_evaluation animat_physics_box2d
+  animat_physics_native GTest::gtest_main)
+
+add_executable(physics_box2d_tests physics_box2d/box2d_backend_test.cc)
+target_link_libraries(physics_box2d_tests PRIVATE animat_body animat_physics_box2d
+  animat_physics_native GTest::gtest_main)
+gtest_discover_tests(physics_box2d_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(experiment_tests engine/assay_test.cc engine/experiment_test.cc engine/crossval_test.cc
-  engine/evaluator_skips_test.cc engine/evolution_test.cc engine/stability_study_test.cc
-  engine/replay_test.cc engine/turning_analysis_test.cc
-  ${PROJECT_BINARY_DIR}/engine/embedded_experiments.cc)
-target_link_libraries(experiment_tests PRIVATE animat_builtin GTest::gtest_main)
+add_executable(experiment_tests engine/config/experiment_test.cc engine/evaluation/assay_test.cc
+  engine/evaluation/evaluator_skips_test.cc engine/evolution/evolution_test.cc
+  engine/studies/crossval_test.cc engine/studies/stability_study_test.cc
+  engine/studies/turning_analysis_test.cc engine/view/replay_test.cc)
+target_link_libraries(experiment_tests PRIVATE animat_first_party animat_evolution animat_studies
+  GTest::gtest_main)
 target_compile_definitions(experiment_tests PRIVATE ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60)
 
@@ -74,8 +82,10 @@ foreach(bad bad_abi no_entry duplicate_native abi1_controller)
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bad_plugins)
 endforeach()
 
-add_executable(plugin_tests plugins/plugin_registry_test.cc)
-target_link_libraries(plugin_tests PRIVATE animat_plugins animat_builtin GTest::gtest_main)
+add_executable(plugin_tests plugins/plugin_registry_test.cc plugins/plugin_config_test.cc
+  plugins/first_party_identity_test.cc)
+target_link_libraries(plugin_tests PRIVATE animat_plugins animat_first_party animat_studies
+  GTest::gtest_main)
 target_compile_definitions(plugin_tests PRIVATE
   ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANIMAT_BINARY_DIR="${PROJECT_BINARY_DIR}"
   ANIMAT_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")

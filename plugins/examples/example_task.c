@@ -9,10 +9,14 @@ static double distance_fitness(const animat_config* config, const animat_test_re
   return r->displacement;
 }
 
-static const animat_task_api kApi = {0, distance_fitness};
+static const animat_task_api kApi = {.food_tests = 0, .fitness = distance_fitness};
 static const char* const kKeys[] = {NULL};
 static const animat_plugin_descriptor kDistance = {
-    ANIMAT_PLUGIN_ABI_VERSION, "distance", ANIMAT_PLUGIN_TASK,
-    "example: test 1 only, fitness = displacement in u", kKeys, NULL, NULL, &kApi};
+    .abi_version = ANIMAT_PLUGIN_ABI_VERSION,
+    .name = "distance",
+    .kind = ANIMAT_PLUGIN_TASK,
+    .description = "example: test 1 only, fitness = displacement in u",
+    .config_keys = kKeys,
+    .task = &kApi};
 
 int animat_plugin_register(animat_registrar* r) { return r->add(r, &kDistance); }

@@ -4,15 +4,15 @@
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
 
 add_library(animat_fuzz_parsers STATIC
-  ${PROJECT_SOURCE_DIR}/engine/config_schema.cc
-  ${PROJECT_SOURCE_DIR}/engine/experiment.cc
-  ${PROJECT_SOURCE_DIR}/genome/atomic_file.cc
+  ${PROJECT_SOURCE_DIR}/engine/config/config_schema.cc
+  ${PROJECT_SOURCE_DIR}/engine/config/experiment.cc
+  ${PROJECT_SOURCE_DIR}/base/atomic_file.cc
   ${PROJECT_SOURCE_DIR}/genome/genome.cc
   ${PROJECT_SOURCE_DIR}/genome/genome_element.cc
   ${PROJECT_SOURCE_DIR}/genome/genome_file.cc
   ${PROJECT_SOURCE_DIR}/genome/genome_units.cc
   ${PROJECT_SOURCE_DIR}/genome/grn_network.cc
-  ${PROJECT_SOURCE_DIR}/genome/yaml_reader.cc)
+  ${PROJECT_SOURCE_DIR}/base/yaml_reader.cc)
 target_include_directories(animat_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(animat_fuzz_parsers PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp)
 target_compile_options(animat_fuzz_parsers PUBLIC -fsanitize=fuzzer-no-link,address,undefined -g -O1)

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <string_view>
 
+#include "base/input_error.h"
 #include "genome/genome_file.h"
 #include "genome/grn_network.h"
-#include "genome/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "base/input_error.h"
 #include "genome/genome_operators.h"
-#include "genome/input_error.h"
 #include "tests/genome/test_helpers.h"
 
 namespace animat {

@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "genome/rng.h"
+#include "base/rng.h"
 #include "tests/genome/test_helpers.h"
 
 namespace animat {

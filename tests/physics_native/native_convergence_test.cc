@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/engine/sim_helpers.h"
+#include "tests/engine/body/sim_helpers.h"
 
 namespace animat {
 namespace {

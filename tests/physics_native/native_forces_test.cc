@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "genome/rng.h"
-#include "tests/engine/sim_helpers.h"
+#include "base/rng.h"
+#include "tests/engine/body/sim_helpers.h"
 
 namespace animat {
 namespace {

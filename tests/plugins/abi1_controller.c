@@ -58,8 +58,10 @@ static double output(const void* self, int output, int cell) {
 
 static const abi1_controller_api kApi = {create,    destroy,    clone, set_num_cells,
                                          copy_cell, set_output, step,  output};
+/* It claims the waveform's keys, lists among them, which ABI 1 cannot carry. */
+static const char* const kKeys[] = {"scene.waveform.*", NULL};
 static const animat_plugin_descriptor kOld = {
-    1, "abi1", ANIMAT_PLUGIN_CONTROLLER, "built for ABI 1", NULL, NULL,
+    1, "abi1", ANIMAT_PLUGIN_CONTROLLER, "built for ABI 1", kKeys, NULL,
     (const animat_controller_api*)&kApi, NULL};
 
 int animat_plugin_register(animat_registrar* r) { return r->add(r, &kOld); }

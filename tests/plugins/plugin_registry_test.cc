@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "engine/evaluator.h"
+#include "base/input_error.h"
+#include "engine/evaluation/evaluator.h"
 #include "genome/genome_file.h"
-#include "genome/input_error.h"
-#include "plugins/builtin_components.h"
+#include "plugins/first_party.h"
 #include "plugins/plugin_registry.h"
 
 namespace animat {
@@ -47,7 +47,7 @@ TEST(PluginRegistry, PluginsEvaluateExactlyAsTheBuiltInParts) {
   for (const char* backend : {"native", "box2d"}) {
     e.backend = backend;
     const Evaluation a = evaluate(g, e, r, 7);
-    const Evaluation b = evaluate(g, e, builtin_components(), 7);
+    const Evaluation b = evaluate(g, e, first_party_components(), 7);
     EXPECT_TRUE(a.viable) << a.reason;
     EXPECT_EQ(a.fitness, b.fitness) << backend;
     EXPECT_EQ(a.remaining, b.remaining) << backend;
@@ -77,7 +77,7 @@ TEST(PluginRegistry, BadPluginsAreReportedPerFileAndSkipped) {
   PluginRegistry r;
   r.load({ANIMAT_BINARY_DIR, ANIMAT_BAD_PLUGIN_DIR, dir});
   const auto& problems = r.problems();
-  EXPECT_TRUE(mentions(problems, "bad_abi.so", "ABI version 3, this program takes 1 to 2"));
+  EXPECT_TRUE(mentions(problems, "bad_abi.so", "ABI version 4, this program takes 1 to 3"));
   EXPECT_TRUE(mentions(problems, "no_entry.so", "no animat_plugin_register entry point"));
   EXPECT_TRUE(mentions(problems, "duplicate_native.so", "backend 'native' is already provided"));
   EXPECT_TRUE(mentions(problems, "garbage.so", "not loadable"));

@@ -1,0 +1,155 @@
+#include "base/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "base/input_error.h"
+
+namespace animat {
+namespace {
+
+constexpr std::string_view kTempInfix = ".tmp.";
+constexpr std::size_t kTempSuffix = 6;  // mkstemp's XXXXXX
+
+[[noreturn]] void fail(const std::filesystem::path& path, std::string_view what, int err) {
+  throw InputError(fmt::format("{}: {}: {}", path.string(), what, std::strerror(err)));
+}
+
+void write_all(int fd, std::string_view content, const std::function<void()>& on_error) {
+  for (std::size_t done = 0; done < content.size();) {
+    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      on_error();
+    }
+    done += static_cast<std::size_t>(w);
+  }
+}
+
+// A device, FIFO or socket is written to as it is: renaming over it would replace it.
+void write_special(const std::filesystem::path& path, std::string_view content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) fail(path, "cannot open", errno);
+  write_all(fd, content, [&] {
+    const int err = errno;
+    ::close(fd);
+    fail(path, "cannot write", err);
+  });
+  if (::close(fd) != 0) fail(path, "cannot close", errno);
+}
+
+// What the temporary file replaces: the path itself, or the regular file its links lead to.
+// Returns an empty path when the target is not a regular file (written directly).
+std::filesystem::path replaced_file(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    const int err = errno;
+    struct stat lst {};
+    if (err == ENOENT && ::lstat(path.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode))
+      throw InputError(fmt::format("{}: a symbolic link to a missing file", path.string()));
+    if (err == ELOOP) fail(path, "cannot follow", err);
+    return path;  // a new file (or a folder that fails below with its own reason)
+  }
+  if (S_ISDIR(st.st_mode))
+    throw InputError(fmt::format("{}: is a folder, not a file", path.string()));
+  if (!S_ISREG(st.st_mode)) return {};
+  struct stat lst {};
+  if (::lstat(path.c_str(), &lst) != 0 || !S_ISLNK(lst.st_mode)) return path;
+  const std::unique_ptr<char, decltype(&std::free)> real(::realpath(path.c_str(), nullptr),
+                                                         &std::free);
+  if (!real) fail(path, "cannot resolve the symbolic link", errno);
+  return real.get();
+}
+
+}  // namespace
+
+std::string_view atomic_temp_target(std::string_view file_name) {
+  const std::size_t fixed = 1 + kTempInfix.size() + kTempSuffix;
+  if (file_name.size() <= fixed || file_name[0] != '.') return {};
+  const std::size_t infix = file_name.size() - kTempSuffix - kTempInfix.size();
+  if (file_name.substr(infix, kTempInfix.size()) != kTempInfix) return {};
+  for (const char c : file_name.substr(file_name.size() - kTempSuffix))
+    if (!std::isalnum(static_cast<unsigned char>(c))) return {};
+  return file_name.substr(1, infix - 1);
+}
+
+void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path target = replaced_file(path);
+  if (target.empty()) return write_special(path, content);
+  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
+  std::string tmpl =
+      (dir / fmt::format(".{}{}XXXXXX", target.filename().string(), kTempInfix)).string();
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) fail(path, "cannot create a temporary file beside it", errno);
+  auto abandon = [&](std::string_view what) {
+    const int err = errno;
+    ::close(fd);
+    ::unlink(tmpl.c_str());
+    fail(path, what, err);
+  };
+  write_all(fd, content, [&] { abandon("cannot write"); });
+  if (::fchmod(fd, 0644) != 0) abandon("cannot set permissions");
+  if (::fsync(fd) != 0) abandon("cannot fsync");
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmpl.c_str());
+    fail(path, "cannot close", err);
+  }
+  if (::rename(tmpl.c_str(), target.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmpl.c_str());
+    fail(path, "cannot rename the temporary file over it", err);
+  }
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+void create_output_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(fmt::format("{}: cannot create the output folder: {}", dir.string(),
+                                 ec ? ec.message() : "not a folder"));
+}
+
+std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw InputError(fmt::format("{}: no such file", path.string()));
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(fmt::format("{}: not a regular file", path.string()));
+  const auto too_big = [&](std::uintmax_t size) {
+    return InputError(fmt::format("{}:1:1: file: {} bytes is more than the limit of {}",
+                                  path.string(), size, max_bytes));
+  };
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes) throw too_big(size);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open", errno);
+  // Read at most one byte past the limit: a file that grew meanwhile is still refused.
+  std::string text;
+  char buf[1 << 16];
+  while (in && text.size() <= max_bytes) {
+    in.read(buf, sizeof buf);
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) fail(path, "cannot read", errno);
+  if (text.size() > max_bytes) throw too_big(text.size());
+  return text;
+}
+
+}  // namespace animat

@@ -1,0 +1,236 @@
+#include "engine/body/body_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "base/input_error.h"
+#include "engine/body/body_topology.h"
+#include "engine/model/force_laws.h"
+
+namespace animat {
+namespace {
+
+constexpr int kBias = static_cast<int>(InputRole::kBias);
+constexpr int kFood = static_cast<int>(InputRole::kFood);
+
+}  // namespace
+
+BodySimulation::BodySimulation(const ModelParams& params, std::unique_ptr<PhysicsBackend> backend,
+                               std::unique_ptr<CellController> controller)
+    : params_(params),
+      morphogens_(params.development.morphogens),
+      backend_(std::move(backend)),
+      controller_(std::move(controller)) {
+  const int max_cells = params_.development.max_cells;
+  inputs_ = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
+  act_.assign(max_cells, 0.0);
+  contraction_.assign(max_cells, 0.0);
+  smell_.assign(max_cells, 0.0);
+  orient_x_.assign(max_cells, 1.0);
+  orient_y_.assign(max_cells, 0.0);
+  division_prev_.assign(max_cells, 0.0);
+  // A planar graph on n points has at most 3n - 6 edges.
+  scene_.springs.reserve(3 * max_cells);
+  rest_.reserve(3 * max_cells);
+}
+
+void BodySimulation::start_zygote() {
+  work_.resize(1);
+  work_.x.setZero();
+  work_.y.setZero();
+  work_.vx.setZero();
+  work_.vy.setZero();
+  controller_->set_num_cells(1);
+  build_development_topology(work_, params_.physics, scene_, faces_, walk_chambers());
+  rest_ = scene_.rest0;
+  rest_from_act_ = false;
+  backend_->set_scene(scene_, work_);
+  step_ = 0;
+  last_division_step_ = -1;
+  instability_.reset();
+}
+
+void BodySimulation::start_adult(const BodyState& cells) {
+  if (cells.num_cells() > params_.development.max_cells)  // every buffer is sized by it
+    throw InputError(fmt::format("a body of {} cells exceeds development.max_cells = {}",
+                                 cells.num_cells(), params_.development.max_cells));
+  controller_->set_num_cells(cells.num_cells());
+  build_adult_topology(cells, scene_, faces_);
+  rest_ = scene_.rest0;
+  rest_from_act_ = false;
+  backend_->set_scene(scene_, cells);
+  step_ = 0;
+  last_division_step_ = -1;  // a given body has no divisions, whatever ran before
+  instability_.reset();
+}
+
+void BodySimulation::mature() {
+  work_ = backend_->state();
+  build_adult_topology(work_, scene_, faces_);
+  rest_ = scene_.rest0;
+  rest_from_act_ = false;
+  backend_->set_scene(scene_, work_);
+}
+
+bool BodySimulation::develop() {
+  for (int s = 0; s < params_.development.steps; ++s)
+    if (!step()) return false;
+  mature();
+  return true;
+}
+
+void BodySimulation::sense() {
+  controller_->set_silent_inputs(sense_inputs());
+}
+
+unsigned BodySimulation::sense_inputs() {
+  const BodyState& s = backend_->state();
+  const int n = scene_.num_cells;
+  // food only after development [paper]
+  const bool smell = food && food_signal && !scene_.development;
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < kNumMorphogens; ++k)
+      inputs_(k, i) = scene_.development ? morphogens_.at(k, s.x[i], s.y[i]) : 0.0;
+    inputs_(kBias, i) = 1.0;
+  }
+  // The food concentration in a loop of its own, which vectorises (square roots and divisions
+  // eight cells at a time).
+  double* __restrict c = smell_.data();
+  if (smell) {
+    const double fx = food->x, fy = food->y, range = params_.food.range;
+    for (int i = 0; i < n; ++i) {
+      const double dx = s.x[i] - fx, dy = s.y[i] - fy;
+      c[i] = std::max(0.0, 1.0 - std::sqrt(dx * dx + dy * dy) / range);
+    }
+  } else {
+    std::fill_n(c, n, 0.0);
+  }
+  for (int i = 0; i < n; ++i) inputs_(kFood, i) = c[i];
+  // Told every step (a compare where nothing changed), so a restored snapshot needs no care.
+  unsigned silent = smell ? 0u : 1u << kFood;
+  if (!scene_.development)
+    for (int k = 0; k < kNumMorphogens; ++k) silent |= 1u << k;
+  return silent;
+}
+
+// A cell whose division output crosses the threshold upward divides: its orientation turns by
+// pi (rotate_left - rotate_right) and the daughter is placed along it, copying the mother's
+// velocity, orientation and concentrations. Edits work_, a copy of the physics state.
+bool BodySimulation::divide_cells() {
+  const DevelopmentParams& dev = params_.development;
+  const int n0 = scene_.num_cells;
+  int n = n0;
+  for (int i = 0; i < n0; ++i) {
+    const double d = controller_->output(OutputRole::kDivision, i);
+    const bool crossed = division_prev_[i] < dev.division_threshold && d >= dev.division_threshold;
+    division_prev_[i] = d;
+    if (!crossed || n >= dev.max_cells) continue;
+    const double angle = std::numbers::pi * (controller_->output(OutputRole::kRotateLeft, i) -
+                                             controller_->output(OutputRole::kRotateRight, i));
+    const double c = std::cos(angle), s = std::sin(angle);
+    const double ox = c * orient_x_[i] - s * orient_y_[i], oy = s * orient_x_[i] + c * orient_y_[i];
+    orient_x_[i] = orient_x_[n] = ox;
+    orient_y_[i] = orient_y_[n] = oy;
+    // Only here, at most max_cells - 1 times per development, does the state grow.
+    for (Eigen::ArrayXd* a : {&work_.x, &work_.y, &work_.vx, &work_.vy})
+      a->conservativeResize(n + 1);
+    work_.x[n] = work_.x[i] + dev.daughter_distance * ox;
+    work_.y[n] = work_.y[i] + dev.daughter_distance * oy;
+    work_.vx[n] = work_.vx[i];
+    work_.vy[n] = work_.vy[i];
+    controller_->set_num_cells(n + 1);
+    controller_->copy_cell(i, n);
+    division_prev_[n] = d;
+    if (dev.reset_division_output) {
+      controller_->set_output(OutputRole::kDivision, i, 0.0);
+      controller_->set_output(OutputRole::kDivision, n, 0.0);
+      division_prev_[i] = division_prev_[n] = 0.0;
+    }
+    last_division_step_ = step_;
+    ++n;
+  }
+  return n > n0;
+}
+
+void BodySimulation::actuate() {
+  const std::size_t n = scene_.num_cells;
+  const std::span<double> act(act_.data(), n), contraction(contraction_.data(), n);
+  controller_->outputs(OutputRole::kExpansion, act);
+  controller_->outputs(OutputRole::kContraction, contraction);
+  for (std::size_t i = 0; i < n; ++i) act[i] -= contraction[i];
+  backend_->set_actuation(act_);
+  rest_from_act_ = true;
+}
+
+std::span<const double> BodySimulation::rest_lengths() const {
+  if (rest_from_act_) {
+    rest_.resize(scene_.springs.size());
+    actuated_rest_lengths(scene_, act_, params_.physics, rest_);
+    rest_from_act_ = false;
+  }
+  return rest_;
+}
+
+bool BodySimulation::step() {
+  if (instability_) return false;
+  sense();
+  controller_->step(step_, inputs_, scene_.springs);
+  if (scene_.development) {
+    work_ = backend_->state();
+    const bool divided = divide_cells();
+    // The Gabriel graph, every step; the rest only when it or the cells changed.
+    bool changed = true;
+    if (params_.development.reuse_topology)
+      changed = update_development_topology(work_, params_.physics, scene_, faces_, gabriel_,
+                                            walk_chambers()) ||
+                divided;
+    else
+      build_development_topology(work_, params_.physics, scene_, faces_, walk_chambers());
+    if (changed) {
+      rest_ = scene_.rest0;
+      rest_from_act_ = false;
+      backend_->set_scene(scene_, work_);
+    }
+  } else {
+    actuate();
+  }
+  backend_->step();
+  if (auto bad = check_stability(backend_->state(), params_.guard, step_)) instability_ = bad;
+  ++step_;
+  if (on_step) on_step(*this);
+  return !instability_;
+}
+
+SimulationSnapshot BodySimulation::snapshot() const {
+  const std::span<const double> rest = rest_lengths();
+  return {backend_->state(), std::shared_ptr<const CellController>(controller_->clone()),
+          std::vector<double>(rest.begin(), rest.end()), step_};
+}
+
+void BodySimulation::run_controller_ahead(
+    int steps, const std::function<bool(const CellController&)>& after_step) {
+  if (scene_.development || food)
+    throw std::logic_error("run_controller_ahead: only in the adult without food");
+  const std::unique_ptr<CellController> ahead = controller_->clone();
+  ahead->set_silent_inputs(sense_inputs());  // the inputs of every one of these steps
+  for (int s = 0; s < steps; ++s) {
+    ahead->step(step_ + s, inputs_, scene_.springs);
+    if (!after_step(*ahead)) return;
+  }
+}
+
+void BodySimulation::restore(const SimulationSnapshot& snap) {
+  controller_ = snap.controller->clone();
+  rest_ = snap.rest;
+  rest_from_act_ = false;
+  backend_->set_state(snap.state);
+  backend_->set_rest_lengths(rest_);
+  step_ = snap.step;
+  instability_.reset();
+}
+
+}  // namespace animat

@@ -1,0 +1,110 @@
+// One animat in its environment: the per-step pipeline of MODEL.md sections 3-5,
+//   sense inputs -> controller (GRN step, diffusion) -> division and rotation (development)
+//   or rest-length actuation (adult) -> physics step -> instability guard,
+// over any physics backend and any cell controller.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/model/body_scene.h"
+#include "engine/model/cell_controller.h"
+#include "engine/model/instability_guard.h"
+#include "engine/model/model_params.h"
+#include "engine/model/physics_backend.h"
+#include "engine/model/sense_morphogens.h"
+#include "engine/topology/topology_faces.h"
+
+namespace animat {
+
+struct FoodParticle {
+  double x = 0.0, y = 0.0;  // u
+};
+
+// Everything needed to rerun from a point: tests 2-5 restart from the end of test 1.
+struct SimulationSnapshot {
+  BodyState state;
+  std::shared_ptr<const CellController> controller;
+  std::vector<double> rest;
+  int step = 0;
+};
+
+class BodySimulation {
+ public:
+  BodySimulation(const ModelParams& params, std::unique_ptr<PhysicsBackend> backend,
+                 std::unique_ptr<CellController> controller);
+
+  // One cell at the origin, developing (its orientation is +x).
+  void start_zygote();
+  // An adult body at the given positions, matured at once (no development).
+  void start_adult(const BodyState& cells);
+  // Freezes topology, sets L0 and chambers: the end of development.
+  void mature();
+  // Runs the development steps of the parameters, then matures; false if the guard stopped it.
+  bool develop();
+
+  // One simulation step. Returns false (and does nothing) once the guard has stopped the run.
+  bool step();
+
+  std::optional<FoodParticle> food;
+  // False: the particle is there (it can be reached) but the cells sense nothing of it, the
+  // food input held at 0 (the assay's blind control).
+  bool food_signal = true;
+  // Called after every step when set (a replay recorder); evolution leaves it empty.
+  std::function<void(const BodySimulation&)> on_step;
+
+  bool developing() const { return scene_.development; }
+  int num_cells() const { return scene_.num_cells; }
+  int steps_done() const { return step_; }
+  int last_division_step() const { return last_division_step_; }
+  const BodyScene& scene() const { return scene_; }
+  const BodyState& state() const { return backend_->state(); }
+  const CellController& controller() const { return *controller_; }
+  const PhysicsBackend& backend() const { return *backend_; }
+  // u, the current rest length of every spring.
+  std::span<const double> rest_lengths() const;
+  const std::optional<Instability>& instability() const { return instability_; }
+
+  SimulationSnapshot snapshot() const;
+  void restore(const SimulationSnapshot& snap);
+
+  // Steps a copy of the controller through the next `steps` steps, as step() would, leaving the
+  // simulation as it is. Only in the adult without food: every input is constant there (no
+  // morphogens, the bias, no food signal), so the controller's future does not depend on the
+  // physics. `after_step` sees the copy after each step; returning false stops.
+  void run_controller_ahead(int steps,
+                            const std::function<bool(const CellController&)>& after_step);
+
+ private:
+  bool walk_chambers() const { return !params_.development.chambers_only_in_adult; }
+  void sense();
+  unsigned sense_inputs();  // fills inputs_; returns the silent inputs (a bit per input)
+  bool divide_cells();      // whether a cell divided
+  void actuate();
+
+  ModelParams params_;
+  MorphogenSources morphogens_;
+  std::unique_ptr<PhysicsBackend> backend_;
+  std::unique_ptr<CellController> controller_;
+  BodyScene scene_;
+  BodyFaces faces_;            // face-walk work space, reused every development step
+  std::vector<Edge> gabriel_;  // the Gabriel graph of this step (work space)
+  BodyState work_;             // state being edited by divisions
+  Eigen::MatrixXd inputs_;     // kNumInputs x max cells
+  // u, rest length of every spring; in the adult computed from act_ only when asked for (the
+  // backend takes the actuation itself).
+  mutable std::vector<double> rest_;
+  mutable bool rest_from_act_ = false;
+  std::vector<double> act_;                  // e - c of every cell
+  std::vector<double> contraction_;          // c of every cell (work space of actuate)
+  std::vector<double> smell_;                // food input of every cell (work space of sense)
+  std::vector<double> orient_x_, orient_y_;  // unit orientation of every cell (development)
+  std::vector<double> division_prev_;        // division output at the previous step
+  int step_ = 0;
+  int last_division_step_ = -1;
+  std::optional<Instability> instability_;
+};
+
+}  // namespace animat

@@ -1,0 +1,79 @@
+#include "engine/cli/cli_assay.h"
+
+#include <omp.h>
+
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "base/atomic_file.h"
+#include "base/input_error.h"
+#include "engine/cli/cli_champion.h"
+#include "engine/evaluation/assay.h"
+
+namespace animat {
+namespace {
+
+struct AssayOptions {
+  ChampionOptions champion;
+  AssayParams assay;
+  std::string csv;
+  int threads = 0;
+};
+
+void run_assay_command(const AssayOptions& o) {
+  const std::filesystem::path csv_dir = std::filesystem::path(o.csv).parent_path();
+  if (!o.csv.empty() && !csv_dir.empty() && !std::filesystem::is_directory(csv_dir))
+    throw InputError(fmt::format("{}: no such folder for --csv", csv_dir.string()));
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const Champion c = load_champion(o.champion);
+  const Assay a =
+      run_assay(c.genome, c.experiment, champion_components(c.experiment), c.eval_seed, o.assay);
+  fmt::print("{} under {} (evaluation seed {})\n", o.champion.genome, c.experiment.name,
+             c.eval_seed);
+  fmt::print("{}", assay_report(a, o.assay));
+  if (c.recorded_fitness && a.evaluation.viable)
+    fmt::print("recorded fitness {:.6g}: {}\n", *c.recorded_fitness,
+               *c.recorded_fitness == a.evaluation.fitness ? "identical" : "DIFFERENT");
+  if (!o.csv.empty()) {
+    write_file_atomic(o.csv, assay_csv(a));
+    fmt::print("wrote {} ({} placements)\n", o.csv, a.placements.size());
+  }
+}
+
+}  // namespace
+
+void add_assay_command(CLI::App& app) {
+  auto o = std::make_shared<AssayOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "assay",
+      "Chemotaxis assay of a genome: score card, held-out placements with and without the food "
+      "signal, foraging, verdict");
+  add_champion_options(*cmd, o->champion);
+  cmd->add_option("--placements", o->assay.placements,
+                  "held-out food placements, half left and half right (default 40)")
+      ->check(CLI::Range(2, 100000));
+  cmd->add_option("--seed", o->assay.seed, "seed of the held-out placements (default 1)");
+  cmd->add_option("--csv", o->csv, "write one row per placement here");
+  cmd->add_option("--min-reach", o->assay.min_reach,
+                  "chemotactic: reach rate with the signal on each side at least this (default "
+                  "0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--min-advantage", o->assay.min_advantage,
+                  "and at least this above the blind rate (default 0.25)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--forage-tests", o->assay.forage_tests,
+                  "the foraging run lasts this many food tests (default 4)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  cmd->callback([o] {
+    if (o->assay.placements % 2 != 0)
+      throw InputError(
+          fmt::format("--placements: {} is odd (half left, half right)", o->assay.placements));
+    run_assay_command(*o);
+  });
+}
+
+}  // namespace animat

@@ -1,0 +1,128 @@
+#include "engine/cli/cli_champion.h"
+
+#include <charconv>
+#include <filesystem>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "base/atomic_file.h"
+#include "base/input_error.h"
+#include "engine/cli/cli_plugins.h"
+#include "engine/config/embedded_experiments.h"
+#include "engine/evaluation/experiment_scene.h"
+#include "engine/evolution/evolution_run.h"
+#include "genome/genome_file.h"
+
+namespace animat {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The value of an origin key, and where it is in the file.
+struct OriginValue {
+  std::string value, at;
+};
+
+std::optional<OriginValue> origin_value(const GenomeOrigin& origin,
+                                        const std::vector<std::string>& at, std::string_view key) {
+  for (std::size_t i = 0; i < origin.size(); ++i)
+    if (origin[i].first == key) return OriginValue{origin[i].second, at[i]};
+  return std::nullopt;
+}
+
+// The plugins' parts with the GRN made in-process: a replay and the turning analyses read the
+// GRN's state (engine/view/replay_recorder.h), which the plugin ABI does not carry. The
+// first-party plugins' GRN is the same code (tests/plugins/first_party_identity_test.cc).
+class InProcessGrnParts final : public Parts {
+ public:
+  InProcessGrnParts(std::unique_ptr<const Parts> plugins, const Experiment& e)
+      : plugins_(std::move(plugins)), e_(e) {}
+  std::unique_ptr<PhysicsBackend> backend() const override { return plugins_->backend(); }
+  std::unique_ptr<CellController> controller(const Genome& genome) const override {
+    return make_grn_controller(decode(genome, e_.model.grn, e_.skips.prune_grn), e_.model);
+  }
+  const TaskRules& task() const override { return plugins_->task(); }
+
+ private:
+  std::unique_ptr<const Parts> plugins_;
+  Experiment e_;
+};
+
+class InProcessGrn final : public Components {
+ public:
+  explicit InProcessGrn(const Components& c) : c_(c) {}
+  std::unique_ptr<const Parts> parts(const Experiment& e) const override {
+    auto plugins = c_.parts(e);
+    if (e.scene.controller != "grn") return plugins;
+    return std::make_unique<InProcessGrnParts>(std::move(plugins), e);
+  }
+
+ private:
+  const Components& c_;
+};
+
+}  // namespace
+
+void add_champion_options(CLI::App& cmd, ChampionOptions& o) {
+  cmd.add_option("genome", o.genome, "genome file, e.g. RUN_DIR/champion.yaml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--experiment", o.experiment,
+                 "experiment YAML (default: experiment.yaml beside the genome, else the "
+                 "embedded quick experiment)")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--set", o.set, "override an experiment key, KEY=VALUE (repeatable)");
+  cmd.add_option("--eval-seed", o.eval_seed,
+                 "seed placing the food particles (default: the champion's evaluation_seed)");
+  add_allow_plugin_dirs_flag(cmd);
+}
+
+Champion load_champion(const ChampionOptions& o) {
+  Champion c;
+  GenomeOrigin origin;
+  std::vector<std::string> at;
+  c.genome = parse_genome(read_file(o.genome, kMaxGenomeBytes), o.genome, &origin, &at);
+  const fs::path beside = fs::path(o.genome).parent_path() / "experiment.yaml";
+  if (!o.experiment.empty())
+    c.experiment = read_experiment_file(o.experiment);
+  else if (std::error_code ec; fs::exists(beside, ec))
+    c.experiment = read_experiment_file(beside);
+  else
+    c.experiment = parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".");
+  apply_overrides(c.experiment, o.set);
+  check_plugin_names(c.experiment);
+  if (const auto seed = origin_value(origin, at, "evaluation_seed")) {
+    const std::string& v = seed->value;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), c.eval_seed);
+    if (ec != std::errc() || end != v.data() + v.size())
+      throw InputError(
+          fmt::format("{}: origin.evaluation_seed: expected a whole number in [0, 2^64), got '{}'",
+                      seed->at, v));
+  }
+  if (o.eval_seed) c.eval_seed = *o.eval_seed;
+  const auto hash = origin_value(origin, at, "experiment_hash");
+  const auto fitness = origin_value(origin, at, "fitness");
+  // The evaluation hash leaves out when the GA stops (a --generations run's champion replays
+  // under its experiment); champions written before it carry the whole experiment's hash.
+  if (hash && hash->value != evaluation_hash(c.experiment) &&
+      hash->value != experiment_hash(c.experiment)) {
+    fmt::print(stderr,
+               "animat: note: {} was evolved under another experiment than {}; its recorded "
+               "fitness does not apply\n",
+               o.genome, c.experiment.source);
+  } else if (fitness && !o.eval_seed) {
+    double f = 0;
+    const std::string& v = fitness->value;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), f);
+    if (ec == std::errc() && end == v.data() + v.size()) c.recorded_fitness = f;
+  }
+  return c;
+}
+
+const Components& champion_components(const Experiment& e) {
+  static const InProcessGrn components(plugins_for(e));
+  return components;
+}
+
+}  // namespace animat

@@ -1,0 +1,233 @@
+#include "engine/cli/cli_evolve.h"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "base/input_error.h"
+#include "engine/cli/cli_champion.h"
+#include "engine/cli/cli_plugins.h"
+#include "engine/config/embedded_experiments.h"
+#include "engine/evaluation/assay.h"
+#include "engine/evolution/evolution_run.h"
+
+namespace animat {
+namespace {
+
+struct EvolveOptions {
+  std::string file;
+  std::string out;
+  std::string resume;
+  int threads = 0;
+  std::optional<int> seed;
+  std::optional<int> generations;
+  bool force = false;
+  std::optional<int> runs;
+  std::optional<int> run_index;
+  std::vector<std::string> set;
+  std::string program;  // the program's name as typed (argv[0]), for the hints printed
+};
+
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds);
+  return fmt::format("{}:{:02d}:{:02d}", s / 3600, static_cast<int>(s / 60 % 60),
+                     static_cast<int>(s % 60));
+}
+
+// One line rewritten in place on a terminal; one line per generation otherwise.
+std::function<void(const GenerationStats&, const EvolutionState&)> progress(int max_generations) {
+  struct Counters {
+    std::chrono::steady_clock::time_point begin = std::chrono::steady_clock::now();
+    long long evaluations = 0;
+    int generations = 0;
+  };
+  auto c = std::make_shared<Counters>();
+  const bool tty = isatty(fileno(stdout));
+  return [=](const GenerationStats& g, const EvolutionState& s) {
+    c->evaluations += g.evaluations;
+    ++c->generations;
+    const double t =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - c->begin).count();
+    const double rate = t > 0 ? c->evaluations / t : 0.0;
+    const int left = std::max(0, max_generations - g.generation);
+    const std::string eta = s.finished ? "done" : clock_text(left * t / c->generations);
+    const std::string line =
+        fmt::format("generation {} best {:.4f} mean {:.4f} evaluations/s {:.1f} ETA {}",
+                    g.generation, s.champion.eval.fitness, g.mean, rate, eta);
+    if (tty) {
+      fmt::print("\r{:<78}", line);
+      if (s.finished) fmt::print("\n");
+    } else {
+      fmt::print("{}\n", line);
+    }
+    std::fflush(stdout);
+  };
+}
+
+// The run's outcome, the champion's assay verdict, and the commands that show it, with the
+// program named as it was typed.
+void report(const EvolutionState& s, const std::string& dir, const Experiment& e,
+            const std::string& program) {
+  const std::filesystem::path d = dir;
+  const std::string champion = (d / "champion.yaml").string();
+  fmt::print("{}: {} at generation {}; champion fitness {:.6g} (generation {}) in {}\n", dir,
+             s.stop_reason, s.generation, s.champion.eval.fitness, s.champion_generation, champion);
+  const Assay a = run_assay(s.champion.genome, e, champion_components(e), s.champion.eval_seed, {});
+  fmt::print("champion {}\n", assay_verdict_line(a));
+  fmt::print("see it: {} assay {}; {} replay {} --html {}; {} plot {} --svg {}\n", program,
+             champion, program, champion, (d / "replay.html").string(), program, dir,
+             (d / "fitness.svg").string());
+}
+
+// SIGINT and SIGTERM: once the run writes its directory, it ends after the current generation
+// with a checkpoint of it (Interrupted); before, nothing is lost by ending at once. A second
+// signal ends the process at once (SA_RESETHAND); every file is replaced atomically anyway.
+StopRequest stop_request;
+
+extern "C" void on_stop_signal(int sig) {
+  stop_request.signal = sig;
+  if (!stop_request.writing) {
+    constexpr char msg[] = "animat: interrupted before the run began writing; nothing was saved\n";
+    (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
+    ::_exit(128 + sig);
+  }
+  constexpr char msg[] =
+      "animat: stopping after this generation, with a checkpoint (again: stop at once)\n";
+  (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
+}
+
+void handle_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+void note(const std::string& n) {
+  fmt::print(stderr, "animat: note: {}\n", n);
+}
+
+RunOptions run_options(const std::string& dir, bool force, int max_generations) {
+  RunOptions ro;
+  ro.dir = dir;
+  ro.force = force;
+  ro.on_generation = progress(max_generations);
+  ro.stop = &stop_request;
+  ro.on_note = note;
+  return ro;
+}
+
+void resume(const EvolveOptions& o) {
+  const std::filesystem::path dir = o.resume;
+  const Experiment e = read_run_experiment(dir);
+  check_plugin_names(e);
+  auto ran = std::make_shared<bool>(false);
+  RunOptions ro = run_options(dir, false, o.generations.value_or(e.ga.max_generations));
+  ro.on_generation = [ran, show = ro.on_generation](const GenerationStats& g,
+                                                    const EvolutionState& s) {
+    *ran = true;
+    show(g, s);
+  };
+  ro.generations = o.generations;
+  const EvolutionState s = resume_evolution(e, ro, plugins_for(e));
+  if (!*ran) fmt::print("{}: run already finished, nothing to do\n", o.resume);
+  report(s, o.resume, e, o.program);
+}
+
+void run(const EvolveOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  handle_stop_signals();
+  if (!o.resume.empty()) return resume(o);
+  Experiment e = o.file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
+                                : read_experiment_file(o.file);
+  apply_overrides(e, o.set);
+  if (o.seed) e.seed = *o.seed, e.where["seed"] = "--seed";
+  if (o.generations)
+    e.ga.max_generations = *o.generations, e.where["ga.max_generations"] = "--generations";
+  // Every check, whatever set the keys, and an unknown backend, controller or task stop here,
+  // before any output.
+  check_experiment(e);
+  check_plugin_names(e);
+  const PluginRegistry& components = plugins_for(e);
+  const std::string base = o.out.empty() ? fmt::format("runs/{}-seed{}", e.name, e.seed) : o.out;
+  std::vector<int> indices;
+  if (o.runs) {
+    for (int i = 0; i < *o.runs; ++i) indices.push_back(i);
+  } else if (o.run_index) {
+    indices.push_back(*o.run_index);
+  }
+  if (indices.empty()) {
+    report(run_evolution(e, run_options(base, o.force, e.ga.max_generations), components), base, e,
+           o.program);
+    return;
+  }
+  const auto run_dir = [&](int i) { return fmt::format("{}/run_{:03d}", base, i); };
+  for (const int i : indices) check_new_run_dir(run_dir(i), o.force);  // before any run begins
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    const int i = indices[k];
+    if (k > 0 && stop_request.signal)
+      throw Interrupted(
+          stop_request.signal, {},
+          fmt::format("interrupted after {} finished; {} was not begun (start it with "
+                      "--run-index {})",
+                      run_dir(indices[k - 1]), run_dir(i), i));
+    // Run i's seed derives from the base seed and the index (a SLURM array task's index).
+    Experiment ei = e;
+    ei.seed = run_index_seed(e.seed, i);
+    const std::string dir = run_dir(i);
+    report(run_evolution(ei, run_options(dir, o.force, ei.ga.max_generations), components), dir, ei,
+           o.program);
+  }
+}
+
+}  // namespace
+
+void add_evolve_command(CLI::App& app, std::string program) {
+  auto o = std::make_shared<EvolveOptions>();
+  o->program = std::move(program);
+  CLI::App* cmd =
+      app.add_subcommand("evolve", "Evolve genomes (no FILE: the embedded experiments/quick.yaml)");
+  cmd->add_option("file", o->file, "experiment file")->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "run directory (default runs/NAME-seedS)");
+  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--seed", o->seed, "the run's seed (overrides the experiment's)")
+      ->check(CLI::Range(0, kMaxSeed));
+  cmd->add_option("--generations", o->generations,
+                  "stop after G generations at the latest (with --resume: sets the run's "
+                  "ga.max_generations, e.g. to run a finished run further)")
+      ->check(CLI::Range(1, 100000000));
+  auto* resume = cmd->add_option("--resume", o->resume, "continue the run in DIR")
+                     ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--force", o->force,
+                "replace an existing run directory (only one; once the new run begins)");
+  auto* runs = cmd->add_option("--runs", o->runs, "N independent runs, DIR/run_000 ...")
+                   ->check(CLI::Range(1, 100000));
+  auto* index = cmd->add_option("--run-index", o->run_index,
+                                "only run I of --runs (seed derived from I; for job arrays)")
+                    ->check(CLI::Range(0, 100000));
+  cmd->add_option("--set", o->set, "override a key, e.g. --set ga.population=50 (repeatable)");
+  runs->excludes(index);
+  resume->excludes(runs)->excludes(index);
+  add_allow_plugin_dirs_flag(*cmd);
+  cmd->callback([o] {
+    if (!o->resume.empty() &&
+        (!o->file.empty() || !o->out.empty() || o->seed || !o->set.empty() || o->force))
+      throw CLI::ValidationError(
+          "--resume",
+          "continues a run as it was set up; only --generations, --threads and "
+          "--allow-plugin-dirs go with it");
+    run(*o);
+  });
+}
+
+}  // namespace animat

@@ -1,0 +1,83 @@
+// A strict, self-describing binding between YAML keys and config fields: every key of an
+// experiment has a dotted path, a unit, a meaning, a type and a range. The same table reads a
+// file (unknown keys get the nearest valid name, wrong types and out-of-range values name the
+// key and its line:column) and prints the defaults (`animat config --defaults`).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "base/yaml_reader.h"
+
+namespace animat {
+
+// An enumeration field: its names, in the order of the enum's values.
+struct EnumBinding {
+  std::vector<std::string> names;
+  std::function<int()> get;
+  std::function<void(int)> set;
+};
+
+// std::span<double>: a list of exactly that many numbers (a fixed-size array).
+using FieldTarget =
+    std::variant<double*, int*, bool*, std::string*, std::vector<double>*, std::vector<int>*,
+                 std::vector<std::string>*, std::span<double>, EnumBinding>;
+
+struct ConfigField {
+  std::string path;     // dotted key, e.g. "physics.spring_k"
+  std::string unit;     // "u", "steps", "force / u", "" when dimensionless
+  std::string meaning;  // one line: what it does and the trade-off of changing it
+  FieldTarget target;
+  double min = -1e300;  // inclusive range of numbers and of list elements
+  double max = 1e300;
+};
+
+class ConfigSchema {
+ public:
+  // Documents a section header (printed above its keys).
+  void section(std::string path, std::string meaning);
+  void add(ConfigField field);
+
+  // Reads every key of `root` (a mapping) into the bound fields. Keys outside the schema,
+  // duplicate keys, wrong types and out-of-range values throw InputError naming the key path.
+  // `skip` lists top-level keys handled elsewhere (e.g. format, version).
+  // `where`, if given, receives "SOURCE:LINE:COL" of every key read, by dotted path.
+  void read(const YAML::Node& root, const YamlReader& rd, const std::vector<std::string>& skip,
+            std::map<std::string, std::string>* where = nullptr) const;
+
+  // One `dotted.key=value` assignment (a command-line override); the value is read as YAML.
+  // Throws InputError "SOURCE: key: problem" (unknown keys get the nearest valid name).
+  void assign(std::string_view assignment, std::string_view source) const;
+
+  // The whole configuration as YAML, every key with its unit and meaning as a comment.
+  std::string to_yaml() const;
+
+  const std::vector<ConfigField>& fields() const { return fields_; }
+
+ private:
+  void read_map(const YAML::Node& map, const std::string& prefix, const YamlReader& rd,
+                const std::vector<std::string>& skip,
+                std::map<std::string, std::string>* where) const;
+  void read_value(const ConfigField& f, const YAML::Node& n, const YamlReader& rd) const;
+  std::vector<std::string> children(const std::string& prefix) const;
+
+  std::vector<ConfigField> fields_;
+  std::vector<std::pair<std::string, std::string>> sections_;  // path, meaning
+};
+
+// Levenshtein distance, for "did you mean" suggestions.
+int edit_distance(std::string_view a, std::string_view b);
+
+// Refuses text that yaml-cpp would need unbounded stack for: more than `max_depth` nested
+// flow or block collections. Throws InputError "SOURCE:LINE:COL: file: ...".
+void check_yaml_limits(std::string_view text, std::string_view source, std::size_t max_bytes,
+                       int max_depth);
+
+}  // namespace animat

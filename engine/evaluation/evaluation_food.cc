@@ -1,0 +1,79 @@
+#include "engine/evaluation/evaluation_food.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace animat {
+
+double centre_of_mass_distance(const BodyState& s, const FoodParticle& food) {
+  return std::hypot(s.x.mean() - food.x, s.y.mean() - food.y);
+}
+
+bool touches_food(const BodyState& s, const FoodParticle& food, const ModelParams& p) {
+  const double touch = p.physics.cell_radius + p.tests.food_radius;
+  return (((s.x - food.x).square() + (s.y - food.y).square()) <= touch * touch).any();
+}
+
+FoodPlacement place_food(const BodyState& s, double heading_x, double heading_y, double side,
+                         const ModelParams& p, Rng& rng) {
+  const TestsParams& t = p.tests;
+  FoodPlacement out;
+  for (int draw = 0; draw < kMaxPlacementDraws; ++draw) {
+    const double angle =
+        side * rng.uniform(t.food_angle_min_deg, t.food_angle_max_deg) * std::numbers::pi / 180.0;
+    const double dist = rng.uniform(t.food_distance_min, t.food_distance_max);
+    const double c = std::cos(angle), sn = std::sin(angle);
+    const double dx = c * heading_x - sn * heading_y;
+    const double dy = sn * heading_x + c * heading_y;
+    out.food = {s.x.mean() + dist * dx, s.y.mean() + dist * dy};
+    out.clear = !touches_food(s, out.food, p);
+    if (out.clear) break;
+  }
+  return out;
+}
+
+FoodPlacement place_food(const BodyState& s, const LocomotionResult& test1, int n,
+                         const ModelParams& p, Rng& rng) {
+  const double side = n < 2 ? 1.0 : -1.0;  // counter-clockwise from the axis is left
+  return place_food(s, test1.heading_x, test1.heading_y, side, p, rng);
+}
+
+FoodTestResult run_food_test(BodySimulation& sim, const FoodParticle& food, const ModelParams& p,
+                             bool stop_at_food) {
+  sim.food = food;
+  FoodTestResult r;
+  const auto touching = [&] { return touches_food(sim.state(), food, p); };
+  int steps = 0;
+  while (steps < p.tests.food_steps) {
+    if (!r.reached && touching()) {
+      r.reached = true;
+      r.steps = steps;
+    }
+    if (r.reached && stop_at_food) break;
+    if (!sim.step()) {
+      // After the first touch the result is fixed; only a run measuring the skip gets here.
+      if (!r.reached) r.instability = sim.instability();
+      break;
+    }
+    ++steps;
+  }
+  r.simulated = steps;
+  if (!r.reached) {
+    r.steps = steps;
+    if (!r.instability && touching()) r.reached = true;
+  }
+  r.remaining = r.reached ? 0.0 : centre_of_mass_distance(sim.state(), food);
+  sim.food.reset();
+  return r;
+}
+
+FoodTestResult unplaceable_food_test(const BodyState& s, const FoodParticle& food,
+                                     const ModelParams& p) {
+  FoodTestResult r;
+  r.steps = p.tests.food_steps;
+  r.remaining = centre_of_mass_distance(s, food);
+  return r;
+}
+
+}  // namespace animat

@@ -1,0 +1,48 @@
+#include "engine/evaluation/experiment_scene.h"
+
+#include <fmt/format.h>
+
+#include "base/input_error.h"
+#include "engine/body/body_file.h"
+#include "engine/body/body_shapes.h"
+#include "engine/body/controller_grn.h"
+#include "genome/genome_file.h"
+
+namespace animat {
+
+std::unique_ptr<CellController> make_grn_controller(const Network& net, const ModelParams& p) {
+  const int max_cells = p.development.max_cells;
+  // A planar graph on n points has at most 3n - 6 edges.
+  return std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells,
+                                                p.inputs);
+}
+
+std::unique_ptr<CellController> make_scene_controller(const Experiment& e, const Components& c) {
+  if (e.scene.controller != "grn") return c.controller(e.scene.controller, e, Genome{});
+  if (e.scene.genome.empty())
+    throw InputError(fmt::format(
+        "{}: scene.genome: missing (the GRN controller needs a genome file)", e.source));
+  return c.controller(e.scene.controller, e, read_genome_file(e.resolve(e.scene.genome)));
+}
+
+BodyState scene_body(const Experiment& e) {
+  if (!e.scene.body.empty()) return read_body_file(e.resolve(e.scene.body));
+  return rows_body(e.scene.rows, e.scene.row_spacing);
+}
+
+BodySimulation start_scene(const Experiment& e, std::string_view backend, const Components& c) {
+  BodySimulation sim(e.model, c.backend(backend, e), make_scene_controller(e, c));
+  if (e.scene.start == SceneStart::kZygote) {
+    sim.start_zygote();
+  } else {
+    sim.start_adult(scene_body(e));
+  }
+  return sim;
+}
+
+bool advance_scene(BodySimulation& sim, const ModelParams& p) {
+  if (sim.developing() && sim.steps_done() >= p.development.steps) sim.mature();
+  return sim.step();
+}
+
+}  // namespace animat

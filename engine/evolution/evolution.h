@@ -1,0 +1,75 @@
+// The generational GA of MODEL.md section 7: a viable seed genome found by random search, an
+// initial population of its mutants, then tournament selection, elitism, crossover and
+// mutation, non-viable offspring replaced. Every random number derives from the run's seed,
+// the generation, the slot and the attempt, so results are the same for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/evaluation/evaluator.h"
+
+namespace animat {
+
+struct Individual {
+  Genome genome;
+  Evaluation eval;
+  std::uint64_t eval_seed = 0;  // the seed its evaluation used: a replay places the same food
+};
+
+// Summary of one generation (a row of generations.csv).
+struct GenerationStats {
+  int generation = 0;
+  double best = 0.0, mean = 0.0, median = 0.0;
+  double viable_fraction = 0.0;   // viable evaluations / all evaluations of the generation
+  double mean_genome_size = 0.0;  // elements
+  double mean_cells = 0.0;
+  long long evaluations = 0;
+  double seconds = 0.0;
+};
+
+// The whole state of a run between generations: what a checkpoint holds.
+struct EvolutionState {
+  int generation = 0;  // generations completed (0: the initial population)
+  std::vector<Individual> population;
+  Individual champion;
+  int champion_generation = 0;
+  int seed_trial = -1;  // which random genome became the seed genome
+  bool finished = false;
+  std::string stop_reason;
+};
+
+class Evolution {
+ public:
+  Evolution(const Experiment& e, const Components& make);
+
+  // Seed-genome search and the initial population (generation 0). Throws InputError when no
+  // viable seed genome is found within ga.seed_trials.
+  GenerationStats start(EvolutionState& s) const;
+  // One generation; sets s.finished (with the reason) on a plateau or at the maximum.
+  GenerationStats next(EvolutionState& s) const;
+
+  // Order of fitness, best first; ties keep the lower index first.
+  static std::vector<int> ranking(const std::vector<Individual>& pop);
+
+ private:
+  std::uint64_t slot_seed(int generation, int slot, int attempt) const;
+  bool shared_placements() const;
+  // The seed that places a generation's food particles when they are shared.
+  std::uint64_t generation_seed(int generation) const;
+  // An offspring's evaluation seed: the generation's, or its own from `rng`.
+  std::uint64_t evaluation_seed(int generation, Rng& rng) const;
+  GenerationStats stats(const EvolutionState& s, long long evaluations, long long viable,
+                        double seconds) const;
+  void update_champion(EvolutionState& s) const;
+
+  Experiment e_;
+  std::unique_ptr<const Parts> parts_;  // configured once for the whole run
+};
+
+// A hash of every genome and fitness of the population (the determinism tests' fingerprint).
+std::uint64_t population_hash(const std::vector<Individual>& pop);
+
+}  // namespace animat

@@ -1,0 +1,353 @@
+#include "engine/evolution/evolution_run.h"
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <memory>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "base/atomic_file.h"
+#include "base/input_error.h"
+#include "base/rng.h"
+#include "engine/evolution/evolution_checkpoint.h"
+#include "engine/evolution/run_directory.h"
+#include "genome/genome_file.h"
+
+namespace animat {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path checkpoint_path(const fs::path& dir, int generation) {
+  return dir / fmt::format("checkpoint_{:06d}.yaml", generation);
+}
+
+std::vector<fs::path> checkpoints(const fs::path& dir) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (const auto& f : fs::directory_iterator(dir, ec)) {
+    const std::string name = f.path().filename().string();
+    if (name.rfind("checkpoint_", 0) == 0 && is_run_file(name)) out.push_back(f.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string signal_name(int sig) {
+  if (sig == SIGINT) return "SIGINT";
+  if (sig == SIGTERM) return "SIGTERM";
+  return fmt::format("signal {}", sig);
+}
+
+// Marks the time the run writes its directory: before it, a signal may end the process at once.
+class Writing {
+ public:
+  explicit Writing(StopRequest* stop) : stop_(stop) {
+    if (stop_) stop_->writing = true;
+  }
+  Writing(const Writing&) = delete;
+  Writing& operator=(const Writing&) = delete;
+  ~Writing() {
+    if (stop_) stop_->writing = false;
+  }
+
+ private:
+  StopRequest* stop_;
+};
+
+class Run {
+ public:
+  Run(const Experiment& e, const RunOptions& o, const Components& make)
+      : e_(e),
+        o_(o),
+        evolution_(e, make),
+        hash_(experiment_hash(e)),
+        evaluation_hash_(evaluation_hash(e)) {}
+
+  // The seed-genome search and generation 0, in memory: nothing is written.
+  GenerationStats begin(EvolutionState& s) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const GenerationStats g = evolution_.start(s);
+    search_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return g;
+  }
+
+  EvolutionState fresh(EvolutionState s, const GenerationStats& g,
+                       const std::vector<std::string>& notes) {
+    open_log(notes);
+    logger_->info("run '{}' seed {} backend {} population {}: seed genome search", e_.name, e_.seed,
+                  e_.backend, e_.ga.population);
+    logger_->info(
+        "seed genome: random genome {} ({} elements, {} cells, fitness {:.6g}); generation 0 "
+        "after {:.2f} s",
+        s.seed_trial, s.population[0].genome.elements.size(), s.population[0].eval.cells,
+        s.population[0].eval.fitness, search_seconds_);
+    csv_ = generations_csv_header();
+    after_generation(s, g);
+    return loop(s);
+  }
+
+  EvolutionState resumed(Checkpoint c, const std::vector<std::string>& notes) {
+    open_log(notes);
+    csv_ = c.generations_csv;
+    EvolutionState s = std::move(c.state);
+    last_checkpoint_ = s.generation;
+    logger_->info("resumed at generation {} (best fitness {:.6g})", s.generation,
+                  s.champion.eval.fitness);
+    write_file_atomic(o_.dir / "generations.csv", csv_);
+    return loop(s);
+  }
+
+ private:
+  void open_log(const std::vector<std::string>& notes) {
+    logger_ = std::make_shared<spdlog::logger>("evolve",
+                                               std::make_shared<spdlog::sinks::basic_file_sink_mt>(
+                                                   (o_.dir / "evolve.log").string(), false));
+    logger_->flush_on(spdlog::level::info);
+    for (const std::string& n : notes) logger_->info("{}", n);
+  }
+
+  EvolutionState loop(EvolutionState& s) {
+    while (!s.finished) {
+      if (o_.stop && o_.stop->signal) interrupt(s);
+      after_generation(s, evolution_.next(s));
+    }
+    logger_->info("finished at generation {}: {}; best fitness {:.6g} (generation {})",
+                  s.generation, s.stop_reason, s.champion.eval.fitness, s.champion_generation);
+    return s;
+  }
+
+  [[noreturn]] void interrupt(const EvolutionState& s) {
+    if (last_checkpoint_ != s.generation) write_checkpoint(s);
+    const int sig = o_.stop->signal;
+    const std::string what =
+        fmt::format("{}: interrupted by {} after generation {}; saved {}", o_.dir.string(),
+                    signal_name(sig), s.generation, checkpoint_path(o_.dir, s.generation).string());
+    logger_->info("{}; continue with: animat evolve --resume {}", what, o_.dir.string());
+    throw Interrupted(sig, o_.dir, what);
+  }
+
+  void write_checkpoint(const EvolutionState& s) {
+    write_file_atomic(checkpoint_path(o_.dir, s.generation), checkpoint_to_yaml({hash_, s, csv_}));
+    last_checkpoint_ = s.generation;
+    std::vector<fs::path> all = checkpoints(o_.dir);
+    std::error_code ec;
+    for (std::size_t k = 0; k + 2 < all.size(); ++k) fs::remove(all[k], ec);
+  }
+
+  void after_generation(EvolutionState& s, const GenerationStats& g) {
+    csv_ += generations_csv_row(g);
+    write_file_atomic(o_.dir / "generations.csv", csv_);
+    // With shared placements the champion is measured again every generation.
+    if (s.champion_generation == s.generation || e_.ga.placements == FoodPlacements::kGeneration) {
+      const GenomeOrigin origin{{"experiment_hash", evaluation_hash_},
+                                {"generation", std::to_string(s.champion_generation)},
+                                {"fitness", fmt::format("{:.17g}", s.champion.eval.fitness)},
+                                {"seed", std::to_string(e_.seed)},
+                                {"evaluation_seed", std::to_string(s.champion.eval_seed)}};
+      write_file_atomic(o_.dir / "champion.yaml", genome_to_yaml(s.champion.genome, origin));
+    }
+    if (s.finished || s.generation % e_.output.checkpoint_every == 0) write_checkpoint(s);
+    logger_->info(
+        "generation {} best {:.6g} mean {:.6g} median {:.6g} viable {:.2f} evaluations {} "
+        "in {:.2f} s",
+        g.generation, g.best, g.mean, g.median, g.viable_fraction, g.evaluations, g.seconds);
+    if (o_.on_generation) o_.on_generation(g, s);
+  }
+
+  Experiment e_;
+  RunOptions o_;
+  Evolution evolution_;
+  std::string hash_;
+  std::string evaluation_hash_;
+  std::string csv_;
+  double search_seconds_ = 0;
+  int last_checkpoint_ = -1;
+  std::shared_ptr<spdlog::logger> logger_;
+};
+
+// A new run in `dir`, locked by `lock` when it exists, else created once the seed genome is
+// found. An existing run's files are then removed (`replace`: --force) or overwritten as the
+// new run writes them (a resumed run that had no checkpoint).
+EvolutionState start_run(const Experiment& e, const RunOptions& o, const Components& make,
+                         std::optional<RunLock> lock, bool replace,
+                         const std::vector<std::string>& notes) {
+  Run run(e, o, make);
+  EvolutionState s;
+  const GenerationStats g = run.begin(s);
+  const Writing writing(o.stop);
+  if (!lock)
+    lock.emplace(RunLock::create(o.dir));
+  else if (replace)
+    remove_run_files(o.dir, true);
+  write_file_atomic(o.dir / "experiment.yaml", experiment_to_yaml(e));
+  return run.fresh(std::move(s), g, notes);
+}
+
+// Whether the run of checkpoint state `s` can go on under `to` (--generations); InputError
+// saying why not.
+void check_extension(const EvolutionState& s, const Experiment& to, const fs::path& dir) {
+  const int g = to.ga.max_generations;
+  if (s.finished && s.generation - s.champion_generation >= to.ga.plateau_generations)
+    throw InputError(fmt::format(
+        "{}: --generations {}: the run stopped on a plateau at generation {} (no better champion "
+        "for ga.plateau_generations = {}); it cannot go further; nothing changed",
+        dir.string(), g, s.generation, to.ga.plateau_generations));
+  if (g <= s.generation)
+    throw InputError(
+        fmt::format("{}: --generations {}: the run has reached generation {}; nothing changed",
+                    dir.string(), g, s.generation));
+}
+
+// Sets ga.max_generations of a resumed run (--generations): the checkpoint is rewritten for the
+// new experiment first, then experiment.yaml, so a crash between the two loses nothing.
+void extend(Checkpoint& c, const fs::path& file, const Experiment& from, const Experiment& to,
+            const RunOptions& o) {
+  EvolutionState& s = c.state;
+  const fs::path& dir = o.dir;
+  const int g = to.ga.max_generations;
+  s.finished = false;
+  s.stop_reason.clear();
+  c.experiment_hash = experiment_hash(to);
+  write_file_atomic(file, checkpoint_to_yaml(c));
+  write_file_atomic(dir / "experiment.yaml", experiment_to_yaml(to));
+  if (o.on_note)
+    o.on_note(fmt::format("ga.max_generations {} -> {} (--generations); {} rewritten",
+                          from.ga.max_generations, g, (dir / "experiment.yaml").string()));
+}
+
+}  // namespace
+
+std::string experiment_hash(const Experiment& e) {
+  return content_hash(experiment_to_yaml(e));
+}
+
+std::string evaluation_hash(const Experiment& e) {
+  Experiment copy = with_absolute_paths(e);
+  copy.ga.max_generations = GaParams{}.max_generations;
+  copy.ga.plateau_generations = GaParams{}.plateau_generations;
+  copy.output.checkpoint_every = OutputParams{}.checkpoint_every;
+  return content_hash(experiment_to_yaml(copy));
+}
+
+int run_index_seed(int base_seed, int index) {
+  return static_cast<int>(
+      derive_seed(static_cast<std::uint64_t>(base_seed), {static_cast<std::uint64_t>(index)}) &
+      static_cast<std::uint64_t>(kMaxSeed));
+}
+
+std::string generations_csv_header() {
+  return "generation,best_fitness,mean_fitness,median_fitness,viable_fraction,mean_genome_size,"
+         "mean_cells,evaluations,seconds,evaluations_per_second\n";
+}
+
+std::string generations_csv_row(const GenerationStats& g) {
+  return fmt::format("{},{:.17g},{:.17g},{:.17g},{:.6g},{:.6g},{:.6g},{},{:.3f},{:.3f}\n",
+                     g.generation, g.best, g.mean, g.median, g.viable_fraction, g.mean_genome_size,
+                     g.mean_cells, g.evaluations, g.seconds,
+                     g.seconds > 0 ? g.evaluations / g.seconds : 0.0);
+}
+
+void check_new_run_dir(const fs::path& dir, bool force) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(dir, ec))) return;
+  if (!is_run_directory(dir))
+    throw InputError(fmt::format(
+        "{}: exists and is not a run directory of animat evolve (no {} in it); choose another "
+        "--out (--force replaces only run directories)",
+        dir.string(), kRunMarker));
+  if (!force)
+    throw InputError(fmt::format(
+        "{}: run directory exists (use --resume {} to continue it, or --force to replace it)",
+        dir.string(), dir.string()));
+}
+
+EvolutionState run_evolution(const Experiment& e, const RunOptions& o, const Components& make) {
+  check_new_run_dir(o.dir, o.force);
+  std::error_code ec;
+  std::optional<RunLock> lock;
+  // The old run stays as it is until the new one begins, locked against other processes.
+  if (fs::exists(fs::symlink_status(o.dir, ec))) lock.emplace(RunLock::acquire(o.dir));
+  return start_run(with_absolute_paths(e), o, make, std::move(lock), true, {});
+}
+
+Experiment read_run_experiment(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(fmt::format("{}: no such run directory", dir.string()));
+  if (!is_run_directory(dir))
+    throw InputError(fmt::format(
+        "{}: not a run directory of animat evolve (no {} in it); nothing to resume, nothing "
+        "changed",
+        dir.string(), kRunMarker));
+  return read_experiment_file(dir / "experiment.yaml");
+}
+
+EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const Components& make) {
+  RunLock lock = RunLock::acquire(o.dir);
+  std::vector<std::string> notes;
+  const auto note = [&](const std::string& n) {
+    notes.push_back(n);
+    if (o.on_note) o.on_note(n);
+  };
+  // Once the run goes on (a refusal changes nothing).
+  const auto remove_stale_temporary_files = [&] {
+    if (const int n = remove_run_files(o.dir, false))
+      note(
+          fmt::format("removed {} temporary file{} left by a killed process", n, n > 1 ? "s" : ""));
+  };
+  Experiment run_e = e;
+  if (o.generations) run_e.ga.max_generations = *o.generations;
+  const std::string hash = experiment_hash(e), extended_hash = experiment_hash(run_e);
+  std::vector<std::string> unusable;  // why each newer checkpoint was not used
+  bool other_experiment = false;
+  const std::vector<fs::path> all = checkpoints(o.dir);
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    Checkpoint c;
+    try {
+      c = parse_checkpoint(read_file(*it), it->string());
+    } catch (const InputError& err) {
+      unusable.push_back(err.what());
+      continue;
+    }
+    if (c.experiment_hash != hash && c.experiment_hash != extended_hash) {
+      other_experiment = true;
+      unusable.push_back(it->string() + ": written under another experiment than experiment.yaml");
+      continue;
+    }
+    const bool extending =
+        run_e.ga.max_generations != e.ga.max_generations || c.experiment_hash != hash;
+    if (extending) check_extension(c.state, run_e, o.dir);
+    for (const std::string& u : unusable) note("skipped " + u);
+    remove_stale_temporary_files();
+    if (extending) {
+      RunOptions ro = o;
+      ro.on_note = note;
+      const Writing writing(o.stop);
+      extend(c, *it, e, run_e, ro);
+    }
+    if (c.state.finished) return c.state;
+    const Writing writing(o.stop);
+    return Run(run_e, o, make).resumed(std::move(c), notes);
+  }
+  if (!all.empty()) {
+    std::string why;
+    for (const std::string& u : unusable) why += (why.empty() ? "" : "; ") + u;
+    throw InputError(fmt::format(
+        "{}: cannot resume: no usable checkpoint ({}){}; nothing changed", o.dir.string(), why,
+        other_experiment ? " (experiment.yaml was changed since the run began? restore it; a "
+                           "finished run goes further with --resume DIR --generations G)"
+                         : ""));
+  }
+  // Killed before its first checkpoint: nothing of the run can be kept, so it begins again.
+  remove_stale_temporary_files();
+  note("no checkpoint yet (stopped before the first one): the run begins again");
+  return start_run(run_e, o, make, std::move(lock), false, notes);
+}
+
+}  // namespace animat

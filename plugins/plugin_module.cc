@@ -1,0 +1,9 @@
+// One first-party plugin library: it registers the descriptors of its share of the first-party
+// table, named by ANIMAT_PLUGIN_PARTS (plugins/CMakeLists.txt builds one library per share).
+#include "plugins/first_party.h"
+
+extern "C" int animat_plugin_register(animat_registrar* r) {
+  for (const animat::FirstPartyPart& p : animat::ANIMAT_PLUGIN_PARTS())
+    if (const int rc = r->add(r, p.descriptor)) return rc;
+  return 0;
+}

@@ -1,0 +1,247 @@
+// Evolution: checkpoints round-trip exactly, the same population for any thread count, a run
+// killed at any moment resumes to the uninterrupted result, and fitness follows Eq. 1.
+#include <gtest/gtest.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <functional>
+
+#include "base/atomic_file.h"
+#include "base/input_error.h"
+#include "engine/config/embedded_experiments.h"
+#include "engine/evaluation/fitness.h"
+#include "engine/evolution/evolution_checkpoint.h"
+#include "engine/evolution/evolution_run.h"
+#include "plugins/first_party.h"
+
+namespace animat {
+namespace {
+
+namespace fs = std::filesystem;
+
+const Components& make = first_party_components();
+
+// The quick experiment made smaller still: a few generations in well under a second.
+Experiment tiny() {
+  Experiment e = parse_experiment(kQuickExperiment, "quick", ".");
+  e.ga.population = 8;
+  e.ga.elitism = 1;
+  e.ga.max_generations = 4;
+  e.model.development.steps = 300;
+  e.model.tests.locomotion_steps = 300;
+  e.model.tests.food_steps = 300;
+  e.model.fitness.t_max = 300;
+  e.output.checkpoint_every = 1;
+  return e;
+}
+
+RunOptions in(const fs::path& dir,
+              std::function<void(const GenerationStats&, const EvolutionState&)> on = {}) {
+  RunOptions o;
+  o.dir = dir;
+  o.on_generation = std::move(on);
+  return o;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() /
+                     ("animat_evolution_test_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(Evolution, FitnessIsEquationOne) {
+  Evaluation ev;
+  ev.displacement = 40.0;
+  ev.remaining = {0.0, 100.0, 400.0, 0.0};
+  ev.food_steps = {7500, 15000, 15000, 0};
+  const FitnessParams f;  // c_m 80, c_f 400, t_max 15000, s_r 4
+  const double expected = 40.0 / 80.0 + (1 + 4 * 0.5) + (1 - 0.25) + 0.0 + (1 + 4);
+  EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 4), expected);
+  EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 0), 0.5);
+}
+
+// ga.placements: generation: every individual of a generation is measured on the same food
+// placements, elites included (re-evaluated), and the champion is that generation's best.
+TEST(Evolution, SharedPlacementsMeasureEveryIndividualOnTheGenerationsFood) {
+  Experiment e = tiny();
+  e.ga.placements = FoodPlacements::kGeneration;
+  e.ga.elitism = 2;
+  const Evolution evo(e, make);
+  EvolutionState s;
+  evo.start(s);
+  for (int g = 1; g <= 2; ++g) {
+    const EvolutionState before = s;
+    evo.next(s);
+    const std::uint64_t seed = s.population[0].eval_seed;
+    for (const Individual& ind : s.population) EXPECT_EQ(ind.eval_seed, seed) << g;
+    EXPECT_NE(seed, before.population[0].eval_seed) << "new placements every generation";
+    const std::vector<int> order = Evolution::ranking(before.population);
+    for (int i = 0; i < e.ga.elitism; ++i) {
+      EXPECT_EQ(s.population[i].genome, before.population[order[i]].genome);
+      const Evaluation again = evaluate(s.population[i].genome, e, make, seed);
+      EXPECT_EQ(s.population[i].eval.fitness, again.fitness) << "elite " << i << " re-evaluated";
+    }
+    EXPECT_EQ(s.champion.eval.fitness,
+              s.population[Evolution::ranking(s.population)[0]].eval.fitness);
+  }
+}
+
+// ga.placements: individual: each offspring draws its own placements; elites keep theirs.
+TEST(Evolution, OwnPlacementsKeepTheElitesEvaluation) {
+  Experiment e = tiny();
+  e.ga.placements = FoodPlacements::kIndividual;
+  e.ga.elitism = 2;
+  const Evolution evo(e, make);
+  EvolutionState s;
+  evo.start(s);
+  const EvolutionState before = s;
+  evo.next(s);
+  const std::vector<int> order = Evolution::ranking(before.population);
+  for (int i = 0; i < e.ga.elitism; ++i) {
+    EXPECT_EQ(s.population[i].eval_seed, before.population[order[i]].eval_seed);
+    EXPECT_EQ(s.population[i].eval.fitness, before.population[order[i]].eval.fitness);
+  }
+  EXPECT_NE(s.population[e.ga.elitism].eval_seed, s.population[e.ga.elitism + 1].eval_seed);
+}
+
+// The state of the tiny experiment after generation 1.
+EvolutionState after_generation_one() {
+  const Evolution evo(tiny(), make);
+  EvolutionState s;
+  evo.start(s);
+  evo.next(s);
+  return s;
+}
+
+TEST(Evolution, CheckpointRoundTripsExactly) {
+  EvolutionState s = after_generation_one();
+  s.population[0].eval.reason = "a \"quoted\" reason: with \\ and :";
+  const Checkpoint c{"0123456789abcdef", s, "generation,best\n0,1\n"};
+  const Checkpoint back = parse_checkpoint(checkpoint_to_yaml(c), "checkpoint");
+  EXPECT_EQ(back.experiment_hash, c.experiment_hash);
+  EXPECT_EQ(back.generations_csv, c.generations_csv);
+  EXPECT_EQ(back.state.generation, s.generation);
+  EXPECT_EQ(back.state.champion_generation, s.champion_generation);
+  EXPECT_EQ(back.state.population[0].eval.reason, s.population[0].eval.reason);
+  EXPECT_EQ(population_hash(back.state.population), population_hash(s.population));
+  EXPECT_EQ(back.state.champion.genome, s.champion.genome);
+  EXPECT_EQ(checkpoint_to_yaml(back), checkpoint_to_yaml(c));
+}
+
+TEST(Evolution, SamePopulationForOneAndTwoThreads) {
+  const Experiment e = tiny();
+  std::uint64_t hash[2];
+  for (int t = 1; t <= 2; ++t) {
+    omp_set_num_threads(t);
+    const Evolution evo(e, make);
+    EvolutionState s;
+    evo.start(s);
+    while (!s.finished) evo.next(s);
+    hash[t - 1] = population_hash(s.population);
+    EXPECT_GE(s.champion.eval.cells, e.model.tests.min_cells);
+  }
+  EXPECT_EQ(hash[0], hash[1]);
+}
+
+// A run stopped after any generation and resumed from its checkpoint ends where the
+// uninterrupted run ends (killing a real process at random moments: cli_test.cc).
+TEST(Evolution, ResumeFromACheckpointMatchesTheUninterruptedRun) {
+  const Experiment e = tiny();
+  const fs::path whole = temp_dir("whole");
+  const EvolutionState ref = run_evolution(e, in(whole), make);
+  ASSERT_TRUE(ref.finished);
+  for (int stop_after = 0; stop_after < e.ga.max_generations; ++stop_after) {
+    const fs::path dir = temp_dir("stopped" + std::to_string(stop_after));
+    // Stop the run by throwing from the progress callback after `stop_after` generations.
+    struct Stop {};
+    const RunOptions o = in(dir, [&](const GenerationStats& g, const EvolutionState&) {
+      if (g.generation == stop_after) throw Stop{};
+    });
+    EXPECT_THROW(run_evolution(e, o, make), Stop);
+    const EvolutionState s = resume_evolution(read_run_experiment(dir), in(dir), make);
+    EXPECT_NE(read_file(dir / "evolve.log").find("resumed at generation"), std::string::npos);
+    EXPECT_EQ(population_hash(s.population), population_hash(ref.population)) << stop_after;
+    EXPECT_EQ(read_file(dir / "champion.yaml"), read_file(whole / "champion.yaml"));
+    fs::remove_all(dir);
+  }
+  // A finished run resumes to itself without running anything.
+  const EvolutionState again = resume_evolution(read_run_experiment(whole), in(whole), make);
+  EXPECT_TRUE(again.finished);
+  EXPECT_EQ(population_hash(again.population), population_hash(ref.population));
+  fs::remove_all(whole);
+}
+
+TEST(Evolution, ExistingRunDirectoryIsNotOverwritten) {
+  const fs::path dir = temp_dir("existing");
+  fs::create_directories(dir);
+  write_file_atomic(dir / "keep.txt", "x");
+  EXPECT_THROW(run_evolution(tiny(), in(dir), make), InputError);
+  RunOptions force = in(dir);
+  force.force = true;  // replaces only a run directory: this one is not
+  EXPECT_THROW(run_evolution(tiny(), force, make), InputError);
+  EXPECT_TRUE(fs::exists(dir / "keep.txt"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  fs::remove_all(dir);
+}
+
+// Stopped before its first checkpoint: the run begins again where it is, removing nothing.
+TEST(Evolution, ARunWithoutACheckpointBeginsAgainInPlace) {
+  const fs::path dir = temp_dir("no_checkpoint");
+  run_evolution(tiny(), in(dir), make);
+  const std::string champion = read_file(dir / "champion.yaml");
+  for (const auto& f : fs::directory_iterator(dir))
+    if (f.path().filename().string().rfind("checkpoint_", 0) == 0) fs::remove(f.path());
+  write_file_atomic(dir / "notes.txt", "mine");
+  std::vector<std::string> notes;
+  RunOptions o = in(dir);
+  o.on_note = [&](const std::string& n) { notes.push_back(n); };
+  const EvolutionState s = resume_evolution(read_run_experiment(dir), o, make);
+  EXPECT_TRUE(s.finished);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("begins again"), std::string::npos) << notes[0];
+  EXPECT_EQ(read_file(dir / "champion.yaml"), champion);
+  EXPECT_EQ(read_file(dir / "notes.txt"), "mine");
+  fs::remove_all(dir);
+}
+
+TEST(Evolution, EditedCheckpointIsRefusedByItsChecksum) {
+  const EvolutionState s = after_generation_one();
+  const std::string text = checkpoint_to_yaml({"0123456789abcdef", s, "generation\n0\n1\n"});
+  EXPECT_NO_THROW(parse_checkpoint(text, "c.yaml"));
+  std::string edited = text;
+  const std::size_t at = edited.find("\ngeneration: 1\n");
+  ASSERT_NE(at, std::string::npos);
+  edited.replace(at, 15, "\ngeneration: -1\n");
+  try {
+    parse_checkpoint(edited, "c.yaml");
+    ADD_FAILURE() << "an edited checkpoint was accepted";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("checksum: "), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("edited or damaged"), std::string::npos) << err.what();
+  }
+  // Without its checksum line, or truncated, it is refused as well.
+  EXPECT_THROW(parse_checkpoint(text.substr(0, text.rfind("checksum: ")), "c.yaml"), InputError);
+  EXPECT_THROW(parse_checkpoint(text.substr(0, text.size() / 2), "c.yaml"), InputError);
+}
+
+// Every run of the README's 40-run array gets a seed its own experiment.yaml accepts.
+TEST(Evolution, RunIndexSeedsAreValidSeeds) {
+  const Experiment paper =
+      read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
+  for (int i = 0; i < 40; ++i) {
+    Experiment e = paper;
+    e.seed = run_index_seed(paper.seed, i);
+    EXPECT_GE(e.seed, 0) << i;
+    const Experiment back = parse_experiment(experiment_to_yaml(e), "run.yaml", ".");
+    EXPECT_EQ(back.seed, e.seed) << i;
+  }
+  // The seeds that lie above 2e9 (runs 8, 17, 21, 33 and 34 of the array) are among them.
+  int above = 0;
+  for (int i = 0; i < 40; ++i) above += run_index_seed(paper.seed, i) > 2000000000;
+  EXPECT_GE(above, 1);
+}
+
+}  // namespace
+}  // namespace animat
