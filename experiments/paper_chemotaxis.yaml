@@ -1,4 +1,4 @@
-# The paper's setup (Joachimczak et al. 2013; MODEL.md sections 6-7): chemotaxis task, bodies of
+# The paper's setup (Joachimczak et al. 2013; docs/model.md sections 10-13): chemotaxis task, bodies of
 # up to 32 cells grown in 2,000 steps, test 1 of 10,000 steps without food, four food tests of
 # up to 15,000 steps with the particle 30-90 degrees off the main axis at 200-400 u, fitness of
 # Eq. 1, a generational GA of 100 (tournament 5, elitism 5, 20 % crossover) stopped when the

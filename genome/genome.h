@@ -1,4 +1,4 @@
-// A genome: a variable-length list of elements (MODEL.md section 1).
+// A genome: a variable-length list of elements (docs/model.md section 1).
 #pragma once
 
 #include <optional>

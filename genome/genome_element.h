@@ -1,5 +1,5 @@
 // One genetic element: type, sign and a point in the abstract 2-D space of chemical
-// interactions (MODEL.md section 1). Unrelated to physical space.
+// interactions (docs/model.md section 1). Unrelated to physical space.
 #pragma once
 
 #include <array>

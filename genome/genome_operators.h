@@ -1,4 +1,4 @@
-// Genetic operators (MODEL.md section 7): duplication, deletion, point mutations of type,
+// Genetic operators (docs/model.md section 13): duplication, deletion, point mutations of type,
 // sign and coordinates, and multipoint crossover. Every result passes find_invalid().
 #pragma once
 

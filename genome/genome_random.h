@@ -1,4 +1,4 @@
-// Random genomes (MODEL.md sections 1, 7): regulatory units of a few promoters and genes,
+// Random genomes (docs/model.md sections 1 and 13): regulatory units of a few promoters and genes,
 // one input and one output of every role placed between units.
 #pragma once
 

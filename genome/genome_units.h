@@ -1,5 +1,5 @@
 // Regulatory units: one or more consecutive P followed by one or more consecutive genes
-// (MODEL.md section 1). Genes with no P before them and trailing P code nothing. A special
+// (docs/model.md section 1). Genes with no P before them and trailing P code nothing. A special
 // element (I, O) is not part of any unit and breaks a run, like any other non-matching type.
 #pragma once
 

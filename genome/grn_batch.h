@@ -1,4 +1,4 @@
-// GRN dynamics for every cell of a body at once (MODEL.md section 2):
+// GRN dynamics for every cell of a body at once (docs/model.md section 2):
 //   c <- clamp(c + dt * (c_max * tanh(a) - decay * c), 0, c_max),   a = W * [products; inputs].
 // State is structure-of-arrays, one row per quantity and one column per cell, rows
 //   [kept products | inputs | outputs],

@@ -1,4 +1,4 @@
-// A genome decoded once into dense matrices (MODEL.md section 2): the regulatory units, their
+// A genome decoded once into dense matrices (docs/model.md section 2): the regulatory units, their
 // products, and the weights of every carrier (input or product) on every site (unit or output).
 #pragma once
 

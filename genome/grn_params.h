@@ -1,4 +1,4 @@
-// Parameters of the gene regulatory network (MODEL.md section 2). Concentrations are
+// Parameters of the gene regulatory network (docs/model.md section 2). Concentrations are
 // dimensionless; time is in simulation steps (one GRN update per step).
 #pragma once
 

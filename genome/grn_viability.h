@@ -1,4 +1,4 @@
-// Viability check (i) of MODEL.md section 7, on the decoded network alone (no simulation):
+// Viability check (i) of docs/model.md section 13, on the decoded network alone (no simulation):
 // a chain of non-zero weights from some input to the division output and to the contraction
 // or expansion output. The paper's wording ("the outputs associated with division,
 // contractions or expansions") is read this way because the body moves on e - c: one of the

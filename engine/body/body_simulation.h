@@ -1,4 +1,4 @@
-// One animat in its environment: the per-step pipeline of MODEL.md sections 3-5,
+// One animat in its environment: the per-step pipeline of docs/model.md sections 3-9,
 //   sense inputs -> controller (GRN step, diffusion) -> division and rotation (development)
 //   or rest-length actuation (adult) -> physics step -> instability guard,
 // over any physics backend and any cell controller.

@@ -11,6 +11,7 @@
 #include "engine/cli/cli_plugins.h"
 #include "engine/config/embedded_experiments.h"
 #include "engine/evaluation/experiment_scene.h"
+#include "engine/evolution/evolution_checkpoint.h"
 #include "engine/evolution/evolution_run.h"
 #include "genome/genome_file.h"
 
@@ -84,12 +85,16 @@ Champion load_champion(const ChampionOptions& o) {
   std::vector<std::string> at;
   c.genome = parse_genome(read_file(o.genome, kMaxGenomeBytes), o.genome, &origin, &at);
   const fs::path beside = fs::path(o.genome).parent_path() / "experiment.yaml";
+  fs::path file;
   if (!o.experiment.empty())
-    c.experiment = read_experiment_file(o.experiment);
+    file = o.experiment;
   else if (std::error_code ec; fs::exists(beside, ec))
-    c.experiment = read_experiment_file(beside);
-  else
-    c.experiment = parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".");
+    file = beside;
+  c.experiment = file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
+                              : read_experiment_file(file);
+  // Champions written before hashes were taken over the values alone carry the hash of their
+  // run's experiment.yaml as written.
+  const std::string file_hash = file.empty() ? "" : content_hash(read_file(file));
   apply_overrides(c.experiment, o.set);
   check_plugin_names(c.experiment);
   if (const auto seed = origin_value(origin, at, "evaluation_seed")) {
@@ -106,7 +111,7 @@ Champion load_champion(const ChampionOptions& o) {
   // The evaluation hash leaves out when the GA stops (a --generations run's champion replays
   // under its experiment); champions written before it carry the whole experiment's hash.
   if (hash && hash->value != evaluation_hash(c.experiment) &&
-      hash->value != experiment_hash(c.experiment)) {
+      hash->value != experiment_hash(c.experiment) && hash->value != file_hash) {
     fmt::print(stderr,
                "animat: note: {} was evolved under another experiment than {}; its recorded "
                "fitness does not apply\n",

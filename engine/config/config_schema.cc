@@ -300,7 +300,7 @@ void ConfigSchema::assign(std::string_view assignment, std::string_view source) 
   read_value(*field, rd.load(assignment.substr(eq + 1)), rd);
 }
 
-std::string ConfigSchema::to_yaml() const {
+std::string ConfigSchema::to_yaml(bool comments) const {
   std::string out;
   std::vector<std::string> open;  // sections printed so far, outermost first
   for (const ConfigField& f : fields_) {
@@ -319,12 +319,16 @@ std::string ConfigSchema::to_yaml() const {
       const auto s = std::find_if(sections_.begin(), sections_.end(),
                                   [&](const auto& x) { return x.first == path; });
       const std::string indent(2 * d, ' ');
-      if (d == 0) out += "\n";
-      if (s != sections_.end()) out += fmt::format("{}# {}\n", indent, s->second);
+      if (d == 0 && comments) out += "\n";
+      if (s != sections_.end() && comments) out += fmt::format("{}# {}\n", indent, s->second);
       out += fmt::format("{}{}:\n", indent, parts[d]);
       open.push_back(parts[d]);
     }
     const std::string indent(2 * (parts.size() - 1), ' ');
+    if (!comments) {
+      out += fmt::format("{}{}: {}\n", indent, parts.back(), value_text(f.target));
+      continue;
+    }
     std::string comment = f.meaning;
     if (!f.unit.empty()) comment = fmt::format("[{}] {}", f.unit, comment);
     comment += fmt::format(" ({})", type_text(f.target));

@@ -56,8 +56,9 @@ class ConfigSchema {
   // Throws InputError "SOURCE: key: problem" (unknown keys get the nearest valid name).
   void assign(std::string_view assignment, std::string_view source) const;
 
-  // The whole configuration as YAML, every key with its unit and meaning as a comment.
-  std::string to_yaml() const;
+  // The whole configuration as YAML, every key with its unit and meaning as a comment (or the
+  // values alone: what does not change when a description is reworded).
+  std::string to_yaml(bool comments = true) const;
 
   const std::vector<ConfigField>& fields() const { return fields_; }
 

@@ -19,7 +19,7 @@ EnumBinding enum_binding(E& field, std::vector<std::string> names) {
 
 void add_model(ConfigSchema& s, ModelParams& m) {
   PhysicsParams& p = m.physics;
-  s.section("physics", "physics of the body (MODEL.md sections 3-5)");
+  s.section("physics", "physics of the body (docs/model.md sections 3-9)");
   s.add({"physics.cell_mass", "mass", "mass of a cell", &p.cell_mass, 1e-9, kInf});
   s.add({"physics.cell_radius", "u", "cell radius; a developing spring's rest length is 2 r",
          &p.cell_radius, 1e-9, kInf});
@@ -65,7 +65,7 @@ void add_model(ConfigSchema& s, ModelParams& m) {
          1, 4096});
 
   GrnParams& g = m.grn;
-  s.section("grn", "gene regulatory network (MODEL.md section 2)");
+  s.section("grn", "gene regulatory network (docs/model.md section 2)");
   s.add({"grn.affinity_max", "", "largest |weight|, when two coordinate points coincide",
          &g.affinity_max, 0, kInf});
   s.add({"grn.affinity_distance", "coordinate units",
@@ -81,7 +81,7 @@ void add_model(ConfigSchema& s, ModelParams& m) {
   s.add({"grn.output_max", "", "max concentration of an output", &g.output_max, 1e-9, kInf});
 
   DevelopmentParams& d = m.development;
-  s.section("development", "growth from one cell (MODEL.md section 4)");
+  s.section("development", "growth from one cell (docs/model.md section 4)");
   s.add(
       {"development.steps", "steps", "development steps before maturation", &d.steps, 0, 1000000});
   s.add({"development.max_cells", "cells", "hard cell limit [paper: 32]", &d.max_cells, 1, 32});
@@ -106,7 +106,7 @@ void add_model(ConfigSchema& s, ModelParams& m) {
          0, 0.5});
   s.add({"food.range", "u", "c_food = max(0, 1 - distance / range) [paper]", &m.food.range, 1e-9,
          kInf});
-  s.section("tests", "evaluation tests (MODEL.md section 6) and viability (section 7)");
+  s.section("tests", "evaluation tests (docs/model.md section 10) and viability (section 11)");
   s.add({"tests.locomotion_steps", "steps", "test 1: free swimming without food [paper]",
          &m.tests.locomotion_steps, 1, 10000000});
   s.add({"tests.heading_window", "steps",
@@ -170,7 +170,7 @@ void add_scene(ConfigSchema& s, SceneParams& sc) {
 }
 
 void add_ga(ConfigSchema& s, GaParams& g) {
-  s.section("ga", "the generational GA (MODEL.md section 7)");
+  s.section("ga", "the generational GA (docs/model.md section 13)");
   s.add({"ga.population", "individuals", "individuals per generation [paper: 100]", &g.population,
          2, 1000000});
   s.add({"ga.tournament", "individuals", "tournament size [paper: 5]", &g.tournament, 1, 1000});
@@ -387,6 +387,12 @@ std::string experiment_to_yaml(const Experiment& e) {
       "# animat experiment: every key, its [unit], meaning and (type)\n"
       "format: animat-experiment\nversion: {}\n{}",
       kExperimentFormatVersion, experiment_schema(copy).to_yaml());
+}
+
+std::string experiment_values_yaml(const Experiment& e) {
+  Experiment copy = e;
+  return fmt::format("format: animat-experiment\nversion: {}\n{}", kExperimentFormatVersion,
+                     experiment_schema(copy).to_yaml(false));
 }
 
 }  // namespace animat

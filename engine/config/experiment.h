@@ -51,7 +51,7 @@ enum class FoodPlacements : std::uint8_t {
   kGeneration,
 };
 
-// The generational GA of MODEL.md section 7.
+// The generational GA of docs/model.md section 13.
 struct GaParams {
   int population = 100;           // individuals per generation [paper]
   int tournament = 5;             // tournament size [paper]
@@ -139,5 +139,8 @@ Experiment with_absolute_paths(const Experiment& e);
 
 // The complete experiment as YAML, every key commented with its unit and meaning.
 std::string experiment_to_yaml(const Experiment& e);
+// Its values alone, without a comment: what an experiment's hash is taken over, so that a
+// reworded description never makes a run another experiment.
+std::string experiment_values_yaml(const Experiment& e);
 
 }  // namespace animat

@@ -1,4 +1,4 @@
-// Tests 2-5 of MODEL.md section 6: from the state at the end of test 1, a food particle is
+// Tests 2-5 of docs/model.md section 10: from the state at the end of test 1, a food particle is
 // placed left (tests 2, 3) or right (4, 5) of the main axis; the body swims until a cell's
 // circle touches it or the test's steps run out.
 #pragma once

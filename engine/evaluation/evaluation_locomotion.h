@@ -1,4 +1,4 @@
-// Test 1 of MODEL.md section 6 (free swimming without food) and the viability checks that
+// Test 1 of docs/model.md section 10 (free swimming without food) and the viability checks that
 // need a simulation (section 7: (ii) development has settled, (iii) the body actuates).
 #pragma once
 

@@ -1,4 +1,4 @@
-// What one evaluation measured (MODEL.md section 6), and whether the individual is viable.
+// What one evaluation measured (docs/model.md section 10), and whether the individual is viable.
 #pragma once
 
 #include <array>

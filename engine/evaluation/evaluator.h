@@ -1,5 +1,5 @@
-// One individual's evaluation (MODEL.md sections 6-7): viability checks at the cheapest point
-// (decoded GRN -> end of development -> test 1), then the food tests from one snapshot, and
+// One individual's evaluation (docs/model.md sections 10-13): viability checks at the cheapest
+// point (decoded GRN -> end of development -> test 1), then the food tests from one snapshot, and
 // the fitness of Eq. 1. Locomotion-only experiments stop after test 1.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The generational GA of MODEL.md section 7: a viable seed genome found by random search, an
+// The generational GA of docs/model.md section 13: a viable seed genome found by random search, an
 // initial population of its mutants, then tournament selection, elitism, crossover and
 // mutation, non-viable offspring replaced. Every random number derives from the run's seed,
 // the generation, the slot and the attempt, so results are the same for any thread count.

@@ -224,7 +224,7 @@ void extend(Checkpoint& c, const fs::path& file, const Experiment& from, const E
 }  // namespace
 
 std::string experiment_hash(const Experiment& e) {
-  return content_hash(experiment_to_yaml(e));
+  return content_hash(experiment_values_yaml(e));
 }
 
 std::string evaluation_hash(const Experiment& e) {
@@ -232,7 +232,7 @@ std::string evaluation_hash(const Experiment& e) {
   copy.ga.max_generations = GaParams{}.max_generations;
   copy.ga.plateau_generations = GaParams{}.plateau_generations;
   copy.output.checkpoint_every = OutputParams{}.checkpoint_every;
-  return content_hash(experiment_to_yaml(copy));
+  return content_hash(experiment_values_yaml(copy));
 }
 
 int run_index_seed(int base_seed, int index) {
@@ -304,6 +304,9 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
   Experiment run_e = e;
   if (o.generations) run_e.ga.max_generations = *o.generations;
   const std::string hash = experiment_hash(e), extended_hash = experiment_hash(run_e);
+  // A run begun before hashes were taken over the values alone carries the hash of its
+  // experiment.yaml as written, comments included.
+  const std::string file_hash = content_hash(read_file(o.dir / "experiment.yaml"));
   std::vector<std::string> unusable;  // why each newer checkpoint was not used
   bool other_experiment = false;
   const std::vector<fs::path> all = checkpoints(o.dir);
@@ -315,13 +318,14 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
       unusable.push_back(err.what());
       continue;
     }
-    if (c.experiment_hash != hash && c.experiment_hash != extended_hash) {
+    const bool by_file = c.experiment_hash == file_hash;
+    if (c.experiment_hash != hash && c.experiment_hash != extended_hash && !by_file) {
       other_experiment = true;
       unusable.push_back(it->string() + ": written under another experiment than experiment.yaml");
       continue;
     }
     const bool extending =
-        run_e.ga.max_generations != e.ga.max_generations || c.experiment_hash != hash;
+        run_e.ga.max_generations != e.ga.max_generations || (c.experiment_hash != hash && !by_file);
     if (extending) check_extension(c.state, run_e, o.dir);
     for (const std::string& u : unusable) note("skipped " + u);
     remove_stale_temporary_files();

@@ -1,4 +1,4 @@
-// The force laws of MODEL.md sections 4-5, written once for both backends. Each adds (+=) its
+// The force laws of docs/model.md sections 6-8, written once for both backends. Each adds (+=) its
 // force on every cell into its own buffer, so each source can be tested alone. Forces are in
 // mass * u / step^2; positions in u, velocities in u/step.
 //

@@ -1,6 +1,6 @@
-// Every constant of the model (MODEL.md), one documented field each, with its unit.
+// Every constant of the model (docs/model.md), one documented field each, with its unit.
 // Units: lengths in model units (u), time in simulation steps, cell mass m = 1 unless changed.
-// The YAML experiment layer fills these structs; the defaults are MODEL.md's.
+// The YAML experiment layer fills these structs; the defaults are those of docs/model.md.
 #pragma once
 
 #include <cstdint>
@@ -18,7 +18,7 @@ enum class Integrator : std::uint8_t {
 
 // How the semi-implicit Euler step treats the drags' Jacobian G (native backend).
 enum class DragImplicit : std::uint8_t {
-  kCellBlocks,  // each cell's own 2x2 block only (MODEL.md's proposal): cheapest, but at large
+  kCellBlocks,  // each cell's own 2x2 block only (the cheaper proposal): cheapest, but at large
                 // h G it damps common motion wrongly and the result drifts with the sub-steps
   kCoupled,     // the full system, edges coupling their two ends: converges smoothly
 };
@@ -81,7 +81,7 @@ struct DevelopmentParams {
   int max_cells = 32;               // hard limit [paper]
   double division_threshold = 0.5;  // division when the output crosses it upward [default]
   // Reset the division output of mother and daughter to 0 after a division, so each divides
-  // again only when its own output re-crosses the threshold (MODEL.md section 4).
+  // again only when its own output re-crosses the threshold (docs/model.md section 4).
   bool reset_division_output = true;
   double daughter_distance = 8.0;  // u, where the daughter is placed along the orientation (< 2 r)
   // Skip: while no cell divides and the Gabriel graph is unchanged, keep the outline and the
@@ -112,7 +112,7 @@ struct FoodParams {
   double range = 400.0;  // u: c_food = max(0, 1 - dist / range) [paper]
 };
 
-// The evaluation tests of MODEL.md section 6 and the viability checks of section 7.
+// The evaluation tests of docs/model.md section 10 and the viability checks of section 7.
 struct TestsParams {
   int locomotion_steps = 10000;  // test 1: steps of free swimming, no food [paper]
   int heading_window = 50;       // steps: the main axis is the motion over the last ones [paper]

@@ -1,4 +1,4 @@
-// Maternal morphogens (MODEL.md section 3): point sources around the zygote, sensed by each
+// Maternal morphogens (docs/model.md section 3): point sources around the zygote, sensed by each
 // cell during development as c_k = max(0, 1 - dist_k / range).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Faces of a body's planar straight-line graph (MODEL.md section 5): the outline, whose edges
+// Faces of a body's planar straight-line graph (docs/model.md section 5): the outline, whose edges
 // feel fluid drag, and the chambers (bounded faces), pressurised polygons.
 //
 // The faces come from a half-edge walk: the edges leaving each cell are sorted by angle (an

@@ -1,4 +1,4 @@
-// Body topology (MODEL.md section 4): the springs of a body are the edges of the Gabriel graph
+// Body topology (docs/model.md section 5): the springs of a body are the edges of the Gabriel graph
 // of its cell positions, recomputed every development step.
 //
 // Definition. Cells i < j are joined iff no third cell k lies in the CLOSED disc with diameter

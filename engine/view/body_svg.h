@@ -1,6 +1,6 @@
 // Figure-style SVG pictures of a body: springs, outline, chambers and cells filled by a colour
 // per cell, optionally the food particle, the centre-of-mass trail and a label. Used by the
-// replay's frames and by the analyses' pictures (MODEL.md; the paper's Figs 3-7).
+// replay's frames and by the analyses' pictures (the paper's Figs 3-7).
 #pragma once
 
 #include <optional>

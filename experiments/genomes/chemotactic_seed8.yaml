@@ -2,7 +2,7 @@
 format: animat-genome
 version: 1
 origin:
-  experiment_hash: "3598243bf7d72ef1"
+  experiment_hash: "373425d81ba332a1"
   generation: "250"
   fitness: "17.242661896528755"
   seed: "8"

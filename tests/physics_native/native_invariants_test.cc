@@ -1,4 +1,4 @@
-// The physical checks of MODEL.md section 8 on the native backend, for every integrator (the
+// The physical checks of docs/model.md section 14 on the native backend, for every integrator (the
 // conformance suite runs them, and the swimming check, on every backend at its defaults).
 #include <gtest/gtest.h>
 

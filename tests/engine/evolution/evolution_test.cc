@@ -206,6 +206,41 @@ TEST(Evolution, ARunWithoutACheckpointBeginsAgainInPlace) {
   fs::remove_all(dir);
 }
 
+// An experiment's hash covers its values, not its descriptions: reworded comments leave a run
+// the same experiment. A run whose checkpoints carry the hash of its experiment.yaml as
+// written (comments included) resumes as well, to the same result.
+TEST(Evolution, RunsAreMatchedByTheirValuesAndOlderRunsByTheirFile) {
+  const Experiment e = tiny();
+  EXPECT_EQ(experiment_hash(parse_experiment(experiment_values_yaml(e), "v", ".")),
+            experiment_hash(e));
+  Experiment other = e;
+  other.model.physics.spring_k *= 2;
+  EXPECT_NE(experiment_hash(other), experiment_hash(e));
+
+  const fs::path whole = temp_dir("values_whole"), dir = temp_dir("values_file");
+  run_evolution(e, in(whole), make);
+  struct Stop {};
+  EXPECT_THROW(run_evolution(e,
+                             in(dir,
+                                [](const GenerationStats& g, const EvolutionState&) {
+                                  if (g.generation == 2) throw Stop{};
+                                }),
+                             make),
+               Stop);
+  const std::string file_hash = content_hash(read_file(dir / "experiment.yaml"));
+  for (const auto& f : fs::directory_iterator(dir)) {
+    if (f.path().filename().string().rfind("checkpoint_", 0) != 0) continue;
+    Checkpoint c = parse_checkpoint(read_file(f.path()), f.path().string());
+    c.experiment_hash = file_hash;
+    write_file_atomic(f.path(), checkpoint_to_yaml(c));
+  }
+  const EvolutionState s = resume_evolution(read_run_experiment(dir), in(dir), make);
+  EXPECT_TRUE(s.finished);
+  EXPECT_EQ(read_file(dir / "champion.yaml"), read_file(whole / "champion.yaml"));
+  fs::remove_all(whole);
+  fs::remove_all(dir);
+}
+
 TEST(Evolution, EditedCheckpointIsRefusedByItsChecksum) {
   const EvolutionState s = after_generation_one();
   const std::string text = checkpoint_to_yaml({"0123456789abcdef", s, "generation\n0\n1\n"});

@@ -1,5 +1,5 @@
 // One conformance suite run against every physics backend through the PhysicsBackend
-// interface: the checks of MODEL.md section 8 and the random-genome development test. Each
+// interface: the checks of docs/model.md section 14 and the random-genome development test. Each
 // backend states its tolerances here, with the reason.
 #include <gtest/gtest.h>
 
