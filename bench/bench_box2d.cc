@@ -15,11 +15,11 @@ void BM_Box2dAdultStep(benchmark::State& state) {
   PhysicsParams p;
   p.box2d.velocity_iterations = static_cast<int>(state.range(0));
   p.box2d.position_iterations = static_cast<int>(state.range(1));
-  p.box2d.point_masses = state.range(2) == 1;
+  const bool point_masses = state.range(2) == 1;
   const BodyState body = reference_body();
   BodyScene scene;
   build_adult_topology(body, scene);
-  auto backend = make_box2d_backend(p);
+  auto backend = make_box2d_backend(p, point_masses);
   backend->set_scene(scene, body);
   const auto table = activation_table(body.num_cells());
   int step = 0;

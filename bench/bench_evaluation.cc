@@ -17,28 +17,28 @@ void BM_PaperEvaluation(benchmark::State& state) {
   Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
   switch (state.range(0)) {
     case 1:
-      e.skips.prune_grn = false;
+      e.model.skips.prune_grn = false;
       break;
     case 2:
-      e.skips.stop_at_food = false;
+      e.model.skips.stop_at_food = false;
       break;
     case 3:
-      e.skips.viability_early_out = false;
+      e.model.skips.viability_early_out = false;
       break;
     case 4:
-      e.model.development.reuse_topology = false;
+      e.model.skips.reuse_topology = false;
       break;
     case 5:
-      e.model.development.chambers_only_in_adult = false;
+      e.model.skips.chambers_only_in_adult = false;
       break;
     case 6:
-      e.model.inputs.skip_silent = false;
+      e.model.skips.silent_inputs = false;
       break;
     case 7:
-      e.model.diffusion.diffusive_products_only = false;
+      e.model.skips.diffusive_products_only = false;
       break;
     case 8:
-      e.skips.actuation_precheck = false;
+      e.model.skips.actuation_precheck = false;
       break;
   }
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
@@ -64,9 +64,9 @@ BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 8)->Unit(benchmark::kMillisecond);
 // 3 skips.box2d_point_masses (Box2D only).
 void BM_Development(benchmark::State& state) {
   Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
-  e.model.development.reuse_topology = state.range(0) != 1;
-  e.model.development.chambers_only_in_adult = state.range(0) != 2;
-  e.model.physics.box2d.point_masses = state.range(0) != 3;
+  e.model.skips.reuse_topology = state.range(0) != 1;
+  e.model.skips.chambers_only_in_adult = state.range(0) != 2;
+  e.model.skips.box2d_point_masses = state.range(0) != 3;
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   const Components& c = first_party_components();
   const char* backend = state.range(1) == 0 ? "native" : "box2d";

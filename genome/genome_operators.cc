@@ -26,7 +26,7 @@ void duplicate_segment(Genome& g, const MutationParams& p, Rng& rng) {
   const int n = size_of(g);
   if (n == 0) return;
   const int len = static_cast<int>(rng.uniform_int(1, std::min(p.segment_max, n)));
-  if (n + len > p.limits.max_elements) return;
+  if (n + len > p.max_elements) return;
   const auto from = rng.uniform_int(0, n - len);
   const auto to = rng.uniform_int(0, n);
   const std::vector<Element> seg(g.elements.begin() + from, g.elements.begin() + from + len);
@@ -81,7 +81,7 @@ Genome crossover(const Genome& a, const Genome& b, const MutationParams& p, Rng&
                           src.elements.begin() + hi);
     start = cuts[s];
   }
-  if (size_of(child) > p.limits.max_elements) child.elements.resize(p.limits.max_elements);
+  if (size_of(child) > p.max_elements) child.elements.resize(p.max_elements);
   if (size_of(child) < p.min_elements) return a;
   return child;
 }

@@ -7,16 +7,24 @@
 
 namespace animat {
 
+// describe() is the one description of the keys (ga.random_genome.*); the fields without a key
+// are fixed by the model.
 struct RandomGenomeParams {
-  int units = 10;         // regulatory units per genome
+  int units = 10;
   int promoters_min = 1;  // P elements per unit, drawn uniformly in [min, max]
   int promoters_max = 3;
   int genes_min = 1;  // genes per unit, drawn uniformly in [min, max]
   int genes_max = 3;
-  double p_diffusive = 0.2;  // probability that a gene is D rather than T [paper: "less often"]
+  double p_diffusive = 0.2;  // [paper: "less often"]
   double p_negative = 0.5;   // probability of sign -1
   double coord_min = 0.0;    // coordinates uniform in [coord_min, coord_max]^2 (abstract units)
   double coord_max = 10.0;
+
+  template <typename Keys>
+  void describe(Keys& k) {
+    k("units", units, "", "regulatory units of a random genome", 1, 1000);
+    k("p_diffusive", p_diffusive, "", "probability that a gene is D rather than T", 0, 1);
+  }
 };
 
 Genome random_genome(const RandomGenomeParams& params, Rng& rng);

@@ -14,8 +14,8 @@ namespace {
 // spring's stiffness (force per length) and damping (force per velocity) carry over unchanged.
 class Box2dBackend final : public PhysicsBackend {
  public:
-  explicit Box2dBackend(const PhysicsParams& p)
-      : params_(p), box2d_(p.box2d), scale_(p.box2d.meters_per_unit) {}
+  Box2dBackend(const PhysicsParams& p, bool point_masses)
+      : params_(p), box2d_(p.box2d), point_masses_(point_masses), scale_(p.box2d.meters_per_unit) {}
 
   std::string_view name() const override { return "box2d"; }
 
@@ -105,7 +105,7 @@ class Box2dBackend final : public PhysicsBackend {
     def.type = b2_dynamicBody;
     def.fixedRotation = true;  // point masses
     b2Body* body = world_->CreateBody(&def);
-    if (!box2d_.point_masses) {
+    if (!point_masses_) {
       b2CircleShape circle;
       circle.m_radius = static_cast<float>(scale_ * params_.cell_radius);
       b2FixtureDef fixture;
@@ -184,6 +184,7 @@ class Box2dBackend final : public PhysicsBackend {
 
   PhysicsParams params_;
   Box2dParams box2d_;
+  bool point_masses_;  // skips.box2d_point_masses
   double scale_;
   BodyScene scene_;
   std::vector<double> rest_;
@@ -198,8 +199,9 @@ class Box2dBackend final : public PhysicsBackend {
 
 }  // namespace
 
-std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics) {
-  return std::make_unique<Box2dBackend>(physics);
+std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics,
+                                                   bool point_masses) {
+  return std::make_unique<Box2dBackend>(physics, point_masses);
 }
 
 }  // namespace animat

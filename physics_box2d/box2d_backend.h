@@ -10,7 +10,9 @@
 
 namespace animat {
 
-// Reads its settings from physics.box2d (sub-steps, scale, solver iterations).
-std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics);
+// Reads its settings from physics.box2d (sub-steps, scale, solver iterations). point_masses:
+// cells as bodies without fixtures (skips.box2d_point_masses).
+std::unique_ptr<PhysicsBackend> make_box2d_backend(const PhysicsParams& physics,
+                                                   bool point_masses = true);
 
 }  // namespace animat

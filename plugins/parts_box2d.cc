@@ -7,7 +7,7 @@ namespace animat {
 namespace {
 
 std::unique_ptr<PhysicsBackend> make(const Experiment& e) {
-  return make_box2d_backend(e.model.physics);
+  return make_box2d_backend(e.model.physics, e.model.skips.box2d_point_masses);
 }
 
 const char* const kKeys[] = {"physics.cell_mass",

@@ -8,7 +8,7 @@ namespace animat {
 namespace {
 
 std::unique_ptr<CellController> make_grn(const Experiment& e, const Genome& g) {
-  return make_grn_controller(decode(g, e.model.grn, e.skips.prune_grn), e.model);
+  return make_grn_controller(decode(g, e.model.grn, e.model.skips.prune_grn), e.model);
 }
 
 std::unique_ptr<CellController> make_waveform(const Experiment& e, const Genome&) {

@@ -184,7 +184,7 @@ bool BodySimulation::step() {
     const bool divided = divide_cells();
     // The Gabriel graph, every step; the rest only when it or the cells changed.
     bool changed = true;
-    if (params_.development.reuse_topology)
+    if (params_.skips.reuse_topology)
       changed = update_development_topology(work_, params_.physics, scene_, faces_, gabriel_,
                                             walk_chambers()) ||
                 divided;

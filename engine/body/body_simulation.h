@@ -78,7 +78,7 @@ class BodySimulation {
                             const std::function<bool(const CellController&)>& after_step);
 
  private:
-  bool walk_chambers() const { return !params_.development.chambers_only_in_adult; }
+  bool walk_chambers() const { return !params_.skips.chambers_only_in_adult; }
   void sense();
   unsigned sense_inputs();  // fills inputs_; returns the silent inputs (a bit per input)
   bool divide_cells();      // whether a cell divided

@@ -20,8 +20,8 @@ template <typename T>
 class GrnController final : public CellController {
  public:
   GrnController(const Network& net, int max_cells, const DiffusionParams& diffusion,
-                int max_springs, const InputParams& inputs = {})
-      : grn_(net, max_cells), diffusion_(diffusion), inputs_(inputs), flux_(max_springs) {
+                int max_springs, const SkipParams& skips = {})
+      : grn_(net, max_cells), diffusion_(diffusion), skips_(skips), flux_(max_springs) {
     const auto& d = grn_.diffusive_rows();
     for (int r = 0; r < grn_.num_kept(); ++r)
       if (std::find(d.begin(), d.end(), r) == d.end()) still_rows_.push_back(r);
@@ -36,7 +36,7 @@ class GrnController final : public CellController {
     grn_.outputs()(static_cast<int>(role), cell) = static_cast<T>(value);
   }
   void set_silent_inputs(unsigned mask) override {
-    if (inputs_.skip_silent) grn_.set_silent_inputs(mask);
+    if (skips_.silent_inputs) grn_.set_silent_inputs(mask);
   }
 
   void step(int, const Eigen::MatrixXd& inputs, std::span<const Edge> springs) override {
@@ -45,7 +45,7 @@ class GrnController final : public CellController {
     diffuse_rows(grn_.diffusive_rows(), diffusion_.rate, springs);
     // Without the skip the other products take the same pass at rate 0, which leaves them as
     // they are: the work a simulator does that does not know which products diffuse.
-    if (!diffusion_.diffusive_products_only) diffuse_rows(still_rows_, 0.0, springs);
+    if (!skips_.diffusive_products_only) diffuse_rows(still_rows_, 0.0, springs);
   }
   double output(OutputRole role, int cell) const override {
     return grn_.output(static_cast<int>(role), cell);
@@ -76,7 +76,7 @@ class GrnController final : public CellController {
 
   GrnBatch<T> grn_;
   DiffusionParams diffusion_;
-  InputParams inputs_;
+  SkipParams skips_;             // silent_inputs, diffusive_products_only
   std::vector<int> still_rows_;  // the kept products that do not diffuse
   std::vector<T> flux_;
 #if defined(__AVX512F__)

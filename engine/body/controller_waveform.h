@@ -14,12 +14,23 @@ enum class WaveShape : std::uint8_t {
 };
 
 struct WaveformParams {
-  double period = 60.0;        // steps
-  double rise_fraction = 0.5;  // fraction of the period during which e - c rises (expansion);
-                               // 1/6 is fast expansion / slow contraction
-  double amplitude = 1.0;      // e - c swings between -amplitude and +amplitude (at most 1)
+  double period = 60.0;
+  double rise_fraction = 0.5;  // 1/6 is fast expansion / slow contraction
+  double amplitude = 1.0;
   WaveShape shape = WaveShape::kRamp;
-  std::vector<double> phase;  // per cell, in periods; empty means all cells in phase
+  std::vector<double> phase;
+
+  // The one description of the keys (scene.waveform.*).
+  template <typename Keys>
+  void describe(Keys& k) {
+    k("period", period, "steps", "period of the pulsation", 1e-9);
+    k("rise_fraction", rise_fraction, "",
+      "fraction of the period spent expanding; < 0.5 = fast expansion, slow contraction", 1e-6,
+      1 - 1e-6);
+    k("amplitude", amplitude, "", "e - c swings between -amplitude and +amplitude", 0, 1);
+    k.choice("shape", shape, {"ramp", "sine"}, "ramp: piecewise linear; sine: same timing, smooth");
+    k("phase", phase, "periods", "phase per cell (cycled); empty: all in phase");
+  }
 };
 
 // e - c at time t (steps) for a cell with the given phase (periods).

@@ -41,7 +41,7 @@ class InProcessGrnParts final : public Parts {
       : plugins_(std::move(plugins)), e_(e) {}
   std::unique_ptr<PhysicsBackend> backend() const override { return plugins_->backend(); }
   std::unique_ptr<CellController> controller(const Genome& genome) const override {
-    return make_grn_controller(decode(genome, e_.model.grn, e_.skips.prune_grn), e_.model);
+    return make_grn_controller(decode(genome, e_.model.grn, e_.model.skips.prune_grn), e_.model);
   }
   const TaskRules& task() const override { return plugins_->task(); }
 

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <span>
@@ -71,6 +72,54 @@ class ConfigSchema {
 
   std::vector<ConfigField> fields_;
   std::vector<std::pair<std::string, std::string>> sections_;  // path, meaning
+};
+
+// What a params struct's describe(k) calls to put its fields into a schema: each field with its
+// key (relative to the struct's section), unit, meaning and range. The struct's describe() is
+// the one description of the field; this binds it to the key `prefix + name`.
+class SchemaKeys {
+ public:
+  static constexpr double kUnbounded = 1e300;
+
+  explicit SchemaKeys(ConfigSchema& schema, std::string prefix = "")
+      : schema_(schema), prefix_(std::move(prefix)) {}
+
+  template <typename T>
+  void operator()(std::string_view name, T& field, const char* unit, const char* meaning,
+                  double min = -kUnbounded, double max = kUnbounded) {
+    schema_.add({prefix_ + std::string(name), unit, meaning, target(field), min, max});
+  }
+
+  // An enumeration: its names in the order of the enum's values.
+  template <typename E>
+  void choice(std::string_view name, E& field, std::vector<std::string> names,
+              const char* meaning) {
+    EnumBinding b{std::move(names), [&field] { return static_cast<int>(field); },
+                  [&field](int v) { field = static_cast<E>(v); }};
+    schema_.add({prefix_ + std::string(name), "", meaning, std::move(b)});
+  }
+
+  // A nested struct, its keys under `name.`; a non-empty meaning heads the section.
+  template <typename S>
+  void section(std::string_view name, S& sub, const char* meaning = "") {
+    const std::string path = prefix_ + std::string(name);
+    if (*meaning) schema_.section(path, meaning);
+    SchemaKeys inner(schema_, path + ".");
+    sub.describe(inner);
+  }
+
+ private:
+  template <typename T>
+  static FieldTarget target(T& field) {
+    return &field;
+  }
+  template <std::size_t N>
+  static FieldTarget target(std::array<double, N>& field) {
+    return std::span<double>(field);
+  }
+
+  ConfigSchema& schema_;
+  std::string prefix_;
 };
 
 // Levenshtein distance, for "did you mean" suggestions.

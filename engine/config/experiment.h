@@ -29,15 +29,31 @@ enum class SceneStart : std::uint8_t {
   kBody,    // an adult body given by cell positions (scene.body or scene.rows), matured at once
 };
 
+// Each struct's describe() is the one description of its keys (unit, meaning, range), which the
+// schema reads files through and `animat config --defaults` prints; a key's path is the
+// field's path in Experiment (with "model." left out for the model's sections).
 struct SceneParams {
   SceneStart start = SceneStart::kZygote;
-  std::string body;                         // animat-body file, relative to the experiment file
-  std::vector<int> rows{3, 3, 3, 2, 2, 1};  // cells per row along +x when body is empty
-  double row_spacing = 16.0;                // u, between neighbouring cells of the rows body
-  // Controller plugin: "grn" (the genome's GRN) or "waveform" (scene.waveform), or another.
+  std::string body;
+  std::vector<int> rows{3, 3, 3, 2, 2, 1};
+  double row_spacing = 16.0;
   std::string controller = "grn";
-  std::string genome;  // animat-genome file, relative to the experiment file
+  std::string genome;
   WaveformParams waveform;
+
+  template <typename Keys>
+  void describe(Keys& k) {
+    k.choice("start", start, {"zygote", "body"},
+             "zygote: develop from one cell; body: an adult body at once");
+    k("body", body, "", "animat-body file (relative to this file); empty: use rows");
+    k("rows", rows, "cells", "cells per row along +x, each row centred on the x axis", 1, 32);
+    k("row_spacing", row_spacing, "u", "distance between neighbouring cells of the rows body",
+      1e-9);
+    k("controller", controller, "",
+      "controller plugin: grn (the genome's GRN) or waveform (prescribed)");
+    k("genome", genome, "", "animat-genome file (relative to this file)");
+    k.section("waveform", waveform);
+  }
 };
 
 // Where the food particles of an evaluation come from.
@@ -53,55 +69,78 @@ enum class FoodPlacements : std::uint8_t {
 
 // The generational GA of docs/model.md section 13.
 struct GaParams {
-  int population = 100;           // individuals per generation [paper]
-  int tournament = 5;             // tournament size [paper]
-  int elitism = 5;                // best individuals copied unchanged [paper]
-  double crossover_share = 0.2;   // fraction of offspring made by crossover [paper]
-  int max_generations = 3000;     // stop here at the latest
-  int plateau_generations = 500;  // stop when the best fitness has not risen for this many [paper]
-  int seed_trials = 5000;         // random genomes tried to find the viable seed genome
-  int offspring_attempts = 20;    // tries to replace a non-viable offspring before the slot
-                                  // keeps a non-viable one (fitness 0)
+  int population = 100;
+  int tournament = 5;
+  int elitism = 5;
+  double crossover_share = 0.2;
+  int max_generations = 3000;
+  int plateau_generations = 500;
+  int seed_trials = 5000;
+  int offspring_attempts = 20;  // then the slot keeps a non-viable one (fitness 0)
   FoodPlacements placements = FoodPlacements::kGeneration;
   MutationParams mutation;
   RandomGenomeParams random_genome;
-};
 
-// Work skipped because a scene does not need it; each switch exists to measure what it saves
-// (docs/benchmarks.md) and is shown there not to change results.
-struct SkipParams {
-  bool prune_grn = true;            // leave out GRN products that cannot reach an output
-  bool stop_at_food = true;         // end a food test when the particle is reached
-  bool viability_early_out = true;  // stop evaluating at the first failed viability check
-  // With viability_early_out: decide viability (iii) from the controller alone before test 1,
-  // so a body that never actuates is not simulated through it.
-  bool actuation_precheck = true;
+  template <typename Keys>
+  void describe(Keys& k) {
+    k("population", population, "individuals", "individuals per generation [paper: 100]", 2,
+      1000000);
+    k("tournament", tournament, "individuals", "tournament size [paper: 5]", 1, 1000);
+    k("elitism", elitism, "individuals", "best individuals copied unchanged [paper: 5]", 0,
+      1000000);
+    k("crossover_share", crossover_share, "",
+      "fraction of offspring made by crossover [paper: 0.2]", 0, 1);
+    k("max_generations", max_generations, "generations", "stop here at the latest", 1, 100000000);
+    k("plateau_generations", plateau_generations, "generations",
+      "stop when the best fitness has not risen for this many [paper: 500]", 1, 100000000);
+    k("seed_trials", seed_trials, "genomes", "random genomes tried to find the viable seed genome",
+      1, 100000000);
+    k("offspring_attempts", offspring_attempts, "", "tries to replace a non-viable offspring", 1,
+      100000);
+    k.choice("placements", placements, {"individual", "generation"},
+             "food placements: generation (the same for all of a generation, elites "
+             "re-evaluated, champion the best of the latest generation) or individual (each its "
+             "own, elites keep their fitness, champion the best ever recorded)");
+    k.section("mutation", mutation);
+    k.section("random_genome", random_genome);
+  }
 };
 
 struct OutputParams {
-  int checkpoint_every = 10;  // generations between checkpoints (the last two are kept)
+  int checkpoint_every = 10;
+
+  template <typename Keys>
+  void describe(Keys& k) {
+    k("checkpoint_every", checkpoint_every, "generations",
+      "generations between checkpoints (written atomically, the last two kept)", 1, 1000000);
+  }
 };
 
 struct CrossvalParams {
-  // Steps after the start of the scene at which the backends are compared.
   std::vector<int> horizons{1, 10, 100, 1000};
-  std::vector<std::string> backends{"native", "box2d"};  // the first is the reference
-  // u: the reference is also run from cells moved by this much, to measure how sensitive the
-  // scene itself is (0: off).
+  std::vector<std::string> backends{"native", "box2d"};
   double perturbation = 1e-6;
-  int genomes_seed = 1;  // seed of the random genomes of `animat crossval --genomes N`
+  int genomes_seed = 1;
+
+  template <typename Keys>
+  void describe(Keys& k) {
+    k("horizons", horizons, "steps", "steps after the start at which the backends are compared", 1,
+      1e7);
+    k("backends", backends, "", "backends compared; the first is the reference");
+    k("perturbation", perturbation, "u",
+      "also run the reference from cells moved this much: the scene's sensitivity (0: off)", 0,
+      1e3);
+    k("genomes_seed", genomes_seed, "", "seed of the random genomes of --genomes N", 0, 2e9);
+  }
 };
 
 struct Experiment {
   std::string name = "experiment";
-  std::string backend = "native";  // physics backend of the main job (`animat backends`)
-  // Task plugin: "chemotaxis" (test 1 and four food tests, Eq. 1 [paper]), "locomotion"
-  // (test 1 only, d / c_m), or another.
+  std::string backend = "native";
   std::string task = "chemotaxis";
   std::vector<std::string> plugin_dirs;  // searched after the default plugin directories
-  int seed = 1;                          // the run's seed: every random number derives from it
+  int seed = 1;
   GaParams ga;
-  SkipParams skips;
   OutputParams output;
   ModelParams model;
   SceneParams scene;
@@ -116,6 +155,23 @@ struct Experiment {
   std::string location(const std::string& key) const;
 
   std::filesystem::path resolve(const std::string& file) const;
+
+  // Every key of an experiment file, in the order `animat config --defaults` prints them.
+  template <typename Keys>
+  void describe(Keys& k) {
+    k("name", name, "", "name of the experiment, used in reports");
+    k("backend", backend, "", "physics backend (animat backends lists them)");
+    k("task", task, "", "task plugin: chemotaxis (test 1 + 4 food tests, Eq. 1), locomotion");
+    k("plugin_dirs", plugin_dirs, "", "more plugin directories (relative to this file)");
+    k("seed", seed, "", "the run's seed; every random number derives from it", 0, kMaxSeed);
+    k.section("scene", scene, "how the body starts and what drives it");
+    model.describe(k);
+    k.section("ga", ga, "the generational GA (docs/model.md section 13)");
+    k.section("skips", model.skips,
+              "work skipped when a scene does not need it (switch off to measure)");
+    k.section("output", output, "the run directory");
+    k.section("crossval", crossval, "animat crossval: the backends compared on this scene");
+  }
 };
 
 // The table binding every key of `e` (read and printed through it).

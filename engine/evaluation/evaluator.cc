@@ -27,7 +27,7 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Parts& part
   // then the rest still runs (to measure the saving) and the individual stays non-viable.
   const auto failed = [&](std::string why) {
     if (ev.reason.empty()) ev.reason = std::move(why);
-    return e.skips.viability_early_out;
+    return e.model.skips.viability_early_out;
   };
   bool failed_before_development = false;  // then an early-out run never knew the cell count
   const auto result = [&]() {
@@ -81,7 +81,7 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Parts& part
     return result();
   // (iii) before the physics of test 1 when early-outs are on: the same verdict, and a body
   // that never actuates costs controller steps only.
-  if (e.skips.viability_early_out && e.skips.actuation_precheck &&
+  if (e.model.skips.viability_early_out && e.model.skips.actuation_precheck &&
       !outputs_vary_in_locomotion_test(sim, p) && failed(kNoActuation))
     return result();
   begin("test 1", nullptr);
@@ -103,7 +103,7 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Parts& part
       sim.restore(end_of_test1);
       begin(fmt::format("test {}", n + 2), &placed.food);
       const FoodTestResult r = placed.clear
-                                   ? run_food_test(sim, placed.food, p, e.skips.stop_at_food)
+                                   ? run_food_test(sim, placed.food, p, e.model.skips.stop_at_food)
                                    : unplaceable_food_test(sim.state(), placed.food, p);
       ev.simulated_steps += r.simulated;
       if (r.instability) {

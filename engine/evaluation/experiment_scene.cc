@@ -14,7 +14,7 @@ std::unique_ptr<CellController> make_grn_controller(const Network& net, const Mo
   const int max_cells = p.development.max_cells;
   // A planar graph on n points has at most 3n - 6 edges.
   return std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells,
-                                                p.inputs);
+                                                p.skips);
 }
 
 std::unique_ptr<CellController> make_scene_controller(const Experiment& e, const Components& c) {

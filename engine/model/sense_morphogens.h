@@ -14,9 +14,17 @@ namespace animat {
 inline constexpr int kNumMorphogens = 3;
 
 struct MorphogenParams {
-  double source_radius = 50.0;                                           // u, from the zygote
-  std::array<double, kNumMorphogens> angles_deg = {90.0, 210.0, 330.0};  // degrees
-  double range = 150.0;                                                  // u, where c reaches 0
+  double source_radius = 50.0;
+  std::array<double, kNumMorphogens> angles_deg = {90.0, 210.0, 330.0};
+  double range = 150.0;
+
+  // The one description of the keys (development.morphogens.*).
+  template <typename Keys>
+  void describe(Keys& k) {
+    k("source_radius", source_radius, "u", "distance of the sources from the zygote", 0);
+    k("angles_deg", angles_deg, "degrees", "directions of the three sources", -360, 360);
+    k("range", range, "u", "distance at which a morphogen reaches 0", 1e-9);
+  }
 };
 
 // Source positions (u), relative to the zygote at (0, 0); computed once, sensed every step.

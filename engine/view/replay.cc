@@ -9,7 +9,7 @@ Replay record_replay(const Genome& genome, const Experiment& experiment, const C
   // Every phase is shown, also of a genome that fails a viability check: without the early-out
   // the evaluation runs on and its result is the same (EvaluatorSkips tests).
   Experiment e = experiment;
-  e.skips.viability_early_out = false;
+  e.model.skips.viability_early_out = false;
   const Network net = decode(genome, e.model.grn);
   ReplayRecorder recorder(stride, &net);
   Replay r;

@@ -10,7 +10,7 @@ namespace {
 using namespace animat::test;
 
 void expect_valid(const Genome& g, const MutationParams& p) {
-  const auto bad = find_invalid(g, p.limits);
+  const auto bad = find_invalid(g, {p.max_elements});
   ASSERT_FALSE(bad.has_value()) << *bad;
   ASSERT_GE(static_cast<int>(g.elements.size()), p.min_elements);
   for (const Element& e : g.elements)
@@ -25,7 +25,7 @@ TEST(GenomeOperators, AlwaysYieldValidGenomes) {
   p.p_sign = 0.2;
   p.p_coord = 0.5;
   p.coord_sigma = 4.0;  // large steps exercise the reflection at both walls
-  p.limits.max_elements = 80;
+  p.max_elements = 80;
   p.crossover_points = 3;
   for (int i = 0; i < 1000; ++i) {
     Rng rng(derive_seed(31, {static_cast<std::uint64_t>(i)}));
@@ -50,7 +50,7 @@ TEST(GenomeOperators, DeletionNeverEmptiesAGenome) {
 
 TEST(GenomeOperators, DuplicationCopiesAnExistingSegmentAndRespectsTheLimit) {
   MutationParams p;
-  p.limits.max_elements = 60;
+  p.max_elements = 60;
   Rng rng(42);
   Genome g = random_test_genome(43, 0);
   const std::size_t before = g.elements.size();
@@ -58,7 +58,7 @@ TEST(GenomeOperators, DuplicationCopiesAnExistingSegmentAndRespectsTheLimit) {
   EXPECT_GT(g.elements.size(), before);
   EXPECT_LE(g.elements.size(), before + p.segment_max);
   for (int i = 0; i < 100; ++i) duplicate_segment(g, p, rng);
-  EXPECT_LE(static_cast<int>(g.elements.size()), p.limits.max_elements);
+  EXPECT_LE(static_cast<int>(g.elements.size()), p.max_elements);
 }
 
 TEST(GenomeOperators, PointMutationKeepsSpecialElementsTypeAndRole) {

@@ -13,7 +13,7 @@ namespace {
 using namespace animat::test;
 
 BodySimulation box2d_sim(const ModelParams& p, const WaveformParams& w) {
-  BodySimulation s(p, make_box2d_backend(p.physics),
+  BodySimulation s(p, make_box2d_backend(p.physics, p.skips.box2d_point_masses),
                    std::make_unique<WaveformController>(w, p.development.max_cells));
   s.start_adult(slender_body());
   return s;
@@ -27,7 +27,7 @@ double largest_gap(const BodyState& a, const BodyState& b) {
 // bit, as cells with circle fixtures that collide with nothing.
 TEST(Box2dBackend, PointMassesChangeNoBit) {
   ModelParams on, off;
-  off.physics.box2d.point_masses = false;
+  off.skips.box2d_point_masses = false;
   BodySimulation a = box2d_sim(on, pulsation(0.15)), b = box2d_sim(off, pulsation(0.15));
   for (int t = 0; t < 300; ++t) {
     a.step();

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
+#include <span>
 #include <string>
+#include <variant>
 
 #include "base/input_error.h"
 #include "engine/config/experiment.h"
@@ -26,6 +29,63 @@ TEST(Experiment, DefaultsRoundTrip) {
   const std::string yaml = experiment_to_yaml(Experiment{});
   const Experiment back = parse_experiment(yaml, "defaults", ".");
   EXPECT_EQ(experiment_to_yaml(back), yaml);
+}
+
+// A key's path is its field's path: every key of a section binds a field of the struct that
+// section names (the model's sections with "model." left out), never one elsewhere.
+TEST(Experiment, EveryKeyBindsAFieldOfTheStructItsPathNames) {
+  Experiment e;
+  const auto within = [](const void* p, const auto& s) {
+    const char* b = reinterpret_cast<const char*>(&s);
+    return p >= b && p < b + sizeof(s);
+  };
+  const std::vector<std::pair<std::string, std::function<bool(const void*)>>> sections = {
+      {"scene.", [&](const void* p) { return within(p, e.scene); }},
+      {"physics.", [&](const void* p) { return within(p, e.model.physics); }},
+      {"grn.", [&](const void* p) { return within(p, e.model.grn); }},
+      {"development.", [&](const void* p) { return within(p, e.model.development); }},
+      {"diffusion.", [&](const void* p) { return within(p, e.model.diffusion); }},
+      {"food.", [&](const void* p) { return within(p, e.model.food); }},
+      {"tests.", [&](const void* p) { return within(p, e.model.tests); }},
+      {"fitness.", [&](const void* p) { return within(p, e.model.fitness); }},
+      {"guard.", [&](const void* p) { return within(p, e.model.guard); }},
+      {"skips.", [&](const void* p) { return within(p, e.model.skips); }},
+      {"ga.", [&](const void* p) { return within(p, e.ga); }},
+      {"output.", [&](const void* p) { return within(p, e.output); }},
+      {"crossval.", [&](const void* p) { return within(p, e.crossval); }},
+  };
+  const ConfigSchema schema = experiment_schema(e);
+  int checked = 0;
+  for (const ConfigField& f : schema.fields()) {
+    const void* target = std::visit(
+        [](const auto& t) -> const void* {
+          using T = std::decay_t<decltype(t)>;
+          if constexpr (std::is_pointer_v<T>)
+            return t;
+          else if constexpr (std::is_same_v<T, std::span<double>>)
+            return t.data();
+          else
+            return nullptr;  // an enumeration: checked through its value below
+        },
+        f.target);
+    if (!target) {
+      const auto& en = std::get<EnumBinding>(f.target);
+      const int was = en.get();
+      en.set(was == 0 ? 1 : 0);
+      EXPECT_NE(experiment_values_yaml(e), experiment_values_yaml(Experiment{})) << f.path;
+      en.set(was);
+      continue;
+    }
+    bool sectioned = false;
+    for (const auto& [prefix, inside] : sections)
+      if (f.path.starts_with(prefix)) {
+        EXPECT_TRUE(inside(target)) << f.path;
+        sectioned = true;
+        ++checked;
+      }
+    EXPECT_TRUE(sectioned || f.path.find('.') == std::string::npos) << f.path;
+  }
+  EXPECT_GT(checked, 90);
 }
 
 TEST(Experiment, ValuesAreRead) {

@@ -35,14 +35,14 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
     for (int n = 0; n < kNumFoodTests; ++n) reached += base.viable && base.remaining[n] == 0;
     for (int skip = 0; skip < 8; ++skip) {
       Experiment off = e;
-      if (skip == 0) off.skips.prune_grn = false;
-      if (skip == 1) off.skips.stop_at_food = false;
-      if (skip == 2) off.skips.viability_early_out = false;
-      if (skip == 3) off.model.development.reuse_topology = false;
-      if (skip == 4) off.model.development.chambers_only_in_adult = false;
-      if (skip == 5) off.model.inputs.skip_silent = false;
-      if (skip == 6) off.model.diffusion.diffusive_products_only = false;
-      if (skip == 7) off.skips.actuation_precheck = false;
+      if (skip == 0) off.model.skips.prune_grn = false;
+      if (skip == 1) off.model.skips.stop_at_food = false;
+      if (skip == 2) off.model.skips.viability_early_out = false;
+      if (skip == 3) off.model.skips.reuse_topology = false;
+      if (skip == 4) off.model.skips.chambers_only_in_adult = false;
+      if (skip == 5) off.model.skips.silent_inputs = false;
+      if (skip == 6) off.model.skips.diffusive_products_only = false;
+      if (skip == 7) off.model.skips.actuation_precheck = false;
       const Evaluation other = evaluate(genomes[g], off, first_party_components(), g);
       expect_same(base, other, "genome " + std::to_string(g) + ", skip " + std::to_string(skip));
       saved += other.simulated_steps > base.simulated_steps;
@@ -103,9 +103,9 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoBox2dResult) {
   const Evaluation base = evaluate(g, e, first_party_components(), 5);
   for (int skip = 0; skip < 4; ++skip) {
     Experiment off = e;
-    if (skip == 0) off.model.development.reuse_topology = false;
-    if (skip == 1) off.model.development.chambers_only_in_adult = false;
-    if (skip == 2) off.model.physics.box2d.point_masses = false;
+    if (skip == 0) off.model.skips.reuse_topology = false;
+    if (skip == 1) off.model.skips.chambers_only_in_adult = false;
+    if (skip == 2) off.model.skips.box2d_point_masses = false;
     // Box2D's position pass, which has nothing to correct in joints with open limits.
     if (skip == 3) off.model.physics.box2d.position_iterations = 1;
     expect_same(base, evaluate(g, off, first_party_components(), 5),
