@@ -100,3 +100,8 @@ add_test(NAME viewer.ReplayRendersInHeadlessChromium
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_artefacts)
 set_tests_properties(viewer.ReplayRendersInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 600)
+
+# The include rule of the source tree (engine/README.md): no include runs up a level.
+add_test(NAME layering.NoIncludeRunsUpALevel
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)

@@ -3,7 +3,7 @@
 //   experiment.yaml   the resolved experiment, file names absolute (what --resume reads back)
 //   generations.csv   one row per generation
 //   champion.yaml     the best genome so far, with the experiment's hash
-//   evolve.log        spdlog log of the run
+//   evolve.log        the run's log (spdlog), appended to by every resume
 //   checkpoint_NNNNNN.yaml   every output.checkpoint_every generations, the last two kept
 // Every file is written atomically. A run killed at any moment resumes from its newest
 // readable checkpoint and reproduces the uninterrupted run exactly.
