@@ -19,6 +19,7 @@
 #include "engine/model/force_laws.h"
 #include "genome/genome_file.h"
 #include "physics_native/native_backend.h"
+#include "physics_native/native_batch_forces.h"
 #include "physics_native/native_drag_solve.h"
 
 namespace animat {
@@ -78,6 +79,40 @@ void BM_NativeForceEvaluation(benchmark::State& state) {
     forces.evaluate(body, total, &jac);
     benchmark::DoNotOptimize(total.fx.data());
   }
+}
+
+// The batched force evaluation of the same body and actuation in W lanes
+// (physics_native/native_batch_forces.h); the per-body cost is the time divided by W
+// (the "per_body" counter).
+void BM_BatchForceEvaluation(benchmark::State& state) {
+  PhysicsParams p;
+  const BodyState body = reference_body();
+  BodyScene scene;
+  build_adult_topology(body, scene);
+  const int w = static_cast<int>(state.range(0)), n = body.num_cells();
+  BatchForces forces;
+  forces.prepare(scene, p, w);
+  const auto table = activation_table(n);
+  std::vector<double> act(std::size_t(n) * w);
+  BatchState s;
+  s.resize(n, w);
+  for (int i = 0; i < n; ++i)
+    for (int l = 0; l < w; ++l) {
+      act[i * w + l] = table[7][i];
+      s.at(s.x, i, l) = body.x[i];
+      s.at(s.y, i, l) = body.y[i];
+      s.at(s.vx, i, l) = body.vx[i];
+      s.at(s.vy, i, l) = body.vy[i];
+    }
+  forces.set_actuation(act);
+  BatchForceOut out;
+  for (auto _ : state) {
+    forces.evaluate(s, out);
+    benchmark::DoNotOptimize(out.fx.data());
+  }
+  state.counters["per_body"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * w,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // The coupled implicit-drag solve alone at the drag blocks of a moving body: the outline cycle
@@ -251,6 +286,7 @@ BENCHMARK(BM_NativeAdultStepCoupled);
 BENCHMARK(BM_CoupledDragSolve);
 BENCHMARK(BM_LineDragSolve);
 BENCHMARK(BM_NativeForceEvaluation)->ArgName("lanes")->Arg(0)->Arg(1);
+BENCHMARK(BM_BatchForceEvaluation)->ArgName("width")->Arg(1)->Arg(4)->Arg(8)->Arg(16);
 BENCHMARK(BM_PlainScalarAdultStep);
 BENCHMARK(BM_FullStep);
 BENCHMARK(BM_FullStepSettings)

@@ -38,6 +38,7 @@ target_link_libraries(engine_tests PRIVATE animat_view animat_physics_native GTe
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(physics_native_tests
+  physics_native/native_batch_forces_test.cc
   physics_native/native_convergence_test.cc
   physics_native/native_forces_test.cc
   physics_native/native_invariants_test.cc

@@ -1,0 +1,253 @@
+#include "physics_native/native_batch_forces.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace animat {
+namespace {
+
+void zero(std::vector<double>& v) {
+  std::fill(v.begin(), v.end(), 0.0);
+}
+
+// The loops over the lanes of one item take restrict pointer parameters, which GCC honours (it
+// does not for local pointers), so that they vectorise.
+template <int W>
+inline void spring_lanes(int w, double k, double c, const double* __restrict xa,
+                         const double* __restrict xb, const double* __restrict ya,
+                         const double* __restrict yb, const double* __restrict vxa,
+                         const double* __restrict vxb, const double* __restrict vya,
+                         const double* __restrict vyb, const double* __restrict rest,
+                         double* __restrict dx, double* __restrict dy, double* __restrict len,
+                         double* __restrict inv_len, double* __restrict fxa, double* __restrict fya,
+                         double* __restrict fxb, double* __restrict fyb) {
+  if constexpr (W > 0) w = W;
+  for (int l = 0; l < w; ++l) {
+    const double gx = xb[l] - xa[l], gy = yb[l] - ya[l];
+    const double L = std::sqrt(gx * gx + gy * gy);
+    const double inv = L > 0.0 ? 1.0 / L : 0.0;
+    dx[l] = gx;
+    dy[l] = gy;
+    len[l] = L;
+    inv_len[l] = inv;
+    const double ux = gx * inv, uy = gy * inv;
+    const double rel = (vxb[l] - vxa[l]) * ux + (vyb[l] - vya[l]) * uy;
+    const double f = k * (L - rest[l]) + c * rel;
+    const double ex = f * ux, ey = f * uy;
+    fxa[l] += ex;
+    fya[l] += ey;
+    fxb[l] -= ex;
+    fyb[l] -= ey;
+  }
+}
+
+template <int W>
+inline void drag_lanes(int w, double dt, double dn, const double* __restrict vxa,
+                       const double* __restrict vxb, const double* __restrict vya,
+                       const double* __restrict vyb, const double* __restrict dx,
+                       const double* __restrict dy, const double* __restrict len,
+                       const double* __restrict inv_len, double* __restrict fxa,
+                       double* __restrict fya, double* __restrict fxb, double* __restrict fyb,
+                       double* __restrict gxxa, double* __restrict gxya, double* __restrict gyya,
+                       double* __restrict gxxb, double* __restrict gxyb, double* __restrict gyyb) {
+  if constexpr (W > 0) w = W;
+  for (int l = 0; l < w; ++l) {
+    const double tx = dx[l] * inv_len[l], ty = dy[l] * inv_len[l];
+    const double vx = 0.5 * (vxa[l] + vxb[l]), vy = 0.5 * (vya[l] + vyb[l]);
+    const double vt = vx * tx + vy * ty;
+    const double vn = -vx * ty + vy * tx;
+    const double gt = 0.5 * len[l] * dt * std::abs(vt);
+    const double gn = 0.5 * len[l] * dn * std::abs(vn);
+    const double ox = -(gt * vt * tx - gn * vn * ty);
+    const double oy = -(gt * vt * ty + gn * vn * tx);
+    const double oxx = gt * tx * tx + gn * ty * ty;
+    const double oxy = (gt - gn) * tx * ty;
+    const double oyy = gt * ty * ty + gn * tx * tx;
+    fxa[l] += ox;
+    fya[l] += oy;
+    gxxa[l] += oxx;
+    gxya[l] += oxy;
+    gyya[l] += oyy;
+    fxb[l] += ox;
+    fyb[l] += oy;
+    gxxb[l] += oxx;
+    gxyb[l] += oxy;
+    gyyb[l] += oyy;
+  }
+}
+
+template <int W>
+inline void area_lanes(int w, double inv0, const double* __restrict xi, const double* __restrict yi,
+                       const double* __restrict xj, const double* __restrict yj,
+                       const double* __restrict rest, double* __restrict twice,
+                       double* __restrict ratio) {
+  if constexpr (W > 0) w = W;
+  for (int l = 0; l < w; ++l) {
+    twice[l] += xi[l] * yj[l] - xj[l] * yi[l];
+    ratio[l] += rest[l] * inv0;
+  }
+}
+
+template <int W>
+inline void push_lanes(int w, const double* __restrict pressure, const double* __restrict xi,
+                       const double* __restrict yi, const double* __restrict xj,
+                       const double* __restrict yj, double* __restrict fxi, double* __restrict fyi,
+                       double* __restrict fxj, double* __restrict fyj) {
+  if constexpr (W > 0) w = W;
+  for (int l = 0; l < w; ++l) {
+    const double pr = pressure[l];
+    const double fx = pr * (yj[l] - yi[l]), fy = -pr * (xj[l] - xi[l]);
+    fxi[l] += fx;
+    fyi[l] += fy;
+    fxj[l] += fx;
+    fyj[l] += fy;
+  }
+}
+
+}  // namespace
+
+void BatchState::resize(int cells, int width) {
+  num_cells = cells;
+  lanes = width;
+  for (std::vector<double>* v : {&x, &y, &vx, &vy}) v->assign(std::size_t(cells) * width, 0.0);
+}
+
+void BatchForces::prepare(const BodyScene& scene, const PhysicsParams& p, int lanes) {
+  p_ = p;
+  w_ = lanes;
+  nc_ = scene.num_cells;
+  ns_ = scene.num_springs();
+  nch_ = scene.num_chambers();
+  a_.resize(ns_);
+  b_.resize(ns_);
+  for (int e = 0; e < ns_; ++e) {
+    a_[e] = scene.springs[e].a;
+    b_[e] = scene.springs[e].b;
+  }
+  outline_ = scene.outline;
+  rest0_ = scene.rest0;
+  inv_rest0_.resize(ns_);
+  for (int e = 0; e < ns_; ++e) inv_rest0_[e] = rest0_[e] > 0 ? 1.0 / rest0_[e] : 0.0;
+  ci_.clear();
+  cj_.clear();
+  ce_.clear();
+  cc_.clear();
+  inv_count_.resize(nch_);
+  area0_.resize(nch_);
+  for (int c = 0; c < nch_; ++c) {
+    const int begin = scene.chamber_start[c], end = scene.chamber_start[c + 1];
+    for (int k = begin; k < end; ++k) {
+      ci_.push_back(scene.chamber_cells[k]);
+      cj_.push_back(scene.chamber_cells[k + 1 < end ? k + 1 : begin]);
+      ce_.push_back(scene.chamber_edges[k]);
+      cc_.push_back(c);
+    }
+    inv_count_[c] = 1.0 / (end - begin);
+    area0_[c] = scene.chamber_area0[c];
+  }
+  const std::size_t sw = std::size_t(ns_) * w_, cw = std::size_t(nch_) * w_,
+                    nw = std::size_t(nc_) * w_;
+  for (std::vector<double>* v : {&dx_, &dy_, &len_, &inv_len_}) v->assign(sw, 0.0);
+  rest_.assign(sw, 0.0);
+  for (int e = 0; e < ns_; ++e)
+    for (int l = 0; l < w_; ++l) rest_[e * w_ + l] = rest0_[e];
+  for (std::vector<double>* v : {&twice_, &ratio_sum_, &pressure_}) v->assign(cw, 0.0);
+  for (std::vector<double>* v : {&sfx_, &sfy_, &dfx_, &dfy_, &pfx_, &pfy_}) v->assign(nw, 0.0);
+}
+
+void BatchForces::set_actuation(std::span<const double> act) {
+  const int w = w_;
+  for (int e = 0; e < ns_; ++e) {
+    const double* __restrict aa = act.data() + a_[e] * w;
+    const double* __restrict ab = act.data() + b_[e] * w;
+    double* __restrict r = rest_.data() + e * w;
+    const double l0 = rest0_[e], amax = p_.actuation_max;
+    for (int l = 0; l < w; ++l) r[l] = (1.0 + amax * (aa[l] + ab[l])) * l0;
+  }
+}
+
+// The loops over lanes have a trip count fixed at compile time (W > 0) or the batch's width
+// (W = 0): the same operations either way, so the same bits.
+template <int W>
+void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
+  const int w = W > 0 ? W : w_;
+  const std::size_t nw = std::size_t(nc_) * w;
+  if (out.fx.size() != nw)
+    for (std::vector<double>* v : {&out.fx, &out.fy, &out.gxx, &out.gxy, &out.gyy})
+      v->assign(nw, 0.0);
+  for (std::vector<double>* v :
+       {&sfx_, &sfy_, &dfx_, &dfy_, &pfx_, &pfy_, &out.gxx, &out.gxy, &out.gyy})
+    zero(*v);
+  const double k = p_.spring_k, c = p_.spring_c;
+  const double* __restrict X = s.x.data();
+  const double* __restrict Y = s.y.data();
+  const double* __restrict VX = s.vx.data();
+  const double* __restrict VY = s.vy.data();
+  // Springs: geometry and the damped Hooke force (as add_spring_forces), scattered at once.
+  for (int e = 0; e < ns_; ++e) {
+    const int ia = a_[e] * w, ib = b_[e] * w, ie = e * w;
+    spring_lanes<W>(w, k, c, X + ia, X + ib, Y + ia, Y + ib, VX + ia, VX + ib, VY + ia, VY + ib,
+                    rest_.data() + ie, dx_.data() + ie, dy_.data() + ie, len_.data() + ie,
+                    inv_len_.data() + ie, sfx_.data() + ia, sfy_.data() + ia, sfx_.data() + ib,
+                    sfy_.data() + ib);
+  }
+  // Quadratic fluid drag on the outline and its per-cell blocks (as add_fluid_drag).
+  const double dt = p_.drag_tangential, dn = p_.drag_normal;
+  const int no = static_cast<int>(outline_.size());
+  for (int q = 0; q < no; ++q) {
+    const int e = outline_[q], ia = a_[e] * w, ib = b_[e] * w, ie = e * w;
+    drag_lanes<W>(w, dt, dn, VX + ia, VX + ib, VY + ia, VY + ib, dx_.data() + ie, dy_.data() + ie,
+                  len_.data() + ie, inv_len_.data() + ie, dfx_.data() + ia, dfy_.data() + ia,
+                  dfx_.data() + ib, dfy_.data() + ib, out.gxx.data() + ia, out.gxy.data() + ia,
+                  out.gyy.data() + ia, out.gxx.data() + ib, out.gxy.data() + ib,
+                  out.gyy.data() + ib);
+  }
+  // Chamber pressure (as add_chamber_pressure).
+  zero(twice_);
+  zero(ratio_sum_);
+  const int nk = static_cast<int>(ci_.size());
+  for (int q = 0; q < nk; ++q) {
+    const int ii = ci_[q] * w, ij = cj_[q] * w, ic = cc_[q] * w, ie = ce_[q] * w;
+    area_lanes<W>(w, inv_rest0_[ce_[q]], X + ii, Y + ii, X + ij, Y + ij, rest_.data() + ie,
+                  twice_.data() + ic, ratio_sum_.data() + ic);
+  }
+  const double kp = p_.pressure_k;
+  for (int ch = 0; ch < nch_; ++ch) {
+    const double inv_count = inv_count_[ch], area0 = area0_[ch];
+    double* __restrict pressure = pressure_.data() + ch * w;
+    const double* __restrict twice = twice_.data() + ch * w;
+    const double* __restrict ratio = ratio_sum_.data() + ch * w;
+    for (int l = 0; l < w; ++l) {
+      const double scale = ratio[l] * inv_count;
+      const double target = area0 * scale * scale;
+      pressure[l] = 0.5 * kp * (target - 0.5 * twice[l]) / target;
+    }
+  }
+  for (int q = 0; q < nk; ++q) {
+    const int ii = ci_[q] * w, ij = cj_[q] * w;
+    push_lanes<W>(w, pressure_.data() + cc_[q] * w, X + ii, Y + ii, X + ij, Y + ij,
+                  pfx_.data() + ii, pfy_.data() + ii, pfx_.data() + ij, pfy_.data() + ij);
+  }
+  // total = spring + drag + developmental drag (0 in the adult) + pressure, as the reference.
+  for (std::size_t i = 0; i < nw; ++i) {
+    out.fx[i] = sfx_[i] + dfx_[i] + 0.0 + pfx_[i];
+    out.fy[i] = sfy_[i] + dfy_[i] + 0.0 + pfy_[i];
+  }
+}
+
+void BatchForces::evaluate(const BatchState& s, BatchForceOut& out) {
+  switch (w_) {
+    case 1:
+      return evaluate_lanes<1>(s, out);
+    case 4:
+      return evaluate_lanes<4>(s, out);
+    case 8:
+      return evaluate_lanes<8>(s, out);
+    case 16:
+      return evaluate_lanes<16>(s, out);
+    default:
+      return evaluate_lanes<0>(s, out);
+  }
+}
+
+}  // namespace animat

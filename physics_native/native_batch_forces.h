@@ -1,0 +1,71 @@
+// The force evaluation of many bodies at once: W lanes of one adult topology (the four food tests
+// of an individual start from one snapshot, so their springs, outline and chambers are the same),
+// every per-cell and per-spring quantity stored with the lane innermost ([item * W + lane]).
+// Each loop over springs, outline edges or chambers runs over the lanes inside, with the same
+// operations in the same order for every lane and no sum across lanes: a lane's result does not
+// depend on W or on what the other lanes hold, to the bit, and the compiler vectorises the lane
+// loop at whatever width the target has (docs/batching.md).
+//
+// The forces are the shared force laws' (engine/model/force_laws.h), source by source: springs,
+// fluid drag with its Jacobian blocks, chamber pressure, each into its own accumulator, summed
+// in the reference's order. A lane equals NativeBackend::evaluate_forces on that lane's state.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "engine/model/body_scene.h"
+#include "engine/model/model_params.h"
+
+namespace animat {
+
+// The state of W lanes of bodies of n cells: positions (u) and velocities (u/step).
+struct BatchState {
+  int num_cells = 0, lanes = 0;
+  std::vector<double> x, y, vx, vy;  // [cell * lanes + lane]
+
+  void resize(int cells, int width);
+  double& at(std::vector<double>& v, int cell, int lane) { return v[cell * lanes + lane]; }
+  double at(const std::vector<double>& v, int cell, int lane) const {
+    return v[cell * lanes + lane];
+  }
+};
+
+// Per cell and lane: the total force (mass u / step^2) and the fluid drag's Jacobian block.
+struct BatchForceOut {
+  std::vector<double> fx, fy, gxx, gxy, gyy;  // [cell * lanes + lane]
+};
+
+class BatchForces {
+ public:
+  // An adult scene (chambers, no developmental drag) for `lanes` lanes; allocates. evaluate()
+  // sizes `out` at its first call and never allocates after it.
+  void prepare(const BodyScene& scene, const PhysicsParams& p, int lanes);
+  // Each lane's actuation e - c per cell ([cell * lanes + lane]): its rest lengths
+  // L_rest = (1 + A_max (act_a + act_b)) L0 and chamber targets A0 s^2.
+  void set_actuation(std::span<const double> act);
+  // Forces of every lane at state s.
+  void evaluate(const BatchState& s, BatchForceOut& out);
+  int lanes() const { return w_; }
+
+ private:
+  template <int W>
+  void evaluate_lanes(const BatchState& s, BatchForceOut& out);
+
+  PhysicsParams p_;
+  int w_ = 0, nc_ = 0, ns_ = 0, nch_ = 0;
+  std::vector<int> a_, b_, outline_;
+  std::vector<double> rest0_, inv_rest0_;
+  // Chamber edges flattened (from cell ci to cj along spring ce, in chamber cc), and per
+  // chamber 1 / number of edges and A0 (u^2).
+  std::vector<int> ci_, cj_, ce_, cc_;
+  std::vector<double> inv_count_, area0_;
+  // Per spring and lane: rest length (u) and geometry.
+  std::vector<double> rest_, dx_, dy_, len_, inv_len_;
+  // Per chamber and lane: twice the area, the sum of L_rest / L0, pressure / 2.
+  std::vector<double> twice_, ratio_sum_, pressure_;
+  // Per cell and lane: each source's force.
+  std::vector<double> sfx_, sfy_, dfx_, dfy_, pfx_, pfy_;
+};
+
+}  // namespace animat
