@@ -3,7 +3,8 @@
 // embryo_1015.yaml, on the native backend, one thread. The argument switches one skip off:
 // 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out,
 // 4 skips.reuse_topology, 5 skips.chambers_only_in_adult, 6 skips.silent_inputs,
-// 7 skips.diffusive_products_only, 8 skips.actuation_precheck.
+// 7 skips.diffusive_products_only, 8 skips.actuation_precheck; 9 runs the food tests one after
+// another (physics.batch_lanes = 1) instead of as the four lanes of one batch.
 #include <benchmark/benchmark.h>
 
 #include "engine/evaluation/evaluator.h"
@@ -40,6 +41,9 @@ void BM_PaperEvaluation(benchmark::State& state) {
     case 8:
       e.model.skips.actuation_precheck = false;
       break;
+    case 9:
+      e.model.physics.batch_lanes = 1;
+      break;
   }
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   long long steps = 0;
@@ -56,7 +60,7 @@ void BM_PaperEvaluation(benchmark::State& state) {
   state.counters["fitness"] = fitness;
 }
 
-BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
 
 // BM_Development: the development alone (2,000 steps from the zygote to 32 cells) of the same
 // genome on the backend of the second argument (0 native, 1 box2d). The first argument switches

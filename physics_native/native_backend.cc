@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "physics_native/native_batch.h"
+
 namespace animat {
 
 void NativeBackend::set_scene(const BodyScene& scene, const BodyState& state) {
@@ -21,6 +23,11 @@ void NativeBackend::set_scene(const BodyScene& scene, const BodyState& state) {
   drag_solver_.prepare(fast_.outline_jacobian(), n);
   dv_x_.setZero(n);
   dv_y_.setZero(n);
+}
+
+std::unique_ptr<BatchPhysics> NativeBackend::make_batch(int lanes) const {
+  if (scene_.development || lanes < 1) return nullptr;
+  return std::make_unique<NativeBatch>(scene_, params_, state_, lanes);
 }
 
 void NativeBackend::set_rest_lengths(std::span<const double> rest) {

@@ -35,6 +35,9 @@ class NativeBackend final : public PhysicsBackend {
   void substep(double h) override;
   const BodyState& state() const override { return state_; }
   void set_state(const BodyState& state) override { state_ = state; }
+  // A NativeBatch of the current adult scene at the current state; nullptr in development.
+  std::unique_ptr<BatchPhysics> make_batch(int lanes) const override;
+  bool batches() const override { return !scene_.development; }
 
   // Forces at a state with the current scene and rest lengths, every source separately, by the
   // shared force laws (the reference the fused hot path is tested against).

@@ -49,7 +49,8 @@ inline void drag_lanes(int w, double dt, double dn, const double* __restrict vxa
                        const double* __restrict inv_len, double* __restrict fxa,
                        double* __restrict fya, double* __restrict fxb, double* __restrict fyb,
                        double* __restrict gxxa, double* __restrict gxya, double* __restrict gyya,
-                       double* __restrict gxxb, double* __restrict gxyb, double* __restrict gyyb) {
+                       double* __restrict gxxb, double* __restrict gxyb, double* __restrict gyyb,
+                       double* __restrict exx, double* __restrict exy, double* __restrict eyy) {
   if constexpr (W > 0) w = W;
   for (int l = 0; l < w; ++l) {
     const double tx = dx[l] * inv_len[l], ty = dy[l] * inv_len[l];
@@ -63,6 +64,9 @@ inline void drag_lanes(int w, double dt, double dn, const double* __restrict vxa
     const double oxx = gt * tx * tx + gn * ty * ty;
     const double oxy = (gt - gn) * tx * ty;
     const double oyy = gt * ty * ty + gn * tx * tx;
+    exx[l] = oxx;
+    exy[l] = oxy;
+    eyy[l] = oyy;
     fxa[l] += ox;
     fya[l] += oy;
     gxxa[l] += oxx;
@@ -166,6 +170,10 @@ void BatchForces::set_actuation(std::span<const double> act) {
   }
 }
 
+void BatchForces::set_rest_lengths(int lane, std::span<const double> rest) {
+  for (int e = 0; e < ns_; ++e) rest_[e * w_ + lane] = rest[e];
+}
+
 // The loops over lanes have a trip count fixed at compile time (W > 0) or the batch's width
 // (W = 0): the same operations either way, so the same bits.
 template <int W>
@@ -175,6 +183,9 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
   if (out.fx.size() != nw)
     for (std::vector<double>* v : {&out.fx, &out.fy, &out.gxx, &out.gxy, &out.gyy})
       v->assign(nw, 0.0);
+  const std::size_t ow = outline_.size() * w;
+  if (out.oxx.size() != ow)
+    for (std::vector<double>* v : {&out.oxx, &out.oxy, &out.oyy}) v->assign(ow, 0.0);
   for (std::vector<double>* v :
        {&sfx_, &sfy_, &dfx_, &dfy_, &pfx_, &pfy_, &out.gxx, &out.gxy, &out.gyy})
     zero(*v);
@@ -200,7 +211,8 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
                   len_.data() + ie, inv_len_.data() + ie, dfx_.data() + ia, dfy_.data() + ia,
                   dfx_.data() + ib, dfy_.data() + ib, out.gxx.data() + ia, out.gxy.data() + ia,
                   out.gyy.data() + ia, out.gxx.data() + ib, out.gxy.data() + ib,
-                  out.gyy.data() + ib);
+                  out.gyy.data() + ib, out.oxx.data() + q * w, out.oxy.data() + q * w,
+                  out.oyy.data() + q * w);
   }
   // Chamber pressure (as add_chamber_pressure).
   zero(twice_);

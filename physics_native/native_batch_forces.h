@@ -31,9 +31,12 @@ struct BatchState {
   }
 };
 
-// Per cell and lane: the total force (mass u / step^2) and the fluid drag's Jacobian block.
+// Per cell and lane: the total force (mass u / step^2) and the fluid drag's Jacobian block
+// -dF_i/dv_i (mass / step); per outline edge and lane the edge's block G_e, which is also the
+// coupling -dF_a/dv_b of its two ends.
 struct BatchForceOut {
   std::vector<double> fx, fy, gxx, gxy, gyy;  // [cell * lanes + lane]
+  std::vector<double> oxx, oxy, oyy;          // [outline edge * lanes + lane]
 };
 
 class BatchForces {
@@ -44,9 +47,15 @@ class BatchForces {
   // Each lane's actuation e - c per cell ([cell * lanes + lane]): its rest lengths
   // L_rest = (1 + A_max (act_a + act_b)) L0 and chamber targets A0 s^2.
   void set_actuation(std::span<const double> act);
+  // One lane's rest lengths (u) instead, until the next set_actuation.
+  void set_rest_lengths(int lane, std::span<const double> rest);
   // Forces of every lane at state s.
   void evaluate(const BatchState& s, BatchForceOut& out);
   int lanes() const { return w_; }
+  // Outline edges as spring indices, and each spring's end cells.
+  const std::vector<int>& outline() const { return outline_; }
+  int end_a(int spring) const { return a_[spring]; }
+  int end_b(int spring) const { return b_[spring]; }
 
  private:
   template <int W>

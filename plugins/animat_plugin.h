@@ -27,10 +27,10 @@
 extern "C" {
 #endif
 
-#define ANIMAT_PLUGIN_ABI_VERSION 3
-/* Callbacks marked "ABI 2" or "ABI 3" are appended to their tables and may be NULL. The loader
- * takes plugins of ABI 1 and 2 too: their tables end before the later callbacks, which then
- * read as NULL. A plugin of ABI 1 or 2 reads numbers only; a list or text key among its
+#define ANIMAT_PLUGIN_ABI_VERSION 4
+/* Callbacks marked "ABI 2", "ABI 3" or "ABI 4" are appended to their tables and may be NULL.
+ * The loader takes plugins of ABI 1 to 3 too: their tables end before the later callbacks,
+ * which then read as NULL. A plugin of ABI 1 or 2 reads numbers only; a list or text key among its
  * config_keys that the experiment sets is refused with the key's place in the file. */
 
 typedef enum animat_plugin_kind {
@@ -106,6 +106,20 @@ typedef struct animat_backend_api {
   void* (*configure)(const animat_config* config);
   void (*release)(void* configured);
   void* (*create_configured)(const void* configured);
+  /* ABI 4, optional (all or none): bodies of the current adult scene stepped together as the
+   * lanes of a batch (docs/batching.md). batches: whether create_batch gives one now (non-zero);
+   * create_batch: `lanes` bodies at the backend's state, NULL on failure. Each lane's result
+   * must not depend on the number of lanes or on the other lanes. batch_step steps every lane
+   * not retired. */
+  int (*batches)(const void* self);
+  void* (*create_batch)(const void* self, int lanes);
+  void (*destroy_batch)(void* batch);
+  void (*batch_set_state)(void* batch, int lane, const animat_state* state);
+  void (*batch_set_rest_lengths)(void* batch, int lane, const double* rest, int num_springs);
+  void (*batch_set_actuation)(void* batch, int lane, const double* act, int num_cells);
+  void (*batch_step)(void* batch);
+  void (*batch_get_state)(const void* batch, int lane, animat_state* out);
+  void (*batch_retire)(void* batch, int lane);
 } animat_backend_api;
 
 /* Inputs per cell (column-major, ANIMAT_NUM_INPUTS x max_cells; the first num_cells columns

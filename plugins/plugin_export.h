@@ -59,6 +59,10 @@ struct BackendBox {
   BodyState state;
 };
 
+struct BatchBox {
+  std::unique_ptr<BatchPhysics> batch;
+};
+
 inline BodyState to_state(const animat_state* s) {
   BodyState b;
   b.resize(s->num_cells);
@@ -69,6 +73,15 @@ inline BodyState to_state(const animat_state* s) {
     b.vy[i] = s->vy[i];
   }
   return b;
+}
+
+// The first out->num_cells cells of s into out.
+inline void copy_state(const BodyState& s, animat_state* out) {
+  const int n = std::min(out->num_cells, s.num_cells());
+  std::copy_n(s.x.data(), n, out->x);
+  std::copy_n(s.y.data(), n, out->y);
+  std::copy_n(s.vx.data(), n, out->vx);
+  std::copy_n(s.vy.data(), n, out->vy);
 }
 
 inline BodyScene to_scene(const animat_scene* c) {
@@ -146,18 +159,38 @@ struct BackendExport {
   static void step(void* self) { static_cast<Box*>(self)->backend->step(); }
   static void substep(void* self, double h) { static_cast<Box*>(self)->backend->substep(h); }
   static void get_state(const void* self, animat_state* out) {
-    const BodyState& s = static_cast<const Box*>(self)->backend->state();
-    const int n = std::min(out->num_cells, s.num_cells());
-    std::copy_n(s.x.data(), n, out->x);
-    std::copy_n(s.y.data(), n, out->y);
-    std::copy_n(s.vx.data(), n, out->vx);
-    std::copy_n(s.vy.data(), n, out->vy);
+    plugin_detail::copy_state(static_cast<const Box*>(self)->backend->state(), out);
   }
   static void set_state(void* self, const animat_state* state) {
     static_cast<Box*>(self)->backend->set_state(plugin_detail::to_state(state));
   }
   static void set_actuation(void* self, const double* act, int n) {
     static_cast<Box*>(self)->backend->set_actuation(std::span<const double>(act, n));
+  }
+  using Batch = plugin_detail::BatchBox;
+  static int batches(const void* self) {
+    return static_cast<const Box*>(self)->backend->batches() ? 1 : 0;
+  }
+  static void* create_batch(const void* self, int lanes) {
+    auto batch = static_cast<const Box*>(self)->backend->make_batch(lanes);
+    return batch ? new Batch{std::move(batch)} : nullptr;
+  }
+  static void destroy_batch(void* batch) { delete static_cast<Batch*>(batch); }
+  static void batch_set_state(void* batch, int lane, const animat_state* state) {
+    static_cast<Batch*>(batch)->batch->set_state(lane, plugin_detail::to_state(state));
+  }
+  static void batch_set_rest_lengths(void* batch, int lane, const double* rest, int n) {
+    static_cast<Batch*>(batch)->batch->set_rest_lengths(lane, std::span<const double>(rest, n));
+  }
+  static void batch_set_actuation(void* batch, int lane, const double* act, int n) {
+    static_cast<Batch*>(batch)->batch->set_actuation(lane, std::span<const double>(act, n));
+  }
+  static void batch_step(void* batch) { static_cast<Batch*>(batch)->batch->step(); }
+  static void batch_get_state(const void* batch, int lane, animat_state* out) {
+    plugin_detail::copy_state(static_cast<const Batch*>(batch)->batch->state(lane), out);
+  }
+  static void batch_retire(void* batch, int lane) {
+    static_cast<Batch*>(batch)->batch->retire(lane);
   }
   static constexpr animat_backend_api api{&create,
                                           &destroy,
@@ -170,7 +203,16 @@ struct BackendExport {
                                           &set_actuation,
                                           &plugin_detail::configure,
                                           &plugin_detail::release,
-                                          &create_configured};
+                                          &create_configured,
+                                          &batches,
+                                          &create_batch,
+                                          &destroy_batch,
+                                          &batch_set_state,
+                                          &batch_set_rest_lengths,
+                                          &batch_set_actuation,
+                                          &batch_step,
+                                          &batch_get_state,
+                                          &batch_retire};
 };
 
 template <ControllerMaker Make>

@@ -25,27 +25,28 @@ constexpr std::uint32_t kOldestAbi = 1;
 
 // A plugin's callback table as this program reads it: an older ABI's table ends before the
 // callbacks added later, which then read as NULL. size_before[k] is the table's size in ABI
-// k + 1 (k = 0, 1).
+// k + 1 (k = 0, 1, 2).
 template <typename Api>
-Api table(const Api* from, std::uint32_t abi, std::array<std::size_t, 2> size_before) {
+Api table(const Api* from, std::uint32_t abi, std::array<std::size_t, 3> size_before) {
   Api api{};
-  std::memcpy(&api, from, abi >= 3 ? sizeof(Api) : size_before[abi - 1]);
+  std::memcpy(&api, from, abi >= 4 ? sizeof(Api) : size_before[abi - 1]);
   return api;
 }
 
 animat_backend_api backend_table(const animat_plugin_descriptor& d) {
   constexpr std::size_t v1 = offsetof(animat_backend_api, set_actuation);
   constexpr std::size_t v2 = offsetof(animat_backend_api, configure);
-  return table(d.backend, d.abi_version, {v1, v2});
+  constexpr std::size_t v3 = offsetof(animat_backend_api, batches);
+  return table(d.backend, d.abi_version, {v1, v2, v3});
 }
 animat_controller_api controller_table(const animat_plugin_descriptor& d) {
   constexpr std::size_t v1 = offsetof(animat_controller_api, outputs);
   constexpr std::size_t v2 = offsetof(animat_controller_api, configure);
-  return table(d.controller, d.abi_version, {v1, v2});
+  return table(d.controller, d.abi_version, {v1, v2, sizeof(animat_controller_api)});
 }
 animat_task_api task_table(const animat_plugin_descriptor& d) {
   constexpr std::size_t v2 = offsetof(animat_task_api, configure);
-  return table(d.task, d.abi_version, {v2, v2});
+  return table(d.task, d.abi_version, {v2, v2, sizeof(animat_task_api)});
 }
 
 // A plugin's configuration (ABI 3 configure), released with the parts that made it.
@@ -75,6 +76,49 @@ class Configured {
  private:
   void (*release_)(void*) = nullptr;
   void* self_ = nullptr;
+};
+
+// A batch behind the C table (ABI 4). Each live lane's state is copied back after every step.
+class PluginBatch final : public BatchPhysics {
+ public:
+  PluginBatch(const animat_backend_api& api, void* self, int lanes, const BodyState& start)
+      : api_(api), self_(self), states_(lanes, start), live_(lanes, 1) {}
+  ~PluginBatch() override { api_.destroy_batch(self_); }
+
+  int lanes() const override { return static_cast<int>(states_.size()); }
+  void set_state(int lane, const BodyState& state) override {
+    states_[lane] = state;
+    animat_state st = view(states_[lane]);
+    api_.batch_set_state(self_, lane, &st);
+  }
+  void set_rest_lengths(int lane, std::span<const double> rest) override {
+    api_.batch_set_rest_lengths(self_, lane, rest.data(), static_cast<int>(rest.size()));
+  }
+  void set_actuation(int lane, std::span<const double> act) override {
+    api_.batch_set_actuation(self_, lane, act.data(), static_cast<int>(act.size()));
+  }
+  void step() override {
+    api_.batch_step(self_);
+    for (int l = 0; l < lanes(); ++l) {
+      if (!live_[l]) continue;
+      animat_state st = view(states_[l]);
+      api_.batch_get_state(self_, l, &st);
+    }
+  }
+  const BodyState& state(int lane) const override { return states_[lane]; }
+  void retire(int lane) override {
+    live_[lane] = 0;
+    api_.batch_retire(self_, lane);
+  }
+
+ private:
+  static animat_state view(BodyState& s) {
+    return {s.num_cells(), s.x.data(), s.y.data(), s.vx.data(), s.vy.data()};
+  }
+  animat_backend_api api_;
+  void* self_;
+  std::vector<BodyState> states_;
+  std::vector<char> live_;
 };
 
 // A backend behind the C table. The state is copied back after every call that changes it,
@@ -135,6 +179,13 @@ class PluginBackend final : public PhysicsBackend {
     animat_state st = view(state_);
     api_.set_state(self_, &st);
     refresh();
+  }
+  bool batches() const override { return api_.batches && api_.batches(self_) != 0; }
+  std::unique_ptr<BatchPhysics> make_batch(int lanes) const override {
+    if (!batches()) return nullptr;
+    void* batch = api_.create_batch(self_, lanes);
+    if (!batch) return nullptr;
+    return std::make_unique<PluginBatch>(api_, batch, lanes, state_);
   }
 
  private:

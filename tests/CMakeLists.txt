@@ -39,6 +39,7 @@ gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(physics_native_tests
   physics_native/native_batch_forces_test.cc
+  physics_native/native_batch_test.cc
   physics_native/native_convergence_test.cc
   physics_native/native_forces_test.cc
   physics_native/native_invariants_test.cc
@@ -67,7 +68,8 @@ gtest_discover_tests(physics_box2d_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(experiment_tests engine/config/experiment_test.cc engine/evaluation/assay_test.cc
-  engine/evaluation/evaluator_skips_test.cc engine/evolution/evolution_test.cc
+  engine/evaluation/evaluator_batch_test.cc engine/evaluation/evaluator_skips_test.cc
+  engine/evolution/evolution_test.cc
   engine/studies/crossval_test.cc engine/studies/stability_study_test.cc
   engine/studies/turning_analysis_test.cc engine/view/replay_test.cc)
 target_link_libraries(experiment_tests PRIVATE animat_first_party animat_evolution animat_studies

@@ -38,6 +38,20 @@ BodySimulation::BodySimulation(const ModelParams& params, std::unique_ptr<Physic
   rest_.reserve(3 * max_cells);
 }
 
+BodySimulation::BodySimulation(const BodySimulation& from, std::unique_ptr<PhysicsBackend> backend)
+    : BodySimulation(from.params_, std::move(backend), from.controller_->clone()) {
+  scene_ = from.scene_;
+  rest_ = from.rest_;
+  act_ = from.act_;
+  rest_from_act_ = from.rest_from_act_;
+  step_ = from.step_;
+  last_division_step_ = from.last_division_step_;
+  instability_ = from.instability_;
+  food = from.food;
+  food_signal = from.food_signal;
+  backend_->set_scene(scene_, from.state());
+}
+
 void BodySimulation::start_zygote() {
   work_.resize(1);
   work_.x.setZero();
@@ -176,6 +190,12 @@ std::span<const double> BodySimulation::rest_lengths() const {
 }
 
 bool BodySimulation::step() {
+  if (!begin_step()) return false;
+  backend_->step();
+  return end_step();
+}
+
+bool BodySimulation::begin_step() {
   if (instability_) return false;
   sense();
   controller_->step(step_, inputs_, scene_.springs);
@@ -198,7 +218,10 @@ bool BodySimulation::step() {
   } else {
     actuate();
   }
-  backend_->step();
+  return true;
+}
+
+bool BodySimulation::end_step() {
   if (auto bad = check_stability(backend_->state(), params_.guard, step_)) instability_ = bad;
   ++step_;
   if (on_step) on_step(*this);

@@ -35,6 +35,9 @@ class BodySimulation {
  public:
   BodySimulation(const ModelParams& params, std::unique_ptr<PhysicsBackend> backend,
                  std::unique_ptr<CellController> controller);
+  // The adult `from` (its scene, controller and step count, not its hooks) over another
+  // backend, set to its state: a lane of a batch (engine/body/body_lanes.h).
+  BodySimulation(const BodySimulation& from, std::unique_ptr<PhysicsBackend> backend);
 
   // One cell at the origin, developing (its orientation is +x).
   void start_zygote();
@@ -47,6 +50,11 @@ class BodySimulation {
 
   // One simulation step. Returns false (and does nothing) once the guard has stopped the run.
   bool step();
+  // step() in its two halves around the physics, for a batch that steps the physics of many
+  // simulations at once: begin_step senses, steps the controller and actuates (false, doing
+  // nothing, once the guard has stopped the run); end_step runs the guard after the physics.
+  bool begin_step();
+  bool end_step();
 
   std::optional<FoodParticle> food;
   // False: the particle is there (it can be reached) but the cells sense nothing of it, the

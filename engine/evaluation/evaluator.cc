@@ -1,9 +1,11 @@
 #include "engine/evaluation/evaluator.h"
 
 #include <algorithm>
+#include <array>
 
 #include <fmt/format.h>
 
+#include "engine/evaluation/evaluation_food_tests.h"
 #include "engine/evaluation/evaluation_locomotion.h"
 #include "genome/grn_viability.h"
 
@@ -97,30 +99,45 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Parts& part
   ev.displacement = test1.displacement;
   if (task.food_tests > 0) {
     const SimulationSnapshot end_of_test1 = sim.snapshot();
-    for (int n = 0; n < std::min(task.food_tests, kNumFoodTests); ++n) {
+    const int tests = std::min(task.food_tests, kNumFoodTests);
+    std::array<FoodPlacement, kNumFoodTests> placed;
+    for (int n = 0; n < tests; ++n) {
       Rng rng(derive_seed(seed, {static_cast<std::uint64_t>(n)}));
-      const FoodPlacement placed = place_food(end_of_test1.state, test1, n, p, rng);
-      sim.restore(end_of_test1);
-      begin(fmt::format("test {}", n + 2), &placed.food);
-      const FoodTestResult r = placed.clear
-                                   ? run_food_test(sim, placed.food, p, e.model.skips.stop_at_food)
-                                   : unplaceable_food_test(sim.state(), placed.food, p);
+      placed[n] = place_food(end_of_test1.state, test1, n, p, rng);
+    }
+    bool stopped = false;
+    FoodTestHooks hooks;
+    if (observer) {
+      hooks.begin = [&](int n, const BodySimulation& at) {
+        observer->begin_phase(fmt::format("test {}", n + 2), at, &placed[n].food);
+      };
+      hooks.after_step = [observer](const BodySimulation& s) { observer->after_step(s); };
+    }
+    hooks.finish = [&](int n, const BodySimulation& at, const FoodTestResult& r) {
+      const auto close = [&](std::string_view summary) {
+        if (observer) observer->end_phase(at, summary);
+      };
       ev.simulated_steps += r.simulated;
       if (r.instability) {
         failed(fmt::format("unstable in test {}: {}", n + 2, r.instability->describe()));
-        end(ev.reason);
-        return result();
+        close(ev.reason);
+        stopped = true;
+        return false;
       }
-      if (!placed.clear)
-        end(fmt::format("every placement touched the body: not reached, {:.4g} u", r.remaining));
+      if (!placed[n].clear)
+        close(fmt::format("every placement touched the body: not reached, {:.4g} u", r.remaining));
       else
-        end(r.reached
-                ? fmt::format("reached food after {} steps", r.steps)
-                : fmt::format("food not reached in {} steps, {:.4g} u from the centre of mass",
-                              r.steps, r.remaining));
+        close(r.reached
+                  ? fmt::format("reached food after {} steps", r.steps)
+                  : fmt::format("food not reached in {} steps, {:.4g} u from the centre of mass",
+                                r.steps, r.remaining));
       ev.remaining[n] = r.remaining;
       ev.food_steps[n] = r.steps;
-    }
+      return true;
+    };
+    run_food_tests(sim, end_of_test1, std::span(placed.data(), tests), p, p.physics.batch_lanes,
+                   hooks);
+    if (stopped) return result();
   }
   const bool viable = ev.reason.empty();
   result();

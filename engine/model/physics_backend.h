@@ -4,9 +4,11 @@
 // tests 2-5 restart from the snapshot taken at the end of test 1.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <string_view>
 
+#include "engine/model/batch_physics.h"
 #include "engine/model/body_scene.h"
 #include "engine/model/model_params.h"
 
@@ -34,6 +36,13 @@ class PhysicsBackend {
 
   virtual const BodyState& state() const = 0;
   virtual void set_state(const BodyState& state) = 0;
+
+  // Whether make_batch gives a batch now.
+  virtual bool batches() const { return false; }
+  // A batch of `lanes` bodies of the current scene (an adult's), each at this backend's state
+  // until set; nullptr where the backend does not batch (then bodies are stepped one at a
+  // time). May allocate.
+  virtual std::unique_ptr<BatchPhysics> make_batch(int /*lanes*/) const { return nullptr; }
 };
 
 }  // namespace animat

@@ -77,7 +77,7 @@ TEST(PluginRegistry, BadPluginsAreReportedPerFileAndSkipped) {
   PluginRegistry r;
   r.load({ANIMAT_BINARY_DIR, ANIMAT_BAD_PLUGIN_DIR, dir});
   const auto& problems = r.problems();
-  EXPECT_TRUE(mentions(problems, "bad_abi.so", "ABI version 4, this program takes 1 to 3"));
+  EXPECT_TRUE(mentions(problems, "bad_abi.so", "ABI version 5, this program takes 1 to 4"));
   EXPECT_TRUE(mentions(problems, "no_entry.so", "no animat_plugin_register entry point"));
   EXPECT_TRUE(mentions(problems, "duplicate_native.so", "backend 'native' is already provided"));
   EXPECT_TRUE(mentions(problems, "garbage.so", "not loadable"));

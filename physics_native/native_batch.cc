@@ -1,0 +1,202 @@
+#include "physics_native/native_batch.h"
+
+#include <algorithm>
+
+namespace animat {
+namespace {
+
+void resize_all(std::size_t n, std::initializer_list<std::vector<double>*> vs) {
+  for (std::vector<double>* v : vs) v->resize(n);
+}
+
+}  // namespace
+
+NativeBatch::NativeBatch(const BodyScene& scene, const PhysicsParams& p, const BodyState& start,
+                         int lanes)
+    : scene_(scene), p_(p), n_(scene.num_cells), w_(lanes) {
+  slot_.resize(lanes);
+  for (int l = 0; l < lanes; ++l) slot_[l] = l;
+  lane_state_.assign(lanes, start);
+  rest_given_.assign(lanes, 0);
+  rest_.assign(lanes, scene.rest0);
+  std::vector<int> a, b;
+  for (int e : scene.outline) {
+    a.push_back(scene.springs[e].a);
+    b.push_back(scene.springs[e].b);
+  }
+  solve_.prepare(n_, a, b);
+  forces_.prepare(scene_, p_, w_);
+  solve_.set_lanes(w_);
+  s_.resize(n_, w_);
+  stage_.resize(n_, w_);
+  const std::size_t nw = std::size_t(n_) * w_;
+  act_.assign(nw, 0.0);
+  resize_all(nw, {&dvx_, &dvy_, &sum_x_, &sum_y_, &sum_fx_, &sum_fy_});
+  for (int l = 0; l < lanes; ++l) write_slot(l);
+  forces_.evaluate(s_, f_);  // sizes f_
+}
+
+void NativeBatch::write_slot(int lane) {
+  const BodyState& b = lane_state_[lane];
+  const int s = slot_[lane];
+  for (int i = 0; i < n_; ++i) {
+    s_.at(s_.x, i, s) = b.x[i];
+    s_.at(s_.y, i, s) = b.y[i];
+    s_.at(s_.vx, i, s) = b.vx[i];
+    s_.at(s_.vy, i, s) = b.vy[i];
+  }
+}
+
+void NativeBatch::read_slot(int lane) {
+  BodyState& b = lane_state_[lane];
+  const int s = slot_[lane];
+  for (int i = 0; i < n_; ++i) {
+    b.x[i] = s_.at(s_.x, i, s);
+    b.y[i] = s_.at(s_.y, i, s);
+    b.vx[i] = s_.at(s_.vx, i, s);
+    b.vy[i] = s_.at(s_.vy, i, s);
+  }
+}
+
+void NativeBatch::set_state(int lane, const BodyState& state) {
+  lane_state_[lane] = state;
+  if (slot_[lane] >= 0) write_slot(lane);
+}
+
+void NativeBatch::set_rest_lengths(int lane, std::span<const double> rest) {
+  std::copy(rest.begin(), rest.end(), rest_[lane].begin());
+  rest_given_[lane] = 1;
+}
+
+void NativeBatch::set_actuation(int lane, std::span<const double> act) {
+  const int s = slot_[lane];
+  if (s < 0) return;
+  for (int i = 0; i < n_; ++i) act_[std::size_t(i) * w_ + s] = act[i];
+  rest_given_[lane] = 0;
+}
+
+void NativeBatch::step() {
+  if (w_ == 0) return;
+  forces_.set_actuation(act_);
+  for (int l = 0; l < lanes(); ++l)
+    if (slot_[l] >= 0 && rest_given_[l]) forces_.set_rest_lengths(slot_[l], rest_[l]);
+  const double h = 1.0 / p_.substeps;
+  for (int k = 0; k < p_.substeps; ++k) substep(h);
+  for (int l = 0; l < lanes(); ++l)
+    if (slot_[l] >= 0) read_slot(l);
+}
+
+void NativeBatch::substep(double h) {
+  switch (p_.integrator) {
+    case Integrator::kSemiImplicitEuler:
+      return substep_semi_implicit_euler(h);
+    case Integrator::kVelocityVerlet:
+      return substep_velocity_verlet(h);
+    case Integrator::kRk4:
+      return substep_rk4(h);
+  }
+}
+
+// As NativeBackend: v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'.
+void NativeBatch::substep_semi_implicit_euler(double h) {
+  const double hm = h / p_.cell_mass;
+  forces_.evaluate(s_, f_);
+  solve_.solve(hm, p_.drag_solve.mode == DragImplicit::kCoupled, f_, dvx_, dvy_);
+  const std::size_t nw = std::size_t(n_) * w_;
+  for (std::size_t i = 0; i < nw; ++i) {
+    s_.vx[i] += dvx_[i];
+    s_.vy[i] += dvy_[i];
+    s_.x[i] += h * s_.vx[i];
+    s_.y[i] += h * s_.vy[i];
+  }
+}
+
+// As NativeBackend: the force at the new position taken at the Euler-predicted velocity.
+void NativeBatch::substep_velocity_verlet(double h) {
+  const double hm = h / p_.cell_mass;
+  const std::size_t nw = std::size_t(n_) * w_;
+  forces_.evaluate(s_, f_);
+  for (std::size_t i = 0; i < nw; ++i) {
+    s_.vx[i] += 0.5 * hm * f_.fx[i];
+    s_.vy[i] += 0.5 * hm * f_.fy[i];
+    s_.x[i] += h * s_.vx[i];
+    s_.y[i] += h * s_.vy[i];
+    stage_.x[i] = s_.x[i];
+    stage_.y[i] = s_.y[i];
+    stage_.vx[i] = s_.vx[i] + 0.5 * hm * f_.fx[i];
+    stage_.vy[i] = s_.vy[i] + 0.5 * hm * f_.fy[i];
+  }
+  forces_.evaluate(stage_, f_);
+  for (std::size_t i = 0; i < nw; ++i) {
+    s_.vx[i] += 0.5 * hm * f_.fx[i];
+    s_.vy[i] += 0.5 * hm * f_.fy[i];
+  }
+}
+
+// As NativeBackend: classical RK4 on (x, v), the weighted stage derivatives summed in order.
+void NativeBatch::substep_rk4(double h) {
+  const double hm = h / p_.cell_mass;
+  const std::size_t nw = std::size_t(n_) * w_;
+  forces_.evaluate(s_, f_);  // k1
+  for (std::size_t i = 0; i < nw; ++i) {
+    sum_x_[i] = s_.vx[i];
+    sum_y_[i] = s_.vy[i];
+    sum_fx_[i] = f_.fx[i];
+    sum_fy_[i] = f_.fy[i];
+    stage_.x[i] = s_.x[i] + 0.5 * h * s_.vx[i];
+    stage_.y[i] = s_.y[i] + 0.5 * h * s_.vy[i];
+    stage_.vx[i] = s_.vx[i] + 0.5 * hm * f_.fx[i];
+    stage_.vy[i] = s_.vy[i] + 0.5 * hm * f_.fy[i];
+  }
+  for (int k = 2; k <= 4; ++k) {
+    forces_.evaluate(stage_, f_);
+    const double w = k == 4 ? 1.0 : 2.0, a = k == 3 ? h : 0.5 * h, am = a / p_.cell_mass;
+    for (std::size_t i = 0; i < nw; ++i) {
+      sum_x_[i] += w * stage_.vx[i];
+      sum_y_[i] += w * stage_.vy[i];
+      sum_fx_[i] += w * f_.fx[i];
+      sum_fy_[i] += w * f_.fy[i];
+      if (k == 4) continue;
+      const double vx = stage_.vx[i], vy = stage_.vy[i];
+      stage_.x[i] = s_.x[i] + a * vx;
+      stage_.y[i] = s_.y[i] + a * vy;
+      stage_.vx[i] = s_.vx[i] + am * f_.fx[i];
+      stage_.vy[i] = s_.vy[i] + am * f_.fy[i];
+    }
+  }
+  for (std::size_t i = 0; i < nw; ++i) {
+    s_.x[i] += (h / 6.0) * sum_x_[i];
+    s_.y[i] += (h / 6.0) * sum_y_[i];
+    s_.vx[i] += (hm / 6.0) * sum_fx_[i];
+    s_.vy[i] += (hm / 6.0) * sum_fy_[i];
+  }
+}
+
+void NativeBatch::retire(int lane) {
+  if (slot_[lane] < 0) return;
+  slot_[lane] = -1;
+  const int live =
+      static_cast<int>(std::count_if(slot_.begin(), slot_.end(), [](int s) { return s >= 0; }));
+  if (live <= w_ / 2) pack();
+}
+
+// The live lanes into the first slots of a narrower batch (the buffers only shrink). Their
+// actuation is set again before the next step, as every step begins.
+void NativeBatch::pack() {
+  int next = 0;
+  for (int& s : slot_)
+    if (s >= 0) s = next++;
+  w_ = next;
+  if (w_ == 0) return;
+  forces_.prepare(scene_, p_, w_);
+  solve_.set_lanes(w_);
+  s_.resize(n_, w_);
+  stage_.resize(n_, w_);
+  const std::size_t nw = std::size_t(n_) * w_;
+  act_.resize(nw);
+  resize_all(nw, {&dvx_, &dvy_, &sum_x_, &sum_y_, &sum_fx_, &sum_fy_});
+  for (int l = 0; l < lanes(); ++l)
+    if (slot_[l] >= 0) write_slot(l);
+}
+
+}  // namespace animat

@@ -1,0 +1,147 @@
+// The native batch (physics_native/native_batch.h): each lane steps as the single-body solver
+// does, to round-off (the same equations, another order of operations), and to the bit the same
+// whatever the number of lanes, whatever the other lanes hold and after lanes are retired.
+#include "physics_native/native_batch.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/engine/body/sim_helpers.h"
+
+namespace animat {
+namespace {
+
+using namespace animat::test;
+
+struct Lane {
+  BodyState start;
+  std::vector<double> act;
+};
+
+std::vector<Lane> random_lanes(const BodyState& body, int n, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<Lane> lanes;
+  for (int l = 0; l < n; ++l) {
+    Lane lane{perturbed(body, rng, 2.0, 0.8), std::vector<double>(body.num_cells())};
+    for (double& a : lane.act) a = rng.uniform(-1.0, 1.0);
+    lanes.push_back(lane);
+  }
+  return lanes;
+}
+
+// Every integrator and drag treatment of the native backend.
+std::vector<PhysicsParams> settings() {
+  std::vector<PhysicsParams> out;
+  PhysicsParams p;
+  out.push_back(p);  // semi-implicit Euler, coupled drag
+  p.drag_solve.mode = DragImplicit::kCellBlocks;
+  out.push_back(p);
+  p = {};
+  p.integrator = Integrator::kVelocityVerlet;
+  p.substeps = 16;
+  out.push_back(p);
+  p.integrator = Integrator::kRk4;
+  out.push_back(p);
+  return out;
+}
+
+// Adult bodies whose outlines are rings (tapered, slender) and a line of cells (a tree).
+std::vector<BodyState> bodies() {
+  BodyState line;
+  line.resize(8);
+  for (int i = 0; i < 8; ++i) line.x[i] = 16.0 * i;
+  return {tapered_body(), slender_body(), line};
+}
+
+BodyScene scene_of(const BodyState& body) {
+  BodyScene s;
+  BodyFaces faces;
+  build_adult_topology(body, s, faces);
+  return s;
+}
+
+// Steps every lane `steps` times in one batch, at its own actuation.
+std::vector<BodyState> run_batch(const BodyScene& scene, const PhysicsParams& p,
+                                 const std::vector<Lane>& lanes, int steps) {
+  NativeBatch batch(scene, p, lanes[0].start, static_cast<int>(lanes.size()));
+  for (std::size_t l = 0; l < lanes.size(); ++l) batch.set_state(int(l), lanes[l].start);
+  for (int s = 0; s < steps; ++s) {
+    for (std::size_t l = 0; l < lanes.size(); ++l) batch.set_actuation(int(l), lanes[l].act);
+    batch.step();
+  }
+  std::vector<BodyState> out;
+  for (std::size_t l = 0; l < lanes.size(); ++l) out.push_back(batch.state(int(l)));
+  return out;
+}
+
+bool same_bits(const BodyState& a, const BodyState& b) {
+  return (a.x == b.x).all() && (a.y == b.y).all() && (a.vx == b.vx).all() && (a.vy == b.vy).all();
+}
+
+TEST(NativeBatch, EveryLaneTheSameBitsAtEveryWidth) {
+  for (const BodyState& body : bodies())
+    for (const PhysicsParams& p : settings()) {
+      const BodyScene scene = scene_of(body);
+      const std::vector<Lane> all = random_lanes(body, 8, 11);
+      std::vector<BodyState> alone;
+      for (const Lane& l : all) alone.push_back(run_batch(scene, p, {l}, 40)[0]);
+      for (int width : {2, 3, 4, 8}) {
+        const std::vector<Lane> some(all.begin(), all.begin() + width);
+        const std::vector<BodyState> together = run_batch(scene, p, some, 40);
+        for (int l = 0; l < width; ++l)
+          EXPECT_TRUE(same_bits(together[l], alone[l]))
+              << "width " << width << " lane " << l << " cells " << scene.num_cells
+              << " integrator " << int(p.integrator);
+      }
+    }
+}
+
+TEST(NativeBatch, RetiredLanesStopAndTheOthersGoOnTheSame) {
+  const BodyScene scene = scene_of(tapered_body());
+  const std::vector<Lane> lanes = random_lanes(tapered_body(), 4, 12);
+  std::vector<BodyState> alone;
+  for (const Lane& l : lanes) alone.push_back(run_batch(scene, {}, {l}, 60)[0]);
+  NativeBatch batch(scene, {}, lanes[0].start, 4);
+  for (int l = 0; l < 4; ++l) batch.set_state(l, lanes[l].start);
+  BodyState frozen;
+  for (int s = 0; s < 60; ++s) {
+    if (s == 10) {
+      batch.retire(2);
+      frozen = batch.state(2);
+    }
+    if (s == 20) {
+      batch.retire(0);  // two of four left: packed into two slots
+      EXPECT_EQ(batch.width(), 2);
+    }
+    for (int l = 0; l < 4; ++l) batch.set_actuation(l, lanes[l].act);
+    batch.step();
+  }
+  EXPECT_TRUE(same_bits(batch.state(1), alone[1]));
+  EXPECT_TRUE(same_bits(batch.state(3), alone[3]));
+  EXPECT_TRUE(same_bits(batch.state(2), frozen));
+}
+
+// The same equations as NativeBackend, solved in another order: equal to round-off over a few
+// steps (before chaos can amplify the difference).
+TEST(NativeBatch, ALaneStepsAsTheSingleBodySolver) {
+  for (const BodyState& body : bodies())
+    for (const PhysicsParams& p : settings()) {
+      const BodyScene scene = scene_of(body);
+      const Lane lane = random_lanes(body, 1, 13)[0];
+      NativeBackend single(p);
+      single.set_scene(scene, lane.start);
+      for (int s = 0; s < 5; ++s) {
+        single.set_actuation(lane.act);
+        single.step();
+      }
+      const BodyState batched = run_batch(scene, p, {lane}, 5)[0];
+      const BodyState& ref = single.state();
+      const double scale = 1.0 + ref.x.abs().maxCoeff();
+      EXPECT_LE((batched.x - ref.x).abs().maxCoeff() / scale, 1e-11) << int(p.integrator);
+      EXPECT_LE((batched.vy - ref.vy).abs().maxCoeff(), 1e-11) << int(p.integrator);
+    }
+}
+
+}  // namespace
+}  // namespace animat
