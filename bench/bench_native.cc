@@ -12,6 +12,7 @@
 
 #include "bench/bench_scenes.h"
 #include "engine/body/body_file.h"
+#include "engine/body/body_lanes.h"
 #include "engine/body/body_simulation.h"
 #include "engine/body/body_topology.h"
 #include "engine/body/controller_grn.h"
@@ -19,6 +20,7 @@
 #include "engine/model/force_laws.h"
 #include "genome/genome_file.h"
 #include "physics_native/native_backend.h"
+#include "physics_native/native_batch.h"
 #include "physics_native/native_batch_forces.h"
 #include "physics_native/native_drag_solve.h"
 
@@ -281,6 +283,43 @@ void BM_FullStepSettings(benchmark::State& state) {
   run_full_steps(state, p);
 }
 
+// BM_FullStep with the reference body as every lane of a batch (each lane its own GRN, the
+// physics stepped together): time per batch step, per_body the time per body-step.
+void BM_FullStepBatch(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0));
+  BodySimulation sim = full_step_simulation(ModelParams{});
+  BatchedSimulations batch = BatchedSimulations::of(sim, w);
+  for (auto _ : state) {
+    batch.step();
+    benchmark::DoNotOptimize(batch.lanes[0].state().x.data());
+  }
+  if (batch.lanes[0].instability()) state.SkipWithError("the reference body went unstable");
+  state.counters["per_body"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * w,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// The physics of a batch step alone: the reference body in every lane, actuated as
+// BM_NativeAdultStep is, the default integrator (4 sub-steps, coupled drag).
+void BM_BatchAdultStep(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0));
+  const BodyState body = reference_body();
+  BodyScene scene;
+  build_adult_topology(body, scene);
+  NativeBatch batch(scene, PhysicsParams{}, body, w);
+  const auto table = activation_table(body.num_cells());
+  int step = 0;
+  for (auto _ : state) {
+    for (int l = 0; l < w; ++l) batch.set_actuation(l, table[step % 60]);
+    ++step;
+    batch.step();
+    benchmark::DoNotOptimize(batch.state(0).x.data());
+  }
+  state.counters["per_body"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * w,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 BENCHMARK(BM_NativeAdultStep);
 BENCHMARK(BM_NativeAdultStepCoupled);
 BENCHMARK(BM_CoupledDragSolve);
@@ -289,6 +328,8 @@ BENCHMARK(BM_NativeForceEvaluation)->ArgName("lanes")->Arg(0)->Arg(1);
 BENCHMARK(BM_BatchForceEvaluation)->ArgName("width")->Arg(1)->Arg(4)->Arg(8)->Arg(16);
 BENCHMARK(BM_PlainScalarAdultStep);
 BENCHMARK(BM_FullStep);
+BENCHMARK(BM_FullStepBatch)->ArgName("width")->Arg(1)->Arg(4)->Arg(8);
+BENCHMARK(BM_BatchAdultStep)->ArgName("width")->Arg(1)->Arg(4)->Arg(8);
 BENCHMARK(BM_FullStepSettings)
     ->ArgNames({"substeps", "cell_blocks"})
     ->ArgsProduct({{2, 3, 4, 8}, {0}})

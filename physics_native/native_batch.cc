@@ -103,6 +103,7 @@ void NativeBatch::substep_semi_implicit_euler(double h) {
   forces_.evaluate(s_, f_);
   solve_.solve(hm, p_.drag_solve.mode == DragImplicit::kCoupled, f_, dvx_, dvy_);
   const std::size_t nw = std::size_t(n_) * w_;
+#pragma omp simd
   for (std::size_t i = 0; i < nw; ++i) {
     s_.vx[i] += dvx_[i];
     s_.vy[i] += dvy_[i];
@@ -116,6 +117,7 @@ void NativeBatch::substep_velocity_verlet(double h) {
   const double hm = h / p_.cell_mass;
   const std::size_t nw = std::size_t(n_) * w_;
   forces_.evaluate(s_, f_);
+#pragma omp simd
   for (std::size_t i = 0; i < nw; ++i) {
     s_.vx[i] += 0.5 * hm * f_.fx[i];
     s_.vy[i] += 0.5 * hm * f_.fy[i];
@@ -127,6 +129,7 @@ void NativeBatch::substep_velocity_verlet(double h) {
     stage_.vy[i] = s_.vy[i] + 0.5 * hm * f_.fy[i];
   }
   forces_.evaluate(stage_, f_);
+#pragma omp simd
   for (std::size_t i = 0; i < nw; ++i) {
     s_.vx[i] += 0.5 * hm * f_.fx[i];
     s_.vy[i] += 0.5 * hm * f_.fy[i];
@@ -138,6 +141,7 @@ void NativeBatch::substep_rk4(double h) {
   const double hm = h / p_.cell_mass;
   const std::size_t nw = std::size_t(n_) * w_;
   forces_.evaluate(s_, f_);  // k1
+#pragma omp simd
   for (std::size_t i = 0; i < nw; ++i) {
     sum_x_[i] = s_.vx[i];
     sum_y_[i] = s_.vy[i];
@@ -151,6 +155,7 @@ void NativeBatch::substep_rk4(double h) {
   for (int k = 2; k <= 4; ++k) {
     forces_.evaluate(stage_, f_);
     const double w = k == 4 ? 1.0 : 2.0, a = k == 3 ? h : 0.5 * h, am = a / p_.cell_mass;
+#pragma omp simd
     for (std::size_t i = 0; i < nw; ++i) {
       sum_x_[i] += w * stage_.vx[i];
       sum_y_[i] += w * stage_.vy[i];
@@ -164,6 +169,7 @@ void NativeBatch::substep_rk4(double h) {
       stage_.vy[i] = s_.vy[i] + am * f_.fy[i];
     }
   }
+#pragma omp simd
   for (std::size_t i = 0; i < nw; ++i) {
     s_.x[i] += (h / 6.0) * sum_x_[i];
     s_.y[i] += (h / 6.0) * sum_y_[i];

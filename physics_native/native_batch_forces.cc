@@ -22,6 +22,7 @@ inline void spring_lanes(int w, double k, double c, const double* __restrict xa,
                          double* __restrict inv_len, double* __restrict fxa, double* __restrict fya,
                          double* __restrict fxb, double* __restrict fyb) {
   if constexpr (W > 0) w = W;
+#pragma omp simd
   for (int l = 0; l < w; ++l) {
     const double gx = xb[l] - xa[l], gy = yb[l] - ya[l];
     const double L = std::sqrt(gx * gx + gy * gy);
@@ -52,6 +53,7 @@ inline void drag_lanes(int w, double dt, double dn, const double* __restrict vxa
                        double* __restrict gxxb, double* __restrict gxyb, double* __restrict gyyb,
                        double* __restrict exx, double* __restrict exy, double* __restrict eyy) {
   if constexpr (W > 0) w = W;
+#pragma omp simd
   for (int l = 0; l < w; ++l) {
     const double tx = dx[l] * inv_len[l], ty = dy[l] * inv_len[l];
     const double vx = 0.5 * (vxa[l] + vxb[l]), vy = 0.5 * (vya[l] + vyb[l]);
@@ -86,6 +88,7 @@ inline void area_lanes(int w, double inv0, const double* __restrict xi, const do
                        const double* __restrict rest, double* __restrict twice,
                        double* __restrict ratio) {
   if constexpr (W > 0) w = W;
+#pragma omp simd
   for (int l = 0; l < w; ++l) {
     twice[l] += xi[l] * yj[l] - xj[l] * yi[l];
     ratio[l] += rest[l] * inv0;
@@ -98,6 +101,7 @@ inline void push_lanes(int w, const double* __restrict pressure, const double* _
                        const double* __restrict yj, double* __restrict fxi, double* __restrict fyi,
                        double* __restrict fxj, double* __restrict fyj) {
   if constexpr (W > 0) w = W;
+#pragma omp simd
   for (int l = 0; l < w; ++l) {
     const double pr = pressure[l];
     const double fx = pr * (yj[l] - yi[l]), fy = -pr * (xj[l] - xi[l]);
@@ -166,6 +170,7 @@ void BatchForces::set_actuation(std::span<const double> act) {
     const double* __restrict ab = act.data() + b_[e] * w;
     double* __restrict r = rest_.data() + e * w;
     const double l0 = rest0_[e], amax = p_.actuation_max;
+#pragma omp simd
     for (int l = 0; l < w; ++l) r[l] = (1.0 + amax * (aa[l] + ab[l])) * l0;
   }
 }
@@ -229,6 +234,7 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
     double* __restrict pressure = pressure_.data() + ch * w;
     const double* __restrict twice = twice_.data() + ch * w;
     const double* __restrict ratio = ratio_sum_.data() + ch * w;
+#pragma omp simd
     for (int l = 0; l < w; ++l) {
       const double scale = ratio[l] * inv_count;
       const double target = area0 * scale * scale;
@@ -240,7 +246,8 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
     push_lanes<W>(w, pressure_.data() + cc_[q] * w, X + ii, Y + ii, X + ij, Y + ij,
                   pfx_.data() + ii, pfy_.data() + ii, pfx_.data() + ij, pfy_.data() + ij);
   }
-  // total = spring + drag + developmental drag (0 in the adult) + pressure, as the reference.
+// total = spring + drag + developmental drag (0 in the adult) + pressure, as the reference.
+#pragma omp simd
   for (std::size_t i = 0; i < nw; ++i) {
     out.fx[i] = sfx_[i] + dfx_[i] + 0.0 + pfx_[i];
     out.fy[i] = sfy_[i] + dfy_[i] + 0.0 + pfy_[i];

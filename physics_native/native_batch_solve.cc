@@ -26,16 +26,22 @@ void BatchDragSolve::prepare(int num_cells, std::span<const int> ends_a,
   pivots_.clear();
   nbs_.clear();
   ups_.clear();
-  std::vector<char> done(n_, 0);
+  std::vector<char> done(n_, 0), touched(n_, 0);  // touched: a neighbour of the last pivot
   for (int step = 0; step < n_; ++step) {
+    // Least degree first; among equals a cell the last pivot did not update, so that two
+    // chains of eliminations (from both ends of a line, across a ring) interleave and the
+    // processor overlaps their divisions.
     int best = -1, best_degree = 0;
+    bool best_touched = true;
     for (int c = 0; c < n_; ++c) {
       if (done[c]) continue;
       int degree = 0;
       for (int j = 0; j < n_; ++j) degree += !done[j] && linked[std::size_t(c) * n_ + j];
-      if (best < 0 || degree < best_degree) {
+      if (best < 0 || degree < best_degree ||
+          (degree == best_degree && best_touched && !touched[c])) {
         best = c;
         best_degree = degree;
+        best_touched = touched[c];
       }
     }
     const int p = best;
@@ -58,6 +64,8 @@ void BatchDragSolve::prepare(int num_cells, std::span<const int> ends_a,
     pv.up_end = static_cast<int>(ups_.size());
     pivots_.push_back(pv);
     done[p] = 1;
+    std::fill(touched.begin(), touched.end(), 0);
+    for (int a = pv.nb_begin; a < pv.nb_end; ++a) touched[nbs_[a].cell] = 1;
   }
   w_ = 0;
 }
@@ -83,6 +91,7 @@ inline void own_block(int w, double hm, const double* __restrict gxx, const doub
                       const double* __restrict fy, double* __restrict dxx, double* __restrict dxy,
                       double* __restrict dyy, double* __restrict rx, double* __restrict ry) {
   if constexpr (W > 0) w = W;
+#pragma omp simd
   for (int l = 0; l < w; ++l) {
     dxx[l] = 1.0 + hm * gxx[l];
     dxy[l] = hm * gxy[l];
@@ -98,6 +107,7 @@ inline void invert(int w, const double* __restrict dxx, const double* __restrict
                    const double* __restrict dyy, double* __restrict ixx, double* __restrict ixy,
                    double* __restrict iyy, double* __restrict rx, double* __restrict ry) {
   if constexpr (W > 0) w = W;
+#pragma omp simd
   for (int l = 0; l < w; ++l) {
     const double s = 1.0 / (dxx[l] * dyy[l] - dxy[l] * dxy[l]);
     const double a = s * dyy[l], b = -s * dxy[l], c = s * dxx[l];
@@ -107,6 +117,75 @@ inline void invert(int w, const double* __restrict dxx, const double* __restrict
     const double x = rx[l], y = ry[l];
     rx[l] = a * x + b * y;
     ry[l] = b * x + c * y;
+  }
+}
+
+// W = d^-1 U for the pivot's inverse d^-1 (ia, ib, ic) and U = A[p][j] (a00 .. a11), and
+// r_j -= U^T y_p.
+template <int W>
+inline void multiplier(int w, const double* __restrict ia, const double* __restrict ib,
+                       const double* __restrict ic, const double* __restrict a00,
+                       const double* __restrict a01, const double* __restrict a10,
+                       const double* __restrict a11, double* __restrict m0, double* __restrict m1,
+                       double* __restrict m2, double* __restrict m3, const double* __restrict yx,
+                       const double* __restrict yy, double* __restrict rx, double* __restrict ry) {
+  if constexpr (W > 0) w = W;
+#pragma omp simd
+  for (int l = 0; l < w; ++l) {
+    m0[l] = ia[l] * a00[l] + ib[l] * a10[l];
+    m1[l] = ia[l] * a01[l] + ib[l] * a11[l];
+    m2[l] = ib[l] * a00[l] + ic[l] * a10[l];
+    m3[l] = ib[l] * a01[l] + ic[l] * a11[l];
+    rx[l] -= a00[l] * yx[l] + a10[l] * yy[l];
+    ry[l] -= a01[l] * yx[l] + a11[l] * yy[l];
+  }
+}
+
+// A[j][j] -= U_pj^T W_pj, the symmetric own block (xx, xy, yy).
+template <int W>
+inline void schur_own(int w, const double* __restrict a00, const double* __restrict a01,
+                      const double* __restrict a10, const double* __restrict a11,
+                      const double* __restrict m0, const double* __restrict m1,
+                      const double* __restrict m2, const double* __restrict m3,
+                      double* __restrict dxx, double* __restrict dxy, double* __restrict dyy) {
+  if constexpr (W > 0) w = W;
+#pragma omp simd
+  for (int l = 0; l < w; ++l) {
+    dxx[l] -= a00[l] * m0[l] + a10[l] * m2[l];
+    dxy[l] -= a00[l] * m1[l] + a10[l] * m3[l];
+    dyy[l] -= a01[l] * m1[l] + a11[l] * m3[l];
+  }
+}
+
+// A[j][k] -= U_pj^T W_pk (t0 .. t3: the target block's entries, transposed where stored so).
+template <int W>
+inline void schur_pair(int w, const double* __restrict a00, const double* __restrict a01,
+                       const double* __restrict a10, const double* __restrict a11,
+                       const double* __restrict m0, const double* __restrict m1,
+                       const double* __restrict m2, const double* __restrict m3,
+                       double* __restrict t0, double* __restrict t1, double* __restrict t2,
+                       double* __restrict t3) {
+  if constexpr (W > 0) w = W;
+#pragma omp simd
+  for (int l = 0; l < w; ++l) {
+    t0[l] -= a00[l] * m0[l] + a10[l] * m2[l];
+    t1[l] -= a00[l] * m1[l] + a10[l] * m3[l];
+    t2[l] -= a01[l] * m0[l] + a11[l] * m2[l];
+    t3[l] -= a01[l] * m1[l] + a11[l] * m3[l];
+  }
+}
+
+// x_p -= W_pj x_j.
+template <int W>
+inline void back_substitute(int w, const double* __restrict m0, const double* __restrict m1,
+                            const double* __restrict m2, const double* __restrict m3,
+                            const double* __restrict xj, const double* __restrict yj,
+                            double* __restrict xp, double* __restrict yp) {
+  if constexpr (W > 0) w = W;
+#pragma omp simd
+  for (int l = 0; l < w; ++l) {
+    xp[l] -= m0[l] * xj[l] + m1[l] * yj[l];
+    yp[l] -= m2[l] * xj[l] + m3[l] * yj[l];
   }
 }
 
@@ -132,17 +211,15 @@ void BatchDragSolve::solve_lanes(double hm, bool coupled, const BatchForceOut& f
     std::copy_n(ry_.data(), std::size_t(n_) * w, dvy);
     return;
   }
+  for (std::vector<double>& u : u_) std::fill(u.begin(), u.end(), 0.0);
   double* u0 = u_[0].data();
   double* u1 = u_[1].data();
   double* u2 = u_[2].data();
   double* u3 = u_[3].data();
-  std::fill(u_[0].begin(), u_[0].end(), 0.0);
-  std::fill(u_[1].begin(), u_[1].end(), 0.0);
-  std::fill(u_[2].begin(), u_[2].end(), 0.0);
-  std::fill(u_[3].begin(), u_[3].end(), 0.0);
   for (std::size_t q = 0; q < edge_pair_.size(); ++q) {
     if (edge_pair_[q] < 0) continue;
     const std::size_t o = std::size_t(edge_pair_[q]) * w, e = q * w;
+#pragma omp simd
     for (int l = 0; l < w; ++l) {
       const double xy = hm * f.oxy[e + l];
       u0[o + l] += hm * f.oxx[e + l];
@@ -161,53 +238,29 @@ void BatchDragSolve::solve_lanes(double hm, bool coupled, const BatchForceOut& f
     const std::size_t op = std::size_t(pv.cell) * w;
     invert<W>(w, dxx_.data() + op, dxy_.data() + op, dyy_.data() + op, ixx_.data() + op,
               ixy_.data() + op, iyy_.data() + op, rx + op, ry + op);
-    const double* ia = ixx_.data() + op;
-    const double* ib = ixy_.data() + op;
-    const double* ic = iyy_.data() + op;
     // U = A[p][j]: the stored block, or its transpose (entries 1 and 2 swapped).
     for (int a = pv.nb_begin; a < pv.nb_end; ++a) {
       const Neighbour& nb = nbs_[a];
       const std::size_t o = std::size_t(nb.pair) * w, oj = std::size_t(nb.cell) * w;
-      const double* v1 = nb.flip ? u2 : u1;
-      const double* v2 = nb.flip ? u1 : u2;
-      for (int l = 0; l < w; ++l) {
-        const double a00 = u0[o + l], a01 = v1[o + l], a10 = v2[o + l], a11 = u3[o + l];
-        m0[o + l] = ia[l] * a00 + ib[l] * a10;
-        m1[o + l] = ia[l] * a01 + ib[l] * a11;
-        m2[o + l] = ib[l] * a00 + ic[l] * a10;
-        m3[o + l] = ib[l] * a01 + ic[l] * a11;
-        const double yx = rx[op + l], yy = ry[op + l];
-        rx[oj + l] -= a00 * yx + a10 * yy;
-        ry[oj + l] -= a01 * yx + a11 * yy;
-      }
+      multiplier<W>(w, ixx_.data() + op, ixy_.data() + op, iyy_.data() + op, u0 + o,
+                    (nb.flip ? u2 : u1) + o, (nb.flip ? u1 : u2) + o, u3 + o, m0 + o, m1 + o,
+                    m2 + o, m3 + o, rx + op, ry + op, rx + oj, ry + oj);
     }
     for (int q = pv.up_begin; q < pv.up_end; ++q) {
       const Update& up = ups_[q];
       const Neighbour& j = nbs_[up.j];
-      const Neighbour& k = nbs_[up.k];
-      const std::size_t oj = std::size_t(j.pair) * w, ok = std::size_t(k.pair) * w;
-      const double* v1 = j.flip ? u2 : u1;
-      const double* v2 = j.flip ? u1 : u2;
+      const std::size_t oj = std::size_t(j.pair) * w, ok = std::size_t(nbs_[up.k].pair) * w;
+      const double* a01 = (j.flip ? u2 : u1) + oj;
+      const double* a10 = (j.flip ? u1 : u2) + oj;
       if (up.pair < 0) {
         const std::size_t oc = std::size_t(j.cell) * w;
-        for (int l = 0; l < w; ++l) {
-          const double a00 = u0[oj + l], a01 = v1[oj + l], a10 = v2[oj + l], a11 = u3[oj + l];
-          dxx_[oc + l] -= a00 * m0[ok + l] + a10 * m2[ok + l];
-          dxy_[oc + l] -= a00 * m1[ok + l] + a10 * m3[ok + l];
-          dyy_[oc + l] -= a01 * m1[ok + l] + a11 * m3[ok + l];
-        }
+        schur_own<W>(w, u0 + oj, a01, a10, u3 + oj, m0 + ok, m1 + ok, m2 + ok, m3 + ok,
+                     dxx_.data() + oc, dxy_.data() + oc, dyy_.data() + oc);
         continue;
       }
       const std::size_t o = std::size_t(up.pair) * w;
-      double* t1 = up.flip ? u2 : u1;
-      double* t2 = up.flip ? u1 : u2;
-      for (int l = 0; l < w; ++l) {
-        const double a00 = u0[oj + l], a01 = v1[oj + l], a10 = v2[oj + l], a11 = u3[oj + l];
-        u0[o + l] -= a00 * m0[ok + l] + a10 * m2[ok + l];
-        t1[o + l] -= a00 * m1[ok + l] + a10 * m3[ok + l];
-        t2[o + l] -= a01 * m0[ok + l] + a11 * m2[ok + l];
-        u3[o + l] -= a01 * m1[ok + l] + a11 * m3[ok + l];
-      }
+      schur_pair<W>(w, u0 + oj, a01, a10, u3 + oj, m0 + ok, m1 + ok, m2 + ok, m3 + ok, u0 + o,
+                    (up.flip ? u2 : u1) + o, (up.flip ? u1 : u2) + o, u3 + o);
     }
   }
   // Back substitution: x_p = y_p - sum_j W_pj x_j, latest pivot first.
@@ -215,11 +268,7 @@ void BatchDragSolve::solve_lanes(double hm, bool coupled, const BatchForceOut& f
     const std::size_t op = std::size_t(it->cell) * w;
     for (int a = it->nb_begin; a < it->nb_end; ++a) {
       const std::size_t o = std::size_t(nbs_[a].pair) * w, oj = std::size_t(nbs_[a].cell) * w;
-      for (int l = 0; l < w; ++l) {
-        const double xj = rx[oj + l], yj = ry[oj + l];
-        rx[op + l] -= m0[o + l] * xj + m1[o + l] * yj;
-        ry[op + l] -= m2[o + l] * xj + m3[o + l] * yj;
-      }
+      back_substitute<W>(w, m0 + o, m1 + o, m2 + o, m3 + o, rx + oj, ry + oj, rx + op, ry + op);
     }
   }
   std::copy_n(rx, std::size_t(n_) * w, dvx);
