@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "physics_native/native_dispatch.h"
+
 namespace animat {
 namespace {
 
@@ -98,7 +100,7 @@ void NativeBatch::substep(double h) {
 }
 
 // As NativeBackend: v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'.
-void NativeBatch::substep_semi_implicit_euler(double h) {
+ANIMAT_LANE_KERNEL void NativeBatch::substep_semi_implicit_euler(double h) {
   const double hm = h / p_.cell_mass;
   forces_.evaluate(s_, f_);
   solve_.solve(hm, p_.drag_solve.mode == DragImplicit::kCoupled, f_, dvx_, dvy_);
@@ -113,7 +115,7 @@ void NativeBatch::substep_semi_implicit_euler(double h) {
 }
 
 // As NativeBackend: the force at the new position taken at the Euler-predicted velocity.
-void NativeBatch::substep_velocity_verlet(double h) {
+ANIMAT_LANE_KERNEL void NativeBatch::substep_velocity_verlet(double h) {
   const double hm = h / p_.cell_mass;
   const std::size_t nw = std::size_t(n_) * w_;
   forces_.evaluate(s_, f_);
@@ -137,7 +139,7 @@ void NativeBatch::substep_velocity_verlet(double h) {
 }
 
 // As NativeBackend: classical RK4 on (x, v), the weighted stage derivatives summed in order.
-void NativeBatch::substep_rk4(double h) {
+ANIMAT_LANE_KERNEL void NativeBatch::substep_rk4(double h) {
   const double hm = h / p_.cell_mass;
   const std::size_t nw = std::size_t(n_) * w_;
   forces_.evaluate(s_, f_);  // k1

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics_native/native_dispatch.h"
+
 namespace animat {
 namespace {
 
@@ -163,7 +165,7 @@ void BatchForces::prepare(const BodyScene& scene, const PhysicsParams& p, int la
   for (std::vector<double>* v : {&sfx_, &sfy_, &dfx_, &dfy_, &pfx_, &pfy_}) v->assign(nw, 0.0);
 }
 
-void BatchForces::set_actuation(std::span<const double> act) {
+ANIMAT_LANE_KERNEL void BatchForces::set_actuation(std::span<const double> act) {
   const int w = w_;
   for (int e = 0; e < ns_; ++e) {
     const double* __restrict aa = act.data() + a_[e] * w;
@@ -254,7 +256,7 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
   }
 }
 
-void BatchForces::evaluate(const BatchState& s, BatchForceOut& out) {
+ANIMAT_LANE_KERNEL void BatchForces::evaluate(const BatchState& s, BatchForceOut& out) {
   switch (w_) {
     case 1:
       return evaluate_lanes<1>(s, out);

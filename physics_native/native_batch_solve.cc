@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "physics_native/native_dispatch.h"
+
 namespace animat {
 
 void BatchDragSolve::prepare(int num_cells, std::span<const int> ends_a,
@@ -275,8 +277,8 @@ void BatchDragSolve::solve_lanes(double hm, bool coupled, const BatchForceOut& f
   std::copy_n(ry, std::size_t(n_) * w, dvy);
 }
 
-void BatchDragSolve::solve(double hm, bool coupled, const BatchForceOut& f,
-                           std::vector<double>& dvx, std::vector<double>& dvy) {
+ANIMAT_LANE_KERNEL void BatchDragSolve::solve(double hm, bool coupled, const BatchForceOut& f,
+                                              std::vector<double>& dvx, std::vector<double>& dvy) {
   switch (w_) {
     case 1:
       return solve_lanes<1>(hm, coupled, f, dvx.data(), dvy.data());

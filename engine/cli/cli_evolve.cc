@@ -26,6 +26,7 @@ struct EvolveOptions {
   std::string out;
   std::string resume;
   int threads = 0;
+  int batch_lanes = PhysicsParams{}.batch_lanes;
   std::optional<int> seed;
   std::optional<int> generations;
   bool force = false;
@@ -128,7 +129,8 @@ RunOptions run_options(const std::string& dir, bool force, int max_generations) 
 
 void resume(const EvolveOptions& o) {
   const std::filesystem::path dir = o.resume;
-  const Experiment e = read_run_experiment(dir);
+  Experiment e = read_run_experiment(dir);
+  e.model.physics.batch_lanes = o.batch_lanes;
   check_plugin_names(e);
   auto ran = std::make_shared<bool>(false);
   RunOptions ro = run_options(dir, false, o.generations.value_or(e.ga.max_generations));
@@ -150,6 +152,7 @@ void run(const EvolveOptions& o) {
   Experiment e = o.file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
                                 : read_experiment_file(o.file);
   apply_overrides(e, o.set);
+  e.model.physics.batch_lanes = o.batch_lanes;
   if (o.seed) e.seed = *o.seed, e.where["seed"] = "--seed";
   if (o.generations)
     e.ga.max_generations = *o.generations, e.where["ga.max_generations"] = "--generations";
@@ -200,6 +203,10 @@ void add_evolve_command(CLI::App& app, std::string program) {
   cmd->add_option("--out", o->out, "run directory (default runs/NAME-seedS)");
   cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
+  cmd->add_option("--batch-lanes", o->batch_lanes,
+                  "an individual's food tests stepped side by side as lanes of one batch "
+                  "(native backend; the same results at every value)")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--seed", o->seed, "the run's seed (overrides the experiment's)")
       ->check(CLI::Range(0, kMaxSeed));
   cmd->add_option("--generations", o->generations,
@@ -224,8 +231,8 @@ void add_evolve_command(CLI::App& app, std::string program) {
         (!o->file.empty() || !o->out.empty() || o->seed || !o->set.empty() || o->force))
       throw CLI::ValidationError(
           "--resume",
-          "continues a run as it was set up; only --generations, --threads and "
-          "--allow-plugin-dirs go with it");
+          "continues a run as it was set up; only --generations, --threads, "
+          "--batch-lanes and --allow-plugin-dirs go with it");
     run(*o);
   });
 }

@@ -87,7 +87,8 @@ struct PhysicsParams {
   DragSolveParams drag_solve;  // semi-implicit Euler only
   Box2dParams box2d;           // Box2D backend only
   // Food tests stepped side by side as the lanes of one batch (native backend). Any value gives
-  // the same results to the bit; it sets the speed only (docs/batching.md).
+  // the same results to the bit, so it is a setting of the run (animat evolve --batch-lanes),
+  // not a key of the experiment, and leaves the experiment's hash alone (docs/batching.md).
   int batch_lanes = 4;
 
   template <typename Keys>
@@ -110,9 +111,6 @@ struct PhysicsParams {
              "native time integrator");
     k("substeps", substeps, "", "native integration sub-steps per step (h = 1 / substeps)", 1,
       4096);
-    k("batch_lanes", batch_lanes, "",
-      "food tests stepped side by side as lanes of one batch (native); same results at any value",
-      1, 64);
     k.section("drag_solve", drag_solve);
     k.section("box2d", box2d, "Box2D backend only");
   }
