@@ -83,7 +83,10 @@ struct PhysicsParams {
   double pressure_k = 0.5;
   double actuation_max = 0.2;
   Integrator integrator = Integrator::kSemiImplicitEuler;
-  int substeps = 4;
+  // The cheapest setting whose evolved champions keep their converged fitness (RK4, 32
+  // sub-steps) within 1 % on average and their assay verdict (docs/benchmarks.md, "The sub-step
+  // rule"): 0.55 % at 3, 1.01 % at 4, 2.7 % at 2 over ten champions.
+  int substeps = 3;
   DragSolveParams drag_solve;  // semi-implicit Euler only
   Box2dParams box2d;           // Box2D backend only
   // Food tests stepped side by side as the lanes of one batch (native backend). Any value gives
