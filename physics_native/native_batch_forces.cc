@@ -114,6 +114,34 @@ inline void push_lanes(int w, const double* __restrict pressure, const double* _
   }
 }
 
+// An order of items (each adding into the accumulators of two keys: cells, or a chamber twice)
+// in which an item shares no key with the two before it where it can, so that an addition
+// does not wait for the store of the one before (store forwarding). The lowest such item first.
+std::vector<int> spread_order(const std::vector<std::pair<int, int>>& keys) {
+  const int n = static_cast<int>(keys.size());
+  std::vector<int> order;
+  std::vector<char> taken(n, 0);
+  const auto clash = [&](int i, int j) {
+    return keys[i].first == keys[j].first || keys[i].first == keys[j].second ||
+           keys[i].second == keys[j].first || keys[i].second == keys[j].second;
+  };
+  for (int k = 0; k < n; ++k) {
+    int pick = -1;
+    for (int i = 0; i < n && pick < 0; ++i) {
+      if (taken[i]) continue;
+      bool ok = true;
+      for (int back = 1; back <= 2 && back <= k; ++back) ok = ok && !clash(i, order[k - back]);
+      if (ok) pick = i;
+    }
+    if (pick < 0)
+      for (int i = 0; i < n && pick < 0; ++i)
+        if (!taken[i]) pick = i;
+    taken[pick] = 1;
+    order.push_back(pick);
+  }
+  return order;
+}
+
 }  // namespace
 
 void BatchState::resize(int cells, int width) {
@@ -163,6 +191,18 @@ void BatchForces::prepare(const BodyScene& scene, const PhysicsParams& p, int la
     for (int l = 0; l < w_; ++l) rest_[e * w_ + l] = rest0_[e];
   for (std::vector<double>* v : {&twice_, &ratio_sum_, &pressure_}) v->assign(cw, 0.0);
   for (std::vector<double>* v : {&sfx_, &sfy_, &dfx_, &dfy_, &pfx_, &pfy_}) v->assign(nw, 0.0);
+  std::vector<std::pair<int, int>> keys;
+  for (int e = 0; e < ns_; ++e) keys.push_back({a_[e], b_[e]});
+  spring_order_ = spread_order(keys);
+  keys.clear();
+  for (int e : outline_) keys.push_back({a_[e], b_[e]});
+  outline_order_ = spread_order(keys);
+  keys.clear();
+  for (int c : cc_) keys.push_back({c, c});
+  area_order_ = spread_order(keys);
+  keys.clear();
+  for (std::size_t q = 0; q < ci_.size(); ++q) keys.push_back({ci_[q], cj_[q]});
+  push_order_ = spread_order(keys);
 }
 
 ANIMAT_LANE_KERNEL void BatchForces::set_actuation(std::span<const double> act) {
@@ -202,7 +242,7 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
   const double* __restrict VX = s.vx.data();
   const double* __restrict VY = s.vy.data();
   // Springs: geometry and the damped Hooke force (as add_spring_forces), scattered at once.
-  for (int e = 0; e < ns_; ++e) {
+  for (const int e : spring_order_) {
     const int ia = a_[e] * w, ib = b_[e] * w, ie = e * w;
     spring_lanes<W>(w, k, c, X + ia, X + ib, Y + ia, Y + ib, VX + ia, VX + ib, VY + ia, VY + ib,
                     rest_.data() + ie, dx_.data() + ie, dy_.data() + ie, len_.data() + ie,
@@ -211,8 +251,7 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
   }
   // Quadratic fluid drag on the outline and its per-cell blocks (as add_fluid_drag).
   const double dt = p_.drag_tangential, dn = p_.drag_normal;
-  const int no = static_cast<int>(outline_.size());
-  for (int q = 0; q < no; ++q) {
+  for (const int q : outline_order_) {
     const int e = outline_[q], ia = a_[e] * w, ib = b_[e] * w, ie = e * w;
     drag_lanes<W>(w, dt, dn, VX + ia, VX + ib, VY + ia, VY + ib, dx_.data() + ie, dy_.data() + ie,
                   len_.data() + ie, inv_len_.data() + ie, dfx_.data() + ia, dfy_.data() + ia,
@@ -224,8 +263,7 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
   // Chamber pressure (as add_chamber_pressure).
   zero(twice_);
   zero(ratio_sum_);
-  const int nk = static_cast<int>(ci_.size());
-  for (int q = 0; q < nk; ++q) {
+  for (const int q : area_order_) {
     const int ii = ci_[q] * w, ij = cj_[q] * w, ic = cc_[q] * w, ie = ce_[q] * w;
     area_lanes<W>(w, inv_rest0_[ce_[q]], X + ii, Y + ii, X + ij, Y + ij, rest_.data() + ie,
                   twice_.data() + ic, ratio_sum_.data() + ic);
@@ -243,7 +281,7 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
       pressure[l] = 0.5 * kp * (target - 0.5 * twice[l]) / target;
     }
   }
-  for (int q = 0; q < nk; ++q) {
+  for (const int q : push_order_) {
     const int ii = ci_[q] * w, ij = cj_[q] * w;
     push_lanes<W>(w, pressure_.data() + cc_[q] * w, X + ii, Y + ii, X + ij, Y + ij,
                   pfx_.data() + ii, pfy_.data() + ii, pfx_.data() + ij, pfy_.data() + ij);

@@ -69,6 +69,8 @@ class BatchForces {
   // chamber 1 / number of edges and A0 (u^2).
   std::vector<int> ci_, cj_, ce_, cc_;
   std::vector<double> inv_count_, area0_;
+  // The order each loop takes its items in (spread_order: no addition waits for the last).
+  std::vector<int> spring_order_, outline_order_, area_order_, push_order_;
   // Per spring and lane: rest length (u) and geometry.
   std::vector<double> rest_, dx_, dy_, len_, inv_len_;
   // Per chamber and lane: twice the area, the sum of L_rest / L0, pressure / 2.
