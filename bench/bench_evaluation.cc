@@ -3,12 +3,15 @@
 // embryo_1015.yaml, on the native backend, one thread. The argument switches one skip off:
 // 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out,
 // 4 skips.reuse_topology, 5 skips.chambers_only_in_adult, 6 skips.silent_inputs,
-// 7 skips.diffusive_products_only, 8 skips.actuation_precheck; 9 runs the food tests one after
-// another (physics.batch_lanes = 1) instead of as the four lanes of one batch.
+// 7 skips.diffusive_products_only, 8 skips.actuation_precheck. 9 and 10 run the native backend
+// on its portable single-body kernels, where it batches on every CPU: 9 the food tests as the
+// four lanes of one batch, 10 one after another (physics.batch_lanes = 1). Where the build has
+// no AVX-512 single-body lanes, 0 batches as 9 does.
 #include <benchmark/benchmark.h>
 
 #include "engine/evaluation/evaluator.h"
 #include "genome/genome_file.h"
+#include "physics_native/native_backend.h"
 #include "plugins/first_party.h"
 
 namespace animat {
@@ -41,15 +44,20 @@ void BM_PaperEvaluation(benchmark::State& state) {
     case 8:
       e.model.skips.actuation_precheck = false;
       break;
-    case 9:
+    case 10:
       e.model.physics.batch_lanes = 1;
       break;
   }
+  const auto parts = first_party_components().parts(e);
+  const PartsWithBackend portable(*parts, [&] {
+    return std::make_unique<NativeBackend>(e.model.physics, ForcePath::kPortable);
+  });
+  const Parts& used = state.range(0) >= 9 ? static_cast<const Parts&>(portable) : *parts;
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   long long steps = 0;
   double fitness = 0.0;
   for (auto _ : state) {
-    const Evaluation ev = evaluate(g, e, first_party_components(), 1);
+    const Evaluation ev = evaluate(g, e, used, 1);
     if (!ev.viable)
       state.SkipWithError(("the reference genome is not viable: " + ev.reason).c_str());
     steps = ev.simulated_steps;
@@ -60,7 +68,7 @@ void BM_PaperEvaluation(benchmark::State& state) {
   state.counters["fitness"] = fitness;
 }
 
-BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 9)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
 
 // BM_Development: the development alone (2,000 steps from the zygote to 32 cells) of the same
 // genome on the backend of the second argument (0 native, 1 box2d). The first argument switches

@@ -37,7 +37,11 @@ class NativeBackend final : public PhysicsBackend {
   void set_state(const BodyState& state) override { state_ = state; }
   // A NativeBatch of the current adult scene at the current state; nullptr in development.
   std::unique_ptr<BatchPhysics> make_batch(int lanes) const override;
-  bool batches() const override { return !scene_.development; }
+  // Where the single-body kernels are the AVX-512 lanes (an -march=native build on such a CPU,
+  // bodies of up to 32 cells), one body at a time is faster than lanes of a batch, so the
+  // backend batches only where they are not (docs/batching.md, "When the native backend
+  // batches"). make_batch gives a batch either way.
+  bool batches() const override { return !scene_.development && !fast_.uses_lanes(); }
 
   // Forces at a state with the current scene and rest lengths, every source separately, by the
   // shared force laws (the reference the fused hot path is tested against).

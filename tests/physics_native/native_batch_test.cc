@@ -143,5 +143,23 @@ TEST(NativeBatch, ALaneStepsAsTheSingleBodySolver) {
     }
 }
 
+// The backend batches where its single-body kernels are not the AVX-512 lanes; a batch can be
+// made either way (the tests above use one).
+TEST(NativeBatch, TheBackendBatchesWhereItsSingleBodyKernelsAreNotTheLanes) {
+  const BodyState body = tapered_body();
+  const BodyScene scene = scene_of(body);
+  NativeBackend portable(PhysicsParams{}, ForcePath::kPortable);
+  portable.set_scene(scene, body);
+  EXPECT_TRUE(portable.batches());
+  NativeBackend fastest{PhysicsParams{}};
+  fastest.set_scene(scene, body);
+  EXPECT_EQ(fastest.batches(), !fastest.uses_lanes());
+  EXPECT_NE(fastest.make_batch(4), nullptr);
+  BodyScene developing = scene;
+  developing.development = true;
+  portable.set_scene(developing, body);
+  EXPECT_FALSE(portable.batches());
+}
+
 }  // namespace
 }  // namespace animat

@@ -1,6 +1,7 @@
 // The food tests run as the lanes of a batch: every result is the same to the bit at every
 // batch width (physics.batch_lanes), with a replay watching (which runs them one by one) or
-// not, over random genomes viable and not and over the shipped experiments.
+// not, over random genomes viable and not and over the shipped experiments. The native backend
+// runs on its portable kernels here, where it batches on any CPU.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "engine/evaluation/evaluator.h"
 #include "genome/genome_file.h"
 #include "genome/genome_random.h"
+#include "physics_native/native_backend.h"
 #include "plugins/first_party.h"
 #include "tests/engine/evaluation/expect_evaluation.h"
 
@@ -28,10 +30,16 @@ Experiment short_quick() {
   return e;
 }
 
+// The native backend on its portable single-body kernels, so that it batches on every CPU.
 Evaluation at_width(const Genome& g, Experiment e, int width, std::uint64_t seed,
                     EvaluationObserver* observer = nullptr) {
   e.model.physics.batch_lanes = width;
-  return evaluate(g, e, first_party_components(), seed, observer);
+  const auto parts = first_party_components().parts(e);
+  if (e.backend != "native") return evaluate(g, e, *parts, seed, observer);
+  const PartsWithBackend batching(*parts, [&] {
+    return std::make_unique<NativeBackend>(e.model.physics, ForcePath::kPortable);
+  });
+  return evaluate(g, e, batching, seed, observer);
 }
 
 void expect_same_work(const Evaluation& a, const Evaluation& b, const std::string& what) {
