@@ -35,9 +35,76 @@ int tournament(const std::vector<Individual>& pop, int size, Rng& rng) {
   return best;
 }
 
+const ThreadDealer kThreads;
+
 }  // namespace
 
-Evolution::Evolution(const Experiment& e, const Components& make) : e_(e), parts_(make.parts(e_)) {}
+std::vector<TaskResult> ThreadDealer::run(const Evolution& evolution,
+                                          const TaskBatch& batch) const {
+  std::vector<TaskResult> out(batch.count);
+#pragma omp parallel for schedule(dynamic)
+  for (int k = 0; k < batch.count; ++k) out[k] = evolution.run_task(batch, k);
+  return out;
+}
+
+Evolution::Evolution(const Experiment& e, const Components& make)
+    : e_(e), parts_(make.parts(e_)), dealer_(&kThreads) {}
+
+TaskResult Evolution::run_task(const TaskBatch& b, int k) const {
+  const GaParams& ga = e_.ga;
+  const std::uint64_t run = static_cast<std::uint64_t>(e_.seed);
+  TaskResult r;
+  Individual& out = r.individual;
+  const auto counted = [&](Individual& ind) {
+    ind.eval = evaluate(ind.genome, e_, *parts_, ind.eval_seed);
+    ++r.evaluations;
+    r.viable += ind.eval.viable;
+    return ind.eval.viable;
+  };
+  const int i = b.first + k;
+  if (b.kind == TaskKind::kSeedTrial) {
+    Rng rng(derive_seed(run, {kSeedSearch, static_cast<std::uint64_t>(i)}));
+    out.genome = random_genome(ga.random_genome, rng);
+    out.eval_seed = derive_seed(run, {kSeedSearch, kEvaluation, static_cast<std::uint64_t>(i)});
+    counted(out);
+    return r;
+  }
+  if (b.kind == TaskKind::kInitial) {
+    for (int a = 0; a < ga.offspring_attempts; ++a) {
+      Rng rng(slot_seed(0, i, a));
+      out = Individual{b.context[0].genome, {}};
+      mutate(out.genome, ga.mutation, rng);
+      out.eval_seed = evaluation_seed(0, rng);
+      if (counted(out)) break;
+    }
+    return r;
+  }
+  const int g = b.generation;
+  const std::vector<Individual>& parents = b.context;
+  if (i < ga.elitism) {  // an elite, measured again on this generation's placements
+    out = parents[ranking(parents)[i]];
+    out.eval_seed = generation_seed(g);
+    counted(out);
+    return r;
+  }
+  for (int a = 0; a < ga.offspring_attempts; ++a) {
+    Rng rng(slot_seed(g, i, a));
+    Individual child;
+    const int p1 = tournament(parents, ga.tournament, rng);
+    if (rng.bernoulli(ga.crossover_share)) {
+      const int p2 = tournament(parents, ga.tournament, rng);
+      child.genome = crossover(parents[p1].genome, parents[p2].genome, ga.mutation, rng);
+    } else {
+      child.genome = parents[p1].genome;
+    }
+    mutate(child.genome, ga.mutation, rng);
+    child.eval_seed = evaluation_seed(g, rng);
+    const bool viable = counted(child);
+    out = std::move(child);
+    if (viable) break;
+  }
+  return r;
+}
 
 std::uint64_t Evolution::slot_seed(int generation, int slot, int attempt) const {
   return derive_seed(static_cast<std::uint64_t>(e_.seed),
@@ -107,29 +174,20 @@ GenerationStats Evolution::stats(const EvolutionState& s, long long evaluations,
 GenerationStats Evolution::start(EvolutionState& s) const {
   const auto begin = Clock::now();
   const GaParams& ga = e_.ga;
-  const std::uint64_t run = static_cast<std::uint64_t>(e_.seed);
   long long evaluations = 0, viable = 0;
   // Seed search in fixed chunks, the first viable genome by trial index (thread-independent).
   constexpr int kChunk = 16;
   Individual seed;
   int found = -1;
   for (int first = 0; first < ga.seed_trials && found < 0; first += kChunk) {
-    const int count = std::min(kChunk, ga.seed_trials - first);
-    std::vector<Individual> trial(count);
-#pragma omp parallel for schedule(dynamic)
-    for (int k = 0; k < count; ++k) {
-      Rng rng(derive_seed(run, {kSeedSearch, static_cast<std::uint64_t>(first + k)}));
-      trial[k].genome = random_genome(ga.random_genome, rng);
-      trial[k].eval_seed =
-          derive_seed(run, {kSeedSearch, kEvaluation, static_cast<std::uint64_t>(first + k)});
-      trial[k].eval = evaluate(trial[k].genome, e_, *parts_, trial[k].eval_seed);
-    }
-    for (int k = 0; k < count && found < 0; ++k) {
+    TaskBatch trials{TaskKind::kSeedTrial, 0, first, std::min(kChunk, ga.seed_trials - first), {}};
+    const std::vector<TaskResult> trial = dealer_->run(*this, trials);
+    for (int k = 0; k < trials.count && found < 0; ++k) {
       ++evaluations;
-      if (!trial[k].eval.viable) continue;
+      if (!trial[k].individual.eval.viable) continue;
       ++viable;
       found = first + k;
-      seed = trial[k];
+      seed = trial[k].individual;
     }
   }
   if (found < 0)
@@ -143,25 +201,13 @@ GenerationStats Evolution::start(EvolutionState& s) const {
     ++evaluations;
   }
   s.population.assign(ga.population, seed);
-  std::vector<long long> evals(ga.population, 0), ok(ga.population, 0);
-#pragma omp parallel for schedule(dynamic)
-  for (int i = 1; i < ga.population; ++i) {
-    for (int a = 0; a < ga.offspring_attempts; ++a) {
-      Rng rng(slot_seed(0, i, a));
-      Individual child{seed.genome, {}};
-      mutate(child.genome, ga.mutation, rng);
-      child.eval_seed = evaluation_seed(0, rng);
-      child.eval = evaluate(child.genome, e_, *parts_, child.eval_seed);
-      ++evals[i];
-      s.population[i] = std::move(child);
-      if (s.population[i].eval.viable) {
-        ++ok[i];
-        break;
-      }
-    }
+  const TaskBatch initial{TaskKind::kInitial, 0, 1, ga.population - 1, {seed}};
+  const std::vector<TaskResult> slots = dealer_->run(*this, initial);
+  for (int k = 0; k < initial.count; ++k) {
+    s.population[initial.first + k] = slots[k].individual;
+    evaluations += slots[k].evaluations;
+    viable += slots[k].viable;
   }
-  evaluations += std::accumulate(evals.begin(), evals.end(), 0LL);
-  viable += std::accumulate(ok.begin(), ok.end(), 0LL);
   update_champion(s);
   return stats(s, evaluations, viable, seconds_since(begin));
 }
@@ -171,40 +217,16 @@ GenerationStats Evolution::next(EvolutionState& s) const {
   const GaParams& ga = e_.ga;
   const int g = s.generation + 1;
   const std::vector<int> order = ranking(s.population);
-  const std::vector<Individual>& parents = s.population;
   std::vector<Individual> children(ga.population);
-  for (int i = 0; i < ga.elitism; ++i) children[i] = parents[order[i]];
-  std::vector<long long> evals(ga.population, 0), ok(ga.population, 0);
-  const bool reevaluate = shared_placements();
-#pragma omp parallel for schedule(dynamic)
-  for (int i = reevaluate ? 0 : ga.elitism; i < ga.population; ++i) {
-    if (i < ga.elitism) {  // an elite, measured again on this generation's placements
-      children[i].eval_seed = generation_seed(g);
-      children[i].eval = evaluate(children[i].genome, e_, *parts_, children[i].eval_seed);
-      ++evals[i];
-      ok[i] += children[i].eval.viable;
-      continue;
-    }
-    for (int a = 0; a < ga.offspring_attempts; ++a) {
-      Rng rng(slot_seed(g, i, a));
-      Individual child;
-      const int p1 = tournament(parents, ga.tournament, rng);
-      if (rng.bernoulli(ga.crossover_share)) {
-        const int p2 = tournament(parents, ga.tournament, rng);
-        child.genome = crossover(parents[p1].genome, parents[p2].genome, ga.mutation, rng);
-      } else {
-        child.genome = parents[p1].genome;
-      }
-      mutate(child.genome, ga.mutation, rng);
-      child.eval_seed = evaluation_seed(g, rng);
-      child.eval = evaluate(child.genome, e_, *parts_, child.eval_seed);
-      ++evals[i];
-      children[i] = std::move(child);
-      if (children[i].eval.viable) {
-        ++ok[i];
-        break;
-      }
-    }
+  for (int i = 0; i < ga.elitism; ++i) children[i] = s.population[order[i]];
+  const int first = shared_placements() ? 0 : ga.elitism;
+  const TaskBatch offspring{TaskKind::kNext, g, first, ga.population - first, s.population};
+  const std::vector<TaskResult> slots = dealer_->run(*this, offspring);
+  long long evaluations = 0, viable = 0;
+  for (int k = 0; k < offspring.count; ++k) {
+    children[first + k] = slots[k].individual;
+    evaluations += slots[k].evaluations;
+    viable += slots[k].viable;
   }
   s.population = std::move(children);
   s.generation = g;
@@ -216,8 +238,7 @@ GenerationStats Evolution::next(EvolutionState& s) const {
     s.finished = true;
     s.stop_reason = fmt::format("reached ga.max_generations = {}", ga.max_generations);
   }
-  return stats(s, std::accumulate(evals.begin(), evals.end(), 0LL),
-               std::accumulate(ok.begin(), ok.end(), 0LL), seconds_since(begin));
+  return stats(s, evaluations, viable, seconds_since(begin));
 }
 
 std::uint64_t population_hash(const std::vector<Individual>& pop) {

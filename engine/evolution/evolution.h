@@ -41,9 +41,51 @@ struct EvolutionState {
   std::string stop_reason;
 };
 
+// One parallel region of the GA: `count` independent tasks over one context, task k making the
+// individual of one trial or slot (with its replacement attempts). A task's result depends on
+// the batch and k alone, so tasks may run in any order, on any thread or process.
+enum class TaskKind : std::uint8_t {
+  kSeedTrial,  // random genome first + k of the seed search
+  kInitial,    // slot first + k of generation 0: mutants of context[0], the seed genome
+  kNext,       // slot first + k of `generation`: an elite measured again, or an offspring of
+               // the parents in context
+};
+
+struct TaskBatch {
+  TaskKind kind = TaskKind::kSeedTrial;
+  int generation = 0;
+  int first = 0, count = 0;
+  std::vector<Individual> context;
+};
+
+struct TaskResult {
+  Individual individual;
+  long long evaluations = 0, viable = 0;
+};
+
+class Evolution;
+
+// Runs the tasks of a batch and returns their results in task order.
+class TaskDealer {
+ public:
+  virtual ~TaskDealer() = default;
+  virtual std::vector<TaskResult> run(const Evolution& evolution, const TaskBatch& batch) const = 0;
+};
+
+// The OpenMP threads of this process.
+class ThreadDealer final : public TaskDealer {
+ public:
+  std::vector<TaskResult> run(const Evolution& evolution, const TaskBatch& batch) const override;
+};
+
 class Evolution {
  public:
   Evolution(const Experiment& e, const Components& make);
+  // Tasks go to `dealer` (it must outlive this) instead of this process's threads.
+  void set_dealer(const TaskDealer& dealer) { dealer_ = &dealer; }
+  // Task k of a batch (what a dealer calls, on whichever worker).
+  TaskResult run_task(const TaskBatch& batch, int k) const;
+  const Experiment& experiment() const { return e_; }
 
   // Seed-genome search and the initial population (generation 0). Throws InputError when no
   // viable seed genome is found within ga.seed_trials.
@@ -67,6 +109,7 @@ class Evolution {
 
   Experiment e_;
   std::unique_ptr<const Parts> parts_;  // configured once for the whole run
+  const TaskDealer* dealer_;
 };
 
 // A hash of every genome and fitness of the population (the determinism tests' fingerprint).
