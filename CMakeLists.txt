@@ -23,6 +23,7 @@ find_package(spdlog 1.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(box2d 2.4.1 REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(MPI COMPONENTS C)  # optional: one evolution run across processes (engine/cli/cli_mpi.h)
 
 option(ANIMAT_BUILD_FUZZERS "Build only the libFuzzer targets (tests/fuzz; needs clang)" OFF)
 if(ANIMAT_BUILD_FUZZERS)

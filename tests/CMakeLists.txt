@@ -108,3 +108,16 @@ set_tests_properties(viewer.ReplayRendersInHeadlessChromium PROPERTIES SKIP_RETU
 add_test(NAME layering.NoIncludeRunsUpALevel
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
+
+# An evolution run across processes, through real mpirun processes (where Open MPI is installed).
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME mpi.RunIsTheSameForAnyRanksAndThreads
+           COMMAND ${CMAKE_COMMAND} -DANIMAT=$<TARGET_FILE:animat> -DMPIRUN=${MPIEXEC_EXECUTABLE}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_runs
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_mpi_run.cmake)
+else()
+  add_test(NAME mpi.RunIsTheSameForAnyRanksAndThreads
+           COMMAND ${CMAKE_COMMAND} -E echo "skipped: no MPI (mpirun) on this machine")
+  set_tests_properties(mpi.RunIsTheSameForAnyRanksAndThreads PROPERTIES SKIP_REGULAR_EXPRESSION
+                       "skipped: no MPI")
+endif()

@@ -1,9 +1,14 @@
 # build/animat: the commands. The only wing that includes plugins/.
 add_executable(animat cli_main.cc cli_analyze.cc cli_assay.cc cli_bench.cc cli_champion.cc
-  cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc cli_plot.cc cli_plugins.cc
-  cli_replay.cc)
+  cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc cli_mpi.cc cli_plot.cc
+  cli_plugins.cc cli_replay.cc)
 target_link_libraries(animat PRIVATE animat_plugins animat_evolution animat_studies CLI11::CLI11
   spdlog::spdlog)
+# One run across processes under mpirun or srun, where Open MPI is installed.
+if(MPI_C_FOUND)
+  target_link_libraries(animat PRIVATE MPI::MPI_C)
+  target_compile_definitions(animat PRIVATE ANIMAT_HAVE_MPI)
+endif()
 # The first-party plugins are loaded from beside the executable: build them with it.
 add_dependencies(animat animat_first_party_plugins)
 install(TARGETS animat RUNTIME DESTINATION bin)

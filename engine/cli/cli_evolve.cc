@@ -13,6 +13,7 @@
 
 #include "base/input_error.h"
 #include "engine/cli/cli_champion.h"
+#include "engine/cli/cli_mpi.h"
 #include "engine/cli/cli_plugins.h"
 #include "engine/config/embedded_experiments.h"
 #include "engine/evaluation/assay.h"
@@ -127,11 +128,31 @@ RunOptions run_options(const std::string& dir, bool force, int max_generations) 
   return ro;
 }
 
+// Under mpirun: the other ranks get the experiment and serve the run's tasks until it ends (also
+// when it ends by an exception).
+class Workers {
+ public:
+  explicit Workers(const Experiment& e) {
+    if (mpi::size() < 2) return;
+    mpi::share_experiment(e);
+    dealer_ = mpi::make_dealer();
+  }
+  ~Workers() {
+    if (dealer_) mpi::end_run();
+  }
+  const TaskDealer* dealer() const { return dealer_.get(); }
+
+ private:
+  std::unique_ptr<TaskDealer> dealer_;
+};
+
 void resume(const EvolveOptions& o) {
   const std::filesystem::path dir = o.resume;
   Experiment e = read_run_experiment(dir);
   e.model.physics.batch_lanes = o.batch_lanes;
   check_plugin_names(e);
+  const PluginRegistry& components = plugins_for(e);
+  const Workers workers(e);
   auto ran = std::make_shared<bool>(false);
   RunOptions ro = run_options(dir, false, o.generations.value_or(e.ga.max_generations));
   ro.on_generation = [ran, show = ro.on_generation](const GenerationStats& g,
@@ -140,13 +161,16 @@ void resume(const EvolveOptions& o) {
     show(g, s);
   };
   ro.generations = o.generations;
-  const EvolutionState s = resume_evolution(e, ro, plugins_for(e));
+  ro.dealer = workers.dealer();
+  const EvolutionState s = resume_evolution(e, ro, components);
   if (!*ran) fmt::print("{}: run already finished, nothing to do\n", o.resume);
   report(s, o.resume, e, o.program);
 }
 
 void run(const EvolveOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
+  if (mpi::rank() > 0)
+    return mpi::serve([](const Experiment& e) -> const Components& { return plugins_for(e); });
   handle_stop_signals();
   if (!o.resume.empty()) return resume(o);
   Experiment e = o.file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
@@ -169,10 +193,16 @@ void run(const EvolveOptions& o) {
     indices.push_back(*o.run_index);
   }
   if (indices.empty()) {
-    report(run_evolution(e, run_options(base, o.force, e.ga.max_generations), components), base, e,
-           o.program);
+    const Workers workers(e);
+    RunOptions ro = run_options(base, o.force, e.ga.max_generations);
+    ro.dealer = workers.dealer();
+    report(run_evolution(e, ro, components), base, e, o.program);
     return;
   }
+  if (mpi::size() > 1)
+    throw InputError(
+        "--runs and --run-index take one process each: start them as a job array, "
+        "not under mpirun");
   const auto run_dir = [&](int i) { return fmt::format("{}/run_{:03d}", base, i); };
   for (const int i : indices) check_new_run_dir(run_dir(i), o.force);  // before any run begins
   for (std::size_t k = 0; k < indices.size(); ++k) {
@@ -229,10 +259,9 @@ void add_evolve_command(CLI::App& app, std::string program) {
   cmd->callback([o] {
     if (!o->resume.empty() &&
         (!o->file.empty() || !o->out.empty() || o->seed || !o->set.empty() || o->force))
-      throw CLI::ValidationError(
-          "--resume",
-          "continues a run as it was set up; only --generations, --threads, "
-          "--batch-lanes and --allow-plugin-dirs go with it");
+      throw CLI::ValidationError("--resume",
+                                 "continues a run as it was set up; only --generations, --threads, "
+                                 "--batch-lanes and --allow-plugin-dirs go with it");
     run(*o);
   });
 }

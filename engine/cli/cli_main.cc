@@ -13,12 +13,24 @@
 #include "engine/cli/cli_crossval.h"
 #include "engine/cli/cli_evolve.h"
 #include "engine/cli/cli_genome.h"
+#include "engine/cli/cli_mpi.h"
 #include "engine/cli/cli_plot.h"
 #include "engine/cli/cli_plugins.h"
 #include "engine/cli/cli_replay.h"
 #include "engine/evolution/evolution_run.h"
 
+namespace {
+
+// On rank 0 of a run under mpirun the other ranks wait for it: an error ends them all.
+int ended(int code) {
+  if (animat::mpi::size() > 1 && code != 0) animat::mpi::abort(code);
+  return code;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  const animat::mpi::Session mpi(&argc, &argv);
   CLI::App app{"animat: soft-bodied animats grown and driven by a gene regulatory network"};
   app.require_subcommand(1);
   animat::add_genome_command(app);
@@ -39,23 +51,23 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     fmt::print(stderr, "animat: {}\n", e.what());
-    return 2;
+    return ended(2);
   } catch (const animat::InputError& e) {
     fmt::print(stderr, "animat: {}\n", e.what());
-    return 2;
+    return ended(2);
   } catch (const animat::Interrupted& e) {
     if (e.dir().empty())
       fmt::print(stderr, "animat: {}\n", e.what());
     else
       fmt::print(stderr, "animat: {}; continue with: {} evolve --resume {}\n", e.what(), argv[0],
                  e.dir().string());
-    return 128 + e.signal();
+    return ended(128 + e.signal());
   } catch (const std::exception& e) {
     fmt::print(stderr, "animat: {}\n", e.what());
-    return 2;
+    return ended(2);
   } catch (...) {
     fmt::print(stderr, "animat: stopped by an unknown error\n");
-    return 2;
+    return ended(2);
   }
   return 0;
 }

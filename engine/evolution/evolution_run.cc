@@ -67,7 +67,9 @@ class Run {
         o_(o),
         evolution_(e, make),
         hash_(experiment_hash(e)),
-        evaluation_hash_(evaluation_hash(e)) {}
+        evaluation_hash_(evaluation_hash(e)) {
+    if (o.dealer) evolution_.set_dealer(*o.dealer);
+  }
 
   // The seed-genome search and generation 0, in memory: nothing is written.
   GenerationStats begin(EvolutionState& s) {

@@ -39,6 +39,8 @@ struct RunOptions {
   std::optional<int> generations;
   // Remarks that do not stop the command (a damaged checkpoint skipped, ...); also logged.
   std::function<void(const std::string&)> on_note;
+  // Where the GA's tasks run (other processes, say); nullptr: this process's threads.
+  const TaskDealer* dealer = nullptr;
 };
 
 // Thrown when a StopRequest ended a run: what was saved, for the message and exit code, and the

@@ -13,6 +13,7 @@
 #include "engine/evaluation/fitness.h"
 #include "engine/evolution/evolution_checkpoint.h"
 #include "engine/evolution/evolution_run.h"
+#include "engine/evolution/evolution_wire.h"
 #include "plugins/first_party.h"
 
 namespace animat {
@@ -143,6 +144,45 @@ TEST(Evolution, SamePopulationForOneAndTwoThreads) {
     EXPECT_GE(s.champion.eval.cells, e.model.tests.min_cells);
   }
   EXPECT_EQ(hash[0], hash[1]);
+}
+
+// A dealer that runs the tasks last first, each through the bytes another process would get and
+// send back: what a multi-process dealer does, in one process.
+class ReversedWireDealer final : public TaskDealer {
+ public:
+  std::vector<TaskResult> run(const Evolution& evo, const TaskBatch& batch) const override {
+    const TaskBatch sent = decode_batch(encode_batch(batch));
+    std::vector<TaskResult> out(batch.count);
+    for (int k = batch.count - 1; k >= 0; --k)
+      out[k] = decode_results(encode_results({evo.run_task(sent, k)}))[0];
+    return out;
+  }
+};
+
+TEST(Evolution, TasksInAnyOrderThroughTheirBytesGiveTheSameRun) {
+  const Experiment e = tiny();
+  std::uint64_t hash[2];
+  EvolutionState end[2];
+  const ReversedWireDealer reversed;
+  for (int way = 0; way < 2; ++way) {
+    Evolution evo(e, make);
+    if (way == 1) evo.set_dealer(reversed);
+    EvolutionState& s = end[way];
+    evo.start(s);
+    while (!s.finished) evo.next(s);
+    hash[way] = population_hash(s.population);
+  }
+  EXPECT_EQ(hash[0], hash[1]);
+  ASSERT_EQ(end[0].population.size(), end[1].population.size());
+  for (std::size_t i = 0; i < end[0].population.size(); ++i) {
+    const Individual &a = end[0].population[i], &b = end[1].population[i];
+    EXPECT_EQ(a.genome, b.genome);
+    EXPECT_EQ(a.eval_seed, b.eval_seed);
+    EXPECT_EQ(a.eval.fitness, b.eval.fitness);
+    EXPECT_EQ(a.eval.reason, b.eval.reason);
+    EXPECT_EQ(a.eval.remaining, b.eval.remaining);
+    EXPECT_EQ(a.eval.simulated_steps, b.eval.simulated_steps);
+  }
 }
 
 // A run stopped after any generation and resumed from its checkpoint ends where the
