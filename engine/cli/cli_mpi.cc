@@ -29,7 +29,7 @@ bool active = false;
 std::vector<int> chunk_of;  // per rank: tasks per request (its OpenMP threads)
 
 bool launched() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "SLURM_STEP_ID"})
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"})
     if (std::getenv(v)) return true;
   return false;
 }
