@@ -169,7 +169,8 @@ void resume(const EvolveOptions& o) {
 
 void run(const EvolveOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  if (mpi::rank() > 0)
+  // Under mpirun, one run's ranks serve its rank 0; --runs deals whole runs over the ranks.
+  if (mpi::rank() > 0 && !o.runs)
     return mpi::serve([](const Experiment& e) -> const Components& { return plugins_for(e); });
   handle_stop_signals();
   if (!o.resume.empty()) return resume(o);
@@ -187,8 +188,9 @@ void run(const EvolveOptions& o) {
   const PluginRegistry& components = plugins_for(e);
   const std::string base = o.out.empty() ? fmt::format("runs/{}-seed{}", e.name, e.seed) : o.out;
   std::vector<int> indices;
-  if (o.runs) {
-    for (int i = 0; i < *o.runs; ++i) indices.push_back(i);
+  if (o.runs) {  // under mpirun, rank r takes runs r, r + size, ...
+    for (int i = mpi::rank(); i < *o.runs; i += mpi::size()) indices.push_back(i);
+    if (indices.empty()) return;
   } else if (o.run_index) {
     indices.push_back(*o.run_index);
   }
@@ -199,10 +201,10 @@ void run(const EvolveOptions& o) {
     report(run_evolution(e, ro, components), base, e, o.program);
     return;
   }
-  if (mpi::size() > 1)
+  if (o.run_index && mpi::size() > 1)
     throw InputError(
-        "--runs and --run-index take one process each: start them as a job array, "
-        "not under mpirun");
+        "--run-index names one run of one process: start it as a job array, not "
+        "under mpirun");
   const auto run_dir = [&](int i) { return fmt::format("{}/run_{:03d}", base, i); };
   for (const int i : indices) check_new_run_dir(run_dir(i), o.force);  // before any run begins
   for (std::size_t k = 0; k < indices.size(); ++k) {

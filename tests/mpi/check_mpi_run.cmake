@@ -1,6 +1,7 @@
 # One evolution run under mpirun is the same to the bit as in one process: 1, 2 and 3 ranks of
-# 1 and 2 threads, every non-timing column of generations.csv and champion.yaml; and a run
-# started under mpirun and resumed under another number of ranks ends as the uninterrupted one.
+# 1 and 2 threads, every non-timing column of generations.csv and champion.yaml; a run started
+# under mpirun and resumed under another number of ranks ends as the uninterrupted one; and
+# --runs dealt over the ranks gives the runs of one process.
 # -DANIMAT=build/animat -DMPIRUN=mpirun -DWORK=scratch folder
 set(args evolve --set ga.population=16 --set ga.seed_trials=64)
 file(REMOVE_RECURSE ${WORK})
@@ -48,4 +49,15 @@ columns(${WORK}/resumed got)
 if(NOT got STREQUAL reference)
   message(FATAL_ERROR "a run resumed under mpirun is not the uninterrupted run\n${got}")
 endif()
-message(STATUS "1-3 ranks x 1-2 threads and a resumed run: the run of one process")
+# --runs 3 on 2 ranks: each run the one process's --runs 3 makes.
+set(runs evolve --set ga.population=8 --generations 1 --threads 1 --runs 3)
+run_animat(x ${ANIMAT} ${runs} --out ${WORK}/runs_alone)
+run_animat(x ${mpirun} -n 2 ${ANIMAT} ${runs} --out ${WORK}/runs_mpi)
+foreach(i 000 001 002)
+  columns(${WORK}/runs_alone/run_${i} want)
+  columns(${WORK}/runs_mpi/run_${i} got)
+  if(NOT got STREQUAL want)
+    message(FATAL_ERROR "--runs under mpirun: run_${i} differs from the one process's")
+  endif()
+endforeach()
+message(STATUS "1-3 ranks x 1-2 threads, a resumed run and --runs: the runs of one process")
