@@ -3,11 +3,18 @@
 # speed (about 0.036 u per step) covers 133 u in a food test, 1.33 times the farthest particle
 # (the paper: 15,000 steps, 400 u, 1.35 times). Bodies of up to 12 cells, food 60-100 u from
 # the centre of mass, its signal fading to 0 at 150 u. docs/reproduction.md has the protocol.
-# Run: build/animat evolve experiments/chemotaxis_small.yaml --seed S --out runs/chemotaxis/seed_S
+# Its food lies within one body length, so a body reaches it by spinning or stretching; the
+# study at the paper's distances is experiments/chemotaxis.yaml. Kept with the settings its
+# ten-seed study was evolved under (4 sub-steps, viability (iii) over all of test 1), so that
+# genomes/chemotactic_seed8.yaml replays as evolved.
+# Run: build/animat evolve experiments/chemotaxis_small.yaml --seed S --out runs/small/seed_S
 format: animat-experiment
 version: 1
 name: chemotaxis_small
 task: chemotaxis
+physics:
+  substeps: 4
+  development_substeps: 4
 development:
   steps: 600
   max_cells: 12
@@ -16,6 +23,7 @@ food:
 tests:
   locomotion_steps: 2000
   settle_steps: 50
+  actuation_window: 1
   food_steps: 3700
   food_angle_min_deg: 30
   food_angle_max_deg: 90

@@ -59,8 +59,9 @@ void NativeBackend::evaluate_forces(const BodyState& s, ForceSources& out, DragJ
 }
 
 void NativeBackend::step() {
-  const double h = 1.0 / params_.substeps;
-  for (int k = 0; k < params_.substeps; ++k) substep(h);
+  const int n = scene_.development ? params_.development_substeps : params_.substeps;
+  const double h = 1.0 / n;
+  for (int k = 0; k < n; ++k) substep(h);
 }
 
 void NativeBackend::substep(double h) {

@@ -63,6 +63,19 @@ void add_assay_command(CLI::App& app) {
   cmd->add_option("--min-advantage", o->assay.min_advantage,
                   "and at least this above the blind rate (default 0.25)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--min-travel", o->assay.min_travel,
+                  "and a median centre-of-mass travel on the placements reached with the signal "
+                  "of at least this many body lengths (default 1)")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--min-lengths", o->assay.min_lengths,
+                  "food placed at least this many body lengths from the centre of mass (default 2)")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--max-lengths", o->assay.max_lengths,
+                  "and at most this many (default 4)")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_flag("--experiment-geometry", o->assay.experiment_geometry,
+                "place food as the experiment's tests.food_distance_* and food_angle_* do, "
+                "instead of in body lengths 30-90 degrees off the main axis");
   cmd->add_option("--forage-tests", o->assay.forage_tests,
                   "the foraging run lasts this many food tests (default 4)")
       ->check(CLI::Range(1, 1000));
@@ -72,6 +85,9 @@ void add_assay_command(CLI::App& app) {
     if (o->assay.placements % 2 != 0)
       throw InputError(
           fmt::format("--placements: {} is odd (half left, half right)", o->assay.placements));
+    if (o->assay.min_lengths > o->assay.max_lengths)
+      throw InputError(fmt::format("--min-lengths {} exceeds --max-lengths {}",
+                                   o->assay.min_lengths, o->assay.max_lengths));
     run_assay_command(*o);
   });
 }

@@ -13,6 +13,7 @@
 #include "engine/evaluation/evaluation_food.h"
 #include "engine/evaluation/evaluator.h"
 #include "engine/evaluation/experiment_scene.h"
+#include "engine/evaluation/fitness.h"
 
 namespace animat {
 namespace {
@@ -53,12 +54,30 @@ Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c)
   return a;
 }
 
+// The principal (major) axis of the cells' positions, oriented along (mx, my).
+Point principal_axis(const BodyState& s, double mx, double my) {
+  const double cx = s.x.mean(), cy = s.y.mean();
+  const double sxx = (s.x - cx).square().mean(), syy = (s.y - cy).square().mean();
+  const double sxy = ((s.x - cx) * (s.y - cy)).mean();
+  const double a = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+  Point axis{std::cos(a), std::sin(a)};
+  if (axis.x * mx + axis.y * my < 0) axis = {-axis.x, -axis.y};
+  return axis;
+}
+
+// Largest extent of the body along its principal axis, cells whole.
 double body_length(const BodyState& s, double cell_radius) {
-  double longest = 0.0;
-  for (Eigen::Index i = 0; i < s.x.size(); ++i)
-    for (Eigen::Index j = i + 1; j < s.x.size(); ++j)
-      longest = std::max(longest, std::hypot(s.x[i] - s.x[j], s.y[i] - s.y[j]));
-  return longest + 2.0 * cell_radius;
+  const Point axis = principal_axis(s, 1.0, 0.0);
+  const Eigen::ArrayXd along = s.x * axis.x + s.y * axis.y;
+  return along.maxCoeff() - along.minCoeff() + 2.0 * cell_radius;
+}
+
+// Unsigned angle (degrees, 0-180) between the heading and the bearing from the centre of mass
+// to the food.
+double off_bearing_deg(const BodyState& s, Point heading, const FoodParticle& food) {
+  const double bx = food.x - s.x.mean(), by = food.y - s.y.mean();
+  return std::abs(std::atan2(heading.x * by - heading.y * bx, heading.x * bx + heading.y * by)) *
+         kDegrees;
 }
 
 // Signed angle (radians, counter-clockwise positive) from (ax, ay) to (bx, by).
@@ -79,10 +98,9 @@ class Track {
   // Direction of motion over the `window` steps ending at step `at` (clamped to the run);
   // false when the body did not move.
   bool heading(int at, int window, double& hx, double& hy) const {
-    const int end = std::clamp(at, 0, static_cast<int>(path_.size()) - 1);
-    const int begin = std::max(0, end - window);
-    hx = path_[end].x - path_[begin].x;
-    hy = path_[end].y - path_[begin].y;
+    const Point d = motion(at, window);
+    hx = d.x;
+    hy = d.y;
     const double len = std::hypot(hx, hy);
     if (!(len > 1e-12)) return false;
     hx /= len;
@@ -90,6 +108,21 @@ class Track {
     return true;
   }
   int steps() const { return static_cast<int>(path_.size()) - 1; }
+  // Displacement over the `window` steps ending at step `at` (clamped to the run).
+  Point motion(int at, int window) const {
+    const int end = std::clamp(at, 0, steps());
+    const int begin = std::max(0, end - window);
+    return {path_[end].x - path_[begin].x, path_[end].y - path_[begin].y};
+  }
+  double length() const {
+    double sum = 0.0;
+    for (std::size_t k = 1; k < path_.size(); ++k)
+      sum += std::hypot(path_[k].x - path_[k - 1].x, path_[k].y - path_[k - 1].y);
+    return sum;
+  }
+  double travel() const {
+    return std::hypot(path_.back().x - path_.front().x, path_.back().y - path_.front().y);
+  }
 
  private:
   std::vector<Point> path_;
@@ -101,30 +134,43 @@ AssayRun food_run(Adult& a, const AssayPlacement& pl, const FoodParticle& food, 
   AssayRun run;
   a.sim->restore(a.end_of_test1);
   a.sim->food_signal = signal;
+  const double initial = centre_of_mass_distance(a.sim->state(), food);
   if (!pl.clear) {
     const FoodTestResult r = unplaceable_food_test(a.sim->state(), food, p);
     run.steps = r.steps;
     run.final_distance = r.remaining;
     return run;
   }
+  const double off_before = off_bearing_deg(
+      a.sim->state(), principal_axis(a.sim->state(), a.test1.heading_x, a.test1.heading_y), food);
   track.start(*a.sim, p.tests.food_steps);
   const FoodTestResult r = run_food_test(*a.sim, food, p, true);
   Track::stop(*a.sim);
   a.sim->food_signal = true;
   run.reached = r.reached;
   run.steps = r.steps;
-  run.final_distance = r.remaining;
-  double hx, hy;
-  if (track.heading(p.tests.food_steps / 2, p.tests.heading_window, hx, hy))
-    run.turning_deg =
-        pl.side * angle_between(a.test1.heading_x, a.test1.heading_y, hx, hy) * kDegrees;
+  run.final_distance = centre_of_mass_distance(a.sim->state(), food);
+  run.closed = initial > 0 ? (initial - run.final_distance) / initial : 0.0;
+  run.path = track.length();
+  run.travel = track.travel();
+  // The final axis points where the body moved over the last quarter of the run (at least
+  // the heading window: a stroke's back-and-forth must not decide it); a body that hardly moved
+  // (less than a tenth of a cell radius) keeps the side of its axis that was ahead.
+  const Point start_axis =
+      principal_axis(a.end_of_test1.state, a.test1.heading_x, a.test1.heading_y);
+  Point motion =
+      track.motion(track.steps(), std::max(p.tests.heading_window, track.steps() / 4));
+  if (std::hypot(motion.x, motion.y) < 0.1 * p.physics.cell_radius) motion = start_axis;
+  const Point end_axis = principal_axis(a.sim->state(), motion.x, motion.y);
+  run.turn_deg = off_before - off_bearing_deg(a.sim->state(), end_axis, food);
   return run;
 }
 
 // Particle after particle, each placed (alternately left and right, relative to the current
 // heading) when the one before is reached, the body never reset; returns the particles reached.
-int forage(Adult& a, const Experiment& e, const AssayParams& ap, bool signal, Track& track) {
-  ModelParams p = e.model;
+int forage(Adult& a, const Experiment& e, const ModelParams& placing, const AssayParams& ap,
+           bool signal, Track& track) {
+  ModelParams p = placing;
   const int budget = ap.forage_tests * e.model.tests.food_steps;
   a.sim->restore(a.end_of_test1);
   a.sim->food_signal = signal;
@@ -179,8 +225,16 @@ ActivationTrace free_swimming_trace(Adult& a, int steps) {
   return t;
 }
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::ranges::sort(v);
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
 AssaySide side_summary(const std::vector<AssayPlacement>& pls, int side) {
   AssaySide s;
+  std::vector<double> travel;
   for (const AssayPlacement& pl : pls) {
     if (pl.side != side) continue;
     ++s.placements;
@@ -188,15 +242,34 @@ AssaySide side_summary(const std::vector<AssayPlacement>& pls, int side) {
     s.reach_blind += pl.blind.reached;
     s.final_signal += pl.signal.final_distance;
     s.final_blind += pl.blind.final_distance;
-    s.turning_signal += pl.signal.turning_deg;
-    s.turning_blind += pl.blind.turning_deg;
+    s.closed_signal += pl.signal.closed;
+    s.closed_blind += pl.blind.closed;
+    s.path_signal += pl.signal.path;
+    s.path_blind += pl.blind.path;
+    s.turn_signal += pl.signal.turn_deg;
+    s.turn_blind += pl.blind.turn_deg;
+    if (pl.signal.reached) travel.push_back(pl.signal.travel);
   }
   if (s.placements > 0) {
     const double n = s.placements;
-    s.reach_signal /= n, s.reach_blind /= n, s.final_signal /= n, s.final_blind /= n;
-    s.turning_signal /= n, s.turning_blind /= n;
+    for (double* v : {&s.reach_signal, &s.reach_blind, &s.final_signal, &s.final_blind,
+                      &s.closed_signal, &s.closed_blind, &s.path_signal, &s.path_blind,
+                      &s.turn_signal, &s.turn_blind})
+      *v /= n;
   }
+  s.travel_reached = median(std::move(travel));
   return s;
+}
+
+// The model as the assay places food: the paper's geometry in body lengths, or the experiment's.
+ModelParams placing_params(const ModelParams& model, const AssayParams& ap, double body_length) {
+  ModelParams p = model;
+  if (ap.experiment_geometry) return p;
+  p.tests.food_distance_min = ap.min_lengths * body_length;
+  p.tests.food_distance_max = ap.max_lengths * body_length;
+  p.tests.food_angle_min_deg = ap.angle_min_deg;
+  p.tests.food_angle_max_deg = ap.angle_max_deg;
+  return p;
 }
 
 }  // namespace
@@ -209,10 +282,8 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   const TaskRules task = c.task(e.task, e);
   out.food_tests = std::min(task.food_tests, kNumFoodTests);
   const Evaluation& ev = out.evaluation;
-  out.terms[0] = ev.displacement / p.fitness.c_m;
-  for (int n = 0; n < out.food_tests; ++n)
-    out.terms[1 + n] = 1.0 - ev.remaining[n] / p.fitness.c_f +
-                       p.fitness.s_r * (1.0 - ev.food_steps[n] / p.fitness.t_max);
+  out.terms[0] = locomotion_term(ev.displacement, p.fitness, out.food_tests);
+  for (int n = 0; n < out.food_tests; ++n) out.terms[1 + n] = food_term(ev, p.fitness, n);
   if (!ev.viable) {
     out.verdict = "not viable: " + ev.reason;
     return out;
@@ -222,6 +293,12 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   out.body_length = body_length(s, p.physics.cell_radius);
   out.swims = ev.displacement >= out.body_length;
   out.behaviour = classify_behaviour(free_swimming_trace(first, ap.behaviour_steps));
+  const ModelParams placing = placing_params(p, ap, out.body_length);
+  out.distance_min = placing.tests.food_distance_min;
+  out.distance_max = placing.tests.food_distance_max;
+  out.angle_min_deg = placing.tests.food_angle_min_deg;
+  out.angle_max_deg = placing.tests.food_angle_max_deg;
+  out.food_range = p.food.range;
   // The held-out placements, drawn in order from the assay's own stream.
   Rng rng(derive_seed(ap.seed, {kAssayPlacements}));
   std::vector<FoodParticle> foods;
@@ -230,7 +307,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
     AssayPlacement pl;
     pl.side = k % 2 == 0 ? 1 : -1;
     const FoodPlacement placed =
-        place_food(s, first.test1.heading_x, first.test1.heading_y, pl.side, p, rng);
+        place_food(s, first.test1.heading_x, first.test1.heading_y, pl.side, placing, rng);
     pl.clear = placed.clear;
     pl.distance = std::hypot(placed.food.x - cx, placed.food.y - cy);
     pl.angle_deg = pl.side *
@@ -254,7 +331,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
       if (r < 2 * ap.placements)
         results[r] = food_run(own, out.placements[r / 2], foods[r / 2], e, r % 2 == 0, track);
       else
-        foraged[r - 2 * ap.placements] = forage(own, e, ap, r % 2 == 0, track);
+        foraged[r - 2 * ap.placements] = forage(own, e, placing, ap, r % 2 == 0, track);
     }
   }
   for (int k = 0; k < ap.placements; ++k) {
@@ -267,7 +344,8 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   out.sides = {side_summary(out.placements, 1), side_summary(out.placements, -1)};
   out.chemotactic = std::ranges::all_of(out.sides, [&](const AssaySide& side) {
     return side.placements > 0 && side.reach_signal >= ap.min_reach &&
-           side.reach_signal - side.reach_blind >= ap.min_advantage;
+           side.reach_signal - side.reach_blind >= ap.min_advantage &&
+           side.travel_reached >= ap.min_travel * out.body_length;
   });
   out.verdict = fmt::format("{}, {}", out.swims ? "swims" : "does not swim",
                             out.chemotactic ? "chemotactic" : "not chemotactic");
@@ -278,9 +356,10 @@ std::string assay_verdict_line(const Assay& a) {
   if (a.placements.empty()) return "verdict: " + a.verdict;
   return fmt::format(
       "verdict: {} (reached with the signal: left {:.2f}, right {:.2f}; blind: left {:.2f}, "
-      "right {:.2f})",
+      "right {:.2f}; median travel to the food {:.2f} / {:.2f} body lengths)",
       a.verdict, a.sides[0].reach_signal, a.sides[1].reach_signal, a.sides[0].reach_blind,
-      a.sides[1].reach_blind);
+      a.sides[1].reach_blind, a.sides[0].travel_reached / a.body_length,
+      a.sides[1].travel_reached / a.body_length);
 }
 
 std::string assay_report(const Assay& a, const AssayParams& p) {
@@ -288,7 +367,7 @@ std::string assay_report(const Assay& a, const AssayParams& p) {
   std::string out =
       fmt::format("score card: {}\n", ev.viable ? fmt::format("fitness {:.6g}", ev.fitness)
                                                 : "not viable: " + ev.reason);
-  out += fmt::format("  test 1: d = {:.4g} u, d / c_m = {:.4g}\n", ev.displacement, a.terms[0]);
+  out += fmt::format("  test 1: d = {:.4g} u, first term = {:.4g}\n", ev.displacement, a.terms[0]);
   for (int n = 0; n < a.food_tests; ++n)
     out += fmt::format("  test {} ({}): d_n = {:.4g} u, t_n = {}, term = {:.4g}\n", n + 2,
                        n < 2 ? "left" : "right", ev.remaining[n], ev.food_steps[n], a.terms[1 + n]);
@@ -302,19 +381,31 @@ std::string assay_report(const Assay& a, const AssayParams& p) {
   int unclear = 0;
   for (const AssayPlacement& pl : a.placements) unclear += !pl.clear;
   out += fmt::format(
-      "held-out placements: {} (seed {}), each with the signal and blind{}\n"
-      "  side   n   reached signal/blind   final distance signal/blind (u)   turning "
-      "signal/blind (deg)\n",
-      a.placements.size(), p.seed,
+      "held-out placements: {} (seed {}) at {:.4g}-{:.4g} u ({}), {:.4g}-{:.4g} degrees off the "
+      "main axis, each with the signal and blind{}\n",
+      a.placements.size(), p.seed, a.distance_min, a.distance_max,
+      p.experiment_geometry ? "the experiment's tests.food_distance_*"
+                            : fmt::format("{:.4g}-{:.4g} body lengths", p.min_lengths,
+                                          p.max_lengths),
+      a.angle_min_deg, a.angle_max_deg,
       unclear ? fmt::format(", {} touching the body in every draw", unclear) : "");
+  if (a.distance_max > a.food_range)
+    out += fmt::format(
+        "  note: food.range is {:.4g} u: the signal does not reach a body {:.4g} u away\n",
+        a.food_range, a.distance_max);
+  out += fmt::format(
+      "  side   n   reached   final distance (u)   closed       path (u)        turn (deg)"
+      "     travel reached (u)\n"
+      "             sig/blind sig / blind          sig / blind  sig / blind     sig / blind\n");
   const char* names[] = {"left", "right"};
   for (int k = 0; k < 2; ++k) {
     const AssaySide& s = a.sides[k];
     out += fmt::format(
-        "  {:<5} {:>3}   {:>6.2f} / {:<6.2f}         {:>8.1f} / {:<8.1f}"
-        "               {:>6.1f} / {:<6.1f}\n",
+        "  {:<5} {:>3}   {:.2f}/{:.2f} {:>6.1f} / {:<6.1f}      {:>5.2f} / {:<5.2f} {:>6.0f} / {:<6.0f} "
+        "{:>6.1f} / {:<6.1f} {:>8.1f}\n",
         names[k], s.placements, s.reach_signal, s.reach_blind, s.final_signal, s.final_blind,
-        s.turning_signal, s.turning_blind);
+        s.closed_signal, s.closed_blind, s.path_signal, s.path_blind, s.turn_signal,
+        s.turn_blind, s.travel_reached);
   }
   out += fmt::format(
       "foraging ({} steps, the body never reset): {} particles with the signal, {} "
@@ -324,16 +415,20 @@ std::string assay_report(const Assay& a, const AssayParams& p) {
 }
 
 std::string assay_csv(const Assay& a) {
-  std::string out =
-      "placement,side,angle_deg,distance,clear,signal_reached,signal_steps,signal_final_distance,"
-      "signal_turning_deg,blind_reached,blind_steps,blind_final_distance,blind_turning_deg\n";
+  std::string out = "placement,side,angle_deg,distance,distance_body_lengths,clear";
+  for (const char* run : {"signal", "blind"})
+    out += fmt::format(",{0}_reached,{0}_steps,{0}_final_distance,{0}_closed,{0}_path,{0}_travel,"
+                       "{0}_turn_deg",
+                       run);
+  out += "\n";
   for (std::size_t k = 0; k < a.placements.size(); ++k) {
     const AssayPlacement& pl = a.placements[k];
-    out += fmt::format("{},{},{:.6g},{:.6g},{},{},{},{:.6g},{:.6g},{},{},{:.6g},{:.6g}\n", k,
-                       pl.side > 0 ? "left" : "right", pl.angle_deg, pl.distance, pl.clear ? 1 : 0,
-                       pl.signal.reached ? 1 : 0, pl.signal.steps, pl.signal.final_distance,
-                       pl.signal.turning_deg, pl.blind.reached ? 1 : 0, pl.blind.steps,
-                       pl.blind.final_distance, pl.blind.turning_deg);
+    out += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{}", k, pl.side > 0 ? "left" : "right",
+                       pl.angle_deg, pl.distance, pl.distance / a.body_length, pl.clear ? 1 : 0);
+    for (const AssayRun* r : {&pl.signal, &pl.blind})
+      out += fmt::format(",{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", r->reached ? 1 : 0, r->steps,
+                         r->final_distance, r->closed, r->path, r->travel, r->turn_deg);
+    out += "\n";
   }
   return out;
 }

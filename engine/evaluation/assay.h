@@ -23,6 +23,12 @@ struct AssayParams {
   std::uint64_t seed = 1;       // the placements' seed (a stream disjoint from evolution's)
   double min_reach = 0.5;       // chemotactic: on each side, reached with the signal at least this
   double min_advantage = 0.25;  // and at least this much more often than blind
+  double min_travel = 1.0;      // and a median travel to the food of this many body lengths
+  // The paper's geometry: food 2-4 body lengths from the centre of mass, 30-90 degrees off the
+  // main axis. experiment_geometry: the experiment's tests.food_* ranges instead.
+  double min_lengths = 2.0, max_lengths = 4.0;
+  double angle_min_deg = 30.0, angle_max_deg = 90.0;
+  bool experiment_geometry = false;
   int forage_tests = 4;         // the foraging run lasts this many times tests.food_steps
   int behaviour_steps = 1000;   // steps of free swimming after test 1 that are classified
 };
@@ -31,8 +37,13 @@ struct AssayParams {
 struct AssayRun {
   bool reached = false;
   int steps = 0;                // until the touch, or the whole test
-  double final_distance = 0.0;  // u, centre of mass to the particle at the end (0 if reached)
-  double turning_deg = 0.0;     // heading change toward the food's side over the first half
+  double final_distance = 0.0;  // u, centre of mass to the particle at the touch or the end
+  double closed = 0.0;          // distance closed: (initial - final) / initial distance
+  double path = 0.0;            // u, length of the centre of mass's path
+  double travel = 0.0;          // u, straight distance from the start to the end of that path
+  // degrees: the angle between the body's heading and the bearing to the food at placement,
+  // minus that angle at the touch or the end (positive: the body turned toward the food).
+  double turn_deg = 0.0;
 };
 
 struct AssayPlacement {
@@ -43,18 +54,26 @@ struct AssayPlacement {
   AssayRun signal, blind;
 };
 
+// Per side, with the signal and blind: reach rate and means over the placements.
 struct AssaySide {
   int placements = 0;
-  double reach_signal = 0.0, reach_blind = 0.0;      // fraction of placements reached
-  double final_signal = 0.0, final_blind = 0.0;      // u, mean final centre-of-mass distance
-  double turning_signal = 0.0, turning_blind = 0.0;  // degrees, mean turning index
+  double reach_signal = 0.0, reach_blind = 0.0;    // fraction of placements reached
+  double final_signal = 0.0, final_blind = 0.0;    // u, final centre-of-mass distance
+  double closed_signal = 0.0, closed_blind = 0.0;  // distance closed
+  double path_signal = 0.0, path_blind = 0.0;      // u, centre-of-mass path length
+  double turn_signal = 0.0, turn_blind = 0.0;      // degrees, turn toward the food
+  double travel_reached = 0.0;  // u, median travel over the placements reached with the signal
 };
 
 struct Assay {
   Evaluation evaluation;  // the score card: the GA's evaluation under its seed
   std::array<double, 1 + kNumFoodTests> terms{};  // Eq. 1: d / c_m, then each test's term
   int food_tests = 0;                             // food tests of the task (0: locomotion)
-  double body_length = 0.0;  // u, largest extent of the body at the end of test 1
+  // u, the adult's largest extent along its principal axis at the end of test 1, cells whole
+  double body_length = 0.0;
+  double distance_min = 0.0, distance_max = 0.0;  // u, where the placements were drawn
+  double angle_min_deg = 0.0, angle_max_deg = 0.0;
+  double food_range = 0.0;  // u, the signal's range (food.range)
   std::vector<AssayPlacement> placements;
   std::array<AssaySide, 2> sides;           // left, right
   int forage_signal = 0, forage_blind = 0;  // particles reached in the foraging run
@@ -67,6 +86,8 @@ struct Assay {
 
 // Runs the assay of `genome` under `e` (its score card under `eval_seed`). Viability failures
 // give a verdict of their own with no placements. Results do not depend on the thread count.
+// Chemotactic: on each side, reached with the signal at least min_reach, min_advantage more
+// often than blind, and a median travel on those reached of at least min_travel body lengths.
 Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
                 std::uint64_t eval_seed, const AssayParams& a);
 

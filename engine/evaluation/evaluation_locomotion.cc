@@ -52,6 +52,7 @@ LocomotionResult run_locomotion_test(BodySimulation& sim, const ModelParams& p) 
   const int n = sim.num_cells();
   const int steps = p.tests.locomotion_steps;
   const int window = std::min(p.tests.heading_window, steps);
+  const int checked_from = actuation_window_start(p);
   OutputRange range(n);
   bool varies = false;
   const Centre start = centre_of_mass(sim.state());
@@ -62,7 +63,7 @@ LocomotionResult run_locomotion_test(BodySimulation& sim, const ModelParams& p) 
       r.instability = sim.instability();
       return r;
     }
-    varies = range.add(sim.controller(), p.tests.min_output_variation);
+    if (s >= checked_from) varies = range.add(sim.controller(), p.tests.min_output_variation);
   }
   const Centre end = centre_of_mass(sim.state());
   r.displacement = std::hypot(end.x - start.x, end.y - start.y);
@@ -75,11 +76,19 @@ LocomotionResult run_locomotion_test(BodySimulation& sim, const ModelParams& p) 
   return r;
 }
 
+int actuation_window_start(const ModelParams& p) {
+  const int steps = p.tests.locomotion_steps;
+  const int window = static_cast<int>(std::ceil(p.tests.actuation_window * steps - 1e-9));
+  return steps - std::clamp(window, 1, steps);
+}
+
 bool outputs_vary_in_locomotion_test(BodySimulation& sim, const ModelParams& p) {
   OutputRange range(sim.num_cells());
+  const int checked_from = actuation_window_start(p);
   bool varies = false;
+  int s = 0;
   sim.run_controller_ahead(p.tests.locomotion_steps, [&](const CellController& c) {
-    varies = range.add(c, p.tests.min_output_variation);
+    if (s++ >= checked_from) varies = range.add(c, p.tests.min_output_variation);
     return !varies;
   });
   return varies;

@@ -23,6 +23,10 @@ struct LocomotionResult {
 // development.
 bool development_settled(const BodySimulation& sim, const ModelParams& p);
 
+// Viability (iii) counts the outputs after steps actuation_window_start(p) .. the end of test 1
+// (step 0 is test 1's first): the last tests.actuation_window of it, at least one step.
+int actuation_window_start(const ModelParams& p);
+
 // Runs tests.locomotion_steps steps of the matured body from its current state.
 LocomotionResult run_locomotion_test(BodySimulation& sim, const ModelParams& p);
 

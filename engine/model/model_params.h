@@ -87,6 +87,10 @@ struct PhysicsParams {
   // sub-steps) within 1 % on average and their assay verdict (docs/benchmarks.md, "The sub-step
   // rule"): 0.55 % at 3, 1.01 % at 4, 2.7 % at 2 over ten champions.
   int substeps = 3;
+  // Development's stiff transients (a daughter pushed out of its mother, springs appearing)
+  // need more: docs/benchmarks.md, "The sub-step rule", development. It costs little, since
+  // development is a small share of an evaluation's steps.
+  int development_substeps = 6;
   DragSolveParams drag_solve;  // semi-implicit Euler only
   Box2dParams box2d;           // Box2D backend only
   // Food tests stepped side by side as the lanes of one batch (native backend). Any value gives
@@ -114,6 +118,8 @@ struct PhysicsParams {
              "native time integrator");
     k("substeps", substeps, "", "native integration sub-steps per step (h = 1 / substeps)", 1,
       4096);
+    k("development_substeps", development_substeps, "",
+      "native integration sub-steps per step during development", 1, 4096);
     k.section("drag_solve", drag_solve);
     k.section("box2d", box2d, "Box2D backend only");
   }
@@ -183,6 +189,10 @@ struct TestsParams {
   int settle_steps = 100;
   // A body that never actuates cannot swim [default].
   double min_output_variation = 1e-3;
+  // (iii) counts over the last part of test 1 only: "vary during locomotion" [paper], so a body
+  // that relaxes once after maturation and then stops actuating fails [default: measured in
+  // docs/reproduction.md].
+  double actuation_window = 0.25;
   // [default, beyond the paper]: without it one-cell "bodies" pass (i)-(iii) and win on food
   // placement alone.
   int min_cells = 3;
@@ -203,6 +213,8 @@ struct TestsParams {
       "viability (ii): no division in these last steps of development [paper]", 0, 10000000);
     k("min_output_variation", min_output_variation, "",
       "viability (iii): some cell's expansion or contraction varies more than this", 0, 1);
+    k("actuation_window", actuation_window, "of test 1",
+      "viability (iii) is checked over this last share of test 1 (1: all of it)", 1e-9, 1);
     k("min_cells", min_cells, "cells",
       "viability: bodies with fewer cells are not viable (below 3 nothing swims)", 1, 32);
     k("food_steps", food_steps, "steps", "tests 2-5 end here at the latest [paper]", 1, 10000000);
@@ -224,6 +236,9 @@ struct FitnessParams {
   double c_f = 400.0;
   double t_max = 15000.0;
   double s_r = 4.0;
+  // Off, Eq. 1 as the paper writes it. On, d / c_m counts at most 1 + s_r, what one food test
+  // reached at once is worth, so speed alone cannot outscore reaching food [default: off].
+  bool cap_locomotion = false;
 
   template <typename Keys>
   void describe(Keys& k) {
@@ -231,6 +246,9 @@ struct FitnessParams {
     k("c_f", c_f, "u", "[paper: 400]", 1e-9);
     k("t_max", t_max, "steps", "[paper: 15000]", 1e-9);
     k("s_r", s_r, "", "weight of reaching food fast [paper: 4]", 0);
+    k("cap_locomotion", cap_locomotion, "",
+      "chemotaxis task: d / c_m counts at most 1 + s_r, the worth of one reached food test "
+      "(off: Eq. 1 [paper])");
   }
 };
 

@@ -27,8 +27,9 @@ class PhysicsBackend {
   // becomes (1 + A_max (act_a + act_b)) L0 (actuated_rest_lengths), until the next call. No
   // allocation.
   virtual void set_actuation(std::span<const double> act) = 0;
-  // One simulation step of duration 1: the backend's sub-steps (physics.substeps native,
-  // physics.box2d.substeps Box2D), each a call of substep(1 / substeps).
+  // One simulation step of duration 1: the backend's sub-steps (native: physics.substeps, in
+  // development physics.development_substeps; Box2D: physics.box2d.substeps), each a call of
+  // substep(1 / substeps).
   // No allocation, no logging.
   virtual void step() = 0;
   // One integration sub-step of length h (steps), for benchmarks and matched comparisons.

@@ -1,5 +1,6 @@
 // The chemotaxis assay: a prescribed body that turns toward the food signal by construction is
-// judged chemotactic, the same body with its sensing cut is not, a still body neither swims nor
+// judged chemotactic with food at the paper's 2-4 body lengths, the same body with its sensing
+// cut is not, an evolved spinner that sweeps nearby food is not, a still body neither swims nor
 // is chemotactic; food never lands on the body; d_n is measured from the centre of mass.
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -11,78 +12,31 @@
 #include "engine/evaluation/evaluation_food.h"
 #include "engine/evaluation/evaluator.h"
 #include "engine/evaluation/experiment_scene.h"
+#include "genome/genome_file.h"
 #include "plugins/first_party.h"
+#include "tests/engine/evaluation/prescribed_bodies.h"
 
 namespace animat {
 namespace {
 
-// The pulsating swimmer of experiments/crossval_pulsating.yaml (pointed at +x, fast expansion,
-// slow contraction) whose cells pulsate more the more food they sense than the body's mean
-// (amplitude scaled by 1 + gain, clamped to [0, 2], with gain 1.5 on the nearest cell): the body
-// yaws toward the food (with the opposite sign it turns away: measured). `sensing` false: it
-// ignores the food input and swims straight.
-class TowardFood final : public CellController {
- public:
-  TowardFood(WaveformParams w, int max_cells, bool sensing, double gain)
-      : w_(std::move(w)), act_(max_cells, 0.0), sensing_(sensing), gain_(gain) {}
-  std::unique_ptr<CellController> clone() const override {
-    return std::make_unique<TowardFood>(*this);
-  }
-  void set_num_cells(int n) override { n_ = n; }
-  void copy_cell(int, int) override {}
-  void set_output(OutputRole, int, double) override {}
-  void step(int step, const Eigen::MatrixXd& in, std::span<const Edge>) override {
-    const auto food = in.row(static_cast<int>(InputRole::kFood)).head(n_);
-    const double lo = food.minCoeff(), hi = food.maxCoeff(), mean = food.mean();
-    const double w = waveform_value(w_, step, 0.0);
-    for (int i = 0; i < n_; ++i) {
-      const double rel = sensing_ && hi > lo ? (food[i] - mean) / (hi - lo) : 0.0;
-      act_[i] = w * std::clamp(1.0 + gain_ * rel, 0.0, 2.0);
-    }
-  }
-  double output(OutputRole role, int cell) const override {
-    if (role == OutputRole::kExpansion) return std::max(0.0, act_[cell]);
-    if (role == OutputRole::kContraction) return std::max(0.0, -act_[cell]);
-    return 0.0;
-  }
+using testing::TowardFood;
+using testing::WithPrescribed;
 
- private:
-  WaveformParams w_;
-  std::vector<double> act_;
-  bool sensing_;
-  double gain_;
-  int n_ = 0;
-};
-
-// The first-party parts, plus the controllers "toward_food" and "toward_food_cut" (backend and
-// task from the parts of the same scene under the waveform controller).
-class TurnerParts final : public Parts {
- public:
-  explicit TurnerParts(const Experiment& e) : e_(e) {
-    Experiment waveform = e;
-    waveform.scene.controller = "waveform";
-    rest_ = first_party_components().parts(waveform);
-  }
-  std::unique_ptr<PhysicsBackend> backend() const override { return rest_->backend(); }
-  std::unique_ptr<CellController> controller(const Genome&) const override {
-    return std::make_unique<TowardFood>(e_.scene.waveform, e_.model.development.max_cells,
-                                        e_.scene.controller == "toward_food", 1.5);
-  }
-  const TaskRules& task() const override { return rest_->task(); }
-
- private:
-  Experiment e_;
-  std::unique_ptr<const Parts> rest_;
-};
-
-class WithTurner final : public Components {
- public:
-  std::unique_ptr<const Parts> parts(const Experiment& e) const override {
-    if (e.scene.controller == "toward_food" || e.scene.controller == "toward_food_cut")
-      return std::make_unique<TurnerParts>(e);
-    return first_party_components().parts(e);
-  }
-};
+// "toward_food" and "toward_food_cut": the turner with and without sensing.
+WithPrescribed turner_components() {
+  return WithPrescribed({
+      {"toward_food",
+       [](const Experiment& e) {
+         return std::make_unique<TowardFood>(e.scene.waveform, e.model.development.max_cells,
+                                             true, 1.5);
+       }},
+      {"toward_food_cut",
+       [](const Experiment& e) {
+         return std::make_unique<TowardFood>(e.scene.waveform, e.model.development.max_cells,
+                                             false, 1.5);
+       }},
+  });
+}
 
 Experiment swimmer_scene(const std::string& controller, double amplitude) {
   Experiment e;
@@ -111,26 +65,78 @@ AssayParams small_assay() {
   return a;
 }
 
-TEST(Assay, ABodyThatTurnsTowardTheSignalIsChemotactic) {
-  const WithTurner c;
-  const Assay a = run_assay({}, swimmer_scene("toward_food", 0.5), c, 1, small_assay());
-  EXPECT_TRUE(a.swims) << assay_report(a, small_assay());
-  EXPECT_TRUE(a.chemotactic) << assay_report(a, small_assay());
-  EXPECT_GT(a.sides[0].turning_signal, a.sides[0].turning_blind);
-  EXPECT_GT(a.sides[1].turning_signal, a.sides[1].turning_blind);
+// The paper's geometry: food 2-4 body lengths away, its signal reaching that far, tests long
+// enough for the swimmer to get there.
+Experiment far_scene(const std::string& controller) {
+  Experiment e = swimmer_scene(controller, 0.5);
+  e.model.food.range = 600;
+  e.model.tests.food_steps = 8000;
+  e.model.fitness.t_max = 8000;
+  return e;
+}
+
+TEST(Assay, ABodyThatTurnsTowardTheSignalIsChemotacticAtThePapersDistances) {
+  const WithPrescribed c = turner_components();
+  const AssayParams ap = small_assay();
+  const Assay a = run_assay({}, far_scene("toward_food"), c, 1, ap);
+  const std::string report = assay_report(a, ap);
+  EXPECT_TRUE(a.swims) << report;
+  EXPECT_TRUE(a.chemotactic) << report;
+  for (const AssayPlacement& pl : a.placements) {
+    EXPECT_GE(pl.distance, 2.0 * a.body_length - 1e-9);
+    EXPECT_LE(pl.distance, 4.0 * a.body_length + 1e-9);
+    EXPECT_GE(pl.angle_deg, 30.0 - 1e-9);
+    EXPECT_LE(pl.angle_deg, 90.0 + 1e-9);
+  }
+  for (const AssaySide& side : a.sides) {
+    EXPECT_GT(side.turn_signal, side.turn_blind) << report;
+    EXPECT_GT(side.turn_signal, 20.0) << report;
+    EXPECT_GT(side.closed_signal, side.closed_blind) << report;
+    EXPECT_GE(side.travel_reached, a.body_length) << report;
+  }
   EXPECT_GT(a.forage_signal, a.forage_blind);
 }
 
 TEST(Assay, TheSameBodyWithItsSensingCutIsNot) {
-  const WithTurner c;
-  const Assay a = run_assay({}, swimmer_scene("toward_food_cut", 0.5), c, 1, small_assay());
+  const WithPrescribed c = turner_components();
+  const Assay a = run_assay({}, far_scene("toward_food_cut"), c, 1, small_assay());
   EXPECT_TRUE(a.swims) << assay_report(a, small_assay());
   EXPECT_FALSE(a.chemotactic) << assay_report(a, small_assay());
   for (const AssaySide& s : a.sides) EXPECT_EQ(s.reach_signal, s.reach_blind);
 }
 
+// The seed-8 champion of experiments/chemotaxis_small.yaml spins in place and sweeps food
+// that lies within a body length: there it reaches the particle nearly always with the signal
+// and rarely blind, which reach rates alone call chemotactic; it never travels a body length to
+// the food, and at the paper's distances it reaches nothing.
+TEST(Assay, ASpinnerThatSweepsNearbyFoodIsNotChemotactic) {
+  const Experiment e =
+      read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/chemotaxis_small.yaml");
+  const Genome spinner =
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed8.yaml");
+  const std::uint64_t eval_seed = 10203064482754906329ull;  // the file's evaluation_seed
+  AssayParams near;
+  near.placements = 20;
+  near.forage_tests = 1;
+  near.experiment_geometry = true;
+  const Assay swept = run_assay(spinner, e, first_party_components(), eval_seed, near);
+  const std::string report = assay_report(swept, near);
+  EXPECT_FALSE(swept.swims) << report;
+  for (const AssaySide& side : swept.sides) {
+    EXPECT_GE(side.reach_signal, near.min_reach) << report;
+    EXPECT_GE(side.reach_signal - side.reach_blind, near.min_advantage) << report;
+    EXPECT_LT(side.travel_reached, 0.5 * swept.body_length) << report;
+  }
+  EXPECT_FALSE(swept.chemotactic) << report;
+  AssayParams far = near;
+  far.experiment_geometry = false;
+  const Assay at_paper = run_assay(spinner, e, first_party_components(), eval_seed, far);
+  EXPECT_FALSE(at_paper.chemotactic) << assay_report(at_paper, far);
+  for (const AssaySide& side : at_paper.sides) EXPECT_EQ(side.reach_signal, 0.0);
+}
+
 TEST(Assay, AStillBodyNeitherSwimsNorIsChemotactic) {
-  const WithTurner c;
+  const WithPrescribed c = turner_components();
   Experiment e = swimmer_scene("toward_food", 0.5);
   e.scene.waveform.rise_fraction = 0.5;  // symmetric timing: pulsates in place
   e.scene.waveform.amplitude = 0.05;
@@ -141,8 +147,8 @@ TEST(Assay, AStillBodyNeitherSwimsNorIsChemotactic) {
 }
 
 TEST(Assay, ResultsDoNotDependOnTheThreadCount) {
-  const WithTurner c;
-  const Experiment e = swimmer_scene("toward_food", 0.5);
+  const WithPrescribed c = turner_components();
+  const Experiment e = far_scene("toward_food");
   omp_set_num_threads(1);
   const Assay one = run_assay({}, e, c, 1, small_assay());
   omp_set_num_threads(2);
@@ -154,7 +160,7 @@ TEST(Assay, ResultsDoNotDependOnTheThreadCount) {
 // d_n: a body at a known distance from the particle gets that distance from its centre of mass
 // (not from its nearest cell's surface), and 0 once a cell touches the particle.
 TEST(FoodTest, RemainingDistanceIsFromTheCentreOfMass) {
-  const WithTurner c;
+  const WithPrescribed c = turner_components();
   Experiment e = swimmer_scene("toward_food", 0.0);  // amplitude 0: the body stays put
   BodySimulation sim(e.model, c.backend("native", e), c.controller("toward_food", e, {}));
   sim.start_adult(scene_body(e));

@@ -63,6 +63,25 @@ TEST(Evolution, FitnessIsEquationOne) {
   EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 0), 0.5);
 }
 
+// fitness.cap_locomotion: d / c_m counts at most 1 + s_r (one food test reached at once) in
+// the chemotaxis task; below the cap, and in the locomotion task, it is Eq. 1's term.
+TEST(Evolution, TheCappedLocomotionTermCannotOutscoreAReachedTest) {
+  Evaluation ev;
+  ev.displacement = 2000.0;
+  ev.remaining = {400.0, 400.0, 400.0, 400.0};
+  ev.food_steps = {15000, 15000, 15000, 15000};
+  FitnessParams f;
+  f.cap_locomotion = true;
+  EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 4), 1.0 + f.s_r);
+  EXPECT_DOUBLE_EQ(locomotion_term(ev.displacement, f, 4), 1.0 + f.s_r);
+  EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 0), 2000.0 / 80.0);
+  ev.displacement = 40.0;
+  EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 4), 0.5);
+  f.cap_locomotion = false;
+  ev.displacement = 2000.0;
+  EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 4), 2000.0 / 80.0);
+}
+
 // ga.placements: generation: every individual of a generation is measured on the same food
 // placements, elites included (re-evaluated), and the champion is that generation's best.
 TEST(Evolution, SharedPlacementsMeasureEveryIndividualOnTheGenerationsFood) {
