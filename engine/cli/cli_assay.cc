@@ -11,6 +11,7 @@
 #include "base/input_error.h"
 #include "engine/cli/cli_champion.h"
 #include "engine/evaluation/assay.h"
+#include "engine/view/trajectory_svg.h"
 
 namespace animat {
 namespace {
@@ -19,6 +20,7 @@ struct AssayOptions {
   ChampionOptions champion;
   AssayParams assay;
   std::string csv;
+  std::string trajectories;
   int threads = 0;
 };
 
@@ -40,6 +42,20 @@ void run_assay_command(const AssayOptions& o) {
     write_file_atomic(o.csv, assay_csv(a));
     fmt::print("wrote {} ({} placements)\n", o.csv, a.placements.size());
   }
+  if (!o.trajectories.empty() && a.placements.size() >= 2) {
+    create_output_dir(o.trajectories);
+    const std::filesystem::path dir = o.trajectories;
+    // Placement 0 is the first on the left, 1 the first on the right.
+    const TrajectoryRun runs[] = {{&a, 0, true}, {&a, 0, false}, {&a, 1, true}, {&a, 1, false}};
+    const char* names[] = {"left_signal.svg", "left_blind.svg", "right_signal.svg",
+                           "right_blind.svg"};
+    for (int k = 0; k < 4; ++k)
+      write_file_atomic(dir / names[k], trajectory_svg(std::span(runs + k, 1)));
+    write_file_atomic(dir / "trajectories.svg",
+                      trajectory_svg(runs, 360, o.champion.genome + ": first left and right placements"));
+    fmt::print("wrote {}/{{left,right}}_{{signal,blind}}.svg and trajectories.svg\n",
+               o.trajectories);
+  }
 }
 
 }  // namespace
@@ -56,6 +72,9 @@ void add_assay_command(CLI::App& app) {
       ->check(CLI::Range(2, 100000));
   cmd->add_option("--seed", o->assay.seed, "seed of the held-out placements (default 1)");
   cmd->add_option("--csv", o->csv, "write one row per placement here");
+  cmd->add_option("--trajectories", o->trajectories,
+                  "write pictures of the first left and right placements' runs, with the signal "
+                  "and blind, into this folder");
   cmd->add_option("--min-reach", o->assay.min_reach,
                   "chemotactic: reach rate with the signal on each side at least this (default "
                   "0.5)")
@@ -88,6 +107,7 @@ void add_assay_command(CLI::App& app) {
     if (o->assay.min_lengths > o->assay.max_lengths)
       throw InputError(fmt::format("--min-lengths {} exceeds --max-lengths {}",
                                    o->assay.min_lengths, o->assay.max_lengths));
+    if (!o->trajectories.empty()) o->assay.kept_paths = 2;
     run_assay_command(*o);
   });
 }

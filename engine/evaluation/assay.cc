@@ -120,6 +120,7 @@ class Track {
       sum += std::hypot(path_[k].x - path_[k - 1].x, path_[k].y - path_[k - 1].y);
     return sum;
   }
+  const std::vector<Point>& points() const { return path_; }
   double travel() const {
     return std::hypot(path_.back().x - path_.front().x, path_.back().y - path_.front().y);
   }
@@ -129,7 +130,7 @@ class Track {
 };
 
 AssayRun food_run(Adult& a, const AssayPlacement& pl, const FoodParticle& food, const Experiment& e,
-                  bool signal, Track& track) {
+                  bool signal, bool keep_path, Track& track) {
   const ModelParams& p = e.model;
   AssayRun run;
   a.sim->restore(a.end_of_test1);
@@ -163,6 +164,12 @@ AssayRun food_run(Adult& a, const AssayPlacement& pl, const FoodParticle& food, 
   if (std::hypot(motion.x, motion.y) < 0.1 * p.physics.cell_radius) motion = start_axis;
   const Point end_axis = principal_axis(a.sim->state(), motion.x, motion.y);
   run.turn_deg = off_before - off_bearing_deg(a.sim->state(), end_axis, food);
+  if (keep_path) {
+    for (const Point& q : track.points()) run.path_points.push_back({q.x, q.y});
+    const BodyState& s = a.sim->state();
+    run.end_x.assign(s.x.begin(), s.x.end());
+    run.end_y.assign(s.y.begin(), s.y.end());
+  }
   return run;
 }
 
@@ -299,6 +306,12 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   out.angle_min_deg = placing.tests.food_angle_min_deg;
   out.angle_max_deg = placing.tests.food_angle_max_deg;
   out.food_range = p.food.range;
+  out.food_radius = p.tests.food_radius;
+  out.cell_radius = p.physics.cell_radius;
+  out.start_x.assign(s.x.begin(), s.x.end());
+  out.start_y.assign(s.y.begin(), s.y.end());
+  const Point axis = principal_axis(s, first.test1.heading_x, first.test1.heading_y);
+  out.start_heading = {axis.x, axis.y};
   // The held-out placements, drawn in order from the assay's own stream.
   Rng rng(derive_seed(ap.seed, {kAssayPlacements}));
   std::vector<FoodParticle> foods;
@@ -316,6 +329,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
                    kDegrees;
     out.placements.push_back(pl);
     foods.push_back(placed.food);
+    out.foods.push_back({placed.food.x, placed.food.y});
   }
   // Runs 0 .. 2N-1: placement k/2 with the signal (even) or blind (odd); then the two
   // foraging runs. Each thread simulates its own copy of the same adult body.
@@ -329,7 +343,8 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
 #pragma omp for schedule(dynamic)
     for (int r = 0; r < runs; ++r) {
       if (r < 2 * ap.placements)
-        results[r] = food_run(own, out.placements[r / 2], foods[r / 2], e, r % 2 == 0, track);
+        results[r] = food_run(own, out.placements[r / 2], foods[r / 2], e, r % 2 == 0,
+                              r / 2 < ap.kept_paths, track);
       else
         foraged[r - 2 * ap.placements] = forage(own, e, placing, ap, r % 2 == 0, track);
     }

@@ -29,6 +29,7 @@ struct AssayParams {
   double min_lengths = 2.0, max_lengths = 4.0;
   double angle_min_deg = 30.0, angle_max_deg = 90.0;
   bool experiment_geometry = false;
+  int kept_paths = 0;  // the first this many placements keep their paths (for pictures)
   int forage_tests = 4;         // the foraging run lasts this many times tests.food_steps
   int behaviour_steps = 1000;   // steps of free swimming after test 1 that are classified
 };
@@ -44,6 +45,10 @@ struct AssayRun {
   // degrees: the angle between the body's heading and the bearing to the food at placement,
   // minus that angle at the touch or the end (positive: the body turned toward the food).
   double turn_deg = 0.0;
+  // Kept for the first AssayParams::kept_paths placements only: the centre of mass after every
+  // step (u), and the cells at the touch or the end.
+  std::vector<std::array<double, 2>> path_points;
+  std::vector<double> end_x, end_y;
 };
 
 struct AssayPlacement {
@@ -73,7 +78,12 @@ struct Assay {
   double body_length = 0.0;
   double distance_min = 0.0, distance_max = 0.0;  // u, where the placements were drawn
   double angle_min_deg = 0.0, angle_max_deg = 0.0;
-  double food_range = 0.0;  // u, the signal's range (food.range)
+  double food_range = 0.0;   // u, the signal's range (food.range)
+  double food_radius = 0.0;  // u
+  double cell_radius = 0.0;  // u
+  std::vector<double> start_x, start_y;        // u, the cells at the end of test 1
+  std::array<double, 2> start_heading{1, 0};  // its principal axis, oriented by its motion
+  std::vector<std::array<double, 2>> foods;   // u, each placement's particle
   std::vector<AssayPlacement> placements;
   std::array<AssaySide, 2> sides;           // left, right
   int forage_signal = 0, forage_blind = 0;  // particles reached in the foraging run

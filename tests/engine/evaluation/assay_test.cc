@@ -12,6 +12,7 @@
 #include "engine/evaluation/evaluation_food.h"
 #include "engine/evaluation/evaluator.h"
 #include "engine/evaluation/experiment_scene.h"
+#include "engine/view/trajectory_svg.h"
 #include "genome/genome_file.h"
 #include "plugins/first_party.h"
 #include "tests/engine/evaluation/prescribed_bodies.h"
@@ -144,6 +145,38 @@ TEST(Assay, AStillBodyNeitherSwimsNorIsChemotactic) {
   EXPECT_FALSE(a.swims) << assay_report(a, small_assay());
   EXPECT_FALSE(a.chemotactic) << assay_report(a, small_assay());
   EXPECT_NE(assay_verdict_line(a).find("does not swim, not chemotactic"), std::string::npos);
+}
+
+// The first kept_paths placements keep their centre-of-mass paths (one point a step and the
+// start), and the pictures draw each run: path, particle, signal range, scale bar.
+TEST(Assay, KeptPathsAreDrawnAsTrajectories) {
+  const WithPrescribed c = turner_components();
+  AssayParams ap = small_assay();
+  ap.kept_paths = 2;
+  const Assay a = run_assay({}, far_scene("toward_food"), c, 1, ap);
+  for (int k = 0; k < ap.placements; ++k) {
+    const AssayPlacement& pl = a.placements[k];
+    for (const AssayRun* r : {&pl.signal, &pl.blind}) {
+      if (k < ap.kept_paths) {
+        EXPECT_EQ(r->path_points.size(), static_cast<std::size_t>(r->steps) + 1) << k;
+        EXPECT_EQ(r->end_x.size(), a.start_x.size()) << k;
+      } else {
+        EXPECT_TRUE(r->path_points.empty()) << k;
+      }
+    }
+  }
+  const TrajectoryRun runs[] = {{&a, 0, true}, {&a, 0, false}, {&a, 1, true}, {&a, 1, false}};
+  const std::string svg = trajectory_svg(runs);
+  std::size_t lines = 0;
+  for (std::size_t at = svg.find("<polyline"); at != std::string::npos;
+       at = svg.find("<polyline", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 4u);
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);  // the signal's reach
+  EXPECT_NE(svg.find(" u</text>"), std::string::npos);         // the scale bar
+  EXPECT_NE(svg.find("left"), std::string::npos);
+  const TrajectoryRun unkept[] = {{&a, 2, true}};
+  EXPECT_THROW(trajectory_svg(unkept), std::invalid_argument);
 }
 
 TEST(Assay, ResultsDoNotDependOnTheThreadCount) {
