@@ -6,7 +6,7 @@
 # Its food lies within one body length, so a body reaches it by spinning or stretching; the
 # study at the paper's distances is experiments/chemotaxis.yaml. Kept with the settings its
 # ten-seed study was evolved under (4 sub-steps, viability (iii) over all of test 1), so that
-# genomes/chemotactic_seed8.yaml replays as evolved.
+# genomes/spinner_seed8.yaml replays as evolved.
 # Run: build/animat evolve experiments/chemotaxis_small.yaml --seed S --out runs/small/seed_S
 format: animat-experiment
 version: 1

@@ -1,8 +1,9 @@
-# The embedded default experiment (`animat evolve` with no FILE): experiments/chemotaxis_small.yaml
-# stopped after 123 generations, a few minutes on 2 cores. With seed 1 its champion swims (the
-# assay's verdict: a pulsating body that covers several body lengths in test 1); chemotaxis
-# takes the whole of chemotaxis_small.yaml (docs/reproduction.md). Bodies of up to 12 cells,
-# food 60-100 u away, a population of 60.
+# The embedded default experiment (`animat evolve` with no FILE): the first stage of
+# experiments/chemotaxis.yaml in a few minutes on 2 cores. The same bodies (up to 12 cells),
+# food 200-400 u away and viability (iii) over the end of test 1, with food tests of 5,000
+# steps instead of 15,000 and Eq. 1 uncapped with c_m 25, so that swimming in test 1 pays:
+# with seed 1, after 150 generations, its champion swims (the assay's verdict; chemotaxis takes
+# the whole of chemotaxis.yaml, docs/reproduction.md).
 format: animat-experiment
 version: 1
 name: quick
@@ -12,28 +13,29 @@ development:
   steps: 600
   max_cells: 12
 food:
-  range: 150
+  range: 600
 tests:
   locomotion_steps: 2000
   settle_steps: 50
-  food_steps: 3700
+  actuation_window: 0.25
+  food_steps: 5000
   food_angle_min_deg: 30
   food_angle_max_deg: 90
-  food_distance_min: 60
-  food_distance_max: 100
+  food_distance_min: 200
+  food_distance_max: 400
 fitness:
   c_m: 25
-  c_f: 100
-  t_max: 3700
+  c_f: 400
+  t_max: 5000
   s_r: 4
 ga:
   population: 60
   tournament: 5
   elitism: 3
   crossover_share: 0.2
-  max_generations: 123
-  plateau_generations: 123
-  seed_trials: 3000
+  max_generations: 150
+  plateau_generations: 150
+  seed_trials: 20000
   placements: generation
 output:
   checkpoint_every: 10

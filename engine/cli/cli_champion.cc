@@ -70,8 +70,8 @@ void add_champion_options(CLI::App& cmd, ChampionOptions& o) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd.add_option("--experiment", o.experiment,
-                 "experiment YAML (default: experiment.yaml beside the genome, else the "
-                 "embedded quick experiment)")
+                 "experiment YAML (default: experiment.yaml beside the genome, else the file "
+                 "the genome's origin.experiment names, else the embedded quick experiment)")
       ->check(CLI::ExistingFile);
   cmd.add_option("--set", o.set, "override an experiment key, KEY=VALUE (repeatable)");
   cmd.add_option("--eval-seed", o.eval_seed,
@@ -86,10 +86,17 @@ Champion load_champion(const ChampionOptions& o) {
   c.genome = parse_genome(read_file(o.genome, kMaxGenomeBytes), o.genome, &origin, &at);
   const fs::path beside = fs::path(o.genome).parent_path() / "experiment.yaml";
   fs::path file;
-  if (!o.experiment.empty())
+  if (!o.experiment.empty()) {
     file = o.experiment;
-  else if (std::error_code ec; fs::exists(beside, ec))
+  } else if (std::error_code ec; fs::exists(beside, ec)) {
     file = beside;
+  } else if (const auto named = origin_value(origin, at, "experiment")) {
+    // A shipped genome names the experiment it was evolved under, relative to itself.
+    file = fs::path(o.genome).parent_path() / named->value;
+    if (!fs::is_regular_file(file, ec))
+      throw InputError(fmt::format("{}: origin.experiment: no such file: {}", named->at,
+                                   file.string()));
+  }
   c.experiment = file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
                               : read_experiment_file(file);
   // Champions written before hashes were taken over the values alone carry the hash of their
@@ -110,8 +117,17 @@ Champion load_champion(const ChampionOptions& o) {
   const auto fitness = origin_value(origin, at, "fitness");
   // The evaluation hash leaves out when the GA stops (a --generations run's champion replays
   // under its experiment); champions written before it carry the whole experiment's hash.
+  // One experiment file serves every seed: a champion's hash holds its run's seed (origin.seed).
+  std::string seeded_hash;
+  if (const auto seed = origin_value(origin, at, "seed")) {
+    Experiment x = c.experiment;
+    const std::string& v = seed->value;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x.seed);
+    if (ec == std::errc() && end == v.data() + v.size()) seeded_hash = evaluation_hash(x);
+  }
   if (hash && hash->value != evaluation_hash(c.experiment) &&
-      hash->value != experiment_hash(c.experiment) && hash->value != file_hash) {
+      hash->value != experiment_hash(c.experiment) && hash->value != file_hash &&
+      hash->value != seeded_hash) {
     fmt::print(stderr,
                "animat: note: {} was evolved under another experiment than {}; its recorded "
                "fitness does not apply\n",

@@ -1,6 +1,8 @@
 // What `animat replay` and `animat analyze` start from: a genome file (an evolved champion or
 // any genome) and the experiment it is run under. The experiment is --experiment FILE, else the
-// experiment.yaml beside the genome (a run directory), else the embedded quick experiment.
+// experiment.yaml beside the genome (a run directory), else the file its origin.experiment
+// names (relative to the genome: a shipped reference champion), else the embedded quick
+// experiment.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -3,7 +3,8 @@
 # under mpirun and resumed under another number of ranks ends as the uninterrupted one; and
 # --runs dealt over the ranks gives the runs of one process.
 # -DANIMAT=build/animat -DMPIRUN=mpirun -DWORK=scratch folder
-set(args evolve --set ga.population=16 --set ga.seed_trials=64)
+set(short --set tests.food_steps=1000 --set fitness.t_max=1000)
+set(args evolve --set ga.population=16 ${short})
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
@@ -50,7 +51,7 @@ if(NOT got STREQUAL reference)
   message(FATAL_ERROR "a run resumed under mpirun is not the uninterrupted run\n${got}")
 endif()
 # --runs 3 on 2 ranks: each run the one process's --runs 3 makes.
-set(runs evolve --set ga.population=8 --generations 1 --threads 1 --runs 3)
+set(runs evolve --set ga.population=8 ${short} --generations 1 --threads 1 --runs 3)
 run_animat(x ${ANIMAT} ${runs} --out ${WORK}/runs_alone)
 run_animat(x ${mpirun} -n 2 ${ANIMAT} ${runs} --out ${WORK}/runs_mpi)
 foreach(i 000 001 002)

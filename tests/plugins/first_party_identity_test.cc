@@ -60,7 +60,7 @@ TEST(FirstPartyIdentity, EveryExperimentRunsTheSameThroughPluginsAndInProcess) {
       // The experiment's genome if it names one, two evolved ones, and random genomes.
       std::vector<Genome> genomes;
       if (!e.scene.genome.empty()) genomes.push_back(read_genome_file(e.resolve(e.scene.genome)));
-      for (const char* name : {"embryo_1015.yaml", "chemotactic_seed8.yaml"})
+      for (const char* name : {"embryo_1015.yaml", "spinner_seed8.yaml"})
         genomes.push_back(
             read_genome_file(fs::path(ANIMAT_SOURCE_DIR "/experiments/genomes") / name));
       Rng rng(17);

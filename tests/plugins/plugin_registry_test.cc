@@ -43,7 +43,8 @@ TEST(PluginRegistry, PluginsEvaluateExactlyAsTheBuiltInParts) {
   PluginRegistry r;
   r.load({ANIMAT_BINARY_DIR});
   Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/quick.yaml");
-  const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
+  const Genome g =
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed2.yaml");
   for (const char* backend : {"native", "box2d"}) {
     e.backend = backend;
     const Evaluation a = evaluate(g, e, r, 7);
@@ -62,7 +63,8 @@ TEST(PluginRegistry, ExamplePluginBuiltAgainstTheHeaderAloneLoadsAndRuns) {
   EXPECT_EQ(p->file.filename(), "example_task.so");
   Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/quick.yaml");
   e.task = "distance";
-  const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
+  const Genome g =
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed2.yaml");
   const Evaluation ev = evaluate(g, e, r, 1);
   ASSERT_TRUE(ev.viable) << ev.reason;
   EXPECT_EQ(ev.fitness, ev.displacement);  // the example's fitness: displacement in u

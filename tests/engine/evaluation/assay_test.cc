@@ -114,7 +114,7 @@ TEST(Assay, ASpinnerThatSweepsNearbyFoodIsNotChemotactic) {
   const Experiment e =
       read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/chemotaxis_small.yaml");
   const Genome spinner =
-      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed8.yaml");
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml");
   const std::uint64_t eval_seed = 10203064482754906329ull;  // the file's evaluation_seed
   AssayParams near;
   near.placements = 20;

@@ -62,7 +62,7 @@ TEST(EvaluatorBatch, EveryWidthGivesTheSameResultOnRandomGenomes) {
   const Experiment e = short_quick();
   std::vector<Genome> genomes{
       read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml"),
-      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed8.yaml")};
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml")};
   for (int i = 0; i < 12; ++i) {
     Rng rng(derive_seed(77, {static_cast<std::uint64_t>(i)}));
     genomes.push_back(random_genome(RandomGenomeParams{}, rng));
@@ -90,7 +90,7 @@ TEST(EvaluatorBatch, EveryWidthGivesTheSameResultOnRandomGenomes) {
 
 TEST(EvaluatorBatch, EveryWidthGivesTheSameResultUnderTheShippedExperiments) {
   const Genome g =
-      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed8.yaml");
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml");
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(ANIMAT_SOURCE_DIR "/experiments")) {
     if (entry.path().extension() != ".yaml") continue;
@@ -107,7 +107,7 @@ TEST(EvaluatorBatch, ABackendThatDoesNotBatchGivesTheSameResultAtEveryWidth) {
   Experiment e = short_quick();
   e.backend = "box2d";
   const Genome g =
-      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed8.yaml");
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml");
   expect_same_work(at_width(g, e, 1, 3), at_width(g, e, 4, 3), "box2d");
 }
 

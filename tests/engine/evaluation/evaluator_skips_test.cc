@@ -22,6 +22,9 @@ TEST(EvaluatorSkips, SwitchingASkipOffChangesNoResult) {
   e.model.tests.food_steps = 600;
   e.model.tests.food_distance_min = 30;  // close enough that some bodies reach the food
   e.model.tests.food_distance_max = 60;
+  // (iii) over all of test 1: most random genomes relax once and stop, and would fail it at
+  // the default window before any skip is exercised.
+  e.model.tests.actuation_window = 1.0;
   std::vector<Genome> genomes{
       read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml")};
   for (int i = 0; i < 12; ++i) {
@@ -61,33 +64,38 @@ TEST(EvaluatorSkips, ActuationPrecheckAgreesWithTheSimulatedTest) {
   Experiment e = parse_experiment(kQuickExperiment, "quick", ".");
   e.model.development.steps = 600;
   e.model.tests.locomotion_steps = 300;
-  const ModelParams& p = e.model;
   const Components& c = first_party_components();
-  int actuating = 0, still = 0;
-  for (int i = 0; i < 400 && (actuating < 5 || still < 5); ++i) {
-    const Genome genome = random_genome_at(RandomGenomeParams{}, 3, static_cast<std::uint64_t>(i));
-    auto make = [&] {
-      auto sim = std::make_unique<BodySimulation>(p, c.backend(e.backend, e),
-                                                  c.controller(e.scene.controller, e, genome));
-      sim->start_zygote();
-      return sim;
-    };
-    const auto checked = make(), plain = make();
-    if (!checked->develop() || !plain->develop() || checked->num_cells() < 3) continue;
-    const bool ahead = outputs_vary_in_locomotion_test(*checked, p);
-    const LocomotionResult after = run_locomotion_test(*checked, p);
-    const LocomotionResult alone = run_locomotion_test(*plain, p);
-    ASSERT_FALSE(alone.instability) << "genome " << i;
-    EXPECT_EQ(ahead, alone.outputs_vary) << "genome " << i;
-    EXPECT_EQ(after.outputs_vary, alone.outputs_vary) << "genome " << i;
-    EXPECT_EQ(after.displacement, alone.displacement) << "genome " << i;
-    EXPECT_EQ(checked->state().x[0], plain->state().x[0]) << "genome " << i;
-    (ahead ? actuating : still) += 1;
+  // Over all of test 1 and over its last quarter (few random genomes actuate to the end).
+  for (const double window : {1.0, 0.25}) {
+    e.model.tests.actuation_window = window;
+    const ModelParams& p = e.model;
+    const int wanted = window == 1.0 ? 5 : 1;
+    int actuating = 0, still = 0;
+    for (int i = 0; i < 600 && (actuating < wanted || still < 5); ++i) {
+      const Genome genome =
+          random_genome_at(RandomGenomeParams{}, 3, static_cast<std::uint64_t>(i));
+      auto make = [&] {
+        auto sim = std::make_unique<BodySimulation>(p, c.backend(e.backend, e),
+                                                    c.controller(e.scene.controller, e, genome));
+        sim->start_zygote();
+        return sim;
+      };
+      const auto checked = make(), plain = make();
+      if (!checked->develop() || !plain->develop() || checked->num_cells() < 3) continue;
+      const bool ahead = outputs_vary_in_locomotion_test(*checked, p);
+      const LocomotionResult after = run_locomotion_test(*checked, p);
+      const LocomotionResult alone = run_locomotion_test(*plain, p);
+      ASSERT_FALSE(alone.instability) << "genome " << i;
+      EXPECT_EQ(ahead, alone.outputs_vary) << "genome " << i << ", window " << window;
+      EXPECT_EQ(after.outputs_vary, alone.outputs_vary) << "genome " << i;
+      EXPECT_EQ(after.displacement, alone.displacement) << "genome " << i;
+      EXPECT_EQ(checked->state().x[0], plain->state().x[0]) << "genome " << i;
+      (ahead ? actuating : still) += 1;
+    }
+    EXPECT_GE(actuating, wanted) << window;
+    EXPECT_GE(still, 5) << window;
+    RecordProperty(window == 1.0 ? "actuating" : "actuating_late", actuating);
   }
-  EXPECT_GE(actuating, 5);
-  EXPECT_GE(still, 5);
-  RecordProperty("actuating", actuating);
-  RecordProperty("still", still);
 }
 
 // The backends rebuild their scene differently (Box2D keeps its joints, and their warm-start

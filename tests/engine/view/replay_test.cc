@@ -21,6 +21,7 @@ Experiment short_quick() {
   e.model.development.steps = 400;
   e.model.tests.locomotion_steps = 300;
   e.model.tests.food_steps = 250;
+  e.model.tests.actuation_window = 1.0;  // the embryo's actuation fades before test 1 ends
   return e;
 }
 

@@ -2,6 +2,7 @@
 format: animat-genome
 version: 1
 origin:
+  experiment: "../chemotaxis_small.yaml"
   experiment_hash: "373425d81ba332a1"
   generation: "250"
   fitness: "17.242661896528755"
