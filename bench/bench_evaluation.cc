@@ -1,6 +1,6 @@
 // BM_PaperEvaluation: one full evaluation under experiments/paper_chemotaxis.yaml (development,
-// test 1 and the four food tests) of the viable 32-cell genome experiments/genomes/
-// embryo_1015.yaml, on the native backend, one thread. The argument switches one skip off:
+// test 1 and the four food tests) of the 32-cell genome experiments/genomes/embryo_1015.yaml
+// (viable with (iii) over all of test 1), on the native backend, one thread. The argument switches one skip off:
 // 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out,
 // 4 skips.reuse_topology, 5 skips.chambers_only_in_adult, 6 skips.silent_inputs,
 // 7 skips.diffusive_products_only, 8 skips.actuation_precheck. 9 and 10 run the native backend
@@ -19,6 +19,9 @@ namespace {
 
 void BM_PaperEvaluation(benchmark::State& state) {
   Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
+  // The reference genome's actuation fades before test 1 ends: with (iii) over all of test 1 it
+  // stays viable, and the benchmark measures the whole evaluation.
+  e.model.tests.actuation_window = 1.0;
   switch (state.range(0)) {
     case 1:
       e.model.skips.prune_grn = false;

@@ -33,10 +33,20 @@ Point centre(const BodySimulation& sim) {
 }
 
 // The adult body at the end of test 1, as the evaluation simulates it.
+// Steps over which the turn takes a body's direction of motion: ten main-axis windows, many
+// strokes of a pulsating body but short against a food test.
+int turn_window(const ModelParams& p) {
+  return 10 * p.tests.heading_window;
+}
+
 struct Adult {
   std::unique_ptr<BodySimulation> sim;
   LocomotionResult test1;
   SimulationSnapshot end_of_test1;
+  // Where the body was going at the end of test 1, for the turn: the motion over its last
+  // turn_window steps (the main axis's few steps can catch a stroke's recoil), else test 1's
+  // main axis.
+  Point going{1.0, 0.0};
 };
 
 Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c) {
@@ -49,8 +59,20 @@ Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c)
   } else {
     a.sim->start_adult(scene_body(e));
   }
+  const int steps = e.model.tests.locomotion_steps;
+  const int from = steps - std::min(steps, turn_window(e.model));
+  Point start = centre(*a.sim);
+  int step = 0;
+  a.sim->on_step = [&](const BodySimulation& s) {
+    if (++step == from) start = centre(s);
+  };
   a.test1 = run_locomotion_test(*a.sim, e.model);
+  a.sim->on_step = nullptr;
   a.end_of_test1 = a.sim->snapshot();
+  const Point end = centre(*a.sim);
+  a.going = {a.test1.heading_x, a.test1.heading_y};
+  if (std::hypot(end.x - start.x, end.y - start.y) >= 0.1 * e.model.physics.cell_radius)
+    a.going = {end.x - start.x, end.y - start.y};
   return a;
 }
 
@@ -70,6 +92,19 @@ double body_length(const BodyState& s, double cell_radius) {
   const Point axis = principal_axis(s, 1.0, 0.0);
   const Eigen::ArrayXd along = s.x * axis.x + s.y * axis.y;
   return along.maxCoeff() - along.minCoeff() + 2.0 * cell_radius;
+}
+
+// The body's heading: its principal axis oriented along its motion (mx, my), where the body has
+// a long axis (its spread along the axis at least 1.5 times that across); a roundish body's
+// principal axis says nothing, and its heading is the motion itself.
+Point heading_of(const BodyState& s, double mx, double my) {
+  const double cx = s.x.mean(), cy = s.y.mean();
+  const double sxx = (s.x - cx).square().mean(), syy = (s.y - cy).square().mean();
+  const double sxy = ((s.x - cx) * (s.y - cy)).mean();
+  const double mean = 0.5 * (sxx + syy), half = std::hypot(0.5 * (sxx - syy), sxy);
+  const double len = std::hypot(mx, my);
+  if (mean - half > 0 && mean + half < 2.25 * (mean - half) && len > 0) return {mx / len, my / len};
+  return principal_axis(s, mx, my);
 }
 
 // Unsigned angle (degrees, 0-180) between the heading and the bearing from the centre of mass
@@ -142,8 +177,8 @@ AssayRun food_run(Adult& a, const AssayPlacement& pl, const FoodParticle& food, 
     run.final_distance = r.remaining;
     return run;
   }
-  const double off_before = off_bearing_deg(
-      a.sim->state(), principal_axis(a.sim->state(), a.test1.heading_x, a.test1.heading_y), food);
+  const double off_before =
+      off_bearing_deg(a.sim->state(), heading_of(a.sim->state(), a.going.x, a.going.y), food);
   track.start(*a.sim, p.tests.food_steps);
   const FoodTestResult r = run_food_test(*a.sim, food, p, true);
   Track::stop(*a.sim);
@@ -154,16 +189,13 @@ AssayRun food_run(Adult& a, const AssayPlacement& pl, const FoodParticle& food, 
   run.closed = initial > 0 ? (initial - run.final_distance) / initial : 0.0;
   run.path = track.length();
   run.travel = track.travel();
-  // The final axis points where the body moved over the last quarter of the run (at least
-  // the heading window: a stroke's back-and-forth must not decide it); a body that hardly moved
-  // (less than a tenth of a cell radius) keeps the side of its axis that was ahead.
-  const Point start_axis =
-      principal_axis(a.end_of_test1.state, a.test1.heading_x, a.test1.heading_y);
-  Point motion =
-      track.motion(track.steps(), std::max(p.tests.heading_window, track.steps() / 4));
+  // The final heading follows the motion over the run's last turn_window steps; a body that
+  // hardly moved (less than a tenth of a cell radius) keeps the side of its axis that was ahead.
+  const Point start_axis = heading_of(a.end_of_test1.state, a.going.x, a.going.y);
+  Point motion = track.motion(track.steps(), turn_window(p));
   if (std::hypot(motion.x, motion.y) < 0.1 * p.physics.cell_radius) motion = start_axis;
-  const Point end_axis = principal_axis(a.sim->state(), motion.x, motion.y);
-  run.turn_deg = off_before - off_bearing_deg(a.sim->state(), end_axis, food);
+  run.turn_deg = off_before - off_bearing_deg(a.sim->state(),
+                                              heading_of(a.sim->state(), motion.x, motion.y), food);
   if (keep_path) {
     for (const Point& q : track.points()) run.path_points.push_back({q.x, q.y});
     const BodyState& s = a.sim->state();
@@ -310,7 +342,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   out.cell_radius = p.physics.cell_radius;
   out.start_x.assign(s.x.begin(), s.x.end());
   out.start_y.assign(s.y.begin(), s.y.end());
-  const Point axis = principal_axis(s, first.test1.heading_x, first.test1.heading_y);
+  const Point axis = heading_of(s, first.going.x, first.going.y);
   out.start_heading = {axis.x, axis.y};
   // The held-out placements, drawn in order from the assay's own stream.
   Rng rng(derive_seed(ap.seed, {kAssayPlacements}));
