@@ -176,6 +176,30 @@ TEST_F(Cli, ReplayOfAnEvolvedChampionReproducesItsRecordedFitness) {
   EXPECT_EQ(other.out.find("recorded"), std::string::npos) << other.out;
 }
 
+// Each shipped chemotactic champion names the experiment it was evolved under, and a plain
+// `animat assay FILE` (the paper's geometry, 40 placements) replays its recorded fitness and
+// calls it chemotactic; the seed-8 spinner of the earlier study is not.
+TEST_F(Cli, ShippedChampionsKeepTheirAssayVerdicts) {
+  int shipped = 0;
+  for (const auto& f : fs::directory_iterator(ANIMAT_SOURCE_DIR "/experiments/genomes")) {
+    if (f.path().filename().string().rfind("chemotactic_", 0) != 0) continue;
+    ++shipped;
+    const Result r = run("assay " + f.path().string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find(" under chemotaxis "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(": identical"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(", chemotactic ("), std::string::npos) << r.out;
+  }
+  EXPECT_GE(shipped, 1);
+  const std::string spinner = ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml";
+  for (const char* geometry : {"", " --experiment-geometry"}) {
+    const Result r = run("assay " + spinner + " --placements 20 --forage-tests 1" + geometry);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find(" under chemotaxis_small "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(", not chemotactic"), std::string::npos) << r.out;
+  }
+}
+
 TEST_F(Cli, ReplayWithoutAUsableOutputExitsTwoAndWritesNothing) {
   const fs::path out = dir_ / "frames";
   for (const std::string& args : {std::string(""), std::string(" --svg-frames 0,10"),
