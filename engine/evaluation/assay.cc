@@ -94,17 +94,13 @@ double body_length(const BodyState& s, double cell_radius) {
   return along.maxCoeff() - along.minCoeff() + 2.0 * cell_radius;
 }
 
-// The body's heading: its principal axis oriented along its motion (mx, my), where the body has
-// a long axis (its spread along the axis at least 1.5 times that across); a roundish body's
-// principal axis says nothing, and its heading is the motion itself.
+// The body's heading: its direction of motion (mx, my), the paper's main axis (a body may swim
+// sideways to its long axis, and a roundish body's principal axis says nothing); the principal
+// axis only for a body that did not move.
 Point heading_of(const BodyState& s, double mx, double my) {
-  const double cx = s.x.mean(), cy = s.y.mean();
-  const double sxx = (s.x - cx).square().mean(), syy = (s.y - cy).square().mean();
-  const double sxy = ((s.x - cx) * (s.y - cy)).mean();
-  const double mean = 0.5 * (sxx + syy), half = std::hypot(0.5 * (sxx - syy), sxy);
   const double len = std::hypot(mx, my);
-  if (mean - half > 0 && mean + half < 2.25 * (mean - half) && len > 0) return {mx / len, my / len};
-  return principal_axis(s, mx, my);
+  if (len > 0) return {mx / len, my / len};
+  return principal_axis(s, 1.0, 0.0);
 }
 
 // Unsigned angle (degrees, 0-180) between the heading and the bearing from the centre of mass
