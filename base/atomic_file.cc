@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
@@ -72,6 +73,77 @@ std::filesystem::path replaced_file(const std::filesystem::path& path) {
   return real.get();
 }
 
+// The temporary files being written, for remove_pending_temp_files: fixed storage, so that a
+// signal handler can read it.
+constexpr int kSlotFree = 0, kSlotBusy = 1, kSlotSet = 2;
+struct PendingSlot {
+  std::atomic<int> state{kSlotFree};
+  char path[4096];
+};
+PendingSlot pending_slots[8];
+
+// Records a temporary file from its creation until it is renamed or removed.
+class PendingTemp {
+ public:
+  PendingTemp() = default;
+  PendingTemp(const PendingTemp&) = delete;
+  PendingTemp& operator=(const PendingTemp&) = delete;
+  ~PendingTemp() {
+    if (slot_) slot_->state = kSlotFree;
+  }
+  // Creates the file with `open_it` (which returns its descriptor, or -1).
+  template <typename Open>
+  int create(Open open_it, const std::string& path) {
+    for (PendingSlot& s : pending_slots) {
+      int expected = kSlotFree;
+      if (path.size() < sizeof s.path && s.state.compare_exchange_strong(expected, kSlotBusy)) {
+        slot_ = &s;
+        break;
+      }
+    }
+    const int fd = open_it();
+    if (slot_ && fd >= 0) {
+      std::memcpy(slot_->path, path.c_str(), path.size() + 1);
+      slot_->state = kSlotSet;
+    }
+    return fd;
+  }
+
+ private:
+  PendingSlot* slot_ = nullptr;
+};
+
+// Writes, syncs and closes `fd` (the temporary file `tmp`), renames it over `target` and syncs
+// the folder; on failure the temporary file is removed and InputError names `path`.
+void finish_replace(const std::filesystem::path& path, const std::filesystem::path& target,
+                    const std::string& tmp, int fd, std::string_view content) {
+  auto abandon = [&](std::string_view what) {
+    const int err = errno;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    fail(path, what, err);
+  };
+  write_all(fd, content, [&] { abandon("cannot write"); });
+  if (::fchmod(fd, 0644) != 0) abandon("cannot set permissions");
+  if (::fsync(fd) != 0) abandon("cannot fsync");
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    fail(path, "cannot close", err);
+  }
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    fail(path, "cannot rename the temporary file over it", err);
+  }
+  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
 }  // namespace
 
 std::string_view atomic_temp_target(std::string_view file_name) {
@@ -90,32 +162,27 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
   std::string tmpl =
       (dir / fmt::format(".{}{}XXXXXX", target.filename().string(), kTempInfix)).string();
-  const int fd = ::mkstemp(tmpl.data());
+  PendingTemp pending;
+  const int fd = pending.create([&] { return ::mkstemp(tmpl.data()); }, tmpl);
   if (fd < 0) fail(path, "cannot create a temporary file beside it", errno);
-  auto abandon = [&](std::string_view what) {
-    const int err = errno;
-    ::close(fd);
-    ::unlink(tmpl.c_str());
-    fail(path, what, err);
-  };
-  write_all(fd, content, [&] { abandon("cannot write"); });
-  if (::fchmod(fd, 0644) != 0) abandon("cannot set permissions");
-  if (::fsync(fd) != 0) abandon("cannot fsync");
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmpl.c_str());
-    fail(path, "cannot close", err);
-  }
-  if (::rename(tmpl.c_str(), target.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmpl.c_str());
-    fail(path, "cannot rename the temporary file over it", err);
-  }
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  finish_replace(path, target, tmpl, fd, content);
+}
+
+void replace_file_through(const std::filesystem::path& target, const std::filesystem::path& temp,
+                          std::string_view content) {
+  PendingTemp pending;
+  const int fd = pending.create(
+      [&] {
+        return ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+      },
+      temp.string());
+  if (fd < 0) fail(temp, "cannot create the temporary file", errno);
+  finish_replace(target, target, temp.string(), fd, content);
+}
+
+void remove_pending_temp_files() noexcept {
+  for (PendingSlot& slot : pending_slots)
+    if (slot.state.load() == kSlotSet) ::unlink(slot.path);
 }
 
 void create_output_dir(const std::filesystem::path& dir) {

@@ -16,6 +16,16 @@ namespace animat {
 // Throws InputError naming the path when any step fails; the target is then untouched.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
+// The same steps through a temporary file of the caller's choosing, `temp` in the folder of
+// `target`: created exclusively (never through a link), renamed over `target`. For folders whose
+// owner records the temporary files it makes (run directories).
+void replace_file_through(const std::filesystem::path& target, const std::filesystem::path& temp,
+                          std::string_view content);
+
+// Removes the temporary files of the writes under way, for a signal handler that ends the
+// process (async-signal-safe: only unlink).
+void remove_pending_temp_files() noexcept;
+
 // Creates a folder for output files (and its parents); throws InputError naming it when it
 // cannot.
 void create_output_dir(const std::filesystem::path& dir);

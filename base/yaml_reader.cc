@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -15,6 +16,39 @@ std::string shortest_double(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+std::string yaml_double_quoted(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\')
+      out += fmt::format("\\{}", c);
+    else if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\x{:02x}", u);
+    else
+      out += c;
+  }
+  return out + "\"";
+}
+
+std::string yaml_text(std::string_view text) {
+  // Plain when it reads back as the same text both as a mapping value followed by a comment and
+  // as an item of a flow list (how the project's files write text).
+  const auto reads_back = [&](const std::string& doc, bool in_list) {
+    try {
+      const YAML::Node n = YAML::Load(doc);
+      const YAML::Node v = in_list ? n[0] : n["k"];
+      return v.IsScalar() && v.Scalar() == text;
+    } catch (const YAML::Exception&) {
+      return false;
+    }
+  };
+  const std::string plain(text);
+  if (!text.empty() && reads_back("k: " + plain + "  # c\n", false) &&
+      reads_back("[" + plain + ", x]\n", true))
+    return plain;
+  return yaml_double_quoted(text);
 }
 
 void YamlReader::fail(const YAML::Mark& m, std::string_view key, std::string_view what) const {
@@ -32,14 +66,17 @@ YAML::Node YamlReader::load(std::string_view text) const {
     throw InputError(
         fmt::format("{}:{}:{}: file: not a text file (NUL byte)", source_, line + 1, col + 1));
   }
-  YAML::Node root;
+  std::vector<YAML::Node> docs;
   try {
-    root = YAML::Load(std::string(text));
+    docs = YAML::LoadAll(std::string(text));
   } catch (const YAML::Exception& e) {
     fail(e.mark, "file", fmt::format("not valid YAML: {}", e.msg));
   }
-  if (root.IsNull()) fail(YAML::Mark(), "file", "empty");
-  return root;
+  if (docs.size() > 1)
+    fail(docs[1].Mark(), "file",
+         fmt::format("{} YAML documents (lines '---'); a file holds one", docs.size()));
+  if (docs.empty() || docs[0].IsNull()) fail(YAML::Mark(), "file", "empty");
+  return docs[0];
 }
 
 void YamlReader::check_unique_keys(const YAML::Node& map, std::string_view key) const {

@@ -40,4 +40,10 @@ class YamlReader {
 // The shortest decimal that reads back as the same double (std::to_chars).
 std::string shortest_double(double v);
 
+// Text as a YAML double-quoted scalar, escapes and all: reads back as the same bytes.
+std::string yaml_double_quoted(std::string_view text);
+// Text as a YAML scalar that reads back as the same text: plain when it can be (a name, a
+// path), else double-quoted.
+std::string yaml_text(std::string_view text);
+
 }  // namespace animat

@@ -15,9 +15,14 @@ struct Genome {
   bool operator==(const Genome&) const = default;
 };
 
+// The most elements a genome may have: what every reader accepts, and what random genomes and
+// mutation (ga.random_genome.units, ga.mutation.max_elements) are bounded by. 8000 elements of
+// at most 105 bytes a line keep a genome file below kMaxGenomeBytes.
+inline constexpr int kMaxGenomeElements = 8000;
+
 // What every genome must satisfy, whatever made it (operators, files, random search).
 struct GenomeLimits {
-  int max_elements = 1000;  // elements; caps genome growth by duplication
+  int max_elements = kMaxGenomeElements;  // elements
 };
 
 // The first problem found, e.g. "element 7: sign must be +1 or -1", or nullopt when valid:

@@ -87,7 +87,7 @@ std::string genome_to_yaml(const Genome& genome, const GenomeOrigin& origin) {
       kGenomeFormatVersion);
   if (!origin.empty()) {
     out += "origin:\n";
-    for (const auto& [k, v] : origin) out += fmt::format("  {}: \"{}\"\n", k, v);
+    for (const auto& [k, v] : origin) out += fmt::format("  {}: {}\n", k, yaml_double_quoted(v));
   }
   out += fmt::format("elements:{}\n", genome.elements.empty() ? " []" : "");
   for (const Element& e : genome.elements) {

@@ -21,7 +21,7 @@ struct MutationParams {
   double coord_max = 10.0;
   int min_elements = 1;  // deletion never goes below this
   int crossover_points = 2;
-  int max_elements = GenomeLimits{}.max_elements;  // duplication and crossover stop here
+  int max_elements = 1000;  // elements; duplication and crossover stop here
 
   template <typename Keys>
   void describe(Keys& k) {
@@ -33,8 +33,8 @@ struct MutationParams {
     k("p_coord", p_coord, "", "per element: coordinates take a Gaussian step", 0, 1);
     k("coord_sigma", coord_sigma, "coordinate units", "standard deviation of that step", 0, 1e6);
     k("crossover_points", crossover_points, "", "cut points of multipoint crossover", 1, 1000);
-    // 8000 elements of at most 105 bytes a line keep a genome file below kMaxGenomeBytes.
-    k("max_elements", max_elements, "elements", "genomes never grow beyond this", 1, 8000);
+    k("max_elements", max_elements, "elements", "genomes never grow beyond this", 1,
+      kMaxGenomeElements);
   }
 };
 

@@ -20,12 +20,20 @@ struct RandomGenomeParams {
   double coord_min = 0.0;    // coordinates uniform in [coord_min, coord_max]^2 (abstract units)
   double coord_max = 10.0;
 
+  // The most units: a random genome of them stays within kMaxGenomeElements.
+  static constexpr int kMaxUnits = 1000;
+
   template <typename Keys>
   void describe(Keys& k) {
-    k("units", units, "", "regulatory units of a random genome", 1, 1000);
+    k("units", units, "", "regulatory units of a random genome", 1, kMaxUnits);
     k("p_diffusive", p_diffusive, "", "probability that a gene is D rather than T", 0, 1);
   }
 };
+
+static_assert(RandomGenomeParams::kMaxUnits *
+                      (RandomGenomeParams{}.promoters_max + RandomGenomeParams{}.genes_max) +
+                  kNumInputs + kNumOutputs <=
+              kMaxGenomeElements);
 
 Genome random_genome(const RandomGenomeParams& params, Rng& rng);
 

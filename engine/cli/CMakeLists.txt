@@ -1,5 +1,5 @@
 # build/animat: the commands. The only wing that includes plugins/.
-add_executable(animat cli_main.cc cli_analyze.cc cli_assay.cc cli_bench.cc cli_champion.cc
+add_executable(animat cli_main.cc cli_numbers.cc cli_analyze.cc cli_assay.cc cli_bench.cc cli_champion.cc
   cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc cli_mpi.cc cli_plot.cc
   cli_plugins.cc cli_replay.cc)
 target_link_libraries(animat PRIVATE animat_plugins animat_evolution animat_studies CLI11::CLI11

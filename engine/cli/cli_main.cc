@@ -1,10 +1,20 @@
 // build/animat: the command-line entry point. Bad input of any kind ends with one line on
 // stderr and exit code 2; no exception leaves main. An evolve stopped by SIGINT or SIGTERM
-// ends with a line saying what was saved, and exit code 128 + the signal.
+// ends with a line saying what was saved, and exit code 128 + the signal. Output that could not
+// be written to standard output (a full disk, a closed pipe) ends with exit code 2 too.
 #include <CLI/CLI.hpp>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
 
 #include <fmt/format.h>
 
+#include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "engine/cli/cli_analyze.h"
 #include "engine/cli/cli_assay.h"
@@ -14,6 +24,7 @@
 #include "engine/cli/cli_evolve.h"
 #include "engine/cli/cli_genome.h"
 #include "engine/cli/cli_mpi.h"
+#include "engine/cli/cli_numbers.h"
 #include "engine/cli/cli_plot.h"
 #include "engine/cli/cli_plugins.h"
 #include "engine/cli/cli_replay.h"
@@ -27,9 +38,39 @@ int ended(int code) {
   return code;
 }
 
+// A command stopped by a signal leaves no temporary file of an output it was writing (evolve
+// installs its own handlers, which stop a run after its generation).
+extern "C" void on_fatal_signal(int sig) {
+  animat::remove_pending_temp_files();
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+void remove_temp_files_on_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_fatal_signal;
+  sigemptyset(&sa.sa_mask);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) ::sigaction(sig, &sa, nullptr);
+}
+
+// Standard output is checked like any output file: what could not be written is an error.
+int flushed(int code) {
+  errno = 0;
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    const int err = errno;
+    std::clearerr(stdout);
+    fmt::print(stderr, "animat: standard output: cannot write: {}\n",
+               err ? std::strerror(err) : "write error");
+    return code == 0 ? 2 : code;
+  }
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  remove_temp_files_on_signals();
   const animat::mpi::Session mpi(&argc, &argv);
   CLI::App app{"animat: soft-bodied animats grown and driven by a gene regulatory network"};
   app.require_subcommand(1);
@@ -43,6 +84,7 @@ int main(int argc, char** argv) {
   animat::add_analyze_command(app);
   animat::add_assay_command(app);
   animat::add_plot_command(app);
+  animat::check_numeric_options(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -69,5 +111,5 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "animat: stopped by an unknown error\n");
     return ended(2);
   }
-  return 0;
+  return ended(flushed(0));
 }

@@ -33,7 +33,7 @@ std::string format_list(std::span<const T> v) {
     if constexpr (std::is_same_v<T, double>)
       out += format_number(v[i]);
     else if constexpr (std::is_same_v<T, std::string>)
-      out += v[i];
+      out += yaml_text(v[i]);
     else
       out += std::to_string(v[i]);
   }
@@ -45,7 +45,7 @@ std::string value_text(const FieldTarget& t) {
     std::string operator()(double* p) const { return format_number(*p); }
     std::string operator()(int* p) const { return std::to_string(*p); }
     std::string operator()(bool* p) const { return *p ? "true" : "false"; }
-    std::string operator()(std::string* p) const { return *p == "" ? "\"\"" : *p; }
+    std::string operator()(std::string* p) const { return yaml_text(*p); }
     std::string operator()(std::vector<double>* p) const { return format_list<double>(*p); }
     std::string operator()(std::vector<int>* p) const { return format_list<int>(*p); }
     std::string operator()(std::vector<std::string>* p) const {
@@ -212,9 +212,10 @@ void ConfigSchema::read_value(const ConfigField& f, const YAML::Node& n,
   const auto in_range = [&](double v, const YAML::Node& at) {
     if (v >= f.min && v <= f.max) return v;
     const std::string lo = shortest_double(f.min), hi = shortest_double(f.max);
-    if (f.max >= 1e300)
+    // Bounds of +-1e300 stand for "none" and are not named.
+    if (f.max >= 1e300 && v < f.min)
       rd.fail(at.Mark(), f.path, fmt::format("{} is below the minimum {}", at.Scalar(), lo));
-    if (f.min <= -1e300)
+    if (f.min <= -1e300 && v > f.max)
       rd.fail(at.Mark(), f.path, fmt::format("{} is above the maximum {}", at.Scalar(), hi));
     rd.fail(at.Mark(), f.path, fmt::format("{} is outside [{}, {}]", at.Scalar(), lo, hi));
   };

@@ -1,5 +1,8 @@
 #include "engine/config/experiment.h"
 
+#include <algorithm>
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
@@ -80,6 +83,28 @@ void check_experiment(const Experiment& e) {
   };
   const GaParams& ga = e.ga;
   const TestsParams& t = e.model.tests;
+  // The name is the default run folder's name (runs/NAME/...): one folder, never a path.
+  const bool control = std::any_of(e.name.begin(), e.name.end(),
+                                   [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+  if (e.name.empty() || e.name == "." || e.name == ".." ||
+      e.name.find_first_of("/\\") != std::string::npos || control)
+    fail({"name"}, fmt::format("'{}' cannot name a run folder (one folder name: no '/', not '.' "
+                               "or '..', no control characters)",
+                               e.name));
+  // Files the scene reads: a missing or special one is refused before any work (a FIFO would
+  // hang the reader).
+  const auto check_input = [&](const std::string& key, const std::string& file) {
+    if (file.empty()) return;
+    const std::filesystem::path p = e.resolve(file);
+    std::error_code ec;
+    const std::filesystem::file_status st = std::filesystem::status(p, ec);
+    if (!std::filesystem::exists(st)) fail({key}, fmt::format("{}: no such file", p.string()));
+    if (!std::filesystem::is_regular_file(st))
+      fail({key}, fmt::format("{}: not a regular file", p.string()));
+  };
+  if (e.scene.start == SceneStart::kBody) check_input("scene.body", e.scene.body);
+  check_input("scene.genome", e.scene.genome);
+  if (e.crossval.horizons.empty()) fail({"crossval.horizons"}, "empty: give at least one step");
   if (e.scene.start == SceneStart::kZygote && e.scene.controller == "waveform")
     fail({"scene.controller", "scene.start"},
          "a zygote needs the GRN controller (waveforms never divide)");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 
@@ -36,6 +37,26 @@ int tournament(const std::vector<Individual>& pop, int size, Rng& rng) {
 }
 
 const ThreadDealer kThreads;
+
+// Every number of an evaluation goes into checkpoints, whose readers accept finite numbers only:
+// a non-finite one (an overflowing fitness setting, a task plugin's NaN) ends the run here,
+// before anything of it is written.
+void check_finite(const std::vector<TaskResult>& results, const TaskBatch& batch,
+                  const Experiment& e) {
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const Evaluation& ev = results[k].individual.eval;
+    const auto bad = [&](std::string_view what, double v) {
+      throw InputError(fmt::format(
+          "{}: fitness: generation {}, individual {}: {} is {}, not a finite number (do the "
+          "fitness.* values overflow? does a task plugin return it?); the run cannot go on",
+          e.location("fitness"), batch.generation, batch.first + static_cast<int>(k), what, v));
+    };
+    if (!std::isfinite(ev.fitness)) bad("the fitness", ev.fitness);
+    if (!std::isfinite(ev.displacement)) bad("the displacement", ev.displacement);
+    for (const double r : ev.remaining)
+      if (!std::isfinite(r)) bad("a remaining food distance", r);
+  }
+}
 
 }  // namespace
 
@@ -182,6 +203,7 @@ GenerationStats Evolution::start(EvolutionState& s) const {
   for (int first = 0; first < ga.seed_trials && found < 0; first += kChunk) {
     TaskBatch trials{TaskKind::kSeedTrial, 0, first, std::min(kChunk, ga.seed_trials - first), {}};
     const std::vector<TaskResult> trial = dealer_->run(*this, trials);
+    check_finite(trial, trials, e_);
     for (int k = 0; k < trials.count && found < 0; ++k) {
       ++evaluations;
       if (!trial[k].individual.eval.viable) continue;
@@ -199,10 +221,12 @@ GenerationStats Evolution::start(EvolutionState& s) const {
     seed.eval_seed = generation_seed(0);
     seed.eval = evaluate(seed.genome, e_, *parts_, seed.eval_seed);
     ++evaluations;
+    check_finite({TaskResult{seed, 1, 1}}, {TaskKind::kInitial, 0, 0, 1, {}}, e_);
   }
   s.population.assign(ga.population, seed);
   const TaskBatch initial{TaskKind::kInitial, 0, 1, ga.population - 1, {seed}};
   const std::vector<TaskResult> slots = dealer_->run(*this, initial);
+  check_finite(slots, initial, e_);
   for (int k = 0; k < initial.count; ++k) {
     s.population[initial.first + k] = slots[k].individual;
     evaluations += slots[k].evaluations;
@@ -222,6 +246,7 @@ GenerationStats Evolution::next(EvolutionState& s) const {
   const int first = shared_placements() ? 0 : ga.elitism;
   const TaskBatch offspring{TaskKind::kNext, g, first, ga.population - first, s.population};
   const std::vector<TaskResult> slots = dealer_->run(*this, offspring);
+  check_finite(slots, offspring, e_);
   long long evaluations = 0, viable = 0;
   for (int k = 0; k < offspring.count; ++k) {
     children[first + k] = slots[k].individual;

@@ -1,24 +1,17 @@
 #include "engine/evolution/evolution_checkpoint.h"
 
 #include <charconv>
+#include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "base/yaml_reader.h"
 #include "genome/genome_file.h"
 
 namespace animat {
 namespace {
-
-// A YAML double-quoted scalar.
-std::string yaml_quoted(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c == '\n' ? ' ' : c;
-  }
-  return out + "\"";
-}
 
 // Block scalars keep embedded files (genomes, CSV) verbatim, indented under their key.
 std::string block(std::string_view text, int indent) {
@@ -39,7 +32,7 @@ std::string individual_yaml(const Individual& ind, int indent) {
   std::string out;
   out += fmt::format("{}fitness: {}\n", pad, shortest_double(e.fitness));
   out += fmt::format("{}viable: {}\n", pad, e.viable ? "true" : "false");
-  out += fmt::format("{}reason: {}\n", pad, yaml_quoted(e.reason));
+  out += fmt::format("{}reason: {}\n", pad, yaml_double_quoted(e.reason));
   out += fmt::format("{}displacement: {}\n", pad, shortest_double(e.displacement));
   out += fmt::format("{}remaining: [{}, {}, {}, {}]\n", pad, shortest_double(e.remaining[0]),
                      shortest_double(e.remaining[1]), shortest_double(e.remaining[2]),
@@ -66,8 +59,8 @@ class Reader : public YamlReader {
   long long whole(const YAML::Node& map, const std::string& key, const std::string& path) const {
     const YAML::Node n = need(map, key, path);
     const double v = number(n, path);
-    if (v != static_cast<double>(static_cast<long long>(v)))
-      fail(n.Mark(), path, "expected a whole number");
+    if (std::fabs(v) > 0x1p53 || v != std::floor(v))
+      fail(n.Mark(), path, "expected a whole number of at most 2^53");
     return static_cast<long long>(v);
   }
   // 64-bit seeds exceed a double's exact integers: parsed from the text.
@@ -102,9 +95,15 @@ class Reader : public YamlReader {
       fail(steps.Mark(), path + ".food_steps", "expected 4 numbers");
     for (int k = 0; k < kNumFoodTests; ++k) {
       e.remaining[k] = number(rem[k], path + ".remaining");
-      e.food_steps[k] = static_cast<int>(number(steps[k], path + ".food_steps"));
+      const double fs = number(steps[k], path + ".food_steps");
+      if (fs < 0 || fs > std::numeric_limits<int>::max() || fs != std::floor(fs))
+        fail(steps[k].Mark(), path + ".food_steps", "expected whole numbers of steps");
+      e.food_steps[k] = static_cast<int>(fs);
     }
-    e.cells = static_cast<int>(whole(n, "cells", path + ".cells"));
+    const long long cells = whole(n, "cells", path + ".cells");
+    if (cells < 0 || cells > std::numeric_limits<int>::max())
+      fail(n["cells"].Mark(), path + ".cells", "out of range");
+    e.cells = static_cast<int>(cells);
     e.simulated_steps = whole(n, "simulated_steps", path + ".simulated_steps");
     ind.eval_seed = seed(need(n, "eval_seed", path + ".eval_seed"), path + ".eval_seed");
     const YAML::Node g = need(n, "genome", path + ".genome");
@@ -129,8 +128,8 @@ std::string checkpoint_to_yaml(const Checkpoint& c) {
       "# animat checkpoint: the whole state of an evolution run after a generation\n"
       "format: animat-checkpoint\nversion: {}\nexperiment_hash: {}\ngeneration: {}\n"
       "seed_trial: {}\nfinished: {}\nstop_reason: {}\nchampion_generation: {}\n",
-      kCheckpointFormatVersion, yaml_quoted(c.experiment_hash), s.generation, s.seed_trial,
-      s.finished ? "true" : "false", yaml_quoted(s.stop_reason), s.champion_generation);
+      kCheckpointFormatVersion, yaml_double_quoted(c.experiment_hash), s.generation, s.seed_trial,
+      s.finished ? "true" : "false", yaml_double_quoted(s.stop_reason), s.champion_generation);
   out += "champion:\n" + individual_yaml(s.champion, 2);
   out += "population:\n";
   for (const Individual& ind : s.population) {
@@ -152,7 +151,12 @@ Checkpoint parse_checkpoint(std::string_view text, std::string_view source) {
                  "stop_reason", "champion_generation", "champion", "population", "generations_csv",
                  "checksum"});
   rd.check_header(root, "animat-checkpoint", kCheckpointFormatVersion);
-  if (rd.number(root["version"], "version") >= 3) {
+  if (rd.number(root["version"], "version") < kCheckpointFormatVersion)
+    rd.fail(root["version"].Mark(), "version",
+            fmt::format("version {} checkpoints have no checksum and cannot be told from an "
+                        "edited file; this animat reads version {}",
+                        root["version"].Scalar(), kCheckpointFormatVersion));
+  {
     const YAML::Node sum = rd.need(root, "checksum", "checksum");
     const std::size_t at = text.rfind(std::string("\n") + std::string(kChecksumKey));
     if (at == std::string_view::npos) rd.fail(sum.Mark(), "checksum", "expected as the last line");
@@ -166,12 +170,17 @@ Checkpoint parse_checkpoint(std::string_view text, std::string_view source) {
   EvolutionState& s = c.state;
   c.experiment_hash =
       rd.scalar(rd.need(root, "experiment_hash", "experiment_hash"), "experiment_hash");
-  s.generation = static_cast<int>(rd.whole(root, "generation", "generation"));
-  s.seed_trial = static_cast<int>(rd.whole(root, "seed_trial", "seed_trial"));
+  const auto count = [&](const char* key) {
+    const long long v = rd.whole(root, key, key);
+    if (v < 0 || v > std::numeric_limits<int>::max())
+      rd.fail(root[key].Mark(), key, fmt::format("{} is not between 0 and 2^31 - 1", v));
+    return static_cast<int>(v);
+  };
+  s.generation = count("generation");
+  s.seed_trial = count("seed_trial");
   s.finished = rd.flag(root, "finished", "finished");
   s.stop_reason = rd.scalar(rd.need(root, "stop_reason", "stop_reason"), "stop_reason");
-  s.champion_generation =
-      static_cast<int>(rd.whole(root, "champion_generation", "champion_generation"));
+  s.champion_generation = count("champion_generation");
   s.champion = rd.individual(rd.need(root, "champion", "champion"), "champion");
   const YAML::Node pop = rd.need(root, "population", "population");
   if (!pop.IsSequence() || pop.size() == 0)
@@ -180,11 +189,32 @@ Checkpoint parse_checkpoint(std::string_view text, std::string_view source) {
     s.population.push_back(rd.individual(pop[i], fmt::format("population[{}]", i)));
   c.generations_csv =
       rd.scalar(rd.need(root, "generations_csv", "generations_csv"), "generations_csv");
-  if (s.generation < 0) rd.fail(root["generation"].Mark(), "generation", "is negative");
-  if (s.champion_generation < 0 || s.champion_generation > s.generation)
+  if (s.champion_generation > s.generation)
     rd.fail(root["champion_generation"].Mark(), "champion_generation",
             "is not between 0 and generation");
   return c;
+}
+
+}  // namespace animat
+
+namespace animat {
+
+void check_checkpoint(const Checkpoint& c, const Experiment& e, std::string_view source) {
+  const EvolutionState& s = c.state;
+  const GaParams& ga = e.ga;
+  const auto refuse = [&](std::string_view key, const std::string& what) {
+    throw InputError(fmt::format("{}: {}: {}; not a checkpoint of this run's experiment", source,
+                                 key, what));
+  };
+  if (static_cast<int>(s.population.size()) != ga.population)
+    refuse("population", fmt::format("{} individuals, but ga.population is {}",
+                                     s.population.size(), ga.population));
+  if (s.generation > ga.max_generations)
+    refuse("generation", fmt::format("{} is past ga.max_generations = {}", s.generation,
+                                     ga.max_generations));
+  if (s.seed_trial >= ga.seed_trials)
+    refuse("seed_trial",
+           fmt::format("{} is past ga.seed_trials = {}", s.seed_trial, ga.seed_trials));
 }
 
 }  // namespace animat

@@ -24,7 +24,12 @@ std::string content_hash(std::string_view text);
 
 std::string checkpoint_to_yaml(const Checkpoint& c);
 // Throws InputError "SOURCE:LINE:COL: key: problem", also when the content does not match its
-// checksum (a file edited or damaged; version 2 files have none).
+// checksum (a file edited or damaged), and for the versions before checksums, which cannot be
+// told from an edited file.
 Checkpoint parse_checkpoint(std::string_view text, std::string_view source);
+
+// Refuses (InputError naming `source`) a checkpoint that cannot be of a run of `e`: another
+// population size, a generation past ga.max_generations, a seed trial past ga.seed_trials.
+void check_checkpoint(const Checkpoint& c, const Experiment& e, std::string_view source);
 
 }  // namespace animat

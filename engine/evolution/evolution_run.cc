@@ -1,12 +1,16 @@
 #include "engine/evolution/evolution_run.h"
 
-#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/base_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <memory>
+#include <mutex>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -25,17 +29,6 @@ namespace fs = std::filesystem;
 
 fs::path checkpoint_path(const fs::path& dir, int generation) {
   return dir / fmt::format("checkpoint_{:06d}.yaml", generation);
-}
-
-std::vector<fs::path> checkpoints(const fs::path& dir) {
-  std::vector<fs::path> out;
-  std::error_code ec;
-  for (const auto& f : fs::directory_iterator(dir, ec)) {
-    const std::string name = f.path().filename().string();
-    if (name.rfind("checkpoint_", 0) == 0 && is_run_file(name)) out.push_back(f.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 std::string signal_name(int sig) {
@@ -60,6 +53,30 @@ class Writing {
   StopRequest* stop_;
 };
 
+// spdlog's file sinks open by name, through links and into FIFOs: this one appends to a
+// descriptor the run directory opened.
+class DescriptorSink final : public spdlog::sinks::base_sink<std::mutex> {
+ public:
+  explicit DescriptorSink(int fd) : fd_(fd) {}
+  ~DescriptorSink() override { ::close(fd_); }
+
+ protected:
+  void sink_it_(const spdlog::details::log_msg& msg) override {
+    spdlog::memory_buf_t line;
+    formatter_->format(msg, line);
+    for (std::size_t done = 0; done < line.size();) {
+      const ssize_t w = ::write(fd_, line.data() + done, line.size() - done);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) return;  // the log is a record, not a result: a full disk must not end the run
+      done += static_cast<std::size_t>(w);
+    }
+  }
+  void flush_() override {}
+
+ private:
+  int fd_;
+};
+
 class Run {
  public:
   Run(const Experiment& e, const RunOptions& o, const Components& make)
@@ -70,6 +87,9 @@ class Run {
         evaluation_hash_(evaluation_hash(e)) {
     if (o.dealer) evolution_.set_dealer(*o.dealer);
   }
+
+  // Where the run writes from now on.
+  void attach(RunDirectory& dir) { dir_ = &dir; }
 
   // The seed-genome search and generation 0, in memory: nothing is written.
   GenerationStats begin(EvolutionState& s) {
@@ -101,15 +121,14 @@ class Run {
     last_checkpoint_ = s.generation;
     logger_->info("resumed at generation {} (best fitness {:.6g})", s.generation,
                   s.champion.eval.fitness);
-    write_file_atomic(o_.dir / "generations.csv", csv_);
+    dir_->write("generations.csv", csv_);
     return loop(s);
   }
 
  private:
   void open_log(const std::vector<std::string>& notes) {
-    logger_ = std::make_shared<spdlog::logger>("evolve",
-                                               std::make_shared<spdlog::sinks::basic_file_sink_mt>(
-                                                   (o_.dir / "evolve.log").string(), false));
+    logger_ = std::make_shared<spdlog::logger>(
+        "evolve", std::make_shared<DescriptorSink>(dir_->open_append("evolve.log")));
     logger_->flush_on(spdlog::level::info);
     for (const std::string& n : notes) logger_->info("{}", n);
   }
@@ -135,16 +154,16 @@ class Run {
   }
 
   void write_checkpoint(const EvolutionState& s) {
-    write_file_atomic(checkpoint_path(o_.dir, s.generation), checkpoint_to_yaml({hash_, s, csv_}));
+    dir_->write(checkpoint_path(o_.dir, s.generation).filename().string(),
+                checkpoint_to_yaml({hash_, s, csv_}));
     last_checkpoint_ = s.generation;
-    std::vector<fs::path> all = checkpoints(o_.dir);
-    std::error_code ec;
-    for (std::size_t k = 0; k + 2 < all.size(); ++k) fs::remove(all[k], ec);
+    const std::vector<fs::path> all = dir_->checkpoints();
+    for (std::size_t k = 0; k + 2 < all.size(); ++k) dir_->remove(all[k].filename().string());
   }
 
   void after_generation(EvolutionState& s, const GenerationStats& g) {
     csv_ += generations_csv_row(g);
-    write_file_atomic(o_.dir / "generations.csv", csv_);
+    dir_->write("generations.csv", csv_);
     // With shared placements the champion is measured again every generation.
     if (s.champion_generation == s.generation || e_.ga.placements == FoodPlacements::kGeneration) {
       const GenomeOrigin origin{{"experiment_hash", evaluation_hash_},
@@ -152,7 +171,7 @@ class Run {
                                 {"fitness", fmt::format("{:.17g}", s.champion.eval.fitness)},
                                 {"seed", std::to_string(e_.seed)},
                                 {"evaluation_seed", std::to_string(s.champion.eval_seed)}};
-      write_file_atomic(o_.dir / "champion.yaml", genome_to_yaml(s.champion.genome, origin));
+      dir_->write("champion.yaml", genome_to_yaml(s.champion.genome, origin));
     }
     if (s.finished || s.generation % e_.output.checkpoint_every == 0) write_checkpoint(s);
     logger_->info(
@@ -171,23 +190,32 @@ class Run {
   double search_seconds_ = 0;
   int last_checkpoint_ = -1;
   std::shared_ptr<spdlog::logger> logger_;
+  RunDirectory* dir_ = nullptr;
 };
 
-// A new run in `dir`, locked by `lock` when it exists, else created once the seed genome is
+// A new run in `dir`, locked in `locked` when it exists, else created once the seed genome is
 // found. An existing run's files are then removed (`replace`: --force) or overwritten as the
-// new run writes them (a resumed run that had no checkpoint).
+// new run writes them (a resumed run that had no checkpoint). A run created here that fails
+// before its experiment.yaml is written leaves nothing behind.
 EvolutionState start_run(const Experiment& e, const RunOptions& o, const Components& make,
-                         std::optional<RunLock> lock, bool replace,
+                         std::optional<RunDirectory> locked, bool replace,
                          const std::vector<std::string>& notes) {
   Run run(e, o, make);
   EvolutionState s;
   const GenerationStats g = run.begin(s);
   const Writing writing(o.stop);
-  if (!lock)
-    lock.emplace(RunLock::create(o.dir));
+  const bool fresh_dir = !locked;
+  if (fresh_dir)
+    locked.emplace(RunDirectory::create(o.dir));
   else if (replace)
-    remove_run_files(o.dir, true);
-  write_file_atomic(o.dir / "experiment.yaml", experiment_to_yaml(e));
+    locked->remove_run_files(true);
+  try {
+    locked->write("experiment.yaml", experiment_to_yaml(e));
+  } catch (...) {
+    if (fresh_dir) locked->abandon();
+    throw;
+  }
+  run.attach(*locked);
   return run.fresh(std::move(s), g, notes);
 }
 
@@ -209,15 +237,15 @@ void check_extension(const EvolutionState& s, const Experiment& to, const fs::pa
 // Sets ga.max_generations of a resumed run (--generations): the checkpoint is rewritten for the
 // new experiment first, then experiment.yaml, so a crash between the two loses nothing.
 void extend(Checkpoint& c, const fs::path& file, const Experiment& from, const Experiment& to,
-            const RunOptions& o) {
+            const RunOptions& o, RunDirectory& run_dir) {
   EvolutionState& s = c.state;
   const fs::path& dir = o.dir;
   const int g = to.ga.max_generations;
   s.finished = false;
   s.stop_reason.clear();
   c.experiment_hash = experiment_hash(to);
-  write_file_atomic(file, checkpoint_to_yaml(c));
-  write_file_atomic(dir / "experiment.yaml", experiment_to_yaml(to));
+  run_dir.write(file.filename().string(), checkpoint_to_yaml(c));
+  run_dir.write("experiment.yaml", experiment_to_yaml(to));
   if (o.on_note)
     o.on_note(fmt::format("ga.max_generations {} -> {} (--generations); {} rewritten",
                           from.ga.max_generations, g, (dir / "experiment.yaml").string()));
@@ -272,9 +300,9 @@ void check_new_run_dir(const fs::path& dir, bool force) {
 EvolutionState run_evolution(const Experiment& e, const RunOptions& o, const Components& make) {
   check_new_run_dir(o.dir, o.force);
   std::error_code ec;
-  std::optional<RunLock> lock;
+  std::optional<RunDirectory> lock;
   // The old run stays as it is until the new one begins, locked against other processes.
-  if (fs::exists(fs::symlink_status(o.dir, ec))) lock.emplace(RunLock::acquire(o.dir));
+  if (fs::exists(fs::symlink_status(o.dir, ec))) lock.emplace(RunDirectory::acquire(o.dir));
   return start_run(with_absolute_paths(e), o, make, std::move(lock), true, {});
 }
 
@@ -287,11 +315,22 @@ Experiment read_run_experiment(const fs::path& dir) {
         "{}: not a run directory of animat evolve (no {} in it); nothing to resume, nothing "
         "changed",
         dir.string(), kRunMarker));
-  return read_experiment_file(dir / "experiment.yaml");
+  const fs::path file = dir / "experiment.yaml";
+  const fs::file_status st = fs::symlink_status(file, ec);
+  if (!fs::exists(st))
+    throw InputError(fmt::format(
+        "{}: missing: the run was stopped before it wrote its experiment; nothing to resume "
+        "(start it again with --force)",
+        file.string()));
+  if (!fs::is_regular_file(st))
+    throw InputError(fmt::format(
+        "{}: is {}; a run directory's files are never read through links or special files",
+        file.string(), fs::is_symlink(st) ? "a symbolic link" : "not a regular file"));
+  return read_experiment_file(file);
 }
 
 EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const Components& make) {
-  RunLock lock = RunLock::acquire(o.dir);
+  RunDirectory lock = RunDirectory::acquire(o.dir);
   std::vector<std::string> notes;
   const auto note = [&](const std::string& n) {
     notes.push_back(n);
@@ -299,7 +338,7 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
   };
   // Once the run goes on (a refusal changes nothing).
   const auto remove_stale_temporary_files = [&] {
-    if (const int n = remove_run_files(o.dir, false))
+    if (const int n = lock.remove_run_files(false))
       note(
           fmt::format("removed {} temporary file{} left by a killed process", n, n > 1 ? "s" : ""));
   };
@@ -308,14 +347,14 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
   const std::string hash = experiment_hash(e), extended_hash = experiment_hash(run_e);
   // A run begun before hashes were taken over the values alone carries the hash of its
   // experiment.yaml as written, comments included.
-  const std::string file_hash = content_hash(read_file(o.dir / "experiment.yaml"));
+  const std::string file_hash = content_hash(lock.read("experiment.yaml"));
   std::vector<std::string> unusable;  // why each newer checkpoint was not used
   bool other_experiment = false;
-  const std::vector<fs::path> all = checkpoints(o.dir);
+  const std::vector<fs::path> all = lock.checkpoints();
   for (auto it = all.rbegin(); it != all.rend(); ++it) {
     Checkpoint c;
     try {
-      c = parse_checkpoint(read_file(*it), it->string());
+      c = parse_checkpoint(lock.read(it->filename().string()), it->string());
     } catch (const InputError& err) {
       unusable.push_back(err.what());
       continue;
@@ -324,6 +363,12 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
     if (c.experiment_hash != hash && c.experiment_hash != extended_hash && !by_file) {
       other_experiment = true;
       unusable.push_back(it->string() + ": written under another experiment than experiment.yaml");
+      continue;
+    }
+    try {
+      check_checkpoint(c, e, it->string());
+    } catch (const InputError& err) {
+      unusable.push_back(err.what());
       continue;
     }
     const bool extending =
@@ -335,11 +380,13 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
       RunOptions ro = o;
       ro.on_note = note;
       const Writing writing(o.stop);
-      extend(c, *it, e, run_e, ro);
+      extend(c, *it, e, run_e, ro, lock);
     }
     if (c.state.finished) return c.state;
     const Writing writing(o.stop);
-    return Run(run_e, o, make).resumed(std::move(c), notes);
+    Run run(run_e, o, make);
+    run.attach(lock);
+    return run.resumed(std::move(c), notes);
   }
   if (!all.empty()) {
     std::string why;

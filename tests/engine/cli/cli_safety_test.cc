@@ -468,19 +468,28 @@ TEST_F(Cli, ABadEvaluationSeedIsLocated) {
 TEST_F(Cli, ResumeRemovesOnlyItsOwnStaleTemporaryFiles) {
   const fs::path exp = write("tiny.yaml", kTiny), run_dir = dir_ / "run";
   ASSERT_EQ(run("evolve " + exp.string() + " --out " + run_dir.string()).code, 0);
-  for (const char* stale : {".checkpoint_000004.yaml.tmp.Ab12Cd", ".generations.csv.tmp.zz99ZZ"})
-    write(std::string("run/") + stale, "partial");
-  for (const char* other : {".notes.txt.tmp.Ab12Cd", "champion.yaml.tmp", ".champion.yaml.tmp.x"})
-    write(std::string("run/") + other, "not ours");
-  write(".generations.csv.tmp.Ab12Cd", "outside the run");
+  // The temporary files a killed process left carry the suffix its marker records.
+  const std::string marker = slurp(run_dir / ".animat-run");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(marker, m, std::regex("temporary: ([A-Za-z0-9]{6})"))) << marker;
+  const std::string suffix = m[1];
+  const std::string stale[] = {".checkpoint_000004.yaml.tmp." + suffix,
+                               ".generations.csv.tmp." + suffix};
+  for (const std::string& f : stale) write("run/" + f, "partial");
+  // Look-alikes of temporary files the run never made stay.
+  const char* others[] = {".notes.txt.tmp." "Ab12Cd", "champion.yaml.tmp", ".champion.yaml.tmp.x",
+                          ".champion.yaml.tmp.backup", ".generations.csv.tmp.zz99ZZ"};
+  for (const char* other : others) write(std::string("run/") + other, "not ours");
+  write(".generations.csv.tmp." + suffix, "outside the run");
   const Result r = run("evolve --resume " + run_dir.string());
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(has(r.err, "removed 2 temporary files")) << r.err;
-  EXPECT_FALSE(fs::exists(run_dir / ".checkpoint_000004.yaml.tmp.Ab12Cd"));
-  EXPECT_FALSE(fs::exists(run_dir / ".generations.csv.tmp.zz99ZZ"));
-  for (const char* other : {".notes.txt.tmp.Ab12Cd", "champion.yaml.tmp", ".champion.yaml.tmp.x"})
-    EXPECT_TRUE(fs::exists(run_dir / other)) << other;
-  EXPECT_TRUE(fs::exists(dir_ / ".generations.csv.tmp.Ab12Cd"));
+  for (const std::string& f : stale) EXPECT_FALSE(fs::exists(run_dir / f)) << f;
+  for (const char* other : others) EXPECT_TRUE(fs::exists(run_dir / other)) << other;
+  EXPECT_TRUE(fs::exists(dir_ / (".generations.csv.tmp." + suffix)));
+  // --force too removes only what the run made.
+  ASSERT_EQ(run("evolve " + exp.string() + " --out " + run_dir.string() + " --force").code, 0);
+  for (const char* other : others) EXPECT_TRUE(fs::exists(run_dir / other)) << other;
 }
 
 TEST_F(Cli, AnEditedCheckpointIsSkippedForThePreviousOne) {
