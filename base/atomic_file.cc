@@ -185,6 +185,36 @@ void remove_pending_temp_files() noexcept {
     if (slot.state.load() == kSlotSet) ::unlink(slot.path);
 }
 
+void check_output_file(const std::filesystem::path& path) {
+  if (path.empty()) return;
+  const std::filesystem::path target = replaced_file(path);  // refuses folders and dead links
+  if (target.empty()) return;                                 // a device or FIFO, written as is
+  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError(fmt::format("{}: its folder {} does not exist", path.string(), dir.string()));
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    fail(path, fmt::format("cannot write in its folder {}", dir.string()), errno);
+}
+
+void check_output_dir(const std::filesystem::path& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
+  if (!p.has_filename()) p = p.parent_path();
+  const std::filesystem::file_status st = std::filesystem::status(p, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_directory(st))
+    throw InputError(fmt::format("{}: exists and is not a folder", dir.string()));
+  while (!std::filesystem::exists(std::filesystem::status(p, ec)) && p.has_parent_path() &&
+         p != p.parent_path())
+    p = p.parent_path();  // the nearest folder that exists: the rest is made in it
+  if (!std::filesystem::is_directory(p, ec))
+    throw InputError(fmt::format("{}: cannot create the output folder: {} is not a folder",
+                                 dir.string(), p.string()));
+  if (::access(p.c_str(), W_OK | X_OK) != 0)
+    fail(dir, fmt::format("cannot write in {}", p.string()), errno);
+}
+
 void create_output_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

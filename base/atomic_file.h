@@ -30,6 +30,13 @@ void remove_pending_temp_files() noexcept;
 // cannot.
 void create_output_dir(const std::filesystem::path& dir);
 
+// Refuses (InputError naming it) an output file write_file_atomic could not write: a folder, a
+// link to a missing file, a file in a missing or read-only folder. Commands call it before the
+// work that makes the content, so a bad path costs nothing.
+void check_output_file(const std::filesystem::path& path);
+// The same for an output folder create_output_dir would make or use.
+void check_output_dir(const std::filesystem::path& dir);
+
 // Reads a whole regular file; throws InputError naming the path when it cannot, or when it
 // holds more than max_bytes ("PATH:1:1: file: N bytes is more than the limit of M", checked
 // before reading).

@@ -76,6 +76,7 @@ std::string turn_correlation_svg(const TurningAnalysis& a, int window, const std
 }
 
 void run_analyze(const AnalyzeOptions& o) {
+  check_output_dir(o.out);
   const Champion ch = load_champion(o.champion);
   const Experiment& e = ch.experiment;
   const Components& c = champion_components(e);

@@ -25,9 +25,8 @@ struct AssayOptions {
 };
 
 void run_assay_command(const AssayOptions& o) {
-  const std::filesystem::path csv_dir = std::filesystem::path(o.csv).parent_path();
-  if (!o.csv.empty() && !csv_dir.empty() && !std::filesystem::is_directory(csv_dir))
-    throw InputError(fmt::format("{}: no such folder for --csv", csv_dir.string()));
+  check_output_file(o.csv);
+  check_output_dir(o.trajectories);
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const Champion c = load_champion(o.champion);
   const Assay a =

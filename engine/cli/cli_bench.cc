@@ -20,6 +20,7 @@ struct StabilityOptions {
 };
 
 void run_stability(const StabilityOptions& o) {
+  check_output_file(o.csv);
   Experiment adult = read_experiment_file(o.adult);
   Experiment embryo = read_experiment_file(o.embryo);
   check_plugin_names(adult);
@@ -57,6 +58,8 @@ struct PrecisionOptions {
 };
 
 void run_precision(const PrecisionOptions& o) {
+  check_output_file(o.csv);
+  check_output_file(o.svg);
   const Experiment e = read_experiment_file(o.scene);
   check_plugin_names(e);
   PrecisionParams p;

@@ -17,6 +17,7 @@ struct CrossvalOptions {
 };
 
 void run(const CrossvalOptions& o) {
+  check_output_file(o.csv);
   // Every file is read before anything runs, so a bad one stops the command at once.
   std::vector<Experiment> experiments;
   for (const std::string& f : o.files) {

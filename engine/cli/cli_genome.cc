@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "engine/model/sense_morphogens.h"
 #include "genome/genome_file.h"
@@ -80,6 +81,7 @@ void run_demo(const GenomeOptions& o) {
 }
 
 void run_genome(const GenomeOptions& o) {
+  check_output_file(o.out);
   if (o.demo) return run_demo(o);
   if (o.random) {
     const Genome g = random_from_seed(o.seed, o.index);

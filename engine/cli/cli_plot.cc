@@ -23,7 +23,10 @@ void add_plot_command(CLI::App& app) {
   cmd->add_option("--title", o->title,
                   "title (default: fitness over generations, RUN_DIR (experiment name))");
   // The whole chart is built before the file is touched, so bad input leaves OUT as it was.
-  cmd->callback([o] { write_file_atomic(o->svg, fitness_plot_svg(o->run_dir, o->title)); });
+  cmd->callback([o] {
+    check_output_file(o->svg);
+    write_file_atomic(o->svg, fitness_plot_svg(o->run_dir, o->title));
+  });
 }
 
 }  // namespace animat

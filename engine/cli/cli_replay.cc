@@ -79,10 +79,8 @@ void run_replay(const ReplayOptions& o) {
     throw InputError("replay: nothing to write: give --html OUT or --svg-frames STEPS --out DIR");
   if (!o.svg_frames.empty() && o.out.empty())
     throw InputError("replay: --svg-frames needs --out DIR");
-  const fs::path html_dir = fs::path(o.html).parent_path();
-  std::error_code ec;
-  if (!o.html.empty() && !html_dir.empty() && !fs::is_directory(html_dir, ec))
-    throw InputError(fmt::format("{}: no such folder for --html", html_dir.string()));
+  check_output_file(o.html);
+  check_output_dir(o.out);
   const Champion c = load_champion(o.champion);
   // SVG snapshots are of exact steps: record every step unless told otherwise.
   const int stride = o.stride.value_or(o.svg_frames.empty() ? 10 : 1);

@@ -108,7 +108,11 @@ AxisTicks nice_ticks(double lo, double hi, bool log) {
     return t;
   }
   if (!(lo <= hi)) lo = 0, hi = 1;
-  if (lo == hi) {
+  // A span of a few ulps (clones' fitness) is drawn as one value: its steps would be too small
+  // to count with.
+  if (hi - lo <= 1e-9 * std::max(std::abs(lo), std::abs(hi))) {
+    const double mid = lo + (hi - lo) / 2;
+    lo = hi = mid;
     const double pad = lo == 0 ? 1.0 : std::abs(lo) * 0.1;
     lo -= pad, hi += pad;
   }
@@ -117,6 +121,11 @@ AxisTicks nice_ticks(double lo, double hi, bool log) {
   const double f = raw / magnitude;
   const double step = (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * magnitude;
   const double first = std::floor(lo / step + 1e-9), last = std::ceil(hi / step - 1e-9);
+  if (!std::isfinite(step) || !(last - first >= 0 && last - first <= 100)) {  // its two ends
+    t.ticks = {lo, hi};
+    t.lo = lo, t.hi = hi;
+    return t;
+  }
   for (double i = first; i <= last; ++i) t.ticks.push_back(i * step);
   t.lo = std::min(lo, t.ticks.front()), t.hi = std::max(hi, t.ticks.back());
   return t;

@@ -187,5 +187,20 @@ TEST(SvgChart, TextIsValidUtf8WithoutControlCharacters) {
   EXPECT_EQ(xml_escaped("a\x01<\xFF>"), "a" + fffd + "&lt;" + fffd + "&gt;");
 }
 
+// Clones: every fitness within a few ulps. The ticks are few and finite (this once never ended).
+TEST(NiceTicks, ASpanOfAFewUlpsGetsFewTicks) {
+  double hi = 9.62832;
+  for (int k = 0; k < 3; ++k) hi = std::nextafter(hi, 100.0);
+  for (const auto& [lo, top] : {std::pair{9.62832, hi}, std::pair{-1e-300, 1e-300},
+                                std::pair{-1e308, 1e308}, std::pair{0.0, 1e308}}) {
+    const AxisTicks t = nice_ticks(lo, top, false);
+    ASSERT_GE(t.ticks.size(), 2u);
+    EXPECT_LE(t.ticks.size(), 102u);
+    EXPECT_LE(t.lo, lo);
+    EXPECT_GE(t.hi, top);
+    for (const double v : t.ticks) EXPECT_TRUE(std::isfinite(v));
+  }
+}
+
 }  // namespace
 }  // namespace animat
