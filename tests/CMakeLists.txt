@@ -86,6 +86,14 @@ foreach(bad bad_abi no_entry duplicate_native abi1_controller)
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bad_plugins)
 endforeach()
 
+# Errors inside the parallel evaluation, through the real binary.
+add_executable(cli_failure_tests engine/cli/cli_parallel_errors_test.cc)
+target_link_libraries(cli_failure_tests PRIVATE animat_flags GTest::gtest_main)
+target_compile_definitions(cli_failure_tests
+  PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_failure_tests animat animat_first_party_plugins)
+gtest_discover_tests(cli_failure_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(plugin_tests plugins/plugin_registry_test.cc plugins/plugin_config_test.cc
   plugins/first_party_identity_test.cc)
 target_link_libraries(plugin_tests PRIVATE animat_plugins animat_first_party animat_studies

@@ -8,6 +8,7 @@
 
 #include <omp.h>
 
+#include "base/first_error.h"
 #include "engine/evolution/evolution_wire.h"
 
 #ifdef ANIMAT_HAVE_MPI
@@ -44,8 +45,10 @@ void broadcast(std::string& bytes) {
 // Tasks [first, first + count) of the batch on this process's threads.
 void run_local(const Evolution& evo, const TaskBatch& batch, int first, int count,
                TaskResult* out) {
+  FirstError error;
 #pragma omp parallel for schedule(dynamic)
-  for (int j = 0; j < count; ++j) out[j] = evo.run_task(batch, first + j);
+  for (int j = 0; j < count; ++j) error.run([&] { out[j] = evo.run_task(batch, first + j); });
+  error.rethrow();
 }
 
 class MpiDealer final : public TaskDealer {

@@ -1,5 +1,7 @@
 #include "engine/config/experiment.h"
 
+#include <numeric>
+
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
@@ -86,6 +88,14 @@ void check_experiment(const Experiment& e) {
   if (e.scene.start == SceneStart::kBody && e.scene.body.empty() && e.scene.rows.empty())
     fail({"scene.rows", "scene.body", "scene.start"},
          "empty (an adult body needs scene.body or scene.rows)");
+  // Every buffer of a simulation is sized by max_cells: a larger body cannot start.
+  if (e.scene.start == SceneStart::kBody && e.scene.body.empty()) {
+    const long cells = std::accumulate(e.scene.rows.begin(), e.scene.rows.end(), 0L);
+    if (cells > e.model.development.max_cells)
+      fail({"scene.rows", "scene.start", "development.max_cells"},
+           fmt::format("the body of scene.rows has {} cells, more than development.max_cells ({})",
+                       cells, e.model.development.max_cells));
+  }
   if (e.crossval.backends.size() < 2) fail({"crossval.backends"}, "needs at least two backends");
   if (ga.elitism >= ga.population)
     fail({"ga.elitism", "ga.population"},

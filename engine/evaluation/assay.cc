@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "base/first_error.h"
 #include "base/rng.h"
 #include "engine/evaluation/evaluation_food.h"
 #include "engine/evaluation/evaluator.h"
@@ -364,19 +365,26 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   const int runs = 2 * ap.placements + 2;
   std::vector<AssayRun> results(2 * ap.placements);
   std::array<int, 2> foraged{};
+  // A thread whose adult could not grow runs none of the loop: error has failed by then.
+  FirstError error;
 #pragma omp parallel
   {
-    Adult own = omp_get_thread_num() == 0 ? std::move(first) : grow_adult(genome, e, c);
+    Adult own;
+    error.run(
+        [&] { own = omp_get_thread_num() == 0 ? std::move(first) : grow_adult(genome, e, c); });
     Track track;
 #pragma omp for schedule(dynamic)
     for (int r = 0; r < runs; ++r) {
-      if (r < 2 * ap.placements)
-        results[r] = food_run(own, out.placements[r / 2], foods[r / 2], e, r % 2 == 0,
-                              r / 2 < ap.kept_paths, track);
-      else
-        foraged[r - 2 * ap.placements] = forage(own, e, placing, ap, r % 2 == 0, track);
+      error.run([&] {
+        if (r < 2 * ap.placements)
+          results[r] = food_run(own, out.placements[r / 2], foods[r / 2], e, r % 2 == 0,
+                                r / 2 < ap.kept_paths, track);
+        else
+          foraged[r - 2 * ap.placements] = forage(own, e, placing, ap, r % 2 == 0, track);
+      });
     }
   }
+  error.rethrow();
   for (int k = 0; k < ap.placements; ++k) {
     out.placements[k].signal = results[2 * k];
     out.placements[k].blind = results[2 * k + 1];

@@ -26,8 +26,16 @@ std::unique_ptr<CellController> make_scene_controller(const Experiment& e, const
 }
 
 BodyState scene_body(const Experiment& e) {
-  if (!e.scene.body.empty()) return read_body_file(e.resolve(e.scene.body));
-  return rows_body(e.scene.rows, e.scene.row_spacing);
+  if (e.scene.body.empty()) return rows_body(e.scene.rows, e.scene.row_spacing);
+  // The rows are checked with the experiment; a body file only once it is read.
+  BodyState body = read_body_file(e.resolve(e.scene.body));
+  if (body.num_cells() > e.model.development.max_cells)
+    throw InputError(
+        fmt::format("{}: scene.body: {} has {} cells, more than "
+                    "development.max_cells ({})",
+                    e.location("scene.body"), e.resolve(e.scene.body).string(), body.num_cells(),
+                    e.model.development.max_cells));
+  return body;
 }
 
 BodySimulation start_scene(const Experiment& e, std::string_view backend, const Components& c) {

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "base/first_error.h"
 #include "base/input_error.h"
 #include "base/statistics.h"
 
@@ -42,8 +43,10 @@ const ThreadDealer kThreads;
 std::vector<TaskResult> ThreadDealer::run(const Evolution& evolution,
                                           const TaskBatch& batch) const {
   std::vector<TaskResult> out(batch.count);
+  FirstError error;
 #pragma omp parallel for schedule(dynamic)
-  for (int k = 0; k < batch.count; ++k) out[k] = evolution.run_task(batch, k);
+  for (int k = 0; k < batch.count; ++k) error.run([&] { out[k] = evolution.run_task(batch, k); });
+  error.rethrow();
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "base/first_error.h"
 #include "base/rng.h"
 #include "base/statistics.h"
 #include "engine/body/body_shapes.h"
@@ -189,9 +190,12 @@ GenomeCrossval run_genome_crossval(const Experiment& e, int count, const Compone
   while (static_cast<int>(out.index.size()) < count) {
     std::vector<Evaluation> runs(kChunk);
     const int first = out.tried;
+    FirstError error;
 #pragma omp parallel for schedule(dynamic)
     for (int k = 0; k < kChunk; ++k)
-      runs[k] = test1_on(e, out.backends[0], random_genome_at(e, first + k), make);
+      error.run(
+          [&] { runs[k] = test1_on(e, out.backends[0], random_genome_at(e, first + k), make); });
+    error.rethrow();
     for (int k = 0; k < kChunk && static_cast<int>(out.index.size()) < count; ++k) {
       ++out.tried;
       if (!runs[k].viable) continue;
@@ -204,9 +208,12 @@ GenomeCrossval run_genome_crossval(const Experiment& e, int count, const Compone
   for (std::size_t b = 1; b < nb; ++b) {
     std::vector<Evaluation> runs(out.index.size());
     begin = Clock::now();
+    FirstError error;
 #pragma omp parallel for schedule(dynamic)
     for (std::size_t k = 0; k < out.index.size(); ++k)
-      runs[k] = test1_on(e, out.backends[b], random_genome_at(e, out.index[k]), make);
+      error.run(
+          [&] { runs[k] = test1_on(e, out.backends[b], random_genome_at(e, out.index[k]), make); });
+    error.rethrow();
     out.seconds[b] = std::chrono::duration<double>(Clock::now() - begin).count();
     for (const Evaluation& r : runs) {
       out.displacement[b].push_back(r.displacement);  // 0 when not viable there

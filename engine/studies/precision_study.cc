@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "base/first_error.h"
 #include "base/rng.h"
 #include "base/statistics.h"
 #include "engine/body/body_shapes.h"
@@ -229,9 +230,11 @@ std::vector<double> displacements(const Experiment& e, const std::vector<int>& i
   std::vector<double> d(index.size());
   const Experiment x = with_method(e, m);
   const auto begin = std::chrono::steady_clock::now();
+  FirstError error;
 #pragma omp parallel for schedule(dynamic)
   for (std::size_t k = 0; k < index.size(); ++k)
-    d[k] = evaluate(genome_at(e, index[k]), x, c, 0).displacement;
+    error.run([&] { d[k] = evaluate(genome_at(e, index[k]), x, c, 0).displacement; });
+  error.rethrow();
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return d;
 }
@@ -250,8 +253,11 @@ GenomePrecision run_genome_precision(const Experiment& e, int count,
   while (static_cast<int>(index.size()) < count) {
     std::vector<char> ok(kChunk, 0);
     const int first = g.drawn;
+    FirstError error;
 #pragma omp parallel for schedule(dynamic)
-    for (int k = 0; k < kChunk; ++k) ok[k] = evaluate(genome_at(e, first + k), screen, c, 0).viable;
+    for (int k = 0; k < kChunk; ++k)
+      error.run([&] { ok[k] = evaluate(genome_at(e, first + k), screen, c, 0).viable; });
+    error.rethrow();
     for (int k = 0; k < kChunk && static_cast<int>(index.size()) < count; ++k, ++g.drawn)
       if (ok[k]) index.push_back(first + k);
   }

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "base/first_error.h"
 #include "base/input_error.h"
 #include "base/rng.h"
 #include "engine/body/body_topology.h"
@@ -138,24 +139,28 @@ std::vector<StabilityRow> run_stability_grid(const Experiment& adult, const Expe
                 r.h;
           rows.push_back(r);
         }
+  FirstError error;
 #pragma omp parallel for schedule(dynamic)
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    StabilityRow& r = rows[i];
-    const Experiment& base = r.scene == adult.name ? adult : embryo;
-    const Method* m = nullptr;
-    for (const Method& x : kMethods)
-      if (x.name == r.method) m = &x;
-    const Experiment e = configured(base, *m, r.stiffness, r.substeps);
-    for (int seed = 0; seed < grid.seeds; ++seed) {
-      ++r.runs;
-      if (!survives(e, m->backend, c, grid.steps,
-                    derive_seed(1, {i, static_cast<std::uint64_t>(seed)})))
-        ++r.blown_up;
-    }
-    r.energy_drift = &base == &adult
-                         ? energy_drift(e, m->backend, c, grid.steps, derive_seed(2, {i}))
-                         : std::numeric_limits<double>::quiet_NaN();
+    error.run([&] {
+      StabilityRow& r = rows[i];
+      const Experiment& base = r.scene == adult.name ? adult : embryo;
+      const Method* m = nullptr;
+      for (const Method& x : kMethods)
+        if (x.name == r.method) m = &x;
+      const Experiment e = configured(base, *m, r.stiffness, r.substeps);
+      for (int seed = 0; seed < grid.seeds; ++seed) {
+        ++r.runs;
+        if (!survives(e, m->backend, c, grid.steps,
+                      derive_seed(1, {i, static_cast<std::uint64_t>(seed)})))
+          ++r.blown_up;
+      }
+      r.energy_drift = &base == &adult
+                           ? energy_drift(e, m->backend, c, grid.steps, derive_seed(2, {i}))
+                           : std::numeric_limits<double>::quiet_NaN();
+    });
   }
+  error.rethrow();
   return rows;
 }
 
