@@ -1,13 +1,21 @@
-/* The animat plugin ABI, version 3: everything a plugin library needs, and nothing else.
+/* The animat plugin ABI, version 4: everything a plugin library needs, and nothing else.
  *
  * A plugin is a shared library (CMake MODULE) exporting one C function,
  *
  *     int animat_plugin_register(animat_registrar* r);
  *
- * which calls r->add(r, &descriptor) once per plugin it provides and returns 0. The loader finds
- * libraries in the plugin directories (next to the executable, then ANIMAT_PLUGIN_PATH, then
- * the experiment's plugin_dirs), dlopens them in sorted order and reports any file that fails
- * (not a shared object, no entry point, wrong ABI version, duplicate name) without stopping.
+ * which calls r->add(r, &descriptor) once per plugin it provides and returns 0 (non-zero: it
+ * failed). The loader finds libraries in the plugin directories (next to the executable, then
+ * ANIMAT_PLUGIN_PATH, then the experiment's plugin_dirs), dlopens the regular files among them in
+ * sorted order and reports any file that fails (not a regular file, not a shared object, no
+ * entry point, wrong ABI version, duplicate name, a registration that returns non-zero) without
+ * stopping: the file is skipped.
+ *
+ * Failure values: a callback that can fail says so by returning the failure value its comment
+ * gives (NULL or NaN), after report (animat_config) where it has a config to report to. The host
+ * then stops the command with one line naming the plugin and why, exit code 2. A callback
+ * without a failure value must not fail. No callback, nor the entry point, may let a C++
+ * exception out (plugins/plugin_export.h catches them for C++ plugins).
  *
  * Three kinds of plugin, each a plain C table of callbacks:
  *   - backend: the physics of a body (cells as point masses, springs, outline, chambers);
@@ -40,8 +48,9 @@ typedef enum animat_plugin_kind {
 } animat_plugin_kind;
 
 /* The experiment's settings as the plugin sees them, every key by its dotted path (e.g.
- * "physics.spring_k", "scene.waveform.phase"). Every pointer returned stays valid as long as
- * the config does: for the call it is passed to, or until the release of what configure made. */
+ * "physics.spring_k", "scene.waveform.phase"). The config, and every pointer it returns, stays
+ * valid for the call it is passed to, or, given to configure, until the release of what
+ * configure made (whose callbacks may report through it). */
 typedef struct animat_config {
   const void* host;
   /* 1 and the value of a number, whole number, boolean (0 or 1) or enumeration (its index);
@@ -57,8 +66,9 @@ typedef struct animat_config {
   /* ABI 3. Key i of all the host's keys (0, 1, ... until NULL): a plugin may refuse a key it
    * does not know instead of ignoring it. */
   const char* (*key_at)(const struct animat_config* c, int i);
-  /* ABI 3. Why the call in progress fails (a create or configure about to return NULL), with
-   * the key at fault or NULL: the host reports it, with the key's place in the file. */
+  /* ABI 3. Why the call in progress fails (a create, configure, create_configured or fitness
+   * about to return its failure value), with the key at fault or NULL: the host reports it, with
+   * the key's place in the file. */
   void (*report)(const struct animat_config* c, const char* key, const char* message);
 } animat_config;
 
@@ -102,15 +112,15 @@ typedef struct animat_backend_api {
   void (*set_actuation)(void* self, const double* act, int num_cells);
   /* ABI 3, optional (all three or none): read the config once per run into a configuration
    * (NULL on failure, after report), create any number of backends from it (from several
-   * threads at once), and release it after the last. */
+   * threads at once; NULL on failure, after report), and release it after the last. */
   void* (*configure)(const animat_config* config);
   void (*release)(void* configured);
   void* (*create_configured)(const void* configured);
   /* ABI 4, optional (all or none): bodies of the current adult scene stepped together as the
    * lanes of a batch (docs/batching.md). batches: whether create_batch gives one now (non-zero);
-   * create_batch: `lanes` bodies at the backend's state, NULL on failure. Each lane's result
-   * must not depend on the number of lanes or on the other lanes. batch_step steps every lane
-   * not retired. */
+   * create_batch: `lanes` bodies at the backend's state, NULL on failure (an error, not a
+   * fallback: batches said it would give one). Each lane's result must not depend on the number
+   * of lanes or on the other lanes. batch_step steps every lane not retired. */
   int (*batches)(const void* self);
   void* (*create_batch)(const void* self, int lanes);
   void (*destroy_batch)(void* batch);
@@ -137,11 +147,12 @@ typedef struct animat_element {
 } animat_element;
 
 typedef struct animat_controller_api {
-  /* genome may be NULL for controllers that do not read one (a prescribed waveform). */
+  /* genome may be NULL for controllers that do not read one (a prescribed waveform). NULL on
+   * failure, after report. */
   void* (*create)(const animat_config* config, const animat_element* genome, int num_elements,
                   int max_cells);
   void (*destroy)(void* self);
-  void* (*clone)(const void* self);
+  void* (*clone)(const void* self); /* NULL on failure */
   void (*set_num_cells)(void* self, int n);
   void (*copy_cell)(void* self, int from, int to);
   void (*set_output)(void* self, int output, int cell, double value);
@@ -152,7 +163,8 @@ typedef struct animat_controller_api {
   /* ABI 2, optional: the inputs whose bit (1 << input) is set are 0 in every cell from the next
    * step until the next call, so the controller may leave them out of its work. */
   void (*set_silent_inputs)(void* self, uint32_t mask);
-  /* ABI 3, optional (all three or none): as for backends, the config read once per run. */
+  /* ABI 3, optional (all three or none): as for backends, the config read once per run; configure
+   * and create_configured return NULL on failure, after report. */
   void* (*configure)(const animat_config* config);
   void (*release)(void* configured);
   void* (*create_configured)(const void* configured, const animat_element* genome, int num_elements,
@@ -169,9 +181,11 @@ typedef struct animat_test_results {
 
 typedef struct animat_task_api {
   int food_tests; /* food tests to run after test 1 (0 .. 4) */
+  /* NaN on failure, after report. */
   double (*fitness)(const animat_config* config, const animat_test_results* results);
-  /* ABI 3, optional (all three or none): the config read once per run; fitness_configured is
-   * then called instead of fitness, from several threads at once. */
+  /* ABI 3, optional (all three or none): the config read once per run (configure: NULL on
+   * failure, after report); fitness_configured is then called instead of fitness, from several
+   * threads at once (NaN on failure, after report). */
   void* (*configure)(const animat_config* config);
   void (*release)(void* configured);
   double (*fitness_configured)(const void* configured, const animat_test_results* results);
@@ -190,7 +204,8 @@ typedef struct animat_plugin_descriptor {
 
 typedef struct animat_registrar {
   void* host;
-  /* Returns 0, or non-zero if the descriptor is refused (the loader reports why). */
+  /* Returns 0, or non-zero if the descriptor is refused (the loader reports why and skips the
+   * whole file). */
   int (*add)(struct animat_registrar* r, const animat_plugin_descriptor* d);
 } animat_registrar;
 

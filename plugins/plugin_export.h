@@ -1,7 +1,10 @@
 // For first-party plugins written in C++: the C callback tables of plugins/animat_plugin.h
-// around the engine's own PhysicsBackend, CellController and TaskRules makers. Exceptions
-// never cross the ABI: a create or configure that fails reports why (animat_config::report)
-// and returns NULL.
+// around the engine's own PhysicsBackend, CellController and TaskRules makers, and the entry
+// point (ANIMAT_PLUGIN_EXPORT_ENTRY). Exceptions never cross the ABI: a callback that fails
+// reports why where it can (animat_config::report) and returns its documented failure value
+// (NULL, NaN, non-zero). The callbacks without one are noexcept: what they wrap throws nothing
+// but an allocation failure, which the ABI has no way to tell, and std::terminate is then
+// better than unwinding through the host's C frames.
 #pragma once
 
 #include <algorithm>
@@ -26,31 +29,51 @@ using TaskMaker = TaskRules (*)(const Experiment&);
 
 namespace plugin_detail {
 
-// Runs `make`; an exception becomes a report to the host and a NULL result.
+// Runs `make`; an exception becomes a report to the host (where there is a config to report
+// to) and a NULL result.
 template <typename Make>
-void* reporting(const animat_config* c, Make&& make) {
+void* reporting(const animat_config* c, Make&& make) noexcept {
+  const auto report = [c](const char* key, const char* message) noexcept {
+    if (!c || !c->report) return;
+    try {
+      c->report(c, key, message);
+    } catch (...) {  // a host's report must not throw; if it does, NULL still goes back
+    }
+  };
   try {
     return make();
   } catch (const ConfigKeyError& e) {
-    c->report(c, e.key.c_str(), e.what());
+    report(e.key.c_str(), e.what());
   } catch (const std::exception& e) {
-    c->report(c, nullptr, e.what());
+    report(nullptr, e.what());
   } catch (...) {
-    c->report(c, nullptr, "an exception that is not a std::exception");
+    report(nullptr, "an exception that is not a std::exception");
   }
   return nullptr;
 }
 
-// What configure makes: the experiment, read from the config once.
+// The body of animat_plugin_register: an exception becomes a failed registration.
+template <typename Register>
+int registering(animat_registrar* r, Register&& add) noexcept {
+  try {
+    return add(r);
+  } catch (...) {
+    return -1;
+  }
+}
+
+// What configure makes: the experiment, read from the config once, and the config, valid
+// until release, to report to from the calls made with it.
 struct Configured {
   Experiment experiment;
+  const animat_config* config;
 };
 
-inline void release(void* configured) {
+inline void release(void* configured) noexcept {
   delete static_cast<Configured*>(configured);
 }
-inline void* configure(const animat_config* c) {
-  return reporting(c, [&] { return new Configured{experiment_from_config(c)}; });
+inline void* configure(const animat_config* c) noexcept {
+  return reporting(c, [&] { return new Configured{experiment_from_config(c), c}; });
 }
 
 struct BackendBox {
@@ -140,56 +163,60 @@ struct BackendExport {
     box->backend = Make(e);
     return box.release();
   }
-  static void* create(const animat_config* c) {
+  static void* create(const animat_config* c) noexcept {
     return plugin_detail::reporting(c, [&] { return made(experiment_from_config(c)); });
   }
-  // Nothing can fail after configure: the experiment is read and the maker throws only on it.
-  static void* create_configured(const void* configured) {
-    return made(static_cast<const plugin_detail::Configured*>(configured)->experiment);
+  static void* create_configured(const void* configured) noexcept {
+    const auto* cf = static_cast<const plugin_detail::Configured*>(configured);
+    return plugin_detail::reporting(cf->config, [&] { return made(cf->experiment); });
   }
-  static void destroy(void* self) { delete static_cast<Box*>(self); }
-  static void set_scene(void* self, const animat_scene* scene, const animat_state* state) {
+  static void destroy(void* self) noexcept { delete static_cast<Box*>(self); }
+  static void set_scene(void* self, const animat_scene* scene, const animat_state* state) noexcept {
     auto* b = static_cast<Box*>(self);
     b->scene = plugin_detail::to_scene(scene);
     b->backend->set_scene(b->scene, plugin_detail::to_state(state));
   }
-  static void set_rest_lengths(void* self, const double* rest, int n) {
+  static void set_rest_lengths(void* self, const double* rest, int n) noexcept {
     static_cast<Box*>(self)->backend->set_rest_lengths(std::span<const double>(rest, n));
   }
-  static void step(void* self) { static_cast<Box*>(self)->backend->step(); }
-  static void substep(void* self, double h) { static_cast<Box*>(self)->backend->substep(h); }
-  static void get_state(const void* self, animat_state* out) {
+  static void step(void* self) noexcept { static_cast<Box*>(self)->backend->step(); }
+  static void substep(void* self, double h) noexcept {
+    static_cast<Box*>(self)->backend->substep(h);
+  }
+  static void get_state(const void* self, animat_state* out) noexcept {
     plugin_detail::copy_state(static_cast<const Box*>(self)->backend->state(), out);
   }
-  static void set_state(void* self, const animat_state* state) {
+  static void set_state(void* self, const animat_state* state) noexcept {
     static_cast<Box*>(self)->backend->set_state(plugin_detail::to_state(state));
   }
-  static void set_actuation(void* self, const double* act, int n) {
+  static void set_actuation(void* self, const double* act, int n) noexcept {
     static_cast<Box*>(self)->backend->set_actuation(std::span<const double>(act, n));
   }
   using Batch = plugin_detail::BatchBox;
-  static int batches(const void* self) {
+  static int batches(const void* self) noexcept {
     return static_cast<const Box*>(self)->backend->batches() ? 1 : 0;
   }
-  static void* create_batch(const void* self, int lanes) {
-    auto batch = static_cast<const Box*>(self)->backend->make_batch(lanes);
-    return batch ? new Batch{std::move(batch)} : nullptr;
+  static void* create_batch(const void* self, int lanes) noexcept {
+    return plugin_detail::reporting(nullptr, [&]() -> void* {
+      auto batch = static_cast<const Box*>(self)->backend->make_batch(lanes);
+      return batch ? new Batch{std::move(batch)} : nullptr;
+    });
   }
-  static void destroy_batch(void* batch) { delete static_cast<Batch*>(batch); }
-  static void batch_set_state(void* batch, int lane, const animat_state* state) {
+  static void destroy_batch(void* batch) noexcept { delete static_cast<Batch*>(batch); }
+  static void batch_set_state(void* batch, int lane, const animat_state* state) noexcept {
     static_cast<Batch*>(batch)->batch->set_state(lane, plugin_detail::to_state(state));
   }
-  static void batch_set_rest_lengths(void* batch, int lane, const double* rest, int n) {
+  static void batch_set_rest_lengths(void* batch, int lane, const double* rest, int n) noexcept {
     static_cast<Batch*>(batch)->batch->set_rest_lengths(lane, std::span<const double>(rest, n));
   }
-  static void batch_set_actuation(void* batch, int lane, const double* act, int n) {
+  static void batch_set_actuation(void* batch, int lane, const double* act, int n) noexcept {
     static_cast<Batch*>(batch)->batch->set_actuation(lane, std::span<const double>(act, n));
   }
-  static void batch_step(void* batch) { static_cast<Batch*>(batch)->batch->step(); }
-  static void batch_get_state(const void* batch, int lane, animat_state* out) {
+  static void batch_step(void* batch) noexcept { static_cast<Batch*>(batch)->batch->step(); }
+  static void batch_get_state(const void* batch, int lane, animat_state* out) noexcept {
     plugin_detail::copy_state(static_cast<const Batch*>(batch)->batch->state(lane), out);
   }
-  static void batch_retire(void* batch, int lane) {
+  static void batch_retire(void* batch, int lane) noexcept {
     static_cast<Batch*>(batch)->batch->retire(lane);
   }
   static constexpr animat_backend_api api{&create,
@@ -224,49 +251,52 @@ struct ControllerExport {
     box->inputs = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
     return box.release();
   }
-  static void* create(const animat_config* c, const animat_element* genome, int n, int max_cells) {
+  static void* create(const animat_config* c, const animat_element* genome, int n,
+                      int max_cells) noexcept {
     return plugin_detail::reporting(
         c, [&] { return made(experiment_from_config(c), genome, n, max_cells); });
   }
-  // The genome is the host's, already checked: nothing can fail here.
   static void* create_configured(const void* configured, const animat_element* genome, int n,
-                                 int max_cells) {
-    return made(static_cast<const plugin_detail::Configured*>(configured)->experiment, genome, n,
-                max_cells);
+                                 int max_cells) noexcept {
+    const auto* cf = static_cast<const plugin_detail::Configured*>(configured);
+    return plugin_detail::reporting(cf->config,
+                                    [&] { return made(cf->experiment, genome, n, max_cells); });
   }
-  static void destroy(void* self) { delete static_cast<Box*>(self); }
-  static void* clone(const void* self) {
-    const auto* b = static_cast<const Box*>(self);
-    auto box = std::make_unique<Box>();
-    box->controller = b->controller->clone();
-    box->inputs = b->inputs;
-    return box.release();
+  static void destroy(void* self) noexcept { delete static_cast<Box*>(self); }
+  static void* clone(const void* self) noexcept {
+    return plugin_detail::reporting(nullptr, [&] {
+      const auto* b = static_cast<const Box*>(self);
+      auto box = std::make_unique<Box>();
+      box->controller = b->controller->clone();
+      box->inputs = b->inputs;
+      return box.release();
+    });
   }
-  static void set_num_cells(void* self, int n) {
+  static void set_num_cells(void* self, int n) noexcept {
     static_cast<Box*>(self)->controller->set_num_cells(n);
   }
-  static void copy_cell(void* self, int from, int to) {
+  static void copy_cell(void* self, int from, int to) noexcept {
     static_cast<Box*>(self)->controller->copy_cell(from, to);
   }
-  static void set_output(void* self, int output, int cell, double value) {
+  static void set_output(void* self, int output, int cell, double value) noexcept {
     static_cast<Box*>(self)->controller->set_output(static_cast<OutputRole>(output), cell, value);
   }
   static void step(void* self, int step, const double* inputs, const int32_t* springs,
-                   int num_springs) {
+                   int num_springs) noexcept {
     auto* b = static_cast<Box*>(self);
     b->inputs = Eigen::Map<const Eigen::MatrixXd>(inputs, kNumInputs, b->inputs.cols());
     b->controller->step(step, b->inputs,
                         std::span<const Edge>(reinterpret_cast<const Edge*>(springs),
                                               static_cast<std::size_t>(num_springs)));
   }
-  static double output(const void* self, int output, int cell) {
+  static double output(const void* self, int output, int cell) noexcept {
     return static_cast<const Box*>(self)->controller->output(static_cast<OutputRole>(output), cell);
   }
-  static void outputs(const void* self, int output, double* out, int n) {
+  static void outputs(const void* self, int output, double* out, int n) noexcept {
     static_cast<const Box*>(self)->controller->outputs(
         static_cast<OutputRole>(output), std::span<double>(out, static_cast<std::size_t>(n)));
   }
-  static void set_silent_inputs(void* self, std::uint32_t mask) {
+  static void set_silent_inputs(void* self, std::uint32_t mask) noexcept {
     static_cast<Box*>(self)->controller->set_silent_inputs(mask);
   }
   static constexpr animat_controller_api api{&create,
@@ -289,17 +319,26 @@ template <TaskMaker Make, int FoodTests>
 struct TaskExport {
   struct Rules {
     TaskRules rules;
+    const animat_config* config;  // valid until release
   };
-  static void* configure(const animat_config* c) {
-    return plugin_detail::reporting(c, [&] { return new Rules{Make(experiment_from_config(c))}; });
+  static void* configure(const animat_config* c) noexcept {
+    return plugin_detail::reporting(c, [&] {
+      return new Rules{Make(experiment_from_config(c)), c};
+    });
   }
-  static void release(void* configured) { delete static_cast<Rules*>(configured); }
-  static double fitness_configured(const void* configured, const animat_test_results* r) {
-    return static_cast<const Rules*>(configured)->rules.fitness(plugin_detail::to_evaluation(r));
+  static void release(void* configured) noexcept { delete static_cast<Rules*>(configured); }
+  // A failure is reported and the fitness is NaN, the callbacks' failure value.
+  static double fitness_configured(const void* configured, const animat_test_results* r) noexcept {
+    const auto* rules = static_cast<const Rules*>(configured);
+    double f = std::numeric_limits<double>::quiet_NaN();
+    plugin_detail::reporting(rules->config, [&]() -> void* {
+      f = rules->rules.fitness(plugin_detail::to_evaluation(r));
+      return nullptr;
+    });
+    return f;
   }
-  // A host without configure reads the config at every call; a failure is reported and the
-  // fitness is NaN.
-  static double fitness(const animat_config* c, const animat_test_results* r) {
+  // A host without configure reads the config at every call.
+  static double fitness(const animat_config* c, const animat_test_results* r) noexcept {
     double f = std::numeric_limits<double>::quiet_NaN();
     plugin_detail::reporting(c, [&]() -> void* {
       f = Make(experiment_from_config(c)).fitness(plugin_detail::to_evaluation(r));
@@ -312,3 +351,11 @@ struct TaskExport {
 };
 
 }  // namespace animat
+
+// Defines the library's C entry point around `add` (int add(animat_registrar*), the C++ that
+// registers the descriptors): an exception it lets out fails the registration (returns -1)
+// instead of crossing into the host.
+#define ANIMAT_PLUGIN_EXPORT_ENTRY(add)                        \
+  extern "C" int animat_plugin_register(animat_registrar* r) { \
+    return ::animat::plugin_detail::registering(r, add);       \
+  }

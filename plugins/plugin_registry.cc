@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -183,8 +184,11 @@ class PluginBackend final : public PhysicsBackend {
   bool batches() const override { return api_.batches && api_.batches(self_) != 0; }
   std::unique_ptr<BatchPhysics> make_batch(int lanes) const override {
     if (!batches()) return nullptr;
+    // NULL is create_batch's failure: the backend said it batches now, so it is an error.
     void* batch = api_.create_batch(self_, lanes);
-    if (!batch) return nullptr;
+    if (!batch)
+      throw InputError(
+          fmt::format("backend '{}': could not create a batch of {} lanes", name_, lanes));
     return std::make_unique<PluginBatch>(api_, batch, lanes, state_);
   }
 
@@ -208,11 +212,14 @@ class PluginBackend final : public PhysicsBackend {
 
 class PluginController final : public CellController {
  public:
-  PluginController(const animat_controller_api& api, void* self) : api_(api), self_(self) {}
+  PluginController(std::string name, const animat_controller_api& api, void* self)
+      : name_(std::move(name)), api_(api), self_(self) {}
   ~PluginController() override { api_.destroy(self_); }
 
   std::unique_ptr<CellController> clone() const override {
-    return std::make_unique<PluginController>(api_, api_.clone(self_));
+    void* copy = api_.clone(self_);
+    if (!copy) throw InputError(fmt::format("controller '{}': could not clone one", name_));
+    return std::make_unique<PluginController>(name_, api_, copy);
   }
   void set_num_cells(int n) override { api_.set_num_cells(self_, n); }
   void copy_cell(int from, int to) override { api_.copy_cell(self_, from, to); }
@@ -235,9 +242,27 @@ class PluginController final : public CellController {
   }
 
  private:
+  std::string name_;
   animat_controller_api api_;
   void* self_;
 };
+
+const char* file_type_name(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::directory:
+      return "a folder";
+    case fs::file_type::fifo:
+      return "a FIFO";
+    case fs::file_type::socket:
+      return "a socket";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    default:
+      return "not a plain file";
+  }
+}
 
 }  // namespace
 
@@ -297,6 +322,18 @@ int PluginRegistry::add(animat_registrar* r, const animat_plugin_descriptor* d) 
 }
 
 void PluginRegistry::load_file(const fs::path& file) {
+  // Regular files only: dlopen of a FIFO waits for a writer forever, and a device is no library.
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);
+  if (ec) {
+    problems_.push_back(fmt::format("{}: cannot follow: {}", file.string(), ec.message()));
+    return;
+  }
+  if (!fs::is_regular_file(st)) {
+    problems_.push_back(
+        fmt::format("{}: not a regular file ({})", file.string(), file_type_name(st.type())));
+    return;
+  }
   // Never dlclosed: descriptors and callback tables live as long as the process.
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
@@ -312,8 +349,20 @@ void PluginRegistry::load_file(const fs::path& file) {
   refusal_.clear();
   const std::size_t before = plugins_.size();
   animat_registrar r{this, &PluginRegistry::add};
-  const int rc = entry(&r);
-  if (!refusal_.empty()) {
+  // An entry point must not throw (it is C), but one written in C++ may: it fails like any other.
+  int rc = 0;
+  std::string threw;
+  try {
+    rc = entry(&r);
+  } catch (const std::exception& e) {
+    threw = e.what();
+  } catch (...) {
+    threw = "an exception that is not a std::exception";
+  }
+  if (!threw.empty()) {
+    plugins_.resize(before);
+    problems_.push_back(fmt::format("{}: registration threw: {}", file.string(), threw));
+  } else if (!refusal_.empty()) {
     plugins_.resize(before);  // all of a refused file's plugins are skipped
     problems_.push_back(fmt::format("{}: {}", file.string(), refusal_));
   } else if (rc != 0) {
@@ -334,13 +383,9 @@ void PluginRegistry::load(const std::vector<fs::path>& directories) {
           fmt::format("{}: cannot read the folder: {}", dir.string(), ec.message()));
     for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
       if (it->path().extension() != ".so") continue;
+      // A folder named *.so is passed over; load_file reports any other file it cannot take.
       std::error_code type_ec;
-      const fs::file_status st = it->status(type_ec);
-      if (type_ec)
-        problems_.push_back(
-            fmt::format("{}: cannot follow: {}", it->path().string(), type_ec.message()));
-      else if (!fs::is_directory(st))
-        files.push_back(it->path());
+      if (!it->is_directory(type_ec) || type_ec) files.push_back(it->path());
     }
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) load_file(f);
@@ -416,11 +461,16 @@ class PluginParts final : public Parts {
     const std::shared_ptr<const PluginConfig> config = config_;
     const std::shared_ptr<const Configured> configured = task_config_;
     task_.food_tests = std::clamp(api.food_tests, 0, kNumFoodTests);
-    task_.fitness = [api, config, configured](const Evaluation& ev) {
+    const std::string what = "task '" + task.name + "'";
+    task_.fitness = [api, config, configured, what](const Evaluation& ev) {
       const animat_test_results r{ev.displacement, kNumFoodTests, ev.remaining.data(),
                                   ev.food_steps.data()};
-      return configured->get() ? api.fitness_configured(configured->get(), &r)
-                               : api.fitness(config->get(), &r);
+      const double f = configured->get() ? api.fitness_configured(configured->get(), &r)
+                                         : api.fitness(config->get(), &r);
+      // NaN is the fitness callbacks' failure: it would rank as no number does.
+      if (std::isnan(f))
+        throw InputError(Configured::could_not(what, "compute a fitness", *config));
+      return f;
     };
   }
 
@@ -446,7 +496,7 @@ class PluginParts final : public Parts {
     if (!self)
       throw InputError(
           Configured::could_not("controller '" + controller_name_ + "'", "create one", *config_));
-    return std::make_unique<PluginController>(controller_api_, self);
+    return std::make_unique<PluginController>(controller_name_, controller_api_, self);
   }
 
   const TaskRules& task() const override { return task_; }

@@ -1,7 +1,9 @@
 // The plugin registry, the engine's Components: every backend, controller and task comes from a
 // plugin library (plugins/animat_plugin.h) found in the plugin directories and loaded with dlopen
-// in sorted order. A file that fails (not a shared object, no entry point, wrong ABI version, a
-// name already taken) is reported with its reason and skipped.
+// in sorted order. A file that fails (not a regular file, not a shared object, no entry point,
+// wrong ABI version, a name already taken, a registration that fails or throws) is reported with
+// its reason and skipped. A callback's failure value (animat_plugin.h) becomes an InputError
+// naming the plugin.
 #pragma once
 
 #include <filesystem>

@@ -86,12 +86,29 @@ foreach(bad bad_abi no_entry duplicate_native abi1_controller)
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bad_plugins)
 endforeach()
 
-# Errors inside the parallel evaluation, through the real binary.
-add_executable(cli_failure_tests engine/cli/cli_parallel_errors_test.cc)
+# Plugins whose callbacks return their failure values on request (ANIMAT_TEST_FAIL), and C++
+# plugins whose registration throws, for the CLI's tests of each failure.
+add_library(failing_parts MODULE plugins/failing_parts.c)
+target_include_directories(failing_parts PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(failing_parts PRIVATE m)
+set_target_properties(failing_parts PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/failing_plugins)
+foreach(throwing throwing_entry throwing_raw_entry)
+  add_library(${throwing} MODULE plugins/${throwing}.cc)
+  target_link_libraries(${throwing} PRIVATE animat_plugin_config)
+  set_target_properties(${throwing} PROPERTIES PREFIX ""
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/throwing_plugins)
+endforeach()
+
+add_executable(cli_failure_tests engine/cli/cli_plugin_failures_test.cc
+  engine/cli/cli_parallel_errors_test.cc)
 target_link_libraries(cli_failure_tests PRIVATE animat_flags GTest::gtest_main)
 target_compile_definitions(cli_failure_tests
-  PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(cli_failure_tests animat animat_first_party_plugins)
+  PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ANIMAT_FAILING_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/failing_plugins"
+  ANIMAT_THROWING_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/throwing_plugins")
+add_dependencies(cli_failure_tests animat animat_first_party_plugins failing_parts
+  throwing_entry throwing_raw_entry)
 gtest_discover_tests(cli_failure_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(plugin_tests plugins/plugin_registry_test.cc plugins/plugin_config_test.cc
