@@ -188,7 +188,7 @@ void remove_pending_temp_files() noexcept {
 void check_output_file(const std::filesystem::path& path) {
   if (path.empty()) return;
   const std::filesystem::path target = replaced_file(path);  // refuses folders and dead links
-  if (target.empty()) return;                                 // a device or FIFO, written as is
+  if (target.empty()) return;                                // a device or FIFO, written as is
   const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))

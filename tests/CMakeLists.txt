@@ -17,7 +17,8 @@ add_library(constructor_marker MODULE plugins/constructor_marker.c)
 set_target_properties(constructor_marker PROPERTIES PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/marker_plugin)
 
-add_executable(cli_tests engine/cli/cli_test.cc engine/cli/cli_safety_test.cc)
+add_executable(cli_tests engine/cli/cli_test.cc engine/cli/cli_safety_test.cc
+  engine/cli/cli_reliability_test.cc)
 target_link_libraries(cli_tests PRIVATE animat_flags GTest::gtest_main)
 target_compile_definitions(cli_tests
   PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -26,6 +27,7 @@ add_dependencies(cli_tests animat constructor_marker example_task)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(engine_tests
+  base/atomic_file_test.cc
   engine/body/body_simulation_test.cc
   engine/body/diffusion_test.cc
   engine/evaluation/behaviour_class_test.cc
@@ -70,7 +72,7 @@ gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
 add_executable(experiment_tests engine/config/experiment_test.cc engine/evaluation/assay_test.cc
   engine/evaluation/evaluator_batch_test.cc engine/evaluation/evaluator_skips_test.cc
   engine/evaluation/viability_test.cc
-  engine/evolution/evolution_test.cc
+  engine/evolution/evolution_test.cc engine/evolution/run_directory_test.cc
   engine/studies/crossval_test.cc engine/studies/stability_study_test.cc
   engine/studies/turning_analysis_test.cc engine/view/replay_test.cc)
 target_link_libraries(experiment_tests PRIVATE animat_first_party animat_evolution animat_studies

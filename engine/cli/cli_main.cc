@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -53,6 +54,17 @@ void remove_temp_files_on_signals() {
   for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) ::sigaction(sig, &sa, nullptr);
 }
 
+// The last word of a command: never throws, even when standard error cannot be written (a full
+// disk under a log file).
+template <typename... Args>
+void say(fmt::format_string<Args...> format, Args&&... args) noexcept {
+  try {
+    const std::string line = fmt::format(format, std::forward<Args>(args)...);
+    (void)!::write(STDERR_FILENO, line.data(), line.size());
+  } catch (...) {
+  }
+}
+
 // Standard output is checked like any output file: what could not be written is an error.
 int flushed(int code) {
   errno = 0;
@@ -60,8 +72,7 @@ int flushed(int code) {
   if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
     const int err = errno;
     std::clearerr(stdout);
-    fmt::print(stderr, "animat: standard output: cannot write: {}\n",
-               err ? std::strerror(err) : "write error");
+    say("animat: standard output: cannot write: {}\n", err ? std::strerror(err) : "write error");
     return code == 0 ? 2 : code;
   }
   return code;
@@ -92,23 +103,27 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    fmt::print(stderr, "animat: {}\n", e.what());
+    say("animat: {}\n", e.what());
     return ended(2);
   } catch (const animat::InputError& e) {
-    fmt::print(stderr, "animat: {}\n", e.what());
+    say("animat: {}\n", e.what());
     return ended(2);
   } catch (const animat::Interrupted& e) {
     if (e.dir().empty())
-      fmt::print(stderr, "animat: {}\n", e.what());
+      say("animat: {}\n", e.what());
     else
-      fmt::print(stderr, "animat: {}; continue with: {} evolve --resume {}\n", e.what(), argv[0],
-                 e.dir().string());
+      say("animat: {}; continue with: {} evolve --resume {}\n", e.what(), argv[0],
+          e.dir().string());
     return ended(128 + e.signal());
+  } catch (const std::system_error& e) {
+    // fmt::print throws this when standard output cannot be written.
+    say("animat: {}{}\n", std::ferror(stdout) ? "standard output: " : "", e.what());
+    return ended(2);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "animat: {}\n", e.what());
+    say("animat: {}\n", e.what());
     return ended(2);
   } catch (...) {
-    fmt::print(stderr, "animat: stopped by an unknown error\n");
+    say("animat: stopped by an unknown error\n");
     return ended(2);
   }
   return ended(flushed(0));

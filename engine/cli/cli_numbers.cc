@@ -15,6 +15,12 @@ bool all_digits(const std::string& s, std::size_t from) {
   return true;
 }
 
+// CLI11 reads integers with base 0: "010" would be eight.
+void drop_leading_zeros(std::string& s, std::size_t from) {
+  const std::size_t first = s.find_first_not_of('0', from);
+  s.erase(from, (first == std::string::npos ? s.size() - 1 : first) - from);
+}
+
 const CLI::Validator kFinite(
     [](std::string& s) -> std::string {
       char* end = nullptr;
@@ -27,8 +33,9 @@ const CLI::Validator kFinite(
 
 const CLI::Validator kWhole(
     [](std::string& s) -> std::string {
-      if (!all_digits(s, s.rfind('-', 0) == 0 ? 1 : 0))
-        return "'" + s + "' is not a whole number in decimal digits";
+      const std::size_t from = s.rfind('-', 0) == 0 ? 1 : 0;
+      if (!all_digits(s, from)) return "'" + s + "' is not a whole number in decimal digits";
+      drop_leading_zeros(s, from);
       return {};
     },
     "", "whole");
@@ -36,6 +43,7 @@ const CLI::Validator kWhole(
 const CLI::Validator kUnsigned(
     [](std::string& s) -> std::string {
       if (!all_digits(s, 0)) return "'" + s + "' is not a whole number of 0 or more";
+      drop_leading_zeros(s, 0);
       return {};
     },
     "", "unsigned");
@@ -48,9 +56,9 @@ void check_numeric_options(CLI::App& app) {
     if (type.find("FLOAT") != std::string::npos)
       opt->check(kFinite);
     else if (type.find("UINT") != std::string::npos)
-      opt->check(kUnsigned);
+      opt->transform(kUnsigned);
     else if (type.find("INT") != std::string::npos)
-      opt->check(kWhole);
+      opt->transform(kWhole);
   }
   for (CLI::App* sub : app.get_subcommands({})) check_numeric_options(*sub);
 }

@@ -203,15 +203,15 @@ void check_checkpoint(const Checkpoint& c, const Experiment& e, std::string_view
   const EvolutionState& s = c.state;
   const GaParams& ga = e.ga;
   const auto refuse = [&](std::string_view key, const std::string& what) {
-    throw InputError(fmt::format("{}: {}: {}; not a checkpoint of this run's experiment", source,
-                                 key, what));
+    throw InputError(
+        fmt::format("{}: {}: {}; not a checkpoint of this run's experiment", source, key, what));
   };
   if (static_cast<int>(s.population.size()) != ga.population)
-    refuse("population", fmt::format("{} individuals, but ga.population is {}",
-                                     s.population.size(), ga.population));
+    refuse("population", fmt::format("{} individuals, but ga.population is {}", s.population.size(),
+                                     ga.population));
   if (s.generation > ga.max_generations)
-    refuse("generation", fmt::format("{} is past ga.max_generations = {}", s.generation,
-                                     ga.max_generations));
+    refuse("generation",
+           fmt::format("{} is past ga.max_generations = {}", s.generation, ga.max_generations));
   if (s.seed_trial >= ga.seed_trials)
     refuse("seed_trial",
            fmt::format("{} is past ga.seed_trials = {}", s.seed_trial, ga.seed_trials));

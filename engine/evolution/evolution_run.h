@@ -1,10 +1,12 @@
 // An evolution run in its run directory:
-//   .animat-run       the marker that makes it a run directory, and its lock (run_directory.h)
+//   .animat-run       the marker that makes it a run directory, its lock and its record of the
+//                     files it made (run_directory.h)
 //   experiment.yaml   the resolved experiment, file names absolute (what --resume reads back)
 //   generations.csv   one row per generation
 //   champion.yaml     the best genome so far, with the experiment's hash
 //   evolve.log        the run's log (spdlog), appended to by every resume
-//   checkpoint_NNNNNN.yaml   every output.checkpoint_every generations, the last two kept
+//   checkpoint_NNNNNN.yaml   every output.checkpoint_every generations, the last two (by
+//                            generation) kept
 // Every file is written atomically. A run killed at any moment resumes from its newest
 // readable checkpoint and reproduces the uninterrupted run exactly.
 #pragma once

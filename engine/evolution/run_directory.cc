@@ -59,7 +59,9 @@ int kind_at(const fs::path& p) {
 
 }  // namespace
 
-bool is_run_directory(const fs::path& dir) { return kind_at(dir / kRunMarker) == 1; }
+bool is_run_directory(const fs::path& dir) {
+  return kind_at(dir / kRunMarker) == 1;
+}
 
 long long checkpoint_generation(std::string_view name) {
   constexpr std::string_view head = "checkpoint_", tail = ".yaml";
@@ -223,15 +225,15 @@ void RunDirectory::load_marker() {
 void RunDirectory::save_marker() {
   std::vector<std::string_view> temporary(old_suffixes_.begin(), old_suffixes_.end());
   temporary.push_back(suffix_);
-  const std::string text = fmt::format("{}{} {}\n{} {}\n", kMarkerHead, kCreatedKey,
-                                       fmt::join(created_, " "), kTemporaryKey,
-                                       fmt::join(temporary, " "));
+  const std::string text =
+      fmt::format("{}{} {}\n{} {}\n", kMarkerHead, kCreatedKey, fmt::join(created_, " "),
+                  kTemporaryKey, fmt::join(temporary, " "));
   const fs::path marker = dir_ / kRunMarker;
   const ssize_t w = ::pwrite(fd_, text.data(), text.size(), 0);
   if (w != static_cast<ssize_t>(text.size()) ||
       ::ftruncate(fd_, static_cast<off_t>(text.size())) != 0 || ::fdatasync(fd_) != 0)
-    throw InputError(
-        fmt::format("{}: cannot write: {}", marker.string(), std::strerror(w < 0 ? errno : ENOSPC)));
+    throw InputError(fmt::format("{}: cannot write: {}", marker.string(),
+                                 std::strerror(w < 0 ? errno : ENOSPC)));
   suffix_saved_ = true;
 }
 
@@ -309,8 +311,8 @@ int RunDirectory::remove_run_files(bool all_files) {
     bool ours = all_files && created_.count(name) > 0;
     if (!target.empty() && is_run_file(target)) {
       const std::string_view suffix = std::string_view(name).substr(name.size() - 6);
-      ours = ours || std::find(old_suffixes_.begin(), old_suffixes_.end(), suffix) !=
-                         old_suffixes_.end();
+      ours = ours ||
+             std::find(old_suffixes_.begin(), old_suffixes_.end(), suffix) != old_suffixes_.end();
     }
     if (ours && kind_at(f.path()) == 1) doomed.push_back(f.path());
   }

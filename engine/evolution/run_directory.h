@@ -73,10 +73,10 @@ class RunDirectory {
 
   int fd_;
   std::filesystem::path dir_;
-  std::set<std::string, std::less<>> created_;  // run files this program made
-  std::vector<std::string> old_suffixes_;       // of the temporary files of earlier processes
-  std::string suffix_;                          // of this process's temporary files
-  bool suffix_saved_ = false;                   // in the marker
+  std::set<std::string, std::less<>> created_;    // run files this program made
+  std::vector<std::string> old_suffixes_;         // of the temporary files of earlier processes
+  std::string suffix_;                            // of this process's temporary files
+  bool suffix_saved_ = false;                     // in the marker
   std::vector<std::filesystem::path> made_dirs_;  // by create(), innermost last
 };
 

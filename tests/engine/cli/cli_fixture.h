@@ -19,6 +19,17 @@ namespace animat_test {
 
 namespace fs = std::filesystem;
 
+inline const std::string kHeader = "format: animat-experiment\nversion: 1\n";
+// A few generations in well under a second.
+inline const std::string kTiny =
+    kHeader +
+    "name: tiny\n"
+    "development: {steps: 200, max_cells: 12}\n"
+    "tests: {locomotion_steps: 200, settle_steps: 20, food_steps: 200}\n"
+    "fitness: {t_max: 200}\n"
+    "ga: {population: 6, elitism: 1, tournament: 2, max_generations: 3}\n"
+    "output: {checkpoint_every: 2}\n";
+
 struct Result {
   int code;
   std::string out, err;
@@ -29,6 +40,10 @@ inline std::string slurp(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+inline bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
 }
 
 inline int lines(const std::string& s) {

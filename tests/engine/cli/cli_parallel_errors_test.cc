@@ -21,16 +21,12 @@ class CliParallelErrors : public Cli {
   fs::path work() const { return dir_ / "w"; }
 };
 
-const std::string kHeader = "format: animat-experiment\nversion: 1\n";
-const std::string kTiny =
+// The keys of a tiny run, after a header and a name.
+const std::string kTinyKeys =
     "development: {steps: 200, max_cells: 12}\n"
     "tests: {locomotion_steps: 200, settle_steps: 20, food_steps: 200}\n"
     "fitness: {t_max: 200}\n"
     "ga: {population: 6, elitism: 1, tournament: 2, max_generations: 1}\n";
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 TEST_F(CliParallelErrors, ARowsBodyAboveMaxCellsIsRefusedByEvolveAndValidate) {
   const fs::path out = work() / "run";
@@ -45,7 +41,7 @@ TEST_F(CliParallelErrors, ARowsBodyAboveMaxCellsIsRefusedByEvolveAndValidate) {
       << r.err;
   EXPECT_EQ(tree(work()), before);
 
-  const fs::path e = write("w/e.yaml", kHeader + "name: rows\nscene: {start: body}\n" + kTiny);
+  const fs::path e = write("w/e.yaml", kHeader + "name: rows\nscene: {start: body}\n" + kTinyKeys);
   const auto written = tree(work());
   const Result v = run("validate " + e.string());
   EXPECT_EQ(v.code, 2) << v.err;
@@ -61,8 +57,8 @@ TEST_F(CliParallelErrors, ARowsBodyAboveMaxCellsIsRefusedByEvolveAndValidate) {
 // A body file is read only when the scene starts, in every thread of the evaluation at once.
 TEST_F(CliParallelErrors, AnErrorInTheParallelEvaluationIsOneLineAndExitCode2) {
   const std::string body = ANIMAT_SOURCE_DIR "/experiments/bodies/reference_32.yaml";
-  const fs::path e =
-      write("w/e.yaml", kHeader + "name: body\nscene: {start: body, body: " + body + "}\n" + kTiny);
+  const fs::path e = write(
+      "w/e.yaml", kHeader + "name: body\nscene: {start: body, body: " + body + "}\n" + kTinyKeys);
   const auto before = tree(work());
   for (const std::string threads : {"1", "2"}) {
     const Result r = run(

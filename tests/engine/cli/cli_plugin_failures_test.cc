@@ -29,10 +29,6 @@ class CliPluginFailures : public Cli {
 const std::string kFailing = "ANIMAT_PLUGIN_PATH=" ANIMAT_FAILING_PLUGIN_DIR;
 const std::string kQuick = ANIMAT_SOURCE_DIR "/experiments/quick.yaml";
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
 // A 14-cell body of the given parts, one generation of six in well under a second.
 std::string experiment(const std::string& backend, const std::string& controller,
                        const std::string& task) {

@@ -24,15 +24,6 @@ namespace {
 
 using namespace animat_test;
 
-const std::string kHeader = "format: animat-experiment\nversion: 1\n";
-// A few generations in well under a second.
-const std::string kTiny = kHeader +
-                          "name: tiny\n"
-                          "development: {steps: 200, max_cells: 12}\n"
-                          "tests: {locomotion_steps: 200, settle_steps: 20, food_steps: 200}\n"
-                          "fitness: {t_max: 200}\n"
-                          "ga: {population: 6, elitism: 1, tournament: 2, max_generations: 3}\n"
-                          "output: {checkpoint_every: 2}\n";
 // The same, running until it is stopped.
 const std::string kEndless = kHeader +
                              "name: endless\n"
@@ -59,10 +50,6 @@ std::string checkpoint_name(int generation) {
   char name[64];
   std::snprintf(name, sizeof name, "checkpoint_%06d.yaml", generation);
   return name;
-}
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 // A started `animat evolve` process, its stderr in a file.

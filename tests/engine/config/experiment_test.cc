@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "base/input_error.h"
+#include "base/yaml_reader.h"
 #include "engine/config/experiment.h"
 
 namespace animat {
@@ -202,6 +203,92 @@ TEST(Experiment, EditDistance) {
   EXPECT_EQ(edit_distance("spring_kk", "spring_k"), 1);
   EXPECT_EQ(edit_distance("", "abc"), 3);
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3);
+}
+
+}  // namespace
+}  // namespace animat
+
+namespace animat {
+namespace {
+
+// Every text key, set to text YAML gives meaning to, is written by experiment_to_yaml so that
+// it reads back as the same text (an unquoted '#' once cut a name short and made runs
+// unresumable).
+TEST(Experiment, HostileTextRoundTripsThroughEveryTextKey) {
+  const std::vector<std::string> hostile = {
+      "a # b", "proj #2/x.yaml", "a: b", "- x", "[x]", "{x: 1}", "\"q\"", "'q'", "line\nbreak",
+      "tab\tx", " lead", "trail ", "true", "null", "~", "123", "", "x, y", "&anchor", "*alias",
+      "!tag", "%dir", "@x", "`x", "é ü", "back\\slash", "a #", "#start", "key:", "cr\r", "|",
+      ">", "? q", "x]", "--- x", "...", "0x1F", "1e5"};
+  Experiment probe;
+  std::vector<std::string> text_keys;
+  const ConfigSchema probe_schema = experiment_schema(probe);
+  for (const ConfigField& f : probe_schema.fields())
+    if (std::holds_alternative<std::string*>(f.target) ||
+        std::holds_alternative<std::vector<std::string>*>(f.target))
+      text_keys.push_back(f.path);
+  ASSERT_GE(text_keys.size(), 4u);
+  const auto field = [](Experiment& e, const std::string& path) {
+    const ConfigSchema schema = experiment_schema(e);
+    for (const ConfigField& f : schema.fields())
+      if (f.path == path) return f.target;
+    ADD_FAILURE() << path;
+    return FieldTarget{};
+  };
+  for (const std::string& key : text_keys)
+    for (const std::string& text : hostile) {
+      SCOPED_TRACE(key + " = [" + text + "]");
+      Experiment e;
+      const FieldTarget t = field(e, key);
+      if (auto* s = std::get_if<std::string*>(&t)) **s = text;
+      if (auto* v = std::get_if<std::vector<std::string>*>(&t)) **v = {text, text + "2"};
+      const std::string yaml = experiment_to_yaml(e);
+      Experiment back;
+      const YamlReader rd("round-trip");
+      ASSERT_NO_THROW(experiment_schema(back).read(rd.load(yaml), rd, {"format", "version"}));
+      const FieldTarget b = field(back, key);
+      if (auto* s = std::get_if<std::string*>(&b)) {
+        EXPECT_EQ(**s, text);
+      }
+      if (auto* v = std::get_if<std::vector<std::string>*>(&b)) {
+        EXPECT_EQ(**v, (std::vector<std::string>{text, text + "2"}));
+      }
+    }
+}
+
+TEST(Experiment, AFileHoldsOneDocument) {
+  const std::string one = "format: animat-experiment\nversion: 1\nname: a\n";
+  EXPECT_NO_THROW(parse_experiment("---\n" + one, "e.yaml", "."));
+  try {
+    parse_experiment(one + "---\nname: b\n", "e.yaml", ".");
+    ADD_FAILURE() << "a second document was accepted";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("e.yaml:5:1: file: 2 YAML documents"),
+              std::string::npos)
+        << err.what();
+  }
+}
+
+TEST(Experiment, ANameIsOneFolderName) {
+  const std::string head = "format: animat-experiment\nversion: 1\n";
+  for (const char* bad : {"\"../../x\"", "a/b", "\"..\"", "\".\"", "\"\"", "\"a\\tb\""}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(parse_experiment(head + "name: " + bad + "\n", "e.yaml", "."), InputError);
+  }
+  EXPECT_NO_THROW(parse_experiment(head + "name: \"a # b\"\n", "e.yaml", "."));
+}
+
+TEST(Experiment, EmptyHorizonsAndOutOfRangeValuesSayWhatIsWrong) {
+  const std::string head = "format: animat-experiment\nversion: 1\n";
+  EXPECT_THROW(parse_experiment(head + "crossval: {horizons: []}\n", "e.yaml", "."), InputError);
+  try {
+    parse_experiment(head + "physics: {spring_k: 1e308}\n", "e.yaml", ".");
+    ADD_FAILURE();
+  } catch (const InputError& err) {
+    const std::string what = err.what();
+    EXPECT_EQ(what.find("below"), std::string::npos) << what;
+    EXPECT_NE(what.find("outside"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,242 @@
+// Hostile cases through the real build/animat binary: links and special files under run-file
+// names, genomes of every size evolution makes, non-finite fitness, text YAML gives meaning to,
+// a full disk, edited checkpoints, unwritable standard output, odd numbers on the command line.
+// Each ends in a clear one-line error (exit 2) or a normal run, and file trees are compared.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include "tests/engine/cli/cli_fixture.h"
+
+namespace {
+
+using namespace animat_test;
+
+// The checkpoint checksum (FNV-1a of everything above its line), to forge a checkpoint that
+// passes it: what an edit by hand that recomputes it looks like.
+std::string with_checksum(const std::string& body) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : body) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return body + "checksum: " + hex + "\n";
+}
+
+std::string without_checksum(const std::string& text) {
+  return text.substr(0, text.rfind("checksum: "));
+}
+
+class Reliability : public Cli {
+ protected:
+  // A finished tiny run in dir_/run.
+  fs::path tiny_run() {
+    const fs::path exp = write("tiny.yaml", kTiny), run_dir = dir_ / "run";
+    const Result r = run("evolve " + exp.string() + " --out " + run_dir.string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    return run_dir;
+  }
+  // Runs `args`, expecting a refusal: exit 2, one line holding `why`, the tree under dir_ as it
+  // was.
+  void refused(const std::string& args, const std::string& why) {
+    SCOPED_TRACE(args);
+    const auto before = tree(dir_);
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_TRUE(has(r.err, why)) << r.err;
+    auto after = tree(dir_);
+    after.erase("out"), after.erase("err");
+    auto expected = before;
+    expected.erase("out"), expected.erase("err");
+    EXPECT_EQ(after, expected);
+  }
+};
+
+TEST_F(Reliability, RunFilesAreNeverWrittenOrReadThroughLinks) {
+  const fs::path run_dir = tiny_run();
+  write("notes.txt", "the user's notes\n");
+  const std::string exp = (dir_ / "tiny.yaml").string();
+  for (const char* name : {"generations.csv", "evolve.log", "champion.yaml"}) {
+    SCOPED_TRACE(name);
+    const std::string kept = slurp(run_dir / name);
+    fs::remove(run_dir / name);
+    fs::create_symlink("../notes.txt", run_dir / name);
+    refused("evolve " + exp + " --out " + run_dir.string() + " --force", "symbolic link");
+    refused("evolve --resume " + run_dir.string() + " --generations 5", "symbolic link");
+    fs::remove(run_dir / name);
+    write("run/" + std::string(name), kept);
+  }
+  EXPECT_EQ(slurp(dir_ / "notes.txt"), "the user's notes\n");
+  // A link named experiment.yaml is not read either.
+  fs::rename(run_dir / "experiment.yaml", dir_ / "experiment_copy.yaml");
+  fs::create_symlink("../experiment_copy.yaml", run_dir / "experiment.yaml");
+  refused("evolve --resume " + run_dir.string(), "symbolic link");
+}
+
+TEST_F(Reliability, AFifoUnderARunFileNameIsRefusedWithoutWaiting) {
+  const fs::path run_dir = tiny_run();
+  fs::remove(run_dir / "evolve.log");
+  ASSERT_EQ(::mkfifo((run_dir / "evolve.log").c_str(), 0644), 0);
+  const auto before = tree(run_dir);
+  const Result r = run("evolve --resume " + run_dir.string() + " --generations 5", "timeout 60");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(has(r.err, "not a regular file")) << r.err;
+  EXPECT_EQ(tree(run_dir), before);
+}
+
+// Random genomes of 400 units have more than 1,600 elements: every reader takes them.
+TEST_F(Reliability, EveryGenomeEvolutionWritesIsReadBack) {
+  const fs::path exp = write("big.yaml", kTiny), run_dir = dir_ / "run";
+  const Result r = run("evolve " + exp.string() + " --out " + run_dir.string() +
+                       " --set ga.random_genome.units=400");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string champion = slurp(run_dir / "champion.yaml");
+  std::size_t elements = 0;
+  for (std::size_t at = champion.find("- {type"); at != std::string::npos;
+       at = champion.find("- {type", at + 1))
+    ++elements;
+  EXPECT_GT(elements, 1000u);
+  const Result replay = run("replay " + (run_dir / "champion.yaml").string() + " --html " +
+                            (dir_ / "r.html").string());
+  EXPECT_EQ(replay.code, 0) << replay.err;
+  EXPECT_TRUE(has(replay.out, "identical")) << replay.out;
+  const Result resumed = run("evolve --resume " + run_dir.string() + " --generations 4");
+  EXPECT_EQ(resumed.code, 0) << resumed.err;
+}
+
+TEST_F(Reliability, ANonFiniteFitnessEndsTheRunBeforeAnythingIsWritten) {
+  const fs::path exp = write("tiny.yaml", kTiny);
+  refused("evolve " + exp.string() + " --out " + (dir_ / "run").string() +
+              " --set fitness.s_r=1e300 --set fitness.t_max=1e-9",
+          "not a finite number");
+}
+
+// A name and a project folder with '#', ':' and quotes: the run resumes, its champion replays.
+TEST_F(Reliability, TextYamlGivesMeaningToRoundTripsThroughRunFiles) {
+  std::string text = kTiny;
+  text.replace(text.find("name: tiny"), 10, "name: 'a # b: \"c\"'");
+  const fs::path exp = write("proj #2/tiny.yaml", text), run_dir = dir_ / "proj #2" / "run";
+  const std::string q = "'" + exp.string() + "'", rq = "'" + run_dir.string() + "'";
+  ASSERT_EQ(run("evolve " + q + " --out " + rq).code, 0);
+  const Result resumed = run("evolve --resume " + rq + " --generations 4");
+  EXPECT_EQ(resumed.code, 0) << resumed.err;
+  const Result replay = run("replay '" + (run_dir / "champion.yaml").string() + "' --html '" +
+                            (dir_ / "r.html").string() + "'");
+  EXPECT_EQ(replay.code, 0) << replay.err;
+  EXPECT_TRUE(has(replay.out, "a # b: \"c\"")) << replay.out;
+  EXPECT_TRUE(has(replay.out, "identical")) << replay.out;
+}
+
+// A disk that takes no byte (ulimit -f 0), or only a few: the start fails and leaves no folder
+// that neither --resume nor a new run would accept.
+TEST_F(Reliability, AStartOnAFullDiskLeavesNothing) {
+  const fs::path exp = write("tiny.yaml", kTiny);
+  for (const int blocks : {0, 1}) {
+    SCOPED_TRACE(blocks);
+    const auto before = tree(dir_);
+    const std::string cmd = "(trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " +
+                            ANIMAT_BINARY + " evolve " + exp.string() + " --out " +
+                            (dir_ / "runs" / "run").string() + ") 2>&1 | cat >" +
+                            (dir_ / "err").string();
+    const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
+    EXPECT_TRUE(WIFEXITED(status));
+    const std::string err = slurp(dir_ / "err");
+    EXPECT_TRUE(has(err, "File too large")) << err;
+    EXPECT_FALSE(fs::exists(dir_ / "runs")) << err;
+    auto after = tree(dir_);
+    after.erase("err");
+    auto expected = before;
+    expected.erase("err");
+    EXPECT_EQ(after, expected);
+  }
+}
+
+// Checkpoints edited with a recomputed checksum, or relabelled to the version without one, are
+// refused before they can crash the run or make it endless.
+TEST_F(Reliability, AnEditedCheckpointIsCheckedAgainstTheExperiment) {
+  const fs::path run_dir = tiny_run();
+  const fs::path last = run_dir / "checkpoint_000003.yaml";
+  const std::string original = slurp(last);
+  const std::string body = without_checksum(original);
+  // The population cut to its first individual (shorter than ga.population; elitism 1 of 6).
+  const std::size_t second = body.find("\n  - ", body.find("population:\n  - ") + 16);
+  const std::size_t csv = body.find("generations_csv:");
+  ASSERT_NE(second, std::string::npos);
+  const std::string shorter = body.substr(0, second + 1) + body.substr(csv);
+  const std::string endless =
+      std::regex_replace(body, std::regex("\ngeneration: 3\n"), "\ngeneration: 2147483647\n");
+  const std::string beyond =
+      std::regex_replace(body, std::regex("\ngeneration: 3\n"), "\ngeneration: 9999999999\n");
+  const std::string relabelled =
+      std::regex_replace(original, std::regex("\nversion: 3\n"), "\nversion: 2\n");
+  for (const auto& [edited, why] :
+       {std::pair{with_checksum(shorter), "population"},
+        std::pair{with_checksum(endless), "generation"},
+        std::pair{with_checksum(beyond), "generation"}, std::pair{relabelled, "version"}}) {
+    SCOPED_TRACE(why);
+    fs::remove(run_dir / "checkpoint_000002.yaml");
+    write("run/checkpoint_000003.yaml", edited);
+    refused("evolve --resume " + run_dir.string() + " --generations 5", why);
+  }
+}
+
+TEST_F(Reliability, UnwritableStandardOutputIsAnError) {
+  for (const std::string& args : {std::string("genome --random --seed 1"), std::string("plugins"),
+                                  std::string("config --defaults")}) {
+    SCOPED_TRACE(args);
+    const std::string cmd =
+        std::string(ANIMAT_BINARY) + " " + args + " >/dev/full 2>" + (dir_ / "err").string();
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    const std::string err = slurp(dir_ / "err");
+    EXPECT_TRUE(has(err, "standard output")) << err;
+  }
+}
+
+TEST_F(Reliability, NumbersOnTheCommandLineAreFiniteAndUnsignedOnesHaveNoSign) {
+  const std::string g = ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed6.yaml";
+  refused("assay " + g + " --min-reach nan", "not a finite number");
+  refused("assay " + g + " --min-travel inf", "inf");  // its range check may speak first
+  refused("assay " + g + " --seed -1", "0 or more");
+  refused("assay " + g + " --eval-seed -1", "0 or more");
+  refused("genome --random --seed -1", "0 or more");
+  refused("genome --random --index -1", "0 or more");
+  refused("evolve --threads 0x10", "decimal");
+  // Decimal, whatever the leading zeros: 010 is ten.
+  EXPECT_EQ(run("genome --random --index 010").out, run("genome --random --index 10").out);
+}
+
+TEST_F(Reliability, BadExperimentsAreRefusedBeforeAnyWork) {
+  const std::string tiny = kTiny;
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = tiny;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  // The name cannot put the default run folder outside runs/.
+  refused("evolve " + write("a.yaml", with("name: tiny", "name: \"../../x\"")).string(),
+          "cannot name a run folder");
+  refused("validate " + write("b.yaml", tiny + "---\nname: other\n").string(), "YAML documents");
+  refused("validate " + write("c.yaml", tiny + "crossval: {horizons: []}\n").string(), "empty");
+  refused("validate " + write("d.yaml", tiny + "scene: {start: body, body: none.yaml}\n").string(),
+          "no such file");
+  ASSERT_EQ(::mkfifo((dir_ / "fifo.yaml").c_str(), 0644), 0);
+  refused("validate " + write("e.yaml", tiny + "scene: {start: body, body: fifo.yaml}\n").string(),
+          "not a regular file");
+  // Output paths are checked before the work: nothing is computed for a folder that is missing.
+  const std::string exp = ANIMAT_SOURCE_DIR "/experiments/crossval_pulsating.yaml";
+  refused("crossval " + exp + " --csv " + (dir_ / "missing" / "x.csv").string(), "does not exist");
+  refused("assay " ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed6.yaml --csv " +
+              dir_.string(),
+          "is a folder");
+  refused("plot " + dir_.string() + " --svg " + (dir_ / "missing" / "f.svg").string(),
+          "does not exist");
+}
+
+}  // namespace
