@@ -48,11 +48,13 @@ void check_finite(const std::vector<TaskResult>& results, const TaskBatch& batch
     const Evaluation& ev = results[k].individual.eval;
     const auto bad = [&](std::string_view what, double v) {
       throw InputError(fmt::format(
-          "{}: fitness: generation {}, individual {}: {} is {}, not a finite number (do the "
+          "{}: fitness: generation {}, individual {}: {} is {}, not a finite number within "
+          "+-1e300 (do the "
           "fitness.* values overflow? does a task plugin return it?); the run cannot go on",
           e.location("fitness"), batch.generation, batch.first + static_cast<int>(k), what, v));
     };
-    if (!std::isfinite(ev.fitness)) bad("the fitness", ev.fitness);
+    // Past 1e300 the generation's mean would overflow to inf in generations.csv.
+    if (!(std::abs(ev.fitness) <= 1e300)) bad("the fitness", ev.fitness);
     if (!std::isfinite(ev.displacement)) bad("the displacement", ev.displacement);
     for (const double r : ev.remaining)
       if (!std::isfinite(r)) bad("a remaining food distance", r);

@@ -57,6 +57,16 @@ int kind_at(const fs::path& p) {
       p.string(), link ? "a symbolic link" : "not a regular file"));
 }
 
+// Appending to a file with a second name (a hard link) would change that file too.
+[[noreturn]] void refuse_shared(const fs::path& p) {
+  throw InputError(fmt::format(
+      "{}: has more than one name (a hard link); a run directory's files are never written "
+      "through links; remove it (nothing was changed)",
+      p.string()));
+}
+
+constexpr std::string_view kLogFile = "evolve.log";
+
 }  // namespace
 
 bool is_run_directory(const fs::path& dir) {
@@ -134,6 +144,9 @@ RunDirectory RunDirectory::acquire(const fs::path& dir) {
     if ((is_run_file(name) || (!target.empty() && is_run_file(target))) && kind_at(f.path()) < 0)
       refuse_special(f.path());
   }
+  struct stat log {};
+  if (::lstat((dir / kLogFile).c_str(), &log) == 0 && log.st_nlink > 1)
+    refuse_shared(dir / kLogFile);
   return run;
 }
 
@@ -274,6 +287,10 @@ int RunDirectory::open_append(std::string_view name) {
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
     refuse_special(p);
+  }
+  if (st.st_nlink > 1) {
+    ::close(fd);
+    refuse_shared(p);
   }
   ::fcntl(fd, F_SETFL, O_APPEND);
   return fd;

@@ -97,7 +97,7 @@ std::string xml_escaped(std::string_view text) {
 AxisTicks nice_ticks(double lo, double hi, bool log) {
   AxisTicks t;
   if (log) {
-    if (!(lo <= hi)) lo = 1, hi = 10;
+    if (!(lo <= hi) || !(lo > 0)) lo = 1, hi = 10;
     double a = std::floor(std::log10(lo)), b = std::ceil(std::log10(hi));
     if (b == a) b += 1;
     // At most about ten labelled decades.

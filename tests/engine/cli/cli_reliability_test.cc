@@ -71,6 +71,12 @@ TEST_F(Reliability, RunFilesAreNeverWrittenOrReadThroughLinks) {
     fs::remove(run_dir / name);
     write("run/" + std::string(name), kept);
   }
+  // A hard link: the log is appended to, so it would change the other name's file.
+  fs::remove(run_dir / "evolve.log");
+  fs::create_hard_link(dir_ / "notes.txt", run_dir / "evolve.log");
+  refused("evolve " + exp + " --out " + run_dir.string() + " --force", "hard link");
+  refused("evolve --resume " + run_dir.string() + " --generations 5", "hard link");
+  fs::remove(run_dir / "evolve.log");
   EXPECT_EQ(slurp(dir_ / "notes.txt"), "the user's notes\n");
   // A link named experiment.yaml is not read either.
   fs::rename(run_dir / "experiment.yaml", dir_ / "experiment_copy.yaml");
