@@ -37,7 +37,8 @@ extern "C" {
 
 #define ANIMAT_PLUGIN_ABI_VERSION 4
 /* Callbacks marked "ABI 2", "ABI 3" or "ABI 4" are appended to their tables and may be NULL.
- * The loader takes plugins of ABI 1 to 3 too: their tables end before the later callbacks,
+ * The others may not: a table with one of them NULL, or with part of an all-or-none group, is
+ * refused when it registers (the file is skipped and reported). The loader takes plugins of ABI 1 to 3 too: their tables end before the later callbacks,
  * which then read as NULL. A plugin of ABI 1 or 2 reads numbers only; a list or text key among its
  * config_keys that the experiment sets is refused with the key's place in the file. */
 

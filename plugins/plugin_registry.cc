@@ -50,6 +50,71 @@ animat_task_api task_table(const animat_plugin_descriptor& d) {
   return table(d.task, d.abi_version, {v2, v2, sizeof(animat_task_api)});
 }
 
+// The first callback a table lacks (NULL) that the host would call, or a group of optional ones
+// given in part; "" when the table is whole. Such a plugin is refused when it registers, before
+// any call could reach a NULL pointer.
+std::string missing_callback(const animat_plugin_descriptor& d) {
+  const auto first_null = [](std::initializer_list<std::pair<const char*, const void*>> fns) {
+    for (const auto& [name, fn] : fns)
+      if (!fn) return std::string(name);
+    return std::string();
+  };
+  // All or none of a group: the name of a missing one when some are given.
+  const auto partial = [&](std::initializer_list<std::pair<const char*, const void*>> fns) {
+    bool any = false;
+    for (const auto& f : fns) any = any || f.second;
+    return any ? first_null(fns) : std::string();
+  };
+  const auto fn = [](auto* f) { return reinterpret_cast<const void*>(f); };
+  std::string m;
+  if (d.kind == ANIMAT_PLUGIN_BACKEND) {
+    const animat_backend_api a = backend_table(d);
+    m = first_null({{"create", fn(a.create)},
+                    {"destroy", fn(a.destroy)},
+                    {"set_scene", fn(a.set_scene)},
+                    {"set_rest_lengths", fn(a.set_rest_lengths)},
+                    {"step", fn(a.step)},
+                    {"substep", fn(a.substep)},
+                    {"get_state", fn(a.get_state)},
+                    {"set_state", fn(a.set_state)}});
+    if (m.empty())
+      m = partial({{"configure", fn(a.configure)},
+                   {"release", fn(a.release)},
+                   {"create_configured", fn(a.create_configured)}});
+    if (m.empty())
+      m = partial({{"batches", fn(a.batches)},
+                   {"create_batch", fn(a.create_batch)},
+                   {"destroy_batch", fn(a.destroy_batch)},
+                   {"batch_set_state", fn(a.batch_set_state)},
+                   {"batch_set_rest_lengths", fn(a.batch_set_rest_lengths)},
+                   {"batch_step", fn(a.batch_step)},
+                   {"batch_get_state", fn(a.batch_get_state)},
+                   {"batch_retire", fn(a.batch_retire)}});
+  } else if (d.kind == ANIMAT_PLUGIN_CONTROLLER) {
+    const animat_controller_api a = controller_table(d);
+    m = first_null({{"create", fn(a.create)},
+                    {"destroy", fn(a.destroy)},
+                    {"clone", fn(a.clone)},
+                    {"set_num_cells", fn(a.set_num_cells)},
+                    {"copy_cell", fn(a.copy_cell)},
+                    {"set_output", fn(a.set_output)},
+                    {"step", fn(a.step)},
+                    {"output", fn(a.output)}});
+    if (m.empty())
+      m = partial({{"configure", fn(a.configure)},
+                   {"release", fn(a.release)},
+                   {"create_configured", fn(a.create_configured)}});
+  } else if (d.kind == ANIMAT_PLUGIN_TASK) {
+    const animat_task_api a = task_table(d);
+    m = first_null({{"fitness", fn(a.fitness)}});
+    if (m.empty())
+      m = partial({{"configure", fn(a.configure)},
+                   {"release", fn(a.release)},
+                   {"fitness_configured", fn(a.fitness_configured)}});
+  }
+  return m;
+}
+
 // A plugin's configuration (ABI 3 configure), released with the parts that made it.
 class Configured {
  public:
@@ -315,6 +380,11 @@ int PluginRegistry::add(animat_registrar* r, const animat_plugin_descriptor* d) 
   if (const PluginInfo* other = self->find(d->kind, d->name))
     return refuse(fmt::format("{} '{}' is already provided by {}", plugin_kind_name(d->kind),
                               d->name, other->file.string()));
+  if (const std::string m = missing_callback(*d); !m.empty())
+    return refuse(
+        fmt::format("'{}': callback {} is NULL (required, or one of a group given in "
+                    "part)",
+                    d->name, m));
   PluginInfo info{d->name, d->kind, d->description ? d->description : "", {}, self->loading_, d};
   for (const char* const* k = d->config_keys; k && *k; ++k) info.config_keys.emplace_back(*k);
   self->plugins_.push_back(std::move(info));

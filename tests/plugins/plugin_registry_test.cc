@@ -83,7 +83,11 @@ TEST(PluginRegistry, BadPluginsAreReportedPerFileAndSkipped) {
   EXPECT_TRUE(mentions(problems, "no_entry.so", "no animat_plugin_register entry point"));
   EXPECT_TRUE(mentions(problems, "duplicate_native.so", "backend 'native' is already provided"));
   EXPECT_TRUE(mentions(problems, "garbage.so", "not loadable"));
-  EXPECT_EQ(problems.size(), 4u);
+  EXPECT_TRUE(mentions(problems, "holey_backend.so", "'holey': callback destroy is NULL"));
+  EXPECT_TRUE(mentions(problems, "holey_task.so", "'holey': callback release is NULL"));
+  EXPECT_EQ(problems.size(), 6u);
+  EXPECT_EQ(r.find(ANIMAT_PLUGIN_BACKEND, "holey"), nullptr);
+  EXPECT_EQ(r.find(ANIMAT_PLUGIN_TASK, "holey"), nullptr);
   EXPECT_EQ(r.find(ANIMAT_PLUGIN_TASK, "future"), nullptr);
   ASSERT_NE(r.find(ANIMAT_PLUGIN_BACKEND, "native"), nullptr);
   EXPECT_EQ(r.find(ANIMAT_PLUGIN_BACKEND, "native")->file.filename(), "animat_backend_native.so");
