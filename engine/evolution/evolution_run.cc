@@ -285,7 +285,14 @@ std::string generations_csv_row(const GenerationStats& g) {
 
 void check_new_run_dir(const fs::path& dir, bool force) {
   std::error_code ec;
-  if (!fs::exists(fs::symlink_status(dir, ec))) return;
+  fs::path last = dir.lexically_normal();
+  if (!last.has_filename()) last = last.parent_path();  // "runs/x/" is runs/x
+  if (!fs::exists(fs::symlink_status(last, ec))) return;
+  if (fs::is_symlink(fs::symlink_status(last, ec)))
+    throw InputError(fmt::format(
+        "{}: is a symbolic link; a run is never replaced through a link (name the folder it "
+        "points to)",
+        dir.string()));
   if (!is_run_directory(dir))
     throw InputError(fmt::format(
         "{}: exists and is not a run directory of animat evolve (no {} in it); choose another "

@@ -78,6 +78,10 @@ TEST_F(Reliability, RunFilesAreNeverWrittenOrReadThroughLinks) {
   refused("evolve --resume " + run_dir.string() + " --generations 5", "hard link");
   fs::remove(run_dir / "evolve.log");
   EXPECT_EQ(slurp(dir_ / "notes.txt"), "the user's notes\n");
+  // Nor is a run replaced through a link to its folder.
+  fs::create_directory_symlink("run", dir_ / "runlink");
+  refused("evolve " + exp + " --out " + (dir_ / "runlink").string() + " --force",
+          "symbolic link");
   // A link named experiment.yaml is not read either.
   fs::rename(run_dir / "experiment.yaml", dir_ / "experiment_copy.yaml");
   fs::create_symlink("../experiment_copy.yaml", run_dir / "experiment.yaml");
