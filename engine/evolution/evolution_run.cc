@@ -306,6 +306,7 @@ void check_new_run_dir(const fs::path& dir, bool force) {
 
 EvolutionState run_evolution(const Experiment& e, const RunOptions& o, const Components& make) {
   check_new_run_dir(o.dir, o.force);
+  check_output_dir(o.dir);  // a folder that cannot be made is refused before the seed search
   std::error_code ec;
   std::optional<RunDirectory> lock;
   // The old run stays as it is until the new one begins, locked against other processes.

@@ -245,6 +245,9 @@ TEST_F(Reliability, BadExperimentsAreRefusedBeforeAnyWork) {
   refused("assay " ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed6.yaml --csv " +
               dir_.string(),
           "is a folder");
+  refused("evolve " + write("f.yaml", tiny).string() + " --out " +
+              (write("afile", "x") / "run").string(),
+          "not a folder");
   refused("plot " + dir_.string() + " --svg " + (dir_ / "missing" / "f.svg").string(),
           "does not exist");
 }
