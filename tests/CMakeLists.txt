@@ -110,15 +110,23 @@ add_test(NAME layering.NoIncludeRunsUpALevel
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake)
 
-# An evolution run across processes, through real mpirun processes (where Open MPI is installed).
+# An evolution run across processes, through real mpirun processes (where Open MPI is installed):
+# the same run for any ranks and threads, and an experiment in the current folder.
+set(mpi_tests RunIsTheSameForAnyRanksAndThreads ExperimentNamedWithoutAFolderRuns)
 if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME mpi.RunIsTheSameForAnyRanksAndThreads
            COMMAND ${CMAKE_COMMAND} -DANIMAT=$<TARGET_FILE:animat> -DMPIRUN=${MPIEXEC_EXECUTABLE}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_runs
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_mpi_run.cmake)
+  add_test(NAME mpi.ExperimentNamedWithoutAFolderRuns
+           COMMAND ${CMAKE_COMMAND} -DANIMAT=$<TARGET_FILE:animat> -DMPIRUN=${MPIEXEC_EXECUTABLE}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_relative
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_mpi_relative_file.cmake)
 else()
-  add_test(NAME mpi.RunIsTheSameForAnyRanksAndThreads
-           COMMAND ${CMAKE_COMMAND} -E echo "skipped: no MPI (mpirun) on this machine")
-  set_tests_properties(mpi.RunIsTheSameForAnyRanksAndThreads PROPERTIES SKIP_REGULAR_EXPRESSION
-                       "skipped: no MPI")
+  foreach(name IN LISTS mpi_tests)
+    add_test(NAME mpi.${name}
+             COMMAND ${CMAKE_COMMAND} -E echo "skipped: no MPI (mpirun) on this machine")
+    set_tests_properties(mpi.${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: no MPI")
+  endforeach()
 endif()

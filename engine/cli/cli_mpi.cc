@@ -129,7 +129,10 @@ void abort(int code) {
 }
 
 void share_experiment(const Experiment& e) {
-  std::string text = experiment_to_yaml(e), dir = std::filesystem::absolute(e.base_dir).string();
+  // An experiment named without a folder ("e.yaml") has an empty base_dir: the current one.
+  const std::filesystem::path base =
+      e.base_dir.empty() ? std::filesystem::current_path() : std::filesystem::absolute(e.base_dir);
+  std::string text = experiment_to_yaml(e), dir = base.string();
   broadcast(text);
   broadcast(dir);
   chunk_of.assign(size(), 1);
