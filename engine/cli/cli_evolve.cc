@@ -3,9 +3,11 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <memory>
 #include <optional>
 
@@ -91,10 +93,21 @@ void report(const EvolutionState& s, const std::string& dir, const Experiment& e
 // SIGINT and SIGTERM: once the run writes its directory, it ends after the current generation
 // with a checkpoint of it (Interrupted); before, nothing is lost by ending at once. A second
 // signal ends the process at once (SA_RESETHAND); every file is replaced atomically anyway.
+// Under mpirun rank 0 never ends at once, so that it can end the other ranks: the generation
+// under way is given up (a signalled mpirun sends its ranks SIGKILL a second after SIGTERM) and
+// the run ends with a checkpoint of the one before, or without one before it writes.
 StopRequest stop_request;
+std::atomic<bool> with_workers{false};  // rank 0 of a run whose tasks go to other ranks
 
 extern "C" void on_stop_signal(int sig) {
   stop_request.signal = sig;
+  if (with_workers) {
+    constexpr char msg[] =
+        "animat: stopping: the generation under way is given up, the one before is saved "
+        "(again: stop at once)\n";
+    (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
+    return;
+  }
   if (!stop_request.writing) {
     constexpr char msg[] = "animat: interrupted before the run began writing; nothing was saved\n";
     (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
@@ -105,11 +118,21 @@ extern "C" void on_stop_signal(int sig) {
   (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
 }
 
-void handle_stop_signals() {
+// A rank that serves rank 0 only notes the first signal, however many come (mpirun sends SIGTERM
+// to its ranks again when rank 0 exits first): it answers its tasks with it, and rank 0 ends the
+// run for every rank.
+extern "C" void on_worker_signal(int sig) {
+  int none = 0;
+  stop_request.signal.compare_exchange_strong(none, sig);
+}
+
+// Without SA_RESTART: a signalled mpirun no longer reads its ranks' stdout, and a write blocked
+// on it must end for the stop to go on.
+void handle_stop_signals(void (*handler)(int), int flags) {
   struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
+  sa.sa_handler = handler;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;
+  sa.sa_flags = flags;
   ::sigaction(SIGINT, &sa, nullptr);
   ::sigaction(SIGTERM, &sa, nullptr);
 }
@@ -129,16 +152,27 @@ RunOptions run_options(const std::string& dir, bool force, int max_generations) 
 }
 
 // Under mpirun: the other ranks get the experiment and serve the run's tasks until it ends (also
-// when it ends by an exception).
+// when it ends by an exception), then exit with rank 0's code: 128 + the signal of a stop.
 class Workers {
  public:
   explicit Workers(const Experiment& e) {
     if (mpi::size() < 2) return;
+    with_workers = true;
     mpi::share_experiment(e);
-    dealer_ = mpi::make_dealer();
+    dealer_ = mpi::make_dealer(stop_request.signal);
   }
   ~Workers() {
-    if (dealer_) mpi::end_run();
+    if (!dealer_) return;
+    const int sig = stop_request.signal;
+    const bool stopped = std::uncaught_exceptions() > 0 && sig;
+    mpi::end_run(stopped ? 128 + sig : std::uncaught_exceptions() ? 2 : 0);
+    with_workers = false;
+    // Saved and every rank told: only exiting is left, and mpirun sends SIGTERM again to the
+    // ranks still there when one exits first, which must not change this one's exit code.
+    if (stopped) {
+      ::signal(SIGINT, SIG_IGN);
+      ::signal(SIGTERM, SIG_IGN);
+    }
   }
   const TaskDealer* dealer() const { return dealer_.get(); }
 
@@ -152,7 +186,6 @@ void resume(const EvolveOptions& o) {
   e.model.physics.batch_lanes = o.batch_lanes;
   check_plugin_names(e);
   const PluginRegistry& components = plugins_for(e);
-  const Workers workers(e);
   auto ran = std::make_shared<bool>(false);
   RunOptions ro = run_options(dir, false, o.generations.value_or(e.ga.max_generations));
   ro.on_generation = [ran, show = ro.on_generation](const GenerationStats& g,
@@ -161,8 +194,11 @@ void resume(const EvolveOptions& o) {
     show(g, s);
   };
   ro.generations = o.generations;
-  ro.dealer = workers.dealer();
-  const EvolutionState s = resume_evolution(e, ro, components);
+  const EvolutionState s = [&] {
+    const Workers workers(e);
+    ro.dealer = workers.dealer();
+    return resume_evolution(e, ro, components);
+  }();
   if (!*ran) fmt::print("{}: run already finished, nothing to do\n", o.resume);
   report(s, o.resume, e, o.program);
 }
@@ -170,9 +206,12 @@ void resume(const EvolveOptions& o) {
 void run(const EvolveOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   // Under mpirun, one run's ranks serve its rank 0; --runs deals whole runs over the ranks.
-  if (mpi::rank() > 0 && !o.runs)
-    return mpi::serve([](const Experiment& e) -> const Components& { return plugins_for(e); });
-  handle_stop_signals();
+  if (mpi::rank() > 0 && !o.runs) {
+    handle_stop_signals(on_worker_signal, 0);
+    return mpi::serve([](const Experiment& e) -> const Components& { return plugins_for(e); },
+                      stop_request.signal);
+  }
+  handle_stop_signals(on_stop_signal, SA_RESETHAND);
   if (!o.resume.empty()) return resume(o);
   Experiment e = o.file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
                                 : read_experiment_file(o.file);
@@ -195,10 +234,13 @@ void run(const EvolveOptions& o) {
     indices.push_back(*o.run_index);
   }
   if (indices.empty()) {
-    const Workers workers(e);
     RunOptions ro = run_options(base, o.force, e.ga.max_generations);
-    ro.dealer = workers.dealer();
-    report(run_evolution(e, ro, components), base, e, o.program);
+    const EvolutionState s = [&] {
+      const Workers workers(e);
+      ro.dealer = workers.dealer();
+      return run_evolution(e, ro, components);
+    }();
+    report(s, base, e, o.program);
     return;
   }
   if (o.run_index && mpi::size() > 1)

@@ -1,6 +1,7 @@
 // build/animat: the command-line entry point. Bad input of any kind ends with one line on
 // stderr and exit code 2; no exception leaves main. An evolve stopped by SIGINT or SIGTERM
-// ends with a line saying what was saved, and exit code 128 + the signal.
+// ends with a line saying what was saved, and exit code 128 + the signal (under mpirun on every
+// rank, the others silent).
 #include <CLI/CLI.hpp>
 
 #include <fmt/format.h>
@@ -61,7 +62,10 @@ int main(int argc, char** argv) {
     else
       fmt::print(stderr, "animat: {}; continue with: {} evolve --resume {}\n", e.what(), argv[0],
                  e.dir().string());
-    return ended(128 + e.signal());
+    // No abort: rank 0 has ended its workers with this code; under --runs each rank stops alone.
+    return 128 + e.signal();
+  } catch (const animat::mpi::Ended& e) {
+    return e.code;
   } catch (const std::exception& e) {
     fmt::print(stderr, "animat: {}\n", e.what());
     return ended(2);

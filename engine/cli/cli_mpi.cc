@@ -22,8 +22,10 @@ namespace animat::mpi {
 #ifdef ANIMAT_HAVE_MPI
 namespace {
 
-constexpr int kTask = 1;    // rank 0 -> a worker: {first task, count}; count 0 ends the batch
-constexpr int kResult = 2;  // a worker -> rank 0: the first task's index, then the results
+constexpr int kTask = 1;  // rank 0 -> a worker: {first task, count}; count 0 ends the batch
+// A worker -> rank 0: the first task's index, then the results; or minus the signal that stopped
+// the worker, with no results.
+constexpr int kResult = 2;
 
 bool active = false;
 std::vector<int> chunk_of;  // per rank: tasks per request (its OpenMP threads)
@@ -41,23 +43,36 @@ void broadcast(std::string& bytes) {
   if (n) MPI_Bcast(bytes.data(), static_cast<int>(n), MPI_BYTE, 0, MPI_COMM_WORLD);
 }
 
-// Tasks [first, first + count) of the batch on this process's threads.
-void run_local(const Evolution& evo, const TaskBatch& batch, int first, int count,
-               TaskResult* out) {
-#pragma omp parallel for schedule(dynamic)
-  for (int j = 0; j < count; ++j) out[j] = evo.run_task(batch, first + j);
+// Tasks [first, first + count) of the batch on this process's threads. Once `stop` is set the
+// tasks not yet begun are skipped (an evaluation under way ends first): false then.
+bool run_local(const Evolution& evo, const TaskBatch& batch, int first, int count, TaskResult* out,
+               const std::atomic<int>& stop) {
+  bool all = true;
+#pragma omp parallel for schedule(dynamic) reduction(&& : all)
+  for (int j = 0; j < count; ++j) {
+    if (stop.load(std::memory_order_relaxed)) {
+      all = false;
+      continue;
+    }
+    out[j] = evo.run_task(batch, first + j);
+  }
+  return all;
 }
 
 class MpiDealer final : public TaskDealer {
  public:
+  explicit MpiDealer(std::atomic<int>& stop) : stop_(stop) {}
+
   std::vector<TaskResult> run(const Evolution& evo, const TaskBatch& batch) const override {
     std::string bytes = encode_batch(batch);
     broadcast(bytes);
     const int n = batch.count, workers = size();
     std::vector<TaskResult> out(n);
     int next = 0, pending = 0;
+    bool complete = true;  // no task skipped
+    const auto dealing = [&] { return next < n && !stop_.load(); };
     const auto deal = [&](int w) {
-      if (next >= n) return;
+      if (!dealing()) return;
       const int msg[2] = {next, std::min(chunk_of[w], n - next)};
       MPI_Send(msg, 2, MPI_INT, w, kTask, MPI_COMM_WORLD);
       next += msg[1];
@@ -72,21 +87,28 @@ class MpiDealer final : public TaskDealer {
       MPI_Recv(in.data(), len, MPI_BYTE, st.MPI_SOURCE, kResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       int first = 0;
       std::memcpy(&first, in.data(), sizeof first);
+      --pending;
+      if (first < 0) {  // that rank was sent a signal: the run stops with it
+        int none = 0;
+        stop_.compare_exchange_strong(none, -first);
+        complete = false;
+        return;
+      }
       const std::vector<TaskResult> got = decode_results(in.substr(sizeof first));
       for (std::size_t j = 0; j < got.size(); ++j) out[first + j] = got[j];
-      --pending;
       deal(st.MPI_SOURCE);
     };
-    while (next < n || pending > 0) {
+    // Once stopped, only the answers to the requests in flight are awaited.
+    while (dealing() || pending > 0) {
       int ready = 0;
       MPI_Status st;
       MPI_Iprobe(MPI_ANY_SOURCE, kResult, MPI_COMM_WORLD, &ready, &st);
       if (ready) {
         take(st);
-      } else if (next < n) {  // rank 0 evaluates too, between the others' requests
+      } else if (dealing()) {  // rank 0 evaluates too, between the others' requests
         const int first = next, count = std::min(chunk_of[0], n - next);
         next += count;
-        run_local(evo, batch, first, count, out.data() + first);
+        if (!run_local(evo, batch, first, count, out.data() + first, stop_)) complete = false;
       } else {
         MPI_Probe(MPI_ANY_SOURCE, kResult, MPI_COMM_WORLD, &st);
         take(st);
@@ -94,8 +116,12 @@ class MpiDealer final : public TaskDealer {
     }
     const int done[2] = {0, 0};
     for (int w = 1; w < workers; ++w) MPI_Send(done, 2, MPI_INT, w, kTask, MPI_COMM_WORLD);
+    if (next < n || !complete) throw BatchAbandoned(stop_.load());
     return out;
   }
+
+ private:
+  std::atomic<int>& stop_;
 };
 
 }  // namespace
@@ -140,7 +166,8 @@ void share_experiment(const Experiment& e) {
   MPI_Gather(&threads, 1, MPI_INT, chunk_of.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
 }
 
-void serve(const std::function<const Components&(const Experiment&)>& components_for) {
+void serve(const std::function<const Components&(const Experiment&)>& components_for,
+           const std::atomic<int>& stop) {
   std::string text, dir;
   broadcast(text);
   broadcast(dir);
@@ -151,30 +178,37 @@ void serve(const std::function<const Components&(const Experiment&)>& components
   for (;;) {
     std::string bytes;
     broadcast(bytes);
-    if (bytes.empty()) return;  // the run is over
+    if (bytes.empty()) {  // the run is over
+      int code = 0;
+      MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (code) throw Ended{code};
+      return;
+    }
     const TaskBatch batch = decode_batch(bytes);
     for (;;) {
       int msg[2];
       MPI_Recv(msg, 2, MPI_INT, 0, kTask, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (msg[1] == 0) break;
       std::vector<TaskResult> results(msg[1]);
-      run_local(evo, batch, msg[0], msg[1], results.data());
-      std::string out(sizeof msg[0], '\0');
-      std::memcpy(out.data(), &msg[0], sizeof msg[0]);
-      out += encode_results(results);
+      const bool ran = run_local(evo, batch, msg[0], msg[1], results.data(), stop);
+      const int head = ran ? msg[0] : -stop.load();
+      std::string out(sizeof head, '\0');
+      std::memcpy(out.data(), &head, sizeof head);
+      if (ran) out += encode_results(results);
       MPI_Send(out.data(), static_cast<int>(out.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD);
     }
   }
 }
 
-std::unique_ptr<TaskDealer> make_dealer() {
-  return std::make_unique<MpiDealer>();
+std::unique_ptr<TaskDealer> make_dealer(std::atomic<int>& stop) {
+  return std::make_unique<MpiDealer>(stop);
 }
 
-void end_run() {
+void end_run(int code) {
   if (size() < 2) return;
   std::string none;
   broadcast(none);
+  MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
 }
 
 #else  // a build without MPI: one process
@@ -191,11 +225,11 @@ void abort(int code) {
   std::exit(code);
 }
 void share_experiment(const Experiment&) {}
-void serve(const std::function<const Components&(const Experiment&)>&) {}
-std::unique_ptr<TaskDealer> make_dealer() {
+void serve(const std::function<const Components&(const Experiment&)>&, const std::atomic<int>&) {}
+std::unique_ptr<TaskDealer> make_dealer(std::atomic<int>&) {
   return nullptr;
 }
-void end_run() {}
+void end_run(int) {}
 
 #endif
 

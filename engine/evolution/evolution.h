@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/evaluation/evaluator.h"
@@ -65,7 +66,19 @@ struct TaskResult {
 
 class Evolution;
 
-// Runs the tasks of a batch and returns their results in task order.
+// Thrown by a dealer that gave up a batch on a request to stop (a signal, to this process or to
+// another of the run): the state the batch began from is unchanged, so the run can end with a
+// checkpoint of it at once instead of after the batch.
+class BatchAbandoned : public std::runtime_error {
+ public:
+  explicit BatchAbandoned(int signal) : std::runtime_error("batch abandoned"), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
+// Runs the tasks of a batch and returns their results in task order (or throws BatchAbandoned).
 class TaskDealer {
  public:
   virtual ~TaskDealer() = default;

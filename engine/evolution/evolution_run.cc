@@ -116,17 +116,22 @@ class Run {
 
   EvolutionState loop(EvolutionState& s) {
     while (!s.finished) {
-      if (o_.stop && o_.stop->signal) interrupt(s);
-      after_generation(s, evolution_.next(s));
+      if (o_.stop && o_.stop->signal) interrupt(s, o_.stop->signal);
+      GenerationStats g;
+      try {
+        g = evolution_.next(s);
+      } catch (const BatchAbandoned& a) {  // s is still the last finished generation
+        interrupt(s, a.signal());
+      }
+      after_generation(s, g);
     }
     logger_->info("finished at generation {}: {}; best fitness {:.6g} (generation {})",
                   s.generation, s.stop_reason, s.champion.eval.fitness, s.champion_generation);
     return s;
   }
 
-  [[noreturn]] void interrupt(const EvolutionState& s) {
+  [[noreturn]] void interrupt(const EvolutionState& s, int sig) {
     if (last_checkpoint_ != s.generation) write_checkpoint(s);
-    const int sig = o_.stop->signal;
     const std::string what =
         fmt::format("{}: interrupted by {} after generation {}; saved {}", o_.dir.string(),
                     signal_name(sig), s.generation, checkpoint_path(o_.dir, s.generation).string());
@@ -181,7 +186,15 @@ EvolutionState start_run(const Experiment& e, const RunOptions& o, const Compone
                          const std::vector<std::string>& notes) {
   Run run(e, o, make);
   EvolutionState s;
-  const GenerationStats g = run.begin(s);
+  GenerationStats g;
+  try {
+    g = run.begin(s);
+  } catch (const BatchAbandoned& a) {
+    throw Interrupted(
+        a.signal(), {},
+        fmt::format("interrupted by {} before the run began writing; nothing was saved",
+                    signal_name(a.signal())));
+  }
   const Writing writing(o.stop);
   if (!lock)
     lock.emplace(RunLock::create(o.dir));

@@ -21,7 +21,8 @@
 namespace animat {
 
 // A request to stop, set by a signal handler: the run ends after its current generation,
-// saves a checkpoint of it and throws Interrupted.
+// saves a checkpoint of it and throws Interrupted. A dealer that gives the generation up instead
+// (BatchAbandoned) ends it at once, with a checkpoint of the generation before.
 struct StopRequest {
   std::atomic<int> signal{0};
   // Set once the run begins to write its directory; until then a signal can end the process
@@ -43,8 +44,8 @@ struct RunOptions {
   const TaskDealer* dealer = nullptr;
 };
 
-// Thrown when a StopRequest ended a run: what was saved, for the message and exit code, and the
-// run directory to resume (empty when there is none).
+// Thrown when a StopRequest or an abandoned batch ended a run: what was saved, for the message and
+// exit code, and the run directory to resume (empty when there is none).
 class Interrupted : public std::runtime_error {
  public:
   Interrupted(int signal, std::filesystem::path dir, const std::string& what)

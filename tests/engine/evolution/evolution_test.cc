@@ -1,9 +1,11 @@
 // Evolution: checkpoints round-trip exactly, the same population for any thread count, a run
-// killed at any moment resumes to the uninterrupted result, and fitness follows Eq. 1.
+// killed at any moment or stopped by a dealer giving a generation up resumes to the
+// uninterrupted result, and fitness follows Eq. 1.
 #include <gtest/gtest.h>
 #include <omp.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <functional>
 
@@ -230,6 +232,61 @@ TEST(Evolution, ResumeFromACheckpointMatchesTheUninterruptedRun) {
   EXPECT_TRUE(again.finished);
   EXPECT_EQ(population_hash(again.population), population_hash(ref.population));
   fs::remove_all(whole);
+}
+
+// A dealer that gives up one batch, as one stopped by a signal does (the MPI dealer).
+class AbandoningDealer final : public TaskDealer {
+ public:
+  AbandoningDealer(TaskKind kind, int generation) : kind_(kind), generation_(generation) {}
+  std::vector<TaskResult> run(const Evolution& evo, const TaskBatch& batch) const override {
+    if (batch.kind == kind_ && batch.generation == generation_) throw BatchAbandoned(SIGTERM);
+    return ThreadDealer().run(evo, batch);
+  }
+
+ private:
+  TaskKind kind_;
+  int generation_;
+};
+
+TEST(Evolution, AGenerationGivenUpEndsTheRunWithACheckpointOfTheOneBefore) {
+  Experiment e = tiny();
+  e.output.checkpoint_every = 3;  // generation 1 has a checkpoint only if the stop writes it
+  const fs::path whole = temp_dir("whole_given_up"), dir = temp_dir("given_up");
+  const EvolutionState ref = run_evolution(e, in(whole), make);
+  const AbandoningDealer second(TaskKind::kNext, 2);
+  RunOptions o = in(dir);
+  o.dealer = &second;
+  try {
+    run_evolution(e, o, make);
+    ADD_FAILURE() << "not interrupted";
+  } catch (const Interrupted& i) {
+    EXPECT_EQ(i.signal(), SIGTERM);
+    EXPECT_EQ(i.dir(), dir);
+    EXPECT_NE(std::string(i.what()).find("interrupted by SIGTERM after generation 1"),
+              std::string::npos)
+        << i.what();
+  }
+  EXPECT_TRUE(fs::exists(dir / "checkpoint_000001.yaml"));
+  const std::string csv = read_file(dir / "generations.csv");
+  EXPECT_EQ(csv.substr(csv.rfind('\n', csv.size() - 2) + 1, 2), "1,") << csv;
+  const EvolutionState s = resume_evolution(read_run_experiment(dir), in(dir), make);
+  EXPECT_EQ(population_hash(s.population), population_hash(ref.population));
+  EXPECT_EQ(read_file(dir / "champion.yaml"), read_file(whole / "champion.yaml"));
+
+  // Given up before the run writes: nothing to resume, nothing written.
+  const AbandoningDealer initial(TaskKind::kInitial, 0);
+  o.dir = temp_dir("given_up_first");
+  o.dealer = &initial;
+  try {
+    run_evolution(e, o, make);
+    ADD_FAILURE() << "not interrupted";
+  } catch (const Interrupted& i) {
+    EXPECT_TRUE(i.dir().empty());
+    EXPECT_NE(std::string(i.what()).find("nothing was saved"), std::string::npos) << i.what();
+  }
+  EXPECT_FALSE(fs::exists(o.dir));
+  fs::remove_all(whole);
+  fs::remove_all(dir);
 }
 
 TEST(Evolution, ExistingRunDirectoryIsNotOverwritten) {
