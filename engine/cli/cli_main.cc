@@ -1,7 +1,8 @@
 // build/animat: the command-line entry point. Bad input of any kind ends with one line on
 // stderr and exit code 2; no exception leaves main. An evolve stopped by SIGINT or SIGTERM
-// ends with a line saying what was saved, and exit code 128 + the signal. Output that could not
-// be written to standard output (a full disk, a closed pipe) ends with exit code 2 too.
+// ends with a line saying what was saved, and exit code 128 + the signal (under mpirun on every
+// rank, the others silent). Output that could not be written to standard output (a full disk, a
+// closed pipe) ends with exit code 2 too.
 #include <CLI/CLI.hpp>
 
 #include <signal.h>
@@ -114,7 +115,10 @@ int main(int argc, char** argv) {
     else
       say("animat: {}; continue with: {} evolve --resume {}\n", e.what(), argv[0],
           e.dir().string());
-    return ended(128 + e.signal());
+    // No abort: rank 0 has ended its workers with this code; under --runs each rank stops alone.
+    return 128 + e.signal();
+  } catch (const animat::mpi::Ended& e) {
+    return e.code;
   } catch (const std::system_error& e) {
     // fmt::print throws this when standard output cannot be written.
     say("animat: {}{}\n", std::ferror(stdout) ? "standard output: " : "", e.what());
