@@ -80,8 +80,7 @@ TEST_F(Reliability, RunFilesAreNeverWrittenOrReadThroughLinks) {
   EXPECT_EQ(slurp(dir_ / "notes.txt"), "the user's notes\n");
   // Nor is a run replaced through a link to its folder.
   fs::create_directory_symlink("run", dir_ / "runlink");
-  refused("evolve " + exp + " --out " + (dir_ / "runlink").string() + " --force",
-          "symbolic link");
+  refused("evolve " + exp + " --out " + (dir_ / "runlink").string() + " --force", "symbolic link");
   // A link named experiment.yaml is not read either.
   fs::rename(run_dir / "experiment.yaml", dir_ / "experiment_copy.yaml");
   fs::create_symlink("../experiment_copy.yaml", run_dir / "experiment.yaml");
@@ -250,6 +249,24 @@ TEST_F(Reliability, BadExperimentsAreRefusedBeforeAnyWork) {
           "not a folder");
   refused("plot " + dir_.string() + " --svg " + (dir_ / "missing" / "f.svg").string(),
           "does not exist");
+}
+
+// Clones: every fitness within a few ulps of the others. The plot ends (it once ran forever,
+// eating memory) and draws them.
+TEST_F(Reliability, APlotOfClonesEnds) {
+  const std::string header = std::string("generation,best_fitness,mean_fitness,median_fitness,") +
+                             "viable_fraction,mean_genome_size,mean_cells,evaluations,seconds," +
+                             "evaluations_per_second\n";
+  std::string csv = header;
+  for (int g = 0; g < 5; ++g)
+    csv += std::to_string(g) + ",9.6283200000000015,9.628320000000001,9.6283199999999997," +
+           "1,40,20,100,1.000,100.000\n";
+  write("clones/generations.csv", csv);
+  const fs::path svg = dir_ / "clones.svg";
+  const Result r =
+      run("plot " + (dir_ / "clones").string() + " --svg " + svg.string(), "timeout 60");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(slurp(svg), "</svg>"));
 }
 
 }  // namespace
