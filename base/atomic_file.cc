@@ -206,13 +206,27 @@ void check_output_dir(const std::filesystem::path& dir) {
   if (std::filesystem::exists(st) && !std::filesystem::is_directory(st))
     throw InputError(fmt::format("{}: exists and is not a folder", dir.string()));
   while (!std::filesystem::exists(std::filesystem::status(p, ec)) && p.has_parent_path() &&
-         p != p.parent_path())
+         p != p.parent_path()) {
+    if (std::filesystem::exists(std::filesystem::symlink_status(p, ec)))
+      throw InputError(
+          fmt::format("{}: cannot create the output folder: {} is a symbolic link "
+                      "to nothing (or a loop of links)",
+                      dir.string(), p.string()));
     p = p.parent_path();  // the nearest folder that exists: the rest is made in it
+  }
   if (!std::filesystem::is_directory(p, ec))
     throw InputError(fmt::format("{}: cannot create the output folder: {} is not a folder",
                                  dir.string(), p.string()));
   if (::access(p.c_str(), W_OK | X_OK) != 0)
     fail(dir, fmt::format("cannot write in {}", p.string()), errno);
+}
+
+void check_output_files(const std::filesystem::path& dir,
+                        std::initializer_list<std::string> names) {
+  check_output_dir(dir);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return;  // made new: nothing in it clashes
+  for (const std::string& name : names) check_output_file(dir / name);
 }
 
 void create_output_dir(const std::filesystem::path& dir) {

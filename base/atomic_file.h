@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <initializer_list>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -36,6 +37,8 @@ void create_output_dir(const std::filesystem::path& dir);
 void check_output_file(const std::filesystem::path& path);
 // The same for an output folder create_output_dir would make or use.
 void check_output_dir(const std::filesystem::path& dir);
+// The folder and the files `names` a command will write in it.
+void check_output_files(const std::filesystem::path& dir, std::initializer_list<std::string> names);
 
 // Reads a whole regular file; throws InputError naming the path when it cannot, or when it
 // holds more than max_bytes ("PATH:1:1: file: N bytes is more than the limit of M", checked

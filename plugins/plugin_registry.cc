@@ -1,6 +1,7 @@
 #include "plugins/plugin_registry.h"
 
 #include <dlfcn.h>
+#include <elf.h>
 
 #include <algorithm>
 #include <array>
@@ -8,6 +9,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -113,6 +115,38 @@ std::string missing_callback(const animat_plugin_descriptor& d) {
                    {"fitness_configured", fn(a.fitness_configured)}});
   }
   return m;
+}
+
+// Why an ELF file is not whole (cut short in a copy or a download), or "": dlopen maps its
+// segments past the end of such a file, and touching them ends the process (SIGBUS). Files
+// that are not ELF are left to dlopen, which refuses them cleanly.
+std::string truncated_elf(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  Elf64_Ehdr h{};
+  if (!in.read(reinterpret_cast<char*>(&h), sizeof h)) return "";
+  if (std::memcmp(h.e_ident, ELFMAG, SELFMAG) != 0 || h.e_ident[EI_CLASS] != ELFCLASS64) return "";
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (ec) return "";
+  const auto past = [&](std::uint64_t offset, std::uint64_t bytes) {
+    return offset > size || bytes > size - offset;
+  };
+  const auto cut = [&](std::uint64_t needed) {
+    return fmt::format("a truncated shared object ({} bytes; it needs {})", size, needed);
+  };
+  if (past(h.e_phoff, std::uint64_t{h.e_phnum} * h.e_phentsize))
+    return cut(h.e_phoff + std::uint64_t{h.e_phnum} * h.e_phentsize);
+  if (h.e_shoff && past(h.e_shoff, std::uint64_t{h.e_shnum} * h.e_shentsize))
+    return cut(h.e_shoff + std::uint64_t{h.e_shnum} * h.e_shentsize);
+  if (h.e_phentsize != sizeof(Elf64_Phdr)) return "";
+  in.seekg(static_cast<std::streamoff>(h.e_phoff));
+  for (int k = 0; k < h.e_phnum; ++k) {
+    Elf64_Phdr ph{};
+    if (!in.read(reinterpret_cast<char*>(&ph), sizeof ph)) return cut(h.e_phoff);
+    if (ph.p_type == PT_LOAD && past(ph.p_offset, ph.p_filesz))
+      return cut(ph.p_offset + ph.p_filesz);
+  }
+  return "";
 }
 
 // A plugin's configuration (ABI 3 configure), released with the parts that made it.
@@ -402,6 +436,10 @@ void PluginRegistry::load_file(const fs::path& file) {
   if (!fs::is_regular_file(st)) {
     problems_.push_back(
         fmt::format("{}: not a regular file ({})", file.string(), file_type_name(st.type())));
+    return;
+  }
+  if (const std::string cut = truncated_elf(file); !cut.empty()) {
+    problems_.push_back(fmt::format("{}: not loadable: {}", file.string(), cut));
     return;
   }
   // Never dlclosed: descriptors and callback tables live as long as the process.

@@ -76,7 +76,8 @@ std::string turn_correlation_svg(const TurningAnalysis& a, int window, const std
 }
 
 void run_analyze(const AnalyzeOptions& o) {
-  check_output_dir(o.out);
+  check_output_files(o.out, {"activation_change.csv", "activation_change.svg",
+                             "turn_correlation.csv", "turn_correlation.svg"});
   const Champion ch = load_champion(o.champion);
   const Experiment& e = ch.experiment;
   const Components& c = champion_components(e);

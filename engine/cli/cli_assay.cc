@@ -26,7 +26,12 @@ struct AssayOptions {
 
 void run_assay_command(const AssayOptions& o) {
   check_output_file(o.csv);
-  check_output_dir(o.trajectories);
+  check_output_files(o.trajectories, {"left_signal.svg", "left_blind.svg", "right_signal.svg",
+                                      "right_blind.svg", "trajectories.svg"});
+  if (!o.csv.empty() && !o.trajectories.empty() &&
+      std::filesystem::weakly_canonical(o.csv) == std::filesystem::weakly_canonical(o.trajectories))
+    throw InputError(fmt::format("--csv {} and --trajectories {}: one path for a file and a folder",
+                                 o.csv, o.trajectories));
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const Champion c = load_champion(o.champion);
   const Assay a =
@@ -50,8 +55,9 @@ void run_assay_command(const AssayOptions& o) {
                            "right_blind.svg"};
     for (int k = 0; k < 4; ++k)
       write_file_atomic(dir / names[k], trajectory_svg(std::span(runs + k, 1)));
-    write_file_atomic(dir / "trajectories.svg",
-                      trajectory_svg(runs, 360, o.champion.genome + ": first left and right placements"));
+    write_file_atomic(
+        dir / "trajectories.svg",
+        trajectory_svg(runs, 360, o.champion.genome + ": first left and right placements"));
     fmt::print("wrote {}/{{left,right}}_{{signal,blind}}.svg and trajectories.svg\n",
                o.trajectories);
   }
@@ -88,8 +94,7 @@ void add_assay_command(CLI::App& app) {
   cmd->add_option("--min-lengths", o->assay.min_lengths,
                   "food placed at least this many body lengths from the centre of mass (default 2)")
       ->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--max-lengths", o->assay.max_lengths,
-                  "and at most this many (default 4)")
+  cmd->add_option("--max-lengths", o->assay.max_lengths, "and at most this many (default 4)")
       ->check(CLI::Range(0.0, 1000.0));
   cmd->add_flag("--experiment-geometry", o->assay.experiment_geometry,
                 "place food as the experiment's tests.food_distance_* and food_angle_* do, "

@@ -94,8 +94,8 @@ Champion load_champion(const ChampionOptions& o) {
     // A shipped genome names the experiment it was evolved under, relative to itself.
     file = fs::path(o.genome).parent_path() / named->value;
     if (!fs::is_regular_file(file, ec))
-      throw InputError(fmt::format("{}: origin.experiment: no such file: {}", named->at,
-                                   file.string()));
+      throw InputError(
+          fmt::format("{}: origin.experiment: no such file: {}", named->at, file.string()));
   }
   c.experiment = file.empty() ? parse_experiment(kQuickExperiment, "<embedded quick.yaml>", ".")
                               : read_experiment_file(file);

@@ -5,6 +5,7 @@
 // closed pipe) ends with exit code 2 too.
 #include <CLI/CLI.hpp>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -79,9 +80,23 @@ int flushed(int code) {
   return code;
 }
 
+// A closed standard stream's descriptor would go to the next file opened (a run's marker would
+// receive the progress line): each is held by /dev/null, read-only, so writes to it still fail.
+void hold_closed_standard_streams() {
+  for (int fd = 0; fd <= 2; ++fd)
+    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+      const int held = ::open("/dev/null", O_RDONLY);
+      if (held >= 0 && held != fd) {
+        ::dup2(held, fd);
+        ::close(held);
+      }
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  hold_closed_standard_streams();
   remove_temp_files_on_signals();
   const animat::mpi::Session mpi(&argc, &argv);
   CLI::App app{"animat: soft-bodied animats grown and driven by a gene regulatory network"};
@@ -100,9 +115,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return flushed(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return flushed(app.exit(e));
   } catch (const CLI::ParseError& e) {
     say("animat: {}\n", e.what());
     return ended(2);

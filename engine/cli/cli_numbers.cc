@@ -24,9 +24,10 @@ void drop_leading_zeros(std::string& s, std::size_t from) {
 const CLI::Validator kFinite(
     [](std::string& s) -> std::string {
       char* end = nullptr;
+      const bool decimal = s.find_first_not_of("+-0123456789.eE") == std::string::npos;
       const double v = std::strtod(s.c_str(), &end);
-      if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-        return "'" + s + "' is not a finite number";
+      if (s.empty() || !decimal || end != s.c_str() + s.size() || !std::isfinite(v))
+        return "'" + s + "' is not a finite decimal number";
       return {};
     },
     "", "finite");
@@ -36,6 +37,7 @@ const CLI::Validator kWhole(
       const std::size_t from = s.rfind('-', 0) == 0 ? 1 : 0;
       if (!all_digits(s, from)) return "'" + s + "' is not a whole number in decimal digits";
       drop_leading_zeros(s, from);
+      if (s.size() - from > 19) return "'" + s + "' is out of range";
       return {};
     },
     "", "whole");
@@ -44,6 +46,9 @@ const CLI::Validator kUnsigned(
     [](std::string& s) -> std::string {
       if (!all_digits(s, 0)) return "'" + s + "' is not a whole number of 0 or more";
       drop_leading_zeros(s, 0);
+      // strtoull clamps what is past 2^64 - 1 to it: refused here instead.
+      if (s.size() > 20 || (s.size() == 20 && s > "18446744073709551615"))
+        return "'" + s + "' is above 2^64 - 1";
       return {};
     },
     "", "unsigned");

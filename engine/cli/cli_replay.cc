@@ -46,6 +46,12 @@ BodyPicture frame_picture(const Replay& r, const ReplayPhase& p, int f) {
   return b;
 }
 
+// The file name stem of a phase's frames: "test 1" -> test_1.
+std::string frame_stem(std::string phase) {
+  std::ranges::replace(phase, ' ', '_');
+  return phase;
+}
+
 void write_svg_frames(const Replay& r, const ReplayOptions& o) {
   const auto phase = std::ranges::find(r.phases, o.phase, &ReplayPhase::name);
   if (phase == r.phases.end()) {
@@ -63,8 +69,7 @@ void write_svg_frames(const Replay& r, const ReplayOptions& o) {
     pictures.push_back(frame_picture(r, *phase, static_cast<int>(at - phase->step.begin())));
   }
   create_output_dir(o.out);
-  std::string stem = phase->name;
-  std::ranges::replace(stem, ' ', '_');
+  const std::string stem = frame_stem(o.phase);
   for (std::size_t k = 0; k < pictures.size(); ++k)
     write_file_atomic(fs::path(o.out) / fmt::format("{}_step_{}.svg", stem, o.svg_frames[k]),
                       body_svg(std::span(&pictures[k], 1)));
@@ -81,6 +86,15 @@ void run_replay(const ReplayOptions& o) {
     throw InputError("replay: --svg-frames needs --out DIR");
   check_output_file(o.html);
   check_output_dir(o.out);
+  // Every frame file is checked before the replay is simulated.
+  for (const int step : o.svg_frames)
+    check_output_files(o.out, {fmt::format("{}_step_{}.svg", frame_stem(o.phase), step)});
+  if (!o.svg_frames.empty())
+    check_output_files(o.out, {fmt::format("{}_strip.svg", frame_stem(o.phase))});
+  if (!o.html.empty() && !o.out.empty() &&
+      fs::weakly_canonical(o.html) == fs::weakly_canonical(o.out))
+    throw InputError(
+        fmt::format("--html {} and --out {}: one path for a file and a folder", o.html, o.out));
   const Champion c = load_champion(o.champion);
   // SVG snapshots are of exact steps: record every step unless told otherwise.
   const int stride = o.stride.value_or(o.svg_frames.empty() ? 10 : 1);

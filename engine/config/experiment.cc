@@ -87,10 +87,11 @@ void check_experiment(const Experiment& e) {
   // The name is the default run folder's name (runs/NAME/...): one folder, never a path.
   const bool control = std::any_of(e.name.begin(), e.name.end(),
                                    [](char c) { return static_cast<unsigned char>(c) < 0x20; });
-  if (e.name.empty() || e.name == "." || e.name == ".." ||
+  // 200 bytes leave room for "-seedN" within a file system's 255.
+  if (e.name.empty() || e.name == "." || e.name == ".." || e.name.size() > 200 ||
       e.name.find_first_of("/\\") != std::string::npos || control)
-    fail({"name"}, fmt::format("'{}' cannot name a run folder (one folder name: no '/', not '.' "
-                               "or '..', no control characters)",
+    fail({"name"}, fmt::format("'{}' cannot name a run folder (one folder name of at most 200 "
+                               "bytes: no '/', not '.' or '..', no control characters)",
                                e.name));
   // Files the scene reads: a missing or special one is refused before any work (a FIFO would
   // hang the reader).

@@ -162,8 +162,17 @@ class Run {
     dir_->write(checkpoint_path(o_.dir, s.generation).filename().string(),
                 checkpoint_to_yaml({hash_, s, csv_}));
     last_checkpoint_ = s.generation;
-    const std::vector<fs::path> all = dir_->checkpoints();
-    for (std::size_t k = 0; k + 2 < all.size(); ++k) dir_->remove(all[k].filename().string());
+    // Kept: this one and the newest of the run's own before it. Files the run did not write,
+    // and its own of later generations (skipped as unusable by a resume), stay.
+    const std::vector<fs::path> own = dir_->checkpoints(true);
+    const auto generation = [](const fs::path& p) {
+      return checkpoint_generation(p.filename().string());
+    };
+    long long previous = -1;
+    for (const fs::path& p : own)
+      if (generation(p) < s.generation) previous = std::max(previous, generation(p));
+    for (const fs::path& p : own)
+      if (generation(p) < previous) dir_->remove(p.filename().string());
   }
 
   void after_generation(EvolutionState& s, const GenerationStats& g) {

@@ -134,6 +134,11 @@ RunDirectory RunDirectory::acquire(const fs::path& dir) {
   const int fd = ::open(marker.c_str(), O_RDWR | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
   if (fd < 0)
     throw InputError(fmt::format("{}: cannot open: {}", marker.string(), std::strerror(errno)));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink > 1) {
+    ::close(fd);
+    refuse_shared(marker);  // the marker is rewritten in place: a second name would change too
+  }
   RunDirectory run = lock(fd, dir);
   run.load_marker();
   // A link or special file under a run file's name is refused before anything changes.
@@ -306,12 +311,14 @@ void RunDirectory::remove(std::string_view name) {
   save_marker();
 }
 
-std::vector<fs::path> RunDirectory::checkpoints() const {
+std::vector<fs::path> RunDirectory::checkpoints(bool own) const {
   std::vector<std::pair<long long, fs::path>> found;
   std::error_code ec;
   for (const auto& f : fs::directory_iterator(dir_, ec)) {
-    const long long g = checkpoint_generation(f.path().filename().string());
-    if (g >= 0 && kind_at(f.path()) == 1) found.emplace_back(g, f.path());
+    const std::string name = f.path().filename().string();
+    const long long g = checkpoint_generation(name);
+    if (g >= 0 && kind_at(f.path()) == 1 && (!own || created_.count(name)))
+      found.emplace_back(g, f.path());
   }
   std::sort(found.begin(), found.end());
   std::vector<fs::path> out;

@@ -53,8 +53,9 @@ class RunDirectory {
   int open_append(std::string_view name);
   // Removes run file `name` when this program created it (a regular file); else leaves it.
   void remove(std::string_view name);
-  // The checkpoint files present (regular files), oldest generation first.
-  std::vector<std::filesystem::path> checkpoints() const;
+  // The checkpoint files present (regular files), oldest generation first; `own`: only those
+  // this run wrote.
+  std::vector<std::filesystem::path> checkpoints(bool own = false) const;
 
   // Removes the temporary files of earlier processes (all_files false), or also every run file
   // the run created (all_files: --force). Returns how many were removed; InputError when one

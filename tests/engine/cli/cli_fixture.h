@@ -30,6 +30,12 @@ inline const std::string kTiny =
     "ga: {population: 6, elitism: 1, tournament: 2, max_generations: 3}\n"
     "output: {checkpoint_every: 2}\n";
 
+// An adult body driven by a waveform: what crossval, replay and analyze can run at once.
+inline const std::string kScene = kHeader +
+                                  "name: scene\nscene:\n  start: body\n  rows: [2, 1]\n"
+                                  "  controller: waveform\ncrossval:\n  horizons: [1, 3]\n";
+inline const std::string kEmbryo = ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml";
+
 struct Result {
   int code;
   std::string out, err;

@@ -78,6 +78,13 @@ TEST_F(Reliability, RunFilesAreNeverWrittenOrReadThroughLinks) {
   refused("evolve --resume " + run_dir.string() + " --generations 5", "hard link");
   fs::remove(run_dir / "evolve.log");
   EXPECT_EQ(slurp(dir_ / "notes.txt"), "the user's notes\n");
+  // The marker is rewritten in place: a hard link to it would carry the rewrite out of the run.
+  fs::rename(run_dir / ".animat-run", dir_ / "marker_copy");
+  fs::create_hard_link(dir_ / "marker_copy", run_dir / ".animat-run");
+  refused("evolve " + exp + " --out " + run_dir.string() + " --force", "hard link");
+  refused("evolve --resume " + run_dir.string() + " --generations 5", "hard link");
+  fs::remove(run_dir / ".animat-run");
+  fs::rename(dir_ / "marker_copy", run_dir / ".animat-run");
   // Nor is a run replaced through a link to its folder.
   fs::create_directory_symlink("run", dir_ / "runlink");
   refused("evolve " + exp + " --out " + (dir_ / "runlink").string() + " --force", "symbolic link");
@@ -210,7 +217,10 @@ TEST_F(Reliability, UnwritableStandardOutputIsAnError) {
 
 TEST_F(Reliability, NumbersOnTheCommandLineAreFiniteAndUnsignedOnesHaveNoSign) {
   const std::string g = ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed6.yaml";
-  refused("assay " + g + " --min-reach nan", "not a finite number");
+  refused("assay " + g + " --min-reach nan", "not a finite decimal number");
+  refused("assay " + g + " --min-lengths 0x1p-2", "not a finite decimal number");
+  refused("genome --random --seed 18446744073709551616", "above 2^64 - 1");
+  refused("assay " + g + " --eval-seed 99999999999999999999", "above 2^64 - 1");
   refused("assay " + g + " --min-travel inf", "inf");  // its range check may speak first
   refused("assay " + g + " --seed -1", "0 or more");
   refused("assay " + g + " --eval-seed -1", "0 or more");
@@ -267,6 +277,78 @@ TEST_F(Reliability, APlotOfClonesEnds) {
       run("plot " + (dir_ / "clones").string() + " --svg " + svg.string(), "timeout 60");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(has(slurp(svg), "</svg>"));
+}
+
+// Files named like checkpoints that the run did not write: rotation keeps the run's own two
+// newest and never touches them; the run resumes.
+TEST_F(Reliability, CheckpointRotationCountsOnlyTheRunsOwn) {
+  const fs::path run_dir = tiny_run();
+  for (const char* mine : {"checkpoint_999998.yaml", "checkpoint_999999.yaml"})
+    write("run/" + std::string(mine), "mine\n");
+  const Result r = run("evolve --resume " + run_dir.string() + " --generations 6");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* own : {"checkpoint_000004.yaml", "checkpoint_000006.yaml"})
+    EXPECT_TRUE(fs::exists(run_dir / own)) << own;
+  EXPECT_FALSE(fs::exists(run_dir / "checkpoint_000002.yaml"));
+  for (const char* mine : {"checkpoint_999998.yaml", "checkpoint_999999.yaml"})
+    EXPECT_EQ(slurp(run_dir / mine), "mine\n");
+  const Result again = run("evolve --resume " + run_dir.string() + " --generations 8");
+  EXPECT_EQ(again.code, 0) << again.err;
+}
+
+// A closed standard output is not taken over by the next file opened (the run's marker).
+TEST_F(Reliability, AClosedStandardOutputIsAnErrorAndWritesNothingElse) {
+  const fs::path exp = write("tiny.yaml", kTiny), run_dir = dir_ / "run";
+  const std::string cmd = std::string(ANIMAT_BINARY) + " evolve " + exp.string() + " --out " +
+                          run_dir.string() + " >&- 2>" + (dir_ / "err").string();
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << slurp(dir_ / "err");
+  EXPECT_TRUE(has(slurp(dir_ / "err"), "standard output")) << slurp(dir_ / "err");
+  const std::string marker = slurp(run_dir / ".animat-run");
+  EXPECT_FALSE(has(marker, "best")) << marker;  // no progress line
+  EXPECT_TRUE(has(marker, "created: champion.yaml")) << marker;
+  const int help = std::system((std::string(ANIMAT_BINARY) + " --help >/dev/full 2>&-").c_str());
+  ASSERT_TRUE(WIFEXITED(help));
+  EXPECT_EQ(WEXITSTATUS(help), 2);
+}
+
+// Every file a command writes in its output folder is checked before the work, and a folder
+// through a dangling link is refused before it too.
+TEST_F(Reliability, OutputFolderClashesAreRefusedBeforeAnyFileIsWritten) {
+  const std::string g = kEmbryo + " --experiment " + write("scene.yaml", kScene).string();
+  fs::create_directories(dir_ / "an" / "turn_correlation.svg");
+  refused("analyze " + g + " --out " + (dir_ / "an").string(), "is a folder");
+  fs::create_directories(dir_ / "fr" / "test_1_strip.svg");
+  refused("replay " + g + " --svg-frames 0,1 --phase 'test 1' --out " + (dir_ / "fr").string(),
+          "is a folder");
+  refused("replay " + g + " --svg-frames 0 --out " + (dir_ / "x").string() + " --html " +
+              (dir_ / "x").string(),
+          "one path for a file and a folder");
+  fs::create_symlink("nowhere", dir_ / "dangling");
+  refused("analyze " + g + " --out " + (dir_ / "dangling" / "a").string(), "symbolic link");
+  refused(
+      "evolve " + write("t.yaml", kTiny).string() + " --out " + (dir_ / "dangling" / "r").string(),
+      "symbolic link");
+}
+
+TEST_F(Reliability, ATruncatedPluginIsSkippedNotCrashedOn) {
+  const std::string so = slurp(fs::path(ANIMAT_BINARY).parent_path() / "animat_tasks.so");
+  ASSERT_GT(so.size(), 10000u);
+  for (const std::size_t cut : {1000u, 4096u, 10000u})
+    write("q/cut_" + std::to_string(cut) + ".so", so.substr(0, cut));
+  const Result r = run("plugins", "ANIMAT_PLUGIN_PATH=" + (dir_ / "q").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(r.out + r.err, "truncated")) << r.out << r.err;
+  const Result v = run("validate " + write("t.yaml", kTiny).string(),
+                       "ANIMAT_PLUGIN_PATH=" + (dir_ / "q").string());
+  EXPECT_EQ(v.code, 0) << v.err;
+}
+
+TEST_F(Reliability, ANameTooLongForAFolderIsRefused) {
+  std::string text = kTiny;
+  text.replace(text.find("name: tiny"), 10, "name: " + std::string(300, 'n'));
+  refused("validate " + write("long.yaml", text).string(), "at most 200 bytes");
 }
 
 }  // namespace

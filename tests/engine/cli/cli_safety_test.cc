@@ -33,11 +33,6 @@ const std::string kEndless = kHeader +
                              "ga: {population: 6, elitism: 1, tournament: 2,"
                              " max_generations: 100000000, plateau_generations: 100000000}\n"
                              "output: {checkpoint_every: 3}\n";
-// An adult body driven by a waveform: what crossval, replay and analyze can run at once.
-const std::string kScene = kHeader +
-                           "name: scene\nscene:\n  start: body\n  rows: [2, 1]\n"
-                           "  controller: waveform\ncrossval:\n  horizons: [1, 3]\n";
-const std::string kEmbryo = ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml";
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
   const std::size_t at = s.find(from);
@@ -464,8 +459,11 @@ TEST_F(Cli, ResumeRemovesOnlyItsOwnStaleTemporaryFiles) {
                                ".generations.csv.tmp." + suffix};
   for (const std::string& f : stale) write("run/" + f, "partial");
   // Look-alikes of temporary files the run never made stay.
-  const char* others[] = {".notes.txt.tmp." "Ab12Cd", "champion.yaml.tmp", ".champion.yaml.tmp.x",
-                          ".champion.yaml.tmp.backup", ".generations.csv.tmp.zz99ZZ"};
+  const char* others[] = {
+      ".notes.txt.tmp."
+      "Ab12Cd",
+      "champion.yaml.tmp", ".champion.yaml.tmp.x", ".champion.yaml.tmp.backup",
+      ".generations.csv.tmp.zz99ZZ"};
   for (const char* other : others) write(std::string("run/") + other, "not ours");
   write(".generations.csv.tmp." + suffix, "outside the run");
   const Result r = run("evolve --resume " + run_dir.string());
