@@ -219,28 +219,39 @@ std::vector<GenomeStability> run_genome_stability(const Experiment& e,
     const auto begin = std::chrono::steady_clock::now();
     std::vector<int> kind(count, 0);  // 0 completed, 1 rejected, 2 unstable, 3 crashed, 4 still
     std::vector<std::string> reason(count);
+    const auto classify = [&](int i) {
+      const Genome genome = random_genome_at(RandomGenomeParams{},
+                                             static_cast<std::uint64_t>(e.crossval.genomes_seed),
+                                             static_cast<std::uint64_t>(i));
+      const Evaluation ev = evaluate(genome, x, c, 0);
+      if (ev.reason.rfind("(i)", 0) == 0) {
+        kind[i] = 1;
+      } else if (ev.reason.rfind("(iii)", 0) == 0) {
+        kind[i] = 4;
+      } else if (ev.reason.rfind("unstable", 0) == 0) {
+        kind[i] = 2;
+        // "... unstable at step 12: speed of cell 3 is 51" -> the guard's quantity.
+        const std::size_t at = ev.reason.find(": ", ev.reason.find("at step"));
+        const std::string rest = at == std::string::npos ? ev.reason : ev.reason.substr(at + 2);
+        reason[i] = rest.substr(0, rest.find(' '));
+      }
+    };
+    // Bad input (a plugin's failure value, a configuration refused) ends the study; anything
+    // else a genome throws is counted as a crash of that genome.
+    FirstError input_error;
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < count; ++i) {
-      try {
-        const Genome genome = random_genome_at(RandomGenomeParams{},
-                                               static_cast<std::uint64_t>(e.crossval.genomes_seed),
-                                               static_cast<std::uint64_t>(i));
-        const Evaluation ev = evaluate(genome, x, c, 0);
-        if (ev.reason.rfind("(i)", 0) == 0) {
-          kind[i] = 1;
-        } else if (ev.reason.rfind("(iii)", 0) == 0) {
-          kind[i] = 4;
-        } else if (ev.reason.rfind("unstable", 0) == 0) {
-          kind[i] = 2;
-          // "... unstable at step 12: speed of cell 3 is 51" -> the guard's quantity.
-          const std::size_t at = ev.reason.find(": ", ev.reason.find("at step"));
-          const std::string rest = at == std::string::npos ? ev.reason : ev.reason.substr(at + 2);
-          reason[i] = rest.substr(0, rest.find(' '));
+      input_error.run([&] {
+        try {
+          classify(i);
+        } catch (const InputError&) {
+          throw;
+        } catch (...) {
+          kind[i] = 3;
         }
-      } catch (...) {
-        kind[i] = 3;
-      }
+      });
     }
+    input_error.rethrow();
     for (int i = 0; i < count; ++i) {
       g.completed += kind[i] == 0;
       g.rejected += kind[i] == 1;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "base/input_error.h"
 #include "engine/body/body_topology.h"
 #include "engine/studies/stability_study.h"
 #include "plugins/first_party.h"
@@ -61,6 +62,15 @@ TEST(StabilityStudy, RandomGenomesNeverCrash) {
     EXPECT_EQ(s.rejected + s.still + s.completed + s.unstable, 30) << s.backend;
     EXPECT_GT(s.completed, 0) << s.backend;
   }
+}
+
+// Bad input inside the parallel loop (here a backend no plugin provides) ends the study with
+// its error instead of being counted as genomes that crashed.
+TEST(GenomeStability, BadInputEndsTheStudy) {
+  Experiment e;
+  e.model.development.steps = 50;
+  EXPECT_THROW(run_genome_stability(e, {"no_such_backend"}, {4}, first_party_components()),
+               InputError);
 }
 
 }  // namespace
