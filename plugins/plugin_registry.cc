@@ -407,6 +407,12 @@ int PluginRegistry::add(animat_registrar* r, const animat_plugin_descriptor* d) 
     return refuse(fmt::format("ABI version {}, this program takes {} to {}", d->abi_version,
                               kOldestAbi, ANIMAT_PLUGIN_ABI_VERSION));
   if (!d->name || !*d->name) return refuse("a plugin without a name");
+  // Names are keys of experiment files and lines of `animat plugins`: one short word.
+  const std::string_view name(d->name);
+  if (name.size() > 64 || std::any_of(name.begin(), name.end(), [](char c) {
+        return static_cast<unsigned char>(c) <= ' ' || c == 0x7f;
+      }))
+    return refuse("a plugin name with spaces or control characters, or longer than 64 bytes");
   const bool complete = (d->kind == ANIMAT_PLUGIN_BACKEND && d->backend) ||
                         (d->kind == ANIMAT_PLUGIN_CONTROLLER && d->controller) ||
                         (d->kind == ANIMAT_PLUGIN_TASK && d->task);
@@ -414,6 +420,9 @@ int PluginRegistry::add(animat_registrar* r, const animat_plugin_descriptor* d) 
   if (const PluginInfo* other = self->find(d->kind, d->name))
     return refuse(fmt::format("{} '{}' is already provided by {}", plugin_kind_name(d->kind),
                               d->name, other->file.string()));
+  if (d->kind == ANIMAT_PLUGIN_TASK && (d->task->food_tests < 0 || d->task->food_tests > 4))
+    return refuse(
+        fmt::format("'{}': food_tests {} is not between 0 and 4", d->name, d->task->food_tests));
   if (const std::string m = missing_callback(*d); !m.empty())
     return refuse(
         fmt::format("'{}': callback {} is NULL (required, or one of a group given in "

@@ -81,7 +81,7 @@ target_compile_definitions(experiment_tests PRIVATE ANIMAT_SOURCE_DIR="${PROJECT
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60)
 
 # Deliberately broken plugins for the loader's tests, and one built for the older ABI.
-foreach(bad bad_abi no_entry duplicate_native abi1_controller holey_backend holey_task)
+foreach(bad bad_abi no_entry duplicate_native abi1_controller holey_backend holey_task odd_task spaced_name)
   add_library(${bad} MODULE plugins/${bad}.c)
   target_include_directories(${bad} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${bad} PROPERTIES PREFIX ""
@@ -121,7 +121,7 @@ target_compile_definitions(plugin_tests PRIVATE
   ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANIMAT_BINARY_DIR="${PROJECT_BINARY_DIR}"
   ANIMAT_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")
 add_dependencies(plugin_tests animat_first_party_plugins example_task bad_abi no_entry
-  duplicate_native abi1_controller holey_backend holey_task)
+  duplicate_native abi1_controller holey_backend holey_task odd_task spaced_name)
 gtest_discover_tests(plugin_tests DISCOVERY_TIMEOUT 60)
 
 # The replay viewer in a real browser (headless Chromium); the screenshot is kept in

@@ -53,11 +53,26 @@ const CLI::Validator kUnsigned(
     },
     "", "unsigned");
 
+// An output path given empty would be taken as "no output" (or the default folder) and the
+// command would end 0 having written nothing where it was asked to.
+const CLI::Validator kPath(
+    [](std::string& s) -> std::string { return s.empty() ? "an empty path" : std::string(); }, "",
+    "path");
+
+bool is_output_option(const CLI::Option& opt) {
+  for (const std::string& name : opt.get_lnames())
+    if (name == "out" || name == "csv" || name == "svg" || name == "html" ||
+        name == "trajectories" || name == "resume")
+      return true;
+  return false;
+}
+
 }  // namespace
 
 void check_numeric_options(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {
     const std::string type = opt->get_type_name();
+    if (is_output_option(*opt)) opt->check(kPath);
     if (type.find("FLOAT") != std::string::npos)
       opt->check(kFinite);
     else if (type.find("UINT") != std::string::npos)

@@ -91,7 +91,7 @@ void check_experiment(const Experiment& e) {
   if (e.name.empty() || e.name == "." || e.name == ".." || e.name.size() > 200 ||
       e.name.find_first_of("/\\") != std::string::npos || control)
     fail({"name"}, fmt::format("'{}' cannot name a run folder (one folder name of at most 200 "
-                               "bytes: no '/', not '.' or '..', no control characters)",
+                               "bytes: no '/' or '\\', not '.' or '..', no control characters)",
                                e.name));
   // Files the scene reads: a missing or special one is refused before any work (a FIFO would
   // hang the reader).

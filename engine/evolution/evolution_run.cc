@@ -227,16 +227,16 @@ EvolutionState start_run(const Experiment& e, const RunOptions& o, const Compone
   }
   const Writing writing(o.stop);
   const bool fresh_dir = !locked;
-  if (fresh_dir)
-    locked.emplace(RunDirectory::create(o.dir));
-  else if (replace)
-    locked->remove_run_files(true);
+  if (fresh_dir) locked.emplace(RunDirectory::create(o.dir));
   try {
     locked->write("experiment.yaml", experiment_to_yaml(e));
   } catch (...) {
     if (fresh_dir) locked->abandon();
     throw;
   }
+  // The old run's files go once the new one's experiment is written: a start that fails before
+  // (a full disk) leaves the old run as it was, but for experiment.yaml.
+  if (replace && !fresh_dir) locked->remove_run_files(true, "experiment.yaml");
   run.attach(*locked);
   return run.fresh(std::move(s), g, notes);
 }

@@ -148,6 +148,12 @@ RunDirectory RunDirectory::acquire(const fs::path& dir) {
     const std::string_view target = atomic_temp_target(name);
     if ((is_run_file(name) || (!target.empty() && is_run_file(target))) && kind_at(f.path()) < 0)
       refuse_special(f.path());
+    // A file of the user's under a run file's name would be overwritten when the run gets there.
+    if (is_run_file(name) && !run.created_.count(name))
+      throw InputError(fmt::format(
+          "{}: not written by this run ({} does not list it); move it out of the run directory "
+          "(nothing was changed)",
+          f.path().string(), kRunMarker));
   }
   struct stat log {};
   if (::lstat((dir / kLogFile).c_str(), &log) == 0 && log.st_nlink > 1)
@@ -326,13 +332,13 @@ std::vector<fs::path> RunDirectory::checkpoints(bool own) const {
   return out;
 }
 
-int RunDirectory::remove_run_files(bool all_files) {
+int RunDirectory::remove_run_files(bool all_files, std::string_view keep) {
   std::vector<fs::path> doomed;
   std::error_code ec;
   for (const auto& f : fs::directory_iterator(dir_, ec)) {
     const std::string name = f.path().filename().string();
     const std::string_view target = atomic_temp_target(name);
-    bool ours = all_files && created_.count(name) > 0;
+    bool ours = all_files && created_.count(name) > 0 && name != keep;
     if (!target.empty() && is_run_file(target)) {
       const std::string_view suffix = std::string_view(name).substr(name.size() - 6);
       ours = ours ||
@@ -347,7 +353,11 @@ int RunDirectory::remove_run_files(bool all_files) {
     if (::unlink(p.c_str()) != 0 && errno != ENOENT)
       throw InputError(fmt::format("{}: cannot remove: {}", p.string(), std::strerror(errno)));
   old_suffixes_.clear();
-  if (all_files) created_.clear();
+  if (all_files) {
+    const bool kept = !keep.empty() && created_.count(keep);
+    created_.clear();
+    if (kept) created_.emplace(keep);
+  }
   save_marker();
   return static_cast<int>(doomed.size());
 }

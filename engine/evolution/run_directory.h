@@ -28,7 +28,8 @@ bool is_run_file(std::string_view name);
 // The generation of a checkpoint file name (checkpoint_NNNNNN.yaml), or -1 when it is not one.
 long long checkpoint_generation(std::string_view name);
 
-// A locked run directory.
+// A locked run directory. Acquiring one refuses a link, special file or file of the user's under
+// a run file's name (a run records the files it writes in its marker).
 class RunDirectory {
  public:
   // Locks the run directory `dir`; InputError when it is not one, or another process holds it.
@@ -58,9 +59,9 @@ class RunDirectory {
   std::vector<std::filesystem::path> checkpoints(bool own = false) const;
 
   // Removes the temporary files of earlier processes (all_files false), or also every run file
-  // the run created (all_files: --force). Returns how many were removed; InputError when one
-  // cannot be.
-  int remove_run_files(bool all_files);
+  // the run created but `keep` (all_files: --force). Returns how many were removed; InputError
+  // when one cannot be.
+  int remove_run_files(bool all_files, std::string_view keep = {});
   // Removes everything the run made, the folder too (a new run that failed before it could be
   // resumed). Best effort: what cannot be removed stays.
   void abandon() noexcept;

@@ -85,7 +85,9 @@ TEST(PluginRegistry, BadPluginsAreReportedPerFileAndSkipped) {
   EXPECT_TRUE(mentions(problems, "garbage.so", "not loadable"));
   EXPECT_TRUE(mentions(problems, "holey_backend.so", "'holey': callback destroy is NULL"));
   EXPECT_TRUE(mentions(problems, "holey_task.so", "'holey': callback release is NULL"));
-  EXPECT_EQ(problems.size(), 6u);
+  EXPECT_TRUE(mentions(problems, "odd_task.so", "'odd': food_tests 99 is not between 0 and 4"));
+  EXPECT_TRUE(mentions(problems, "spaced_name.so", "a plugin name with spaces or control"));
+  EXPECT_EQ(problems.size(), 8u);
   EXPECT_EQ(r.find(ANIMAT_PLUGIN_BACKEND, "holey"), nullptr);
   EXPECT_EQ(r.find(ANIMAT_PLUGIN_TASK, "holey"), nullptr);
   EXPECT_EQ(r.find(ANIMAT_PLUGIN_TASK, "future"), nullptr);

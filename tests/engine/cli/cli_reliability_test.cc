@@ -227,6 +227,10 @@ TEST_F(Reliability, NumbersOnTheCommandLineAreFiniteAndUnsignedOnesHaveNoSign) {
   refused("genome --random --seed -1", "0 or more");
   refused("genome --random --index -1", "0 or more");
   refused("evolve --threads 0x10", "decimal");
+  // An empty output path is not "no output".
+  refused("evolve " + write("t.yaml", kTiny).string() + " --out ''", "an empty path");
+  refused("assay " + g + " --csv ''", "an empty path");
+  refused("genome --random -o ''", "an empty path");
   // Decimal, whatever the leading zeros: 010 is ten.
   EXPECT_EQ(run("genome --random --index 010").out, run("genome --random --index 10").out);
 }
@@ -279,21 +283,43 @@ TEST_F(Reliability, APlotOfClonesEnds) {
   EXPECT_TRUE(has(slurp(svg), "</svg>"));
 }
 
-// Files named like checkpoints that the run did not write: rotation keeps the run's own two
-// newest and never touches them; the run resumes.
-TEST_F(Reliability, CheckpointRotationCountsOnlyTheRunsOwn) {
+// Files under run-file names that the run did not write: the run would overwrite them when it
+// got there (and rotation would delete them), so --resume and --force refuse, changing nothing.
+TEST_F(Reliability, AUserFileUnderARunFileNameIsRefused) {
   const fs::path run_dir = tiny_run();
-  for (const char* mine : {"checkpoint_999998.yaml", "checkpoint_999999.yaml"})
+  const std::string exp = (dir_ / "tiny.yaml").string();
+  for (const char* mine : {"checkpoint_000006.yaml", "checkpoint_999999.yaml"}) {
+    SCOPED_TRACE(mine);
     write("run/" + std::string(mine), "mine\n");
+    refused("evolve --resume " + run_dir.string() + " --generations 6", "not written by this run");
+    refused("evolve " + exp + " --out " + run_dir.string() + " --force", "not written by this run");
+    fs::remove(run_dir / mine);
+  }
   const Result r = run("evolve --resume " + run_dir.string() + " --generations 6");
-  ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* own : {"checkpoint_000004.yaml", "checkpoint_000006.yaml"})
-    EXPECT_TRUE(fs::exists(run_dir / own)) << own;
-  EXPECT_FALSE(fs::exists(run_dir / "checkpoint_000002.yaml"));
-  for (const char* mine : {"checkpoint_999998.yaml", "checkpoint_999999.yaml"})
-    EXPECT_EQ(slurp(run_dir / mine), "mine\n");
-  const Result again = run("evolve --resume " + run_dir.string() + " --generations 8");
-  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// --force on a full disk: the old run stays whole and resumable.
+TEST_F(Reliability, AFailedForceLeavesTheOldRun) {
+  const fs::path run_dir = tiny_run();
+  const std::string exp = (dir_ / "tiny.yaml").string();
+  for (const int blocks : {0, 1, 4}) {
+    SCOPED_TRACE(blocks);
+    const auto before = tree(run_dir);
+    const std::string cmd = "(trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " +
+                            ANIMAT_BINARY + " evolve " + exp + " --out " + run_dir.string() +
+                            " --force --seed 7) 2>&1 | cat >" + (dir_ / "err").string();
+    const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
+    EXPECT_TRUE(WIFEXITED(status));
+    auto after = tree(run_dir);
+    // The marker may name the new process's temporary files; the run's files are unchanged.
+    after.erase(".animat-run");
+    auto expected = before;
+    expected.erase(".animat-run");
+    EXPECT_EQ(after, expected) << slurp(dir_ / "err");
+  }
+  const Result r = run("evolve --resume " + run_dir.string() + " --generations 4");
+  EXPECT_EQ(r.code, 0) << r.err;
 }
 
 // A closed standard output is not taken over by the next file opened (the run's marker).

@@ -48,18 +48,20 @@ TEST_F(RunDirectoryTest, OnlyWhatItMadeIsRemoved) {
     RunDirectory run = RunDirectory::create(dir);
     run.write("generations.csv", "g\n");
   }
-  // The user's files under run-file names the run never wrote, and look-alike temporary files.
-  for (const char* mine : {"champion.yaml", "checkpoint_000002.yaml", ".champion.yaml.tmp.backup",
-                           ".generations.csv.tmp.Zz9Zz9"})
+  // Look-alike temporary files the run never made.
+  for (const char* mine : {".champion.yaml.tmp.backup", ".generations.csv.tmp.Zz9Zz9"})
     std::ofstream(dir / mine) << "mine";
-  RunDirectory run = RunDirectory::acquire(dir);
-  EXPECT_EQ(run.remove_run_files(true), 1);  // generations.csv
+  {
+    RunDirectory run = RunDirectory::acquire(dir);
+    EXPECT_EQ(run.remove_run_files(true), 1);  // generations.csv
+    run.remove("checkpoint_000002.yaml");      // not recorded: nothing to do
+  }
   EXPECT_FALSE(fs::exists(dir / "generations.csv"));
-  for (const char* mine : {"champion.yaml", "checkpoint_000002.yaml", ".champion.yaml.tmp.backup",
-                           ".generations.csv.tmp.Zz9Zz9"})
+  for (const char* mine : {".champion.yaml.tmp.backup", ".generations.csv.tmp.Zz9Zz9"})
     EXPECT_TRUE(fs::exists(dir / mine)) << mine;
-  run.remove("checkpoint_000002.yaml");  // not recorded: stays
-  EXPECT_TRUE(fs::exists(dir / "checkpoint_000002.yaml"));
+  // A file of the user's under a run file's name: the run would overwrite it, so it is refused.
+  std::ofstream(dir / "checkpoint_000002.yaml") << "mine";
+  EXPECT_THROW(RunDirectory::acquire(dir), InputError);
 }
 
 TEST_F(RunDirectoryTest, LinksAreNeverWrittenThrough) {
