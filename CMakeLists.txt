@@ -11,7 +11,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(ANIMAT_NATIVE_ARCH "Compile for the building machine's CPU (-march=native)" ON)
+# The default build is portable: the solver's lane loops are dispatched at run time
+# (physics_native/native_dispatch.h), so one binary runs on every x86-64 at full width, and every
+# build gives the same bits. ANIMAT_NATIVE_ARCH compiles the rest for the building CPU (a binary
+# only that CPU runs); ANIMAT_DISPATCH=OFF leaves the lane loops at the build's own target.
+option(ANIMAT_NATIVE_ARCH "Compile for the building machine's CPU (-march=native)" OFF)
+option(ANIMAT_DISPATCH "Dispatch the solver's lane loops at run time (x86-64, GCC)" ON)
 option(ANIMAT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ANIMAT_BUILD_BENCH "Build the Google Benchmark executable animat_bench" ON)
 
@@ -34,7 +39,20 @@ endif()
 # Warnings and architecture flags for project code only, through an interface target.
 add_library(animat_flags INTERFACE)
 # -fno-math-errno: nothing reads errno after sqrt, and without it GCC will not vectorise sqrt.
-target_compile_options(animat_flags INTERFACE -Wall -Wextra -Werror -fno-math-errno)
+# -ffp-contract=off: whether a * b + c becomes one fused multiply-add is otherwise the compiler's
+# choice per target and per loop shape, and results must not depend on the build.
+target_compile_options(animat_flags INTERFACE -Wall -Wextra -Werror -fno-math-errno
+  -ffp-contract=off)
+# Eigen calls FMA intrinsics itself where the target has them; without them its float tanh rounds
+# alike on every x86-64 target.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mno-fma ANIMAT_HAS_MNO_FMA)
+if(ANIMAT_HAS_MNO_FMA AND NOT ANIMAT_NATIVE_ARCH)
+  target_compile_options(animat_flags INTERFACE -mno-fma)
+endif()
+if(ANIMAT_DISPATCH)
+  target_compile_definitions(animat_flags INTERFACE ANIMAT_DISPATCH=1)
+endif()
 if(ANIMAT_NATIVE_ARCH)
   # GCC 12 warns falsely inside its own AVX-512 headers (_mm512_undefined_ps in
   # avx512fintrin.h) once Eigen's packet min/max are inlined; the warning is not about our code.

@@ -1,12 +1,10 @@
 // BM_PaperEvaluation: one full evaluation under experiments/paper_chemotaxis.yaml (development,
 // test 1 and the four food tests) of the 32-cell genome experiments/genomes/embryo_1015.yaml
-// (viable with (iii) over all of test 1), on the native backend, one thread. The argument switches one skip off:
-// 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out,
-// 4 skips.reuse_topology, 5 skips.chambers_only_in_adult, 6 skips.silent_inputs,
-// 7 skips.diffusive_products_only, 8 skips.actuation_precheck. 9 and 10 run the native backend
-// on its portable single-body kernels, where it batches on every CPU: 9 the food tests as the
-// four lanes of one batch, 10 one after another (physics.batch_lanes = 1). Where the build has
-// no AVX-512 single-body lanes, 0 batches as 9 does.
+// (viable with (iii) over all of test 1), on the native backend, one thread. The argument switches
+// one skip off: 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out, 4
+// skips.reuse_topology, 5 skips.chambers_only_in_adult, 6 skips.silent_inputs, 7
+// skips.diffusive_products_only, 8 skips.actuation_precheck. 0 runs the food tests as the four
+// lanes of one batch; 10 one after another (physics.batch_lanes = 1). 9 is 0.
 #include <benchmark/benchmark.h>
 
 #include "engine/evaluation/evaluator.h"
@@ -52,10 +50,7 @@ void BM_PaperEvaluation(benchmark::State& state) {
       break;
   }
   const auto parts = first_party_components().parts(e);
-  const PartsWithBackend portable(*parts, [&] {
-    return std::make_unique<NativeBackend>(e.model.physics, ForcePath::kPortable);
-  });
-  const Parts& used = state.range(0) >= 9 ? static_cast<const Parts&>(portable) : *parts;
+  const Parts& used = *parts;
   const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
   long long steps = 0;
   double fitness = 0.0;

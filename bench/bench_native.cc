@@ -22,7 +22,7 @@
 #include "physics_native/native_backend.h"
 #include "physics_native/native_batch.h"
 #include "physics_native/native_batch_forces.h"
-#include "physics_native/native_drag_solve.h"
+#include "physics_native/native_batch_solve.h"
 
 namespace animat {
 namespace {
@@ -47,45 +47,20 @@ void native_adult_step(benchmark::State& state, DragImplicit mode) {
   state.counters["springs"] = scene.num_springs();
   state.counters["outline"] = static_cast<double>(scene.outline.size());
   state.counters["chambers"] = scene.num_chambers();
-  state.counters["cg_iterations"] = backend.last_drag_iterations();
 }
 
 // The same step as the plain yardstick: each cell's own drag block.
 void BM_NativeAdultStep(benchmark::State& state) {
   native_adult_step(state, DragImplicit::kCellBlocks);
 }
-// The default: drag blocks coupled through the outline edges, solved by conjugate gradients.
+// The default: drag blocks coupled through the outline edges, solved exactly.
 void BM_NativeAdultStepCoupled(benchmark::State& state) {
   native_adult_step(state, DragImplicit::kCoupled);
 }
 
-// One force evaluation of the reference adult body (springs, drag with its Jacobian, pressure),
-// by the AVX-512 lanes (1) or the portable loops (0).
-void BM_NativeForceEvaluation(benchmark::State& state) {
-  PhysicsParams p;
-  const BodyState body = reference_body();
-  BodyScene scene;
-  build_adult_topology(body, scene);
-  NativeForces forces;
-  forces.prepare(scene, p, state.range(0) ? ForcePath::kFastest : ForcePath::kPortable);
-  if (state.range(0) && !forces.uses_lanes()) state.SkipWithError("no AVX-512 in this build");
-  const auto table = activation_table(body.num_cells());
-  std::vector<double> rest(scene.num_springs());
-  actuated_rest_lengths(scene, table[7], p, rest);
-  forces.set_rest_lengths(rest);
-  ForceBuffer total;
-  total.resize(body.num_cells());
-  DragJacobian jac;
-  jac.resize(body.num_cells());
-  for (auto _ : state) {
-    forces.evaluate(body, total, &jac);
-    benchmark::DoNotOptimize(total.fx.data());
-  }
-}
-
-// The batched force evaluation of the same body and actuation in W lanes
-// (physics_native/native_batch_forces.h); the per-body cost is the time divided by W
-// (the "per_body" counter).
+// One force evaluation of the reference adult body (springs, drag with its Jacobian, pressure)
+// and actuation in W lanes (physics_native/native_batch_forces.h; W = 1 is the single-body
+// backend's); the per-body cost is the time divided by W (the "per_body" counter).
 void BM_BatchForceEvaluation(benchmark::State& state) {
   PhysicsParams p;
   const BodyState body = reference_body();
@@ -118,32 +93,39 @@ void BM_BatchForceEvaluation(benchmark::State& state) {
 }
 
 // The coupled implicit-drag solve alone at the drag blocks of a moving body: the outline cycle
-// of the reference body (BM_CoupledDragSolve), and a line of 32 cells 16 u apart, all outline,
-// solved by folding leaves from both ends (BM_LineDragSolve; the paper genome's body is a line).
+// of the reference body (BM_CoupledDragSolve), and a line of 32 cells 16 u apart, all outline
+// (BM_LineDragSolve; the paper genome's body is a line).
 void coupled_drag_solve(benchmark::State& state, BodyState body) {
   PhysicsParams p;
-  for (int i = 0; i < body.num_cells(); ++i) {
-    body.vx[i] = 0.3 * std::sin(1.7 * i);
-    body.vy[i] = 0.3 * std::cos(2.3 * i);
-  }
   BodyScene scene;
   build_adult_topology(body, scene);
-  NativeForces forces;
-  forces.prepare(scene, p);
-  ForceBuffer total;
-  total.resize(body.num_cells());
-  DragJacobian jac;
-  jac.resize(body.num_cells());
-  forces.evaluate(body, total, &jac);
-  DragSolver solver;
-  solver.prepare(forces.outline_jacobian(), body.num_cells());
-  Eigen::ArrayXd dvx(body.num_cells()), dvy(body.num_cells());
+  const int n = body.num_cells();
+  BatchForces forces;
+  forces.prepare(scene, p, 1);
+  BatchState s;
+  s.resize(n, 1);
+  for (int i = 0; i < n; ++i) {
+    s.x[i] = body.x[i];
+    s.y[i] = body.y[i];
+    s.vx[i] = 0.3 * std::sin(1.7 * i);
+    s.vy[i] = 0.3 * std::cos(2.3 * i);
+  }
+  BatchForceOut f;
+  forces.evaluate(s, f);
+  std::vector<int> ends_a, ends_b;
+  for (int e : scene.outline) {
+    ends_a.push_back(scene.springs[e].a);
+    ends_b.push_back(scene.springs[e].b);
+  }
+  BatchDragSolve solve;
+  solve.prepare(n, ends_a, ends_b);
+  solve.set_lanes(1);
+  std::vector<double> dvx(n), dvy(n);
   for (auto _ : state) {
-    solver.solve(0.25 / p.cell_mass, jac, forces.outline_jacobian(), total, p.drag_solve, dvx, dvy);
+    solve.solve(1.0 / p.substeps / p.cell_mass, true, f, dvx, dvy);
     benchmark::DoNotOptimize(dvx.data());
   }
-  state.counters["direct"] = solver.direct.usable();
-  state.counters["leaves"] = solver.direct.num_leaves();
+  state.counters["fill"] = solve.num_fill();
 }
 
 void BM_CoupledDragSolve(benchmark::State& state) {
@@ -324,7 +306,6 @@ BENCHMARK(BM_NativeAdultStep);
 BENCHMARK(BM_NativeAdultStepCoupled);
 BENCHMARK(BM_CoupledDragSolve);
 BENCHMARK(BM_LineDragSolve);
-BENCHMARK(BM_NativeForceEvaluation)->ArgName("lanes")->Arg(0)->Arg(1);
 BENCHMARK(BM_BatchForceEvaluation)->ArgName("width")->Arg(1)->Arg(4)->Arg(8)->Arg(16);
 BENCHMARK(BM_PlainScalarAdultStep);
 BENCHMARK(BM_FullStep);

@@ -77,18 +77,53 @@ void NativeBatch::set_actuation(int lane, std::span<const double> act) {
   rest_given_[lane] = 0;
 }
 
-void NativeBatch::step() {
-  if (w_ == 0) return;
+void NativeBatch::begin_step() {
   forces_.set_actuation(act_);
   for (int l = 0; l < lanes(); ++l)
     if (slot_[l] >= 0 && rest_given_[l]) forces_.set_rest_lengths(slot_[l], rest_[l]);
-  const double h = 1.0 / p_.substeps;
-  for (int k = 0; k < p_.substeps; ++k) substep(h);
+}
+
+void NativeBatch::end_step() {
   for (int l = 0; l < lanes(); ++l)
     if (slot_[l] >= 0) read_slot(l);
 }
 
+void NativeBatch::step() {
+  if (w_ == 0) return;
+  begin_step();
+  const int n = scene_.development ? p_.development_substeps : p_.substeps;
+  const double h = 1.0 / n;
+  for (int k = 0; k < n; ++k) integrate(h);
+  end_step();
+}
+
 void NativeBatch::substep(double h) {
+  if (w_ == 0) return;
+  begin_step();
+  integrate(h);
+  end_step();
+}
+
+void NativeBatch::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jacobian) {
+  begin_step();
+  for (int i = 0; i < n_; ++i) {
+    stage_.x[i] = s.x[i];
+    stage_.y[i] = s.y[i];
+    stage_.vx[i] = s.vx[i];
+    stage_.vy[i] = s.vy[i];
+  }
+  forces_.evaluate(stage_, f_);
+  for (int i = 0; i < n_; ++i) {
+    total.fx[i] = f_.fx[i];
+    total.fy[i] = f_.fy[i];
+    if (!jacobian) continue;
+    jacobian->xx[i] = f_.gxx[i];
+    jacobian->xy[i] = f_.gxy[i];
+    jacobian->yy[i] = f_.gyy[i];
+  }
+}
+
+void NativeBatch::integrate(double h) {
   switch (p_.integrator) {
     case Integrator::kSemiImplicitEuler:
       return substep_semi_implicit_euler(h);
@@ -99,7 +134,8 @@ void NativeBatch::substep(double h) {
   }
 }
 
-// As NativeBackend: v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'.
+// v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'. G is the drags' Jacobian, so the
+// stiff quadratic drag is damped implicitly while the scheme stays consistent with the true force.
 ANIMAT_LANE_KERNEL void NativeBatch::substep_semi_implicit_euler(double h) {
   const double hm = h / p_.cell_mass;
   forces_.evaluate(s_, f_);
@@ -114,7 +150,8 @@ ANIMAT_LANE_KERNEL void NativeBatch::substep_semi_implicit_euler(double h) {
   }
 }
 
-// As NativeBackend: the force at the new position taken at the Euler-predicted velocity.
+// Velocity Verlet for velocity-dependent forces: the force at the new position is taken at the
+// Euler-predicted velocity v + h a, which keeps the method second order.
 ANIMAT_LANE_KERNEL void NativeBatch::substep_velocity_verlet(double h) {
   const double hm = h / p_.cell_mass;
   const std::size_t nw = std::size_t(n_) * w_;
@@ -138,7 +175,7 @@ ANIMAT_LANE_KERNEL void NativeBatch::substep_velocity_verlet(double h) {
   }
 }
 
-// As NativeBackend: classical RK4 on (x, v), the weighted stage derivatives summed in order.
+// Classical RK4 on (x, v), the weighted stage derivatives summed in order.
 ANIMAT_LANE_KERNEL void NativeBatch::substep_rk4(double h) {
   const double hm = h / p_.cell_mass;
   const std::size_t nw = std::size_t(n_) * w_;

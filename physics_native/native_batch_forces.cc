@@ -84,6 +84,26 @@ inline void drag_lanes(int w, double dt, double dn, const double* __restrict vxa
   }
 }
 
+// Developmental drag on one cell (as add_development_drag): F = -d_dev |v| v and its block.
+template <int W>
+inline void development_lanes(int w, double d, const double* __restrict vx,
+                              const double* __restrict vy, double* __restrict fx,
+                              double* __restrict fy, double* __restrict gxx, double* __restrict gxy,
+                              double* __restrict gyy) {
+  if constexpr (W > 0) w = W;
+#pragma omp simd
+  for (int l = 0; l < w; ++l) {
+    const double speed = std::sqrt(vx[l] * vx[l] + vy[l] * vy[l]);
+    fx[l] = 0.0 - d * speed * vx[l];
+    fy[l] = 0.0 - d * speed * vy[l];
+    // d(|v| v)/dv = |v| I + v v^T / |v|
+    const double inv = speed > 0.0 ? d / speed : 0.0, own = speed > 0.0 ? d * speed : 0.0;
+    gxx[l] += own + inv * vx[l] * vx[l];
+    gxy[l] += inv * vx[l] * vy[l];
+    gyy[l] += own + inv * vy[l] * vy[l];
+  }
+}
+
 template <int W>
 inline void area_lanes(int w, double inv0, const double* __restrict xi, const double* __restrict yi,
                        const double* __restrict xj, const double* __restrict yj,
@@ -152,6 +172,7 @@ void BatchState::resize(int cells, int width) {
 
 void BatchForces::prepare(const BodyScene& scene, const PhysicsParams& p, int lanes) {
   p_ = p;
+  development_ = scene.development;
   w_ = lanes;
   nc_ = scene.num_cells;
   ns_ = scene.num_springs();
@@ -190,7 +211,8 @@ void BatchForces::prepare(const BodyScene& scene, const PhysicsParams& p, int la
   for (int e = 0; e < ns_; ++e)
     for (int l = 0; l < w_; ++l) rest_[e * w_ + l] = rest0_[e];
   for (std::vector<double>* v : {&twice_, &ratio_sum_, &pressure_}) v->assign(cw, 0.0);
-  for (std::vector<double>* v : {&sfx_, &sfy_, &dfx_, &dfy_, &pfx_, &pfy_}) v->assign(nw, 0.0);
+  for (std::vector<double>* v : {&sfx_, &sfy_, &dfx_, &dfy_, &vfx_, &vfy_, &pfx_, &pfy_})
+    v->assign(nw, 0.0);
   std::vector<std::pair<int, int>> keys;
   for (int e = 0; e < ns_; ++e) keys.push_back({a_[e], b_[e]});
   spring_order_ = spread_order(keys);
@@ -233,8 +255,7 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
   const std::size_t ow = outline_.size() * w;
   if (out.oxx.size() != ow)
     for (std::vector<double>* v : {&out.oxx, &out.oxy, &out.oyy}) v->assign(ow, 0.0);
-  for (std::vector<double>* v :
-       {&sfx_, &sfy_, &dfx_, &dfy_, &pfx_, &pfy_, &out.gxx, &out.gxy, &out.gyy})
+  for (std::vector<double>* v : {&sfx_, &sfy_, &dfx_, &dfy_, &out.gxx, &out.gxy, &out.gyy})
     zero(*v);
   const double k = p_.spring_k, c = p_.spring_c;
   const double* __restrict X = s.x.data();
@@ -260,7 +281,34 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
                   out.gyy.data() + ib, out.oxx.data() + q * w, out.oxy.data() + q * w,
                   out.oyy.data() + q * w);
   }
-  // Chamber pressure (as add_chamber_pressure).
+  if (development_) {
+    // Developmental drag on every cell, after the fluid drag's blocks (as the reference).
+    const double d = p_.dev_drag;
+    for (int i = 0; i < nc_; ++i) {
+      const int o = i * w;
+      development_lanes<W>(w, d, VX + o, VY + o, vfx_.data() + o, vfy_.data() + o,
+                           out.gxx.data() + o, out.gxy.data() + o, out.gyy.data() + o);
+    }
+  } else {
+    evaluate_pressure<W>(s);
+  }
+  // total = spring + drag + developmental drag + pressure (each 0 where the phase has none), as
+  // the reference sums them.
+#pragma omp simd
+  for (std::size_t i = 0; i < nw; ++i) {
+    out.fx[i] = sfx_[i] + dfx_[i] + vfx_[i] + pfx_[i];
+    out.fy[i] = sfy_[i] + dfy_[i] + vfy_[i] + pfy_[i];
+  }
+}
+
+// Chamber pressure (as add_chamber_pressure) into pfx_, pfy_.
+template <int W>
+void BatchForces::evaluate_pressure(const BatchState& s) {
+  const int w = W > 0 ? W : w_;
+  zero(pfx_);
+  zero(pfy_);
+  const double* __restrict X = s.x.data();
+  const double* __restrict Y = s.y.data();
   zero(twice_);
   zero(ratio_sum_);
   for (const int q : area_order_) {
@@ -285,12 +333,6 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
     const int ii = ci_[q] * w, ij = cj_[q] * w;
     push_lanes<W>(w, pressure_.data() + cc_[q] * w, X + ii, Y + ii, X + ij, Y + ij,
                   pfx_.data() + ii, pfy_.data() + ii, pfx_.data() + ij, pfy_.data() + ij);
-  }
-// total = spring + drag + developmental drag (0 in the adult) + pressure, as the reference.
-#pragma omp simd
-  for (std::size_t i = 0; i < nw; ++i) {
-    out.fx[i] = sfx_[i] + dfx_[i] + 0.0 + pfx_[i];
-    out.fy[i] = sfy_[i] + dfy_[i] + 0.0 + pfy_[i];
   }
 }
 

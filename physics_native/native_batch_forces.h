@@ -1,14 +1,17 @@
-// The force evaluation of many bodies at once: W lanes of one adult topology (the four food tests
-// of an individual start from one snapshot, so their springs, outline and chambers are the same),
-// every per-cell and per-spring quantity stored with the lane innermost ([item * W + lane]).
+// The native solver's force evaluation, for one body (W = 1) or many at once: W lanes of one
+// topology (the four food tests of an individual start from one snapshot, so their springs,
+// outline and chambers are the same), every per-cell and per-spring quantity stored with the
+// lane innermost ([item * W + lane]).
 // Each loop over springs, outline edges or chambers runs over the lanes inside, with the same
 // operations in the same order for every lane and no sum across lanes: a lane's result does not
 // depend on W or on what the other lanes hold, to the bit, and the compiler vectorises the lane
 // loop at whatever width the target has (docs/batching.md).
 //
 // The forces are the shared force laws' (engine/model/force_laws.h), source by source: springs,
-// fluid drag with its Jacobian blocks, chamber pressure, each into its own accumulator, summed
-// in the reference's order. A lane equals NativeBackend::evaluate_forces on that lane's state.
+// fluid drag with its Jacobian blocks, developmental drag (development) or chamber pressure
+// (adult), each into its own accumulator, summed in the reference's order. A lane equals
+// NativeBackend::evaluate_forces on that lane's state to round-off (the springs are taken in
+// another order).
 #pragma once
 
 #include <span>
@@ -41,8 +44,8 @@ struct BatchForceOut {
 
 class BatchForces {
  public:
-  // An adult scene (chambers, no developmental drag) for `lanes` lanes; allocates. evaluate()
-  // sizes `out` at its first call and never allocates after it.
+  // A scene (development: developmental drag, no pressure; adult: chamber pressure) for `lanes`
+  // lanes; allocates. evaluate() sizes `out` at its first call and never allocates after it.
   void prepare(const BodyScene& scene, const PhysicsParams& p, int lanes);
   // Each lane's actuation e - c per cell ([cell * lanes + lane]): its rest lengths
   // L_rest = (1 + A_max (act_a + act_b)) L0 and chamber targets A0 s^2.
@@ -60,8 +63,11 @@ class BatchForces {
  private:
   template <int W>
   void evaluate_lanes(const BatchState& s, BatchForceOut& out);
+  template <int W>
+  void evaluate_pressure(const BatchState& s);
 
   PhysicsParams p_;
+  bool development_ = false;
   int w_ = 0, nc_ = 0, ns_ = 0, nch_ = 0;
   std::vector<int> a_, b_, outline_;
   std::vector<double> rest0_, inv_rest0_;
@@ -76,7 +82,7 @@ class BatchForces {
   // Per chamber and lane: twice the area, the sum of L_rest / L0, pressure / 2.
   std::vector<double> twice_, ratio_sum_, pressure_;
   // Per cell and lane: each source's force.
-  std::vector<double> sfx_, sfy_, dfx_, dfy_, pfx_, pfy_;
+  std::vector<double> sfx_, sfy_, dfx_, dfy_, vfx_, vfy_, pfx_, pfy_;
 };
 
 }  // namespace animat

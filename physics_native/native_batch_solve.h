@@ -2,9 +2,10 @@
 // (I + hm D_i) on each cell's own block, hm G_e coupling the two ends of each outline edge,
 // solved exactly by block Gaussian elimination (2x2 blocks). The elimination order and where
 // fill-in appears depend on the topology alone, so they are found once per batch (minimum
-// degree, ties to a cell the previous pivot left alone, then to the lower index); every outline, a ring, a line, a ring with tails or
-// several cycles, is then solved by one fixed sequence of block operations, each over the
-// lanes with the lane innermost and no sum across lanes (docs/batching.md).
+// degree, ties to a cell the previous pivot left alone, then to the lower index); every outline, a
+// ring, a line, a ring with tails or several cycles, is then solved by one fixed sequence of block
+// operations, each over the lanes with the lane innermost and no sum across lanes
+// (docs/batching.md).
 #pragma once
 
 #include <span>

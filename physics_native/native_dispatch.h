@@ -7,7 +7,7 @@
 // version gives the same bits.
 #pragma once
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#if defined(ANIMAT_DISPATCH) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define ANIMAT_LANE_KERNEL \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), flatten))
 #else

@@ -175,3 +175,9 @@ else()
     set_tests_properties(mpi.${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: no MPI")
   endforeach()
 endif()
+
+# The same bits in every build (tests/golden/golden_hashes.txt).
+add_executable(golden_tests golden/golden_test.cc)
+target_link_libraries(golden_tests PRIVATE animat_first_party animat_evolution GTest::gtest_main)
+target_compile_definitions(golden_tests PRIVATE ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 60)

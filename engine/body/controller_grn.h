@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "engine/body/diffusion.h"
-#include "engine/body/diffusion_lanes.h"
 #include "engine/model/cell_controller.h"
 #include "engine/model/model_params.h"
 #include "genome/grn_batch.h"
@@ -60,17 +59,6 @@ class GrnController final : public CellController {
  private:
   void diffuse_rows(std::span<const int> rows, double rate, std::span<const Edge> springs) {
     if (rows.empty()) return;
-#if defined(__AVX512F__)
-    if constexpr (std::is_same_v<T, float>) {
-      if (grn_.num_cells() <= DiffusionLanes::kMaxCells &&
-          springs.size() <= DiffusionLanes::kMaxSprings) {
-        auto products = grn_.products();
-        lanes_.diffuse(products.data(), products.outerStride(), rows, grn_.num_cells(), springs,
-                       static_cast<float>(rate));
-        return;
-      }
-    }
-#endif
     diffuse(grn_.products(), rows, springs, rate, std::span<T>(flux_.data(), springs.size()));
   }
 
@@ -79,9 +67,6 @@ class GrnController final : public CellController {
   SkipParams skips_;             // silent_inputs, diffusive_products_only
   std::vector<int> still_rows_;  // the kept products that do not diffuse
   std::vector<T> flux_;
-#if defined(__AVX512F__)
-  DiffusionLanes lanes_;  // float rows of at most 32 cells: bit-identical to diffuse()
-#endif
 };
 
 }  // namespace animat

@@ -40,8 +40,7 @@ void run_assay_command(const AssayOptions& o) {
              c.eval_seed);
   fmt::print("{}", assay_report(a, o.assay));
   if (c.recorded_fitness && a.evaluation.viable)
-    fmt::print("recorded fitness {:.6g}: {}\n", *c.recorded_fitness,
-               *c.recorded_fitness == a.evaluation.fitness ? "identical" : "DIFFERENT");
+    fmt::print("{} fitness\n", recorded_fitness_note(*c.recorded_fitness, a.evaluation.fitness));
   if (!o.csv.empty()) {
     write_file_atomic(o.csv, assay_csv(a));
     fmt::print("wrote {} ({} placements)\n", o.csv, a.placements.size());

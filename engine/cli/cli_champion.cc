@@ -141,6 +141,11 @@ Champion load_champion(const ChampionOptions& o) {
   return c;
 }
 
+std::string recorded_fitness_note(double recorded, double now) {
+  if (recorded == now) return fmt::format("recorded {:.6g}: identical", recorded);
+  return fmt::format("recorded {:.17g}, now {:.17g}: DIFFERENT", recorded, now);
+}
+
 const Components& champion_components(const Experiment& e) {
   static const InProcessGrn components(plugins_for(e));
   return components;

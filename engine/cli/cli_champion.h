@@ -42,4 +42,8 @@ Champion load_champion(const ChampionOptions& o);
 // (the first-party plugin computes the same, bit for bit).
 const Components& champion_components(const Experiment& e);
 
+// "recorded 5.94305: identical", or both values in full where they differ (a build or solver
+// that does not reproduce the run).
+std::string recorded_fitness_note(double recorded, double now);
+
 }  // namespace animat

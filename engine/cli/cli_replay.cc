@@ -106,8 +106,7 @@ void run_replay(const ReplayOptions& o) {
   fmt::print("{}: {}", r.title,
              ev.viable ? fmt::format("fitness {:.6g}", ev.fitness) : "not viable: " + ev.reason);
   if (c.recorded_fitness)
-    fmt::print(" (recorded {:.6g}: {})", *c.recorded_fitness,
-               *c.recorded_fitness == ev.fitness ? "identical" : "DIFFERENT");
+    fmt::print(" ({})", recorded_fitness_note(*c.recorded_fitness, ev.fitness));
   fmt::print("\n");
   if (!o.svg_frames.empty()) write_svg_frames(r, o);
   if (!o.html.empty()) {

@@ -33,23 +33,6 @@ class Parts {
   virtual const TaskRules& task() const = 0;
 };
 
-// The parts of `base` with backends made another way (a test or a benchmark running the engine
-// over a backend set up differently). base must outlive it.
-class PartsWithBackend final : public Parts {
- public:
-  PartsWithBackend(const Parts& base, std::function<std::unique_ptr<PhysicsBackend>()> make)
-      : base_(base), make_(std::move(make)) {}
-  std::unique_ptr<PhysicsBackend> backend() const override { return make_(); }
-  std::unique_ptr<CellController> controller(const Genome& genome) const override {
-    return base_.controller(genome);
-  }
-  const TaskRules& task() const override { return base_.task(); }
-
- private:
-  const Parts& base_;
-  std::function<std::unique_ptr<PhysicsBackend>()> make_;
-};
-
 class Components {
  public:
   virtual ~Components() = default;

@@ -36,9 +36,9 @@ struct DragSolveParams {
   void describe(Keys& k) {
     k.choice("mode", mode, {"cell_blocks", "coupled"},
              "semi-implicit drag: cell_blocks (cheapest) or coupled (converges smoothly)");
-    k("tolerance", tolerance, "", "relative residual at which the coupled drag solve stops", 1e-16,
-      1);
-    k("max_iterations", max_iterations, "", "cap on conjugate-gradient iterations per sub-step", 1,
+    k("tolerance", tolerance, "",
+      "no effect (the coupled drag solve is exact); kept for older files", 1e-16, 1);
+    k("max_iterations", max_iterations, "", "no effect (the coupled drag solve is exact)", 1,
       10000);
   }
 };

@@ -12,10 +12,6 @@
 #include <cstring>
 #include <limits>
 
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
-
 namespace animat {
 namespace {
 
@@ -60,21 +56,11 @@ inline Doubles load(const double* p) {
   return v;
 }
 
-// Lane l set in the mask -> bit l. One instruction with AVX-512 or AVX; GCC lowers the generic
-// loop to lane-by-lane extraction, which costs more than the tests themselves.
+// Lane l set in the mask -> bit l.
 inline unsigned bits(Mask m) {
-#if defined(__AVX512DQ__)
-  return _mm512_movepi64_mask(reinterpret_cast<__m512i>(m));
-#elif defined(__AVX__)
-  __m256d lo, hi;
-  std::memcpy(&lo, &m, sizeof lo);
-  std::memcpy(&hi, reinterpret_cast<const char*>(&m) + sizeof lo, sizeof hi);
-  return static_cast<unsigned>(_mm256_movemask_pd(lo) | _mm256_movemask_pd(hi) << 4);
-#else
   unsigned r = 0;
   for (int l = 0; l < kBlock; ++l) r |= static_cast<unsigned>(m[l] & 1) << l;
   return r;
-#endif
 }
 
 // The least lane, by a tree of depth 3 rather than a chain of 8 on every row's critical path.

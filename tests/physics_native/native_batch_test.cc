@@ -1,6 +1,6 @@
-// The native batch (physics_native/native_batch.h): each lane steps as the single-body solver
-// does, to round-off (the same equations, another order of operations), and to the bit the same
-// whatever the number of lanes, whatever the other lanes hold and after lanes are retired.
+// The native batch (physics_native/native_batch.h): each lane to the bit the same whatever the
+// number of lanes, whatever the other lanes hold and after lanes are retired, and the same as
+// the single-body backend.
 #include "physics_native/native_batch.h"
 
 #include <gtest/gtest.h>
@@ -49,7 +49,7 @@ std::vector<PhysicsParams> settings() {
 // Adult bodies whose outlines are rings (tapered, slender) and a line of cells (a tree).
 std::vector<BodyState> bodies() {
   BodyState line;
-  line.resize(8);
+  for (Eigen::ArrayXd* v : {&line.x, &line.y, &line.vx, &line.vy}) v->setZero(8);
   for (int i = 0; i < 8; ++i) line.x[i] = 16.0 * i;
   return {tapered_body(), slender_body(), line};
 }
@@ -122,43 +122,47 @@ TEST(NativeBatch, RetiredLanesStopAndTheOthersGoOnTheSame) {
   EXPECT_TRUE(same_bits(batch.state(2), frozen));
 }
 
-// The same equations as NativeBackend, solved in another order: equal to round-off over a few
-// steps (before chaos can amplify the difference).
-TEST(NativeBatch, ALaneStepsAsTheSingleBodySolver) {
-  for (const BodyState& body : bodies())
-    for (const PhysicsParams& p : settings()) {
-      const BodyScene scene = scene_of(body);
-      const Lane lane = random_lanes(body, 1, 13)[0];
-      NativeBackend single(p);
-      single.set_scene(scene, lane.start);
-      for (int s = 0; s < 5; ++s) {
-        single.set_actuation(lane.act);
-        single.step();
+// The single-body backend is a batch of one lane: a body steps to the same bits alone or as a
+// lane of a batch, in the adult and in development (developmental drag, its own sub-steps).
+TEST(NativeBatch, TheSingleBodyBackendIsALaneToTheBit) {
+  for (const bool development : {false, true})
+    for (const BodyState& body : bodies())
+      for (PhysicsParams p : settings()) {
+        BodyScene scene = scene_of(body);
+        scene.development = development;
+        p.development_substeps = p.substeps;  // explicit integrators need them for dev drag
+        const std::vector<Lane> lanes = random_lanes(body, 3, 13);
+        NativeBackend single(p);
+        single.set_scene(scene, lanes[1].start);
+        for (int s = 0; s < 5; ++s) {
+          single.set_actuation(lanes[1].act);
+          single.step();
+        }
+        NativeBatch batch(scene, p, body, 3);
+        for (int l = 0; l < 3; ++l) batch.set_state(l, lanes[l].start);
+        for (int s = 0; s < 5; ++s) {
+          for (int l = 0; l < 3; ++l) batch.set_actuation(l, lanes[l].act);
+          batch.step();
+        }
+        ASSERT_TRUE(single.state().x.allFinite());
+        EXPECT_TRUE(same_bits(batch.state(1), single.state()))
+            << int(p.integrator) << " development " << development;
       }
-      const BodyState batched = run_batch(scene, p, {lane}, 5)[0];
-      const BodyState& ref = single.state();
-      const double scale = 1.0 + ref.x.abs().maxCoeff();
-      EXPECT_LE((batched.x - ref.x).abs().maxCoeff() / scale, 1e-11) << int(p.integrator);
-      EXPECT_LE((batched.vy - ref.vy).abs().maxCoeff(), 1e-11) << int(p.integrator);
-    }
 }
 
-// The backend batches where its single-body kernels are not the AVX-512 lanes; a batch can be
-// made either way (the tests above use one).
-TEST(NativeBatch, TheBackendBatchesWhereItsSingleBodyKernelsAreNotTheLanes) {
+// The backend batches adult bodies; development is one body at a time.
+TEST(NativeBatch, TheBackendBatchesTheAdult) {
   const BodyState body = tapered_body();
   const BodyScene scene = scene_of(body);
-  NativeBackend portable(PhysicsParams{}, ForcePath::kPortable);
-  portable.set_scene(scene, body);
-  EXPECT_TRUE(portable.batches());
-  NativeBackend fastest{PhysicsParams{}};
-  fastest.set_scene(scene, body);
-  EXPECT_EQ(fastest.batches(), !fastest.uses_lanes());
-  EXPECT_NE(fastest.make_batch(4), nullptr);
+  NativeBackend backend{PhysicsParams{}};
+  backend.set_scene(scene, body);
+  EXPECT_TRUE(backend.batches());
+  EXPECT_NE(backend.make_batch(4), nullptr);
   BodyScene developing = scene;
   developing.development = true;
-  portable.set_scene(developing, body);
-  EXPECT_FALSE(portable.batches());
+  backend.set_scene(developing, body);
+  EXPECT_FALSE(backend.batches());
+  EXPECT_EQ(backend.make_batch(4), nullptr);
 }
 
 }  // namespace

@@ -276,49 +276,51 @@ TEST(NativeForces, FusedTotalEqualsTheSumOfSources) {
 
 #include <Eigen/Dense>
 
-#include "physics_native/native_drag_solve.h"
+#include "physics_native/native_batch_solve.h"
 
 namespace animat {
 namespace {
 
-// The coupled implicit-drag system, solved directly (leaf elimination and the outline cycle)
-// and by conjugate gradients, against a dense LDLT solve of the assembled 2n x 2n matrix.
-// Returns the direct solver as prepared for the body's outline.
-OutlineElimination check_drag_solve_against_dense(const BodyState& body) {
+// The coupled implicit-drag system as the solver solves it (block elimination in the order
+// prepared for the topology) against a dense LDLT solve of the assembled 2n x 2n matrix, and
+// the cell-block solution, which must differ from it.
+void check_drag_solve_against_dense(const BodyState& body) {
   BodyScene sc;
   build_adult_topology(body, sc);
   PhysicsParams p;
-  NativeForces nf;
-  nf.prepare(sc, p);
+  BatchForces forces;
+  forces.prepare(sc, p, 1);
   Rng rng(10);
-  BodyState s = body;
-  for (int i = 0; i < s.num_cells(); ++i) {
+  BatchState s;
+  s.resize(body.num_cells(), 1);
+  for (int i = 0; i < body.num_cells(); ++i) {
+    s.x[i] = body.x[i];
+    s.y[i] = body.y[i];
     s.vx[i] = rng.uniform(-1, 1);
     s.vy[i] = rng.uniform(-1, 1);
   }
-  ForceBuffer f;
-  f.resize(s.num_cells());
-  DragJacobian jac;
-  jac.resize(s.num_cells());
-  nf.evaluate(s, f, &jac);
-  const ForceWorkspace& ws = nf.outline_jacobian();
+  BatchForceOut f;
+  forces.evaluate(s, f);
   const double hm = 0.5;
-  const int n = s.num_cells();
+  const int n = body.num_cells();
 
   Eigen::MatrixXd a = Eigen::MatrixXd::Identity(2 * n, 2 * n);
   for (int i = 0; i < n; ++i) {
-    a(2 * i, 2 * i) += hm * jac.xx[i];
-    a(2 * i, 2 * i + 1) += hm * jac.xy[i];
-    a(2 * i + 1, 2 * i) += hm * jac.xy[i];
-    a(2 * i + 1, 2 * i + 1) += hm * jac.yy[i];
+    a(2 * i, 2 * i) += hm * f.gxx[i];
+    a(2 * i, 2 * i + 1) += hm * f.gxy[i];
+    a(2 * i + 1, 2 * i) += hm * f.gxy[i];
+    a(2 * i + 1, 2 * i + 1) += hm * f.gyy[i];
   }
-  for (std::size_t k = 0; k < ws.outline.size(); ++k) {
-    const int i = ws.a[ws.outline[k]], j = ws.b[ws.outline[k]];
+  std::vector<int> ends_a, ends_b;
+  for (std::size_t k = 0; k < sc.outline.size(); ++k) {
+    const int i = sc.springs[sc.outline[k]].a, j = sc.springs[sc.outline[k]].b;
+    ends_a.push_back(i);
+    ends_b.push_back(j);
     for (auto [r, c] : {std::pair{i, j}, std::pair{j, i}}) {
-      a(2 * r, 2 * c) += hm * ws.oxx[k];
-      a(2 * r, 2 * c + 1) += hm * ws.oxy[k];
-      a(2 * r + 1, 2 * c) += hm * ws.oxy[k];
-      a(2 * r + 1, 2 * c + 1) += hm * ws.oyy[k];
+      a(2 * r, 2 * c) += hm * f.oxx[k];
+      a(2 * r, 2 * c + 1) += hm * f.oxy[k];
+      a(2 * r + 1, 2 * c) += hm * f.oxy[k];
+      a(2 * r + 1, 2 * c + 1) += hm * f.oyy[k];
     }
   }
   Eigen::VectorXd rhs(2 * n);
@@ -328,32 +330,20 @@ OutlineElimination check_drag_solve_against_dense(const BodyState& body) {
   }
   const Eigen::VectorXd ref = a.ldlt().solve(rhs);
 
-  DragSolveParams dp;
-  dp.tolerance = 1e-14;
-  dp.max_iterations = 200;
-  DragSolver direct, cg;
-  direct.prepare(ws, n);
-  cg.prepare(ForceWorkspace{}, n);  // no outline known: conjugate gradients
-  Eigen::ArrayXd dx(n), dy(n), cx(n), cy(n);
-  direct.solve(hm, jac, ws, f, dp, dx, dy);
-  cg.solve(hm, jac, ws, f, dp, cx, cy);
-  EXPECT_GT(cg.last_iterations, 1);
-  EXPECT_EQ(direct.last_iterations == 0, direct.direct.usable());
-  double worst_direct = 0, worst_cg = 0, scale = ref.cwiseAbs().maxCoeff();
-  for (int i = 0; i < n; ++i) {
-    worst_direct =
-        std::max({worst_direct, std::abs(dx[i] - ref[2 * i]), std::abs(dy[i] - ref[2 * i + 1])});
-    worst_cg = std::max({worst_cg, std::abs(cx[i] - ref[2 * i]), std::abs(cy[i] - ref[2 * i + 1])});
-  }
-  EXPECT_LE(worst_direct, 1e-12 * scale);
-  EXPECT_LE(worst_cg, 1e-10 * scale);
+  BatchDragSolve solve;
+  solve.prepare(n, ends_a, ends_b);
+  solve.set_lanes(1);
+  std::vector<double> dx(n), dy(n);
+  solve.solve(hm, true, f, dx, dy);
+  double worst = 0, scale = ref.cwiseAbs().maxCoeff();
+  for (int i = 0; i < n; ++i)
+    worst = std::max({worst, std::abs(dx[i] - ref[2 * i]), std::abs(dy[i] - ref[2 * i + 1])});
+  EXPECT_LE(worst, 1e-12 * scale) << n << " cells";
   // The coupling matters: the cell-block solution differs.
-  dp.mode = DragImplicit::kCellBlocks;
-  direct.solve(hm, jac, ws, f, dp, dx, dy);
+  solve.solve(hm, false, f, dx, dy);
   double diff = 0;
   for (int i = 0; i < n; ++i) diff = std::max(diff, std::abs(dx[i] - ref[2 * i]));
-  EXPECT_GT(diff, 1e-3 * scale);
-  return direct.direct;
+  EXPECT_GT(diff, 1e-3 * scale) << n << " cells";
 }
 
 BodyState with_cells(BodyState b, std::initializer_list<std::pair<double, double>> cells) {
@@ -368,17 +358,9 @@ BodyState with_cells(BodyState b, std::initializer_list<std::pair<double, double
   return b;
 }
 
-TEST(NativeDragSolve, RingOutlineIsSolvedDirectly) {
-  const OutlineElimination d = check_drag_solve_against_dense(test::tapered_body());
-  EXPECT_TRUE(d.usable());
-  EXPECT_TRUE(d.has_cycle());
-  EXPECT_EQ(d.num_leaves(), 0);
-}
-
-// Rings of every length from 3 to 33 (odd and even: the cycle is eliminated from both ends,
-// whose chains differ by one step when the length is odd): the cells of a slightly irregular
-// convex polygon, whose outline is the polygon.
-TEST(NativeDragSolve, RingsOfEveryLengthAreSolvedDirectly) {
+// Rings of every length from 3 to 33: the cells of a slightly irregular convex polygon, whose
+// outline is the polygon.
+TEST(NativeDragSolve, RingsOfEveryLengthAreSolvedExactly) {
   for (int m = 3; m <= 33; ++m) {
     BodyState b;
     b.resize(m);
@@ -387,163 +369,28 @@ TEST(NativeDragSolve, RingsOfEveryLengthAreSolvedDirectly) {
       b.x[i] = 40 * std::cos(angle);
       b.y[i] = 30 * std::sin(angle);
     }
-    const OutlineElimination d = check_drag_solve_against_dense(b);
-    EXPECT_TRUE(d.usable() && d.has_cycle() && d.num_leaves() == 0) << m << " cells";
+    check_drag_solve_against_dense(b);
   }
 }
 
-// Lines of every length from 2 to 33 cells: eliminated from both ends in pairs of leaves, odd
-// and even lengths meeting differently in the middle.
-TEST(NativeDragSolve, LinesOfEveryLengthAreSolvedDirectly) {
+// Lines of every length from 2 to 33 cells (the paper genome grows into a line).
+TEST(NativeDragSolve, LinesOfEveryLengthAreSolvedExactly) {
   for (int m = 2; m <= 33; ++m) {
     const int row[] = {m};
-    const OutlineElimination d = check_drag_solve_against_dense(rows_body(row, 16.0));
-    EXPECT_TRUE(d.usable() && !d.has_cycle() && d.num_leaves() == m - 1) << m << " cells";
+    check_drag_solve_against_dense(rows_body(row, 16.0));
   }
 }
 
-TEST(NativeDragSolve, LineOutlineIsSolvedDirectly) {
-  const int row[] = {9};
-  const OutlineElimination d = check_drag_solve_against_dense(rows_body(row, 16.0));
-  EXPECT_TRUE(d.usable());
-  EXPECT_FALSE(d.has_cycle());
-  EXPECT_EQ(d.num_leaves(), 8);  // all but the last cell, which is solved alone
-}
-
-TEST(NativeDragSolve, RingWithTailsIsSolvedDirectly) {
+TEST(NativeDragSolve, RingsWithTailsAndTwoRingsAreSolvedExactly) {
+  check_drag_solve_against_dense(test::tapered_body());
   // A tail of three cells beyond the pointed end (+x), hanging off the ring by single springs.
   const BodyState ring = test::tapered_body();
   const double x1 = ring.x.maxCoeff();
-  const OutlineElimination d =
-      check_drag_solve_against_dense(with_cells(ring, {{x1 + 16, 0}, {x1 + 32, 0}, {x1 + 44, 8}}));
-  EXPECT_TRUE(d.usable());
-  EXPECT_TRUE(d.has_cycle());
-  EXPECT_EQ(d.num_leaves(), 3);
-}
-
-TEST(NativeDragSolve, TwoRingsFallBackToConjugateGradients) {
+  check_drag_solve_against_dense(with_cells(ring, {{x1 + 16, 0}, {x1 + 32, 0}, {x1 + 44, 8}}));
   // Two triangles joined at one cell: the outline has two cycles.
-  const BodyState b = with_cells(BodyState{}, {{0, 0}, {16, 0}, {8, 14}, {32, 0}, {24, -14}});
-  EXPECT_FALSE(check_drag_solve_against_dense(b).usable());
+  check_drag_solve_against_dense(
+      with_cells(BodyState{}, {{0, 0}, {16, 0}, {8, 14}, {32, 0}, {24, -14}}));
 }
-
-}  // namespace
-}  // namespace animat
-
-namespace animat {
-namespace {
-
-// The AVX-512 lanes against the portable loops: same total force, drag blocks per cell and per
-// outline edge, on random bodies of 1-32 cells (adult: chambers; development: developmental
-// drag), with random rest lengths or actuation, velocities and, in some, two cells on one spot.
-TEST(NativeForces, LanesEqualThePortableLoops) {
-#if !defined(__AVX512F__)
-  GTEST_SKIP() << "this build has no AVX-512, so no lanes";
-#else
-  Rng rng(11);
-  int compared = 0;
-  for (int trial = 0; trial < 400; ++trial) {
-    const int n = 1 + trial % 32;
-    BodyState body = random_cells(rng, n, 2.0);
-    if (n > 2 && trial % 5 == 0) {  // a zero-length spring candidate
-      body.x[1] = body.x[0];
-      body.y[1] = body.y[0];
-    }
-    const bool development = trial % 3 == 0;
-    BodyScene sc;
-    BodyFaces faces;
-    if (development) {
-      build_development_topology(body, PhysicsParams{}, sc, faces);
-    } else {
-      build_adult_topology(body, sc);
-    }
-    if (!SpringLanes::supports(sc)) continue;
-    std::vector<double> rest(sc.rest0);
-    for (double& r : rest) r *= rng.uniform(0.7, 1.3);
-    NativeForces lanes, portable;
-    lanes.prepare(sc, PhysicsParams{}, ForcePath::kFastest);
-    portable.prepare(sc, PhysicsParams{}, ForcePath::kPortable);
-    ASSERT_TRUE(lanes.uses_lanes());
-    ASSERT_FALSE(portable.uses_lanes());
-    if (!development && trial % 2 == 0) {
-      // From the actuation: the lanes compute rest lengths and chamber targets themselves.
-      std::vector<double> act(n);
-      for (double& a : act) a = rng.uniform(-1, 1);
-      actuated_rest_lengths(sc, act, PhysicsParams{}, rest);
-      lanes.set_actuation(act);
-    } else {
-      lanes.set_rest_lengths(rest);
-    }
-    portable.set_rest_lengths(rest);
-    ForceBuffer f1, f2;
-    f1.resize(n);
-    f2.resize(n);
-    DragJacobian j1, j2;
-    j1.resize(n);
-    j2.resize(n);
-    lanes.evaluate(body, f1, &j1);
-    portable.evaluate(body, f2, &j2);
-    const double scale = 1.0 + f2.fx.abs().maxCoeff() + f2.fy.abs().maxCoeff();
-    EXPECT_LE((f1.fx - f2.fx).abs().maxCoeff(), 1e-12 * scale) << "trial " << trial;
-    EXPECT_LE((f1.fy - f2.fy).abs().maxCoeff(), 1e-12 * scale) << "trial " << trial;
-    const double jscale = 1.0 + j2.xx.abs().maxCoeff() + j2.yy.abs().maxCoeff();
-    EXPECT_LE((j1.xx - j2.xx).abs().maxCoeff() + (j1.xy - j2.xy).abs().maxCoeff() +
-                  (j1.yy - j2.yy).abs().maxCoeff(),
-              1e-12 * jscale)
-        << "trial " << trial;
-    const ForceWorkspace &w1 = lanes.outline_jacobian(), &w2 = portable.outline_jacobian();
-    EXPECT_LE((w1.oxx - w2.oxx).abs().sum() + (w1.oxy - w2.oxy).abs().sum() +
-                  (w1.oyy - w2.oyy).abs().sum(),
-              1e-12 * jscale * (1 + w2.oxx.size()))
-        << "trial " << trial;
-    EXPECT_TRUE(f1.fx.allFinite() && f1.fy.allFinite()) << "trial " << trial;
-    ++compared;
-  }
-  EXPECT_GT(compared, 300);
-#endif
-}
-
-// The fused steps (forces and drag blocks to the step's system, or with cell drag blocks to the
-// new state, in registers) against the same steps through NativeForces::evaluate, DragSolver
-// and the backend's update, the portable loops.
-class FusedStep : public ::testing::TestWithParam<DragImplicit> {};
-
-TEST_P(FusedStep, EqualsTheSeparateOne) {
-#if !defined(__AVX512F__)
-  GTEST_SKIP() << "this build has no AVX-512, so no lanes";
-#else
-  Rng rng(12);
-  PhysicsParams p;
-  p.drag_solve.mode = GetParam();
-  int compared = 0;
-  for (int trial = 0; trial < 100; ++trial) {
-    const int n = 3 + trial % 30;
-    BodyState body = random_cells(rng, n, 2.0);
-    BodyScene sc;
-    build_adult_topology(body, sc);
-    if (!SpringLanes::supports(sc)) continue;
-    std::vector<double> act(n);
-    for (double& a : act) a = rng.uniform(-1, 1);
-    NativeBackend fused(p, ForcePath::kFastest), separate(p, ForcePath::kPortable);
-    for (NativeBackend* b : {&fused, &separate}) {
-      b->set_scene(sc, body);
-      b->set_actuation(act);
-      for (int k = 0; k < 3; ++k) b->substep(0.25);
-    }
-    const BodyState &s1 = fused.state(), &s2 = separate.state();
-    const double vscale = 1.0 + s2.vx.abs().maxCoeff() + s2.vy.abs().maxCoeff();
-    EXPECT_LE((s1.x - s2.x).abs().maxCoeff() + (s1.y - s2.y).abs().maxCoeff(), 1e-11 * 60)
-        << "trial " << trial;
-    EXPECT_LE((s1.vx - s2.vx).abs().maxCoeff() + (s1.vy - s2.vy).abs().maxCoeff(), 1e-11 * vscale)
-        << "trial " << trial;
-    ++compared;
-  }
-  EXPECT_GT(compared, 80);
-#endif
-}
-
-INSTANTIATE_TEST_SUITE_P(DragModes, FusedStep,
-                         ::testing::Values(DragImplicit::kCellBlocks, DragImplicit::kCoupled));
 
 }  // namespace
 }  // namespace animat

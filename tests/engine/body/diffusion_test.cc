@@ -8,7 +8,6 @@
 
 #include "base/rng.h"
 #include "engine/body/body_topology.h"
-#include "engine/body/diffusion_lanes.h"
 #include "tests/engine/body/sim_helpers.h"
 
 namespace animat {
@@ -65,49 +64,6 @@ TEST(Diffusion, FluxFlowsDownTheGradient) {
   diffuse(c, rows, springs, 0.05, std::span<double>(flux));
   EXPECT_DOUBLE_EQ(c(0, 0), 1.1);
   EXPECT_DOUBLE_EQ(c(0, 1), 2.9);
-}
-
-}  // namespace
-}  // namespace animat
-
-namespace animat {
-namespace {
-
-// The AVX-512 rows against diffuse(): bit-identical on random bodies of 1-32 cells (Gabriel
-// graphs of random points, adult and development topologies), random concentrations, one to
-// three diffusive rows of five, the springs changing between calls and staying the same.
-TEST(DiffusionLanes, BitIdenticalToTheScalarLoop) {
-#if !defined(__AVX512F__)
-  GTEST_SKIP() << "this build has no AVX-512, so no lanes";
-#else
-  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Rng rng(202);
-  DiffusionLanes lanes;
-  int compared = 0;
-  for (int trial = 0; trial < 300; ++trial) {
-    const int n = 1 + trial % 32;
-    const BodyState body = random_cells(rng, n);
-    BodyScene sc;
-    build_adult_topology(body, sc);
-    if (sc.springs.size() > DiffusionLanes::kMaxSprings) continue;
-    RowMajor a(5, 32), b;
-    for (int r = 0; r < 5; ++r)
-      for (int j = 0; j < 32; ++j) a(r, j) = static_cast<float>(rng.uniform(0, 10));
-    b = a;
-    std::vector<int> rows = {1};
-    if (trial % 2) rows.push_back(3);
-    if (trial % 3 == 0) rows.push_back(4);
-    std::vector<float> flux(sc.springs.size());
-    for (int s = 0; s < 3; ++s) {  // the second and third calls reuse the tables
-      lanes.diffuse(b.data(), b.outerStride(), rows, n, sc.springs, 0.07f);
-      auto block = a.leftCols(n);
-      diffuse(block, rows, sc.springs, 0.07, std::span<float>(flux));
-    }
-    ASSERT_EQ(std::memcmp(a.data(), b.data(), sizeof(float) * a.size()), 0) << "trial " << trial;
-    ++compared;
-  }
-  EXPECT_GT(compared, 250);
-#endif
 }
 
 }  // namespace

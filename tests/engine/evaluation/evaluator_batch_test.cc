@@ -1,7 +1,6 @@
 // The food tests run as the lanes of a batch: every result is the same to the bit at every
 // batch width (physics.batch_lanes), with a replay watching (which runs them one by one) or
-// not, over random genomes viable and not and over the shipped experiments. The native backend
-// runs on its portable kernels here, where it batches on any CPU.
+// not, over random genomes viable and not and over the shipped experiments.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,16 +29,11 @@ Experiment short_quick() {
   return e;
 }
 
-// The native backend on its portable single-body kernels, so that it batches on every CPU.
 Evaluation at_width(const Genome& g, Experiment e, int width, std::uint64_t seed,
                     EvaluationObserver* observer = nullptr) {
   e.model.physics.batch_lanes = width;
   const auto parts = first_party_components().parts(e);
-  if (e.backend != "native") return evaluate(g, e, *parts, seed, observer);
-  const PartsWithBackend batching(*parts, [&] {
-    return std::make_unique<NativeBackend>(e.model.physics, ForcePath::kPortable);
-  });
-  return evaluate(g, e, batching, seed, observer);
+  return evaluate(g, e, *parts, seed, observer);
 }
 
 void expect_same_work(const Evaluation& a, const Evaluation& b, const std::string& what) {
@@ -62,7 +56,9 @@ TEST(EvaluatorBatch, EveryWidthGivesTheSameResultOnRandomGenomes) {
   const Experiment e = short_quick();
   std::vector<Genome> genomes{
       read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml"),
-      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml")};
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml"),
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed2.yaml"),
+      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed6.yaml")};
   for (int i = 0; i < 12; ++i) {
     Rng rng(derive_seed(77, {static_cast<std::uint64_t>(i)}));
     genomes.push_back(random_genome(RandomGenomeParams{}, rng));
@@ -89,8 +85,7 @@ TEST(EvaluatorBatch, EveryWidthGivesTheSameResultOnRandomGenomes) {
 }
 
 TEST(EvaluatorBatch, EveryWidthGivesTheSameResultUnderTheShippedExperiments) {
-  const Genome g =
-      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml");
+  const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml");
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(ANIMAT_SOURCE_DIR "/experiments")) {
     if (entry.path().extension() != ".yaml") continue;
@@ -106,8 +101,7 @@ TEST(EvaluatorBatch, EveryWidthGivesTheSameResultUnderTheShippedExperiments) {
 TEST(EvaluatorBatch, ABackendThatDoesNotBatchGivesTheSameResultAtEveryWidth) {
   Experiment e = short_quick();
   e.backend = "box2d";
-  const Genome g =
-      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml");
+  const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml");
   expect_same_work(at_width(g, e, 1, 3), at_width(g, e, 4, 3), "box2d");
 }
 
