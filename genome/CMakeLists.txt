@@ -9,6 +9,10 @@ add_library(animat_genome STATIC
   genome_units.cc
   grn_describe.cc
   grn_network.cc
+  grn_step.cc
   grn_viability.cc
 )
 target_link_libraries(animat_genome PUBLIC animat_base Eigen3::Eigen)
+# The GRN kernel's column loops are marked `omp simd` (genome/grn_step.cc).
+# -fno-trapping-math: GCC if-converts the branch-free tanh only then (it changes no value).
+set_source_files_properties(grn_step.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math")

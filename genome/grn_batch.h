@@ -2,14 +2,14 @@
 //   c <- clamp(c + dt * (c_max * tanh(a) - decay * c), 0, c_max),   a = W * [products; inputs].
 // State is structure-of-arrays, one row per quantity and one column per cell, rows
 //   [kept products | inputs | outputs],
-// stored row by row: the cells are the vector dimension, so a packet holds one quantity of 16
-// (float) or 8 (double) cells and only the rows that change (products, outputs) are computed.
+// stored row by row: the cells are the vector dimension, so a vector holds one quantity of many
+// cells, and only the rows that change (products, outputs) are computed (genome/grn_step.h).
 // The weighted sum a and tanh(a) are computed once per regulatory unit and shared by its
 // products (their weight rows are the unit's), then once per output.
-// The columns are padded to whole packets and every row starts aligned, so every cell takes the
-// same vector code path and a cell's result depends neither on its position nor on how many
-// cells share the batch; a row's result does not depend on its position either, which keeps
-// pruned and unpruned networks bit-identical.
+// The columns are padded to a multiple of kGrnColumns, and every cell's result comes from the
+// same operations in the same order, so it depends neither on its position, nor on how many
+// cells share the batch, nor on the vector width; a row's result does not depend on its position
+// either, which keeps pruned and unpruned networks bit-identical.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "genome/grn_network.h"
+#include "genome/grn_step.h"
 
 namespace animat {
 
@@ -24,16 +25,12 @@ template <typename T>
 class GrnBatch {
  public:
   using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  static constexpr int kPacket = Eigen::internal::packet_traits<T>::size;
-  using Packet = Eigen::Array<T, kPacket, 1>;
-  using PacketMap = Eigen::Map<Packet, Eigen::AlignedMax>;
-  using ConstPacketMap = Eigen::Map<const Packet, Eigen::AlignedMax>;
 
   GrnBatch(const Network& net, int max_cells) : max_cells_(max_cells), num_kept_(net.num_kept()) {
     const int nk = num_kept_;
     rows_ = nk + kNumInputs + kNumOutputs;
     updated_ = nk + kNumOutputs;
-    cols_ = std::max(1, (max_cells + kPacket - 1) / kPacket) * kPacket;
+    cols_ = std::max(1, (max_cells + kGrnColumns - 1) / kGrnColumns) * kGrnColumns;
     // Network::weights has columns [inputs | products] and rows [products | outputs]; here
     // the rows are the activations, the columns the carriers in state order
     // [products | inputs]. The products of one regulatory unit share its activation (their
@@ -128,51 +125,29 @@ class GrnBatch {
     end1_ = num_kept_ + std::max(i, last);
   }
 
-  // One GRN update of every cell. No allocation. Written packet by packet (fixed-size maps over
-  // aligned storage) so the compiler emits one FMA per state packet with the weight broadcast.
+  // One GRN update of every cell. No allocation.
   void step() {
-    const int width = (num_cells_ + kPacket - 1) / kPacket * kPacket;
-    multiply(width);
-    for (int a = 0; a < activations_; ++a) {
-      T* th = activation_.row(a).data();
-      for (int o = 0; o < width; o += kPacket) {
-        PacketMap t(th + o);
-        t = t.tanh();
-      }
-    }
-    for (int u = 0; u < updated_; ++u) {
-      T* c = state_.row(u < num_kept_ ? u : u + kNumInputs).data();
-      const T* th = activation_.row(activation_of_[u]).data();
-      for (int o = 0; o < width; o += kPacket) {
-        const ConstPacketMap t(th + o);
-        PacketMap cp(c + o);
-        cp = (keep_[u] * cp + dt_c_max_[u] * t).max(T(0)).min(c_max_[u]);
-      }
-    }
+    GrnStepPlan<T> p;
+    p.width = (num_cells_ + kGrnColumns - 1) / kGrnColumns * kGrnColumns;
+    p.stride = cols_;
+    p.activations = activations_;
+    p.updated = updated_;
+    p.num_kept = num_kept_;
+    p.num_inputs = kNumInputs;
+    p.col_begin = col_begin_.data();
+    p.row = row_.data();
+    p.value = value_.data();
+    p.end0 = end0_;
+    p.begin1 = begin1_;
+    p.end1 = end1_;
+    p.activation_of = activation_of_.data();
+    p.keep = keep_.data();
+    p.dt_c_max = dt_c_max_.data();
+    p.c_max = c_max_.data();
+    grn_step(p, state_.data(), activation_.data());
   }
 
  private:
-  // activation(:, 0 .. width - 1) = weights * state(carriers, ..), carrier by carrier over its
-  // nonzero weights: each activation still sums its terms in carrier order, and a zero weight
-  // adds +-0 to a sum that starts at +0, so leaving it out changes no bit.
-  void multiply(int width) {
-    for (int a = 0; a < activations_; ++a)
-      for (int o = 0; o < width; o += kPacket) PacketMap(activation_.row(a).data() + o).setZero();
-    const auto add = [&](int k) {
-      const T* s = state_.row(k).data();
-      for (int j = col_begin_[k]; j < col_begin_[k + 1]; ++j) {
-        T* acc = activation_.row(row_[j]).data();
-        const T w = value_[j];
-        for (int o = 0; o < width; o += kPacket) {
-          PacketMap sum(acc + o);
-          sum += ConstPacketMap(s + o) * w;
-        }
-      }
-    };
-    for (int k = 0; k < end0_; ++k) add(k);
-    for (int k = begin1_; k < end1_; ++k) add(k);
-  }
-
   int output_row(int role) const { return num_kept_ + kNumInputs + role; }
 
   int max_cells_ = 0;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "physics_native/native_dispatch.h"
+#include "base/lane_dispatch.h"
 
 namespace animat {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "physics_native/native_dispatch.h"
+#include "base/lane_dispatch.h"
 
 namespace animat {
 

@@ -1,6 +1,6 @@
 // The GRN as a cell controller: every cell runs the same decoded network with its own
 // concentrations; diffusive products then move along the springs (docs/model.md sections 2-3).
-// T is the precision of the GRN state: float is about 6x faster (vectorised tanh), double
+// T is the precision of the GRN state: float is about 5x faster (vectorised tanh), double
 // keeps diffusion conservative to round-off of double.
 #pragma once
 

@@ -19,12 +19,16 @@ void diffuse(Block&& products, std::span<const int> rows, std::span<const Edge> 
              double rate, std::span<typename std::decay_t<Block>::Scalar> flux) {
   using T = typename std::decay_t<Block>::Scalar;
   const T d = static_cast<T>(rate);
+  const std::size_t ns = springs.size();
   for (int r : rows) {
-    for (std::size_t e = 0; e < springs.size(); ++e)
-      flux[e] = d * (products(r, springs[e].b) - products(r, springs[e].a));
-    for (std::size_t e = 0; e < springs.size(); ++e) {
-      products(r, springs[e].a) += flux[e];
-      products(r, springs[e].b) -= flux[e];
+    // The row through a pointer (Eigen's block indexing costs more than the additions).
+    T* c = &products(r, 0);
+    const std::ptrdiff_t step = products.colStride();
+    for (std::size_t e = 0; e < ns; ++e)
+      flux[e] = d * (c[springs[e].b * step] - c[springs[e].a * step]);
+    for (std::size_t e = 0; e < ns; ++e) {
+      c[springs[e].a * step] += flux[e];
+      c[springs[e].b * step] -= flux[e];
     }
   }
 }

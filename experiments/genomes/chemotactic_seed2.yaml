@@ -5,7 +5,7 @@ origin:
   experiment: "../chemotaxis.yaml"
   experiment_hash: "263fc1c08d9dfcda"
   generation: "250"
-  fitness: "5.9430572628735181"
+  fitness: "5.9430472250267572"
   seed: "2"
   evaluation_seed: "18427859950018902631"
 elements:

@@ -5,7 +5,7 @@ origin:
   experiment: "../chemotaxis.yaml"
   experiment_hash: "b10fde941c964a26"
   generation: "247"
-  fitness: "15.037673548893228"
+  fitness: "15.037673513250333"
   seed: "6"
   evaluation_seed: "12180134563880973247"
 elements:

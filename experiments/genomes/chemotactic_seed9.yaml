@@ -5,7 +5,7 @@ origin:
   experiment: "../chemotaxis.yaml"
   experiment_hash: "fa335561d9a30051"
   generation: "250"
-  fitness: "15.530936925032485"
+  fitness: "15.530936982329109"
   seed: "9"
   evaluation_seed: "7907384517489141182"
 elements:

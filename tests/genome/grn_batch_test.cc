@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "genome/grn_step.h"
+
 #include <cstring>
 
 #include "base/rng.h"
@@ -260,6 +265,24 @@ TEST(GrnNetwork, PrunedProductsReachNoOutput) {
   EXPECT_FALSE(n2.products[0].pruned);
   EXPECT_TRUE(n2.products[1].pruned);
   EXPECT_EQ(n2.num_kept(), 1);
+}
+
+// The float GRN's tanh: within 1.5e-7 relative of the library's double tanh (about one ulp)
+// from -12 to 12, odd, 1 beyond 10, and exactly the argument for the tiniest.
+TEST(GrnTanh, IsTanhToAboutOneUlp) {
+  double worst = 0.0;
+  for (double x = -12.0; x <= 12.0; x += 1.3e-4) {
+    const float xf = static_cast<float>(x);
+    const double ref = std::tanh(static_cast<double>(xf));
+    const double got = grn_tanh(xf);
+    worst = std::max(worst, std::abs(got - ref) / std::max(std::abs(ref), 1e-30));
+    EXPECT_EQ(grn_tanh(-xf), -grn_tanh(xf)) << x;
+  }
+  EXPECT_LE(worst, 1.5e-7);
+  EXPECT_EQ(grn_tanh(10.5f), 1.0f);
+  EXPECT_EQ(grn_tanh(-1e4f), -1.0f);
+  EXPECT_EQ(grn_tanh(1e-30f), 1e-30f);
+  EXPECT_EQ(grn_tanh(0.0f), 0.0f);
 }
 
 }  // namespace
