@@ -36,7 +36,9 @@ const Method kMethods[] = {
 Experiment configured(Experiment e, const Method& m, double stiffness, int substeps) {
   e.model.physics.spring_k *= stiffness;
   e.model.physics.integrator = m.integrator;
+  // The step under test in whichever phase the scene runs: the embryo's are development steps.
   e.model.physics.substeps = substeps;
+  e.model.physics.development_substeps = substeps;
   e.model.physics.box2d.substeps = substeps;
   return e;
 }

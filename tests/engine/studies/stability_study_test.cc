@@ -50,6 +50,29 @@ TEST(StabilityStudy, SemiImplicitEulerLimitFollowsTheTheory) {
   EXPECT_GE(checked, 2);
 }
 
+// The embryo's runs are development steps, so the grid's step is the development step: on the
+// stiff embryo explicit velocity Verlet blows up at h = 1 and survives at h = 1/64 (at the
+// fixed default of 6 development sub-steps it would do the same at both).
+TEST(StabilityStudy, TheEmbryosStepIsTheDevelopmentStep) {
+  const Experiment adult =
+      read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/crossval_pulsating.yaml");
+  const Experiment embryo =
+      read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/crossval_embryo.yaml");
+  StabilityGrid grid;
+  grid.stiffness = {100};
+  grid.substeps = {1, 64};
+  grid.steps = 300;
+  grid.seeds = 1;
+  const auto rows = run_stability_grid(adult, embryo, grid, first_party_components());
+  int checked = 0;
+  for (const StabilityRow& r : rows) {
+    if (r.scene != "embryo" || r.method != "native/velocity_verlet") continue;
+    EXPECT_EQ(r.blown_up, r.substeps == 1 ? r.runs : 0) << r.substeps;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+}
+
 TEST(StabilityStudy, RandomGenomesNeverCrash) {
   Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/crossval_embryo.yaml");
   e.model.development.steps = 300;
