@@ -106,8 +106,8 @@ inline void step_rows(const GrnStepPlan<T>& p, T* state, T* activation) {
 
 }  // namespace
 
-ANIMAT_LANE_KERNEL void grn_step(const GrnStepPlan<float>& plan, float* state, float* activation) {
-  step_rows(plan, state, activation);
+void grn_step(const GrnStepPlan<float>& plan, float* state, float* activation) {
+  run_lanes([&] { step_rows(plan, state, activation); });
 }
 
 void grn_step(const GrnStepPlan<double>& plan, double* state, double* activation) {

@@ -136,85 +136,91 @@ void NativeBatch::integrate(double h) {
 
 // v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'. G is the drags' Jacobian, so the
 // stiff quadratic drag is damped implicitly while the scheme stays consistent with the true force.
-ANIMAT_LANE_KERNEL void NativeBatch::substep_semi_implicit_euler(double h) {
-  const double hm = h / p_.cell_mass;
-  forces_.evaluate(s_, f_);
-  solve_.solve(hm, p_.drag_solve.mode == DragImplicit::kCoupled, f_, dvx_, dvy_);
-  const std::size_t nw = std::size_t(n_) * w_;
+void NativeBatch::substep_semi_implicit_euler(double h) {
+  run_lanes([&] {
+    const double hm = h / p_.cell_mass;
+    forces_.evaluate(s_, f_);
+    solve_.solve(hm, p_.drag_solve.mode == DragImplicit::kCoupled, f_, dvx_, dvy_);
+    const std::size_t nw = std::size_t(n_) * w_;
 #pragma omp simd
-  for (std::size_t i = 0; i < nw; ++i) {
-    s_.vx[i] += dvx_[i];
-    s_.vy[i] += dvy_[i];
-    s_.x[i] += h * s_.vx[i];
-    s_.y[i] += h * s_.vy[i];
-  }
+    for (std::size_t i = 0; i < nw; ++i) {
+      s_.vx[i] += dvx_[i];
+      s_.vy[i] += dvy_[i];
+      s_.x[i] += h * s_.vx[i];
+      s_.y[i] += h * s_.vy[i];
+    }
+  });
 }
 
 // Velocity Verlet for velocity-dependent forces: the force at the new position is taken at the
 // Euler-predicted velocity v + h a, which keeps the method second order.
-ANIMAT_LANE_KERNEL void NativeBatch::substep_velocity_verlet(double h) {
-  const double hm = h / p_.cell_mass;
-  const std::size_t nw = std::size_t(n_) * w_;
-  forces_.evaluate(s_, f_);
+void NativeBatch::substep_velocity_verlet(double h) {
+  run_lanes([&] {
+    const double hm = h / p_.cell_mass;
+    const std::size_t nw = std::size_t(n_) * w_;
+    forces_.evaluate(s_, f_);
 #pragma omp simd
-  for (std::size_t i = 0; i < nw; ++i) {
-    s_.vx[i] += 0.5 * hm * f_.fx[i];
-    s_.vy[i] += 0.5 * hm * f_.fy[i];
-    s_.x[i] += h * s_.vx[i];
-    s_.y[i] += h * s_.vy[i];
-    stage_.x[i] = s_.x[i];
-    stage_.y[i] = s_.y[i];
-    stage_.vx[i] = s_.vx[i] + 0.5 * hm * f_.fx[i];
-    stage_.vy[i] = s_.vy[i] + 0.5 * hm * f_.fy[i];
-  }
-  forces_.evaluate(stage_, f_);
+    for (std::size_t i = 0; i < nw; ++i) {
+      s_.vx[i] += 0.5 * hm * f_.fx[i];
+      s_.vy[i] += 0.5 * hm * f_.fy[i];
+      s_.x[i] += h * s_.vx[i];
+      s_.y[i] += h * s_.vy[i];
+      stage_.x[i] = s_.x[i];
+      stage_.y[i] = s_.y[i];
+      stage_.vx[i] = s_.vx[i] + 0.5 * hm * f_.fx[i];
+      stage_.vy[i] = s_.vy[i] + 0.5 * hm * f_.fy[i];
+    }
+    forces_.evaluate(stage_, f_);
 #pragma omp simd
-  for (std::size_t i = 0; i < nw; ++i) {
-    s_.vx[i] += 0.5 * hm * f_.fx[i];
-    s_.vy[i] += 0.5 * hm * f_.fy[i];
-  }
+    for (std::size_t i = 0; i < nw; ++i) {
+      s_.vx[i] += 0.5 * hm * f_.fx[i];
+      s_.vy[i] += 0.5 * hm * f_.fy[i];
+    }
+  });
 }
 
 // Classical RK4 on (x, v), the weighted stage derivatives summed in order.
-ANIMAT_LANE_KERNEL void NativeBatch::substep_rk4(double h) {
-  const double hm = h / p_.cell_mass;
-  const std::size_t nw = std::size_t(n_) * w_;
-  forces_.evaluate(s_, f_);  // k1
-#pragma omp simd
-  for (std::size_t i = 0; i < nw; ++i) {
-    sum_x_[i] = s_.vx[i];
-    sum_y_[i] = s_.vy[i];
-    sum_fx_[i] = f_.fx[i];
-    sum_fy_[i] = f_.fy[i];
-    stage_.x[i] = s_.x[i] + 0.5 * h * s_.vx[i];
-    stage_.y[i] = s_.y[i] + 0.5 * h * s_.vy[i];
-    stage_.vx[i] = s_.vx[i] + 0.5 * hm * f_.fx[i];
-    stage_.vy[i] = s_.vy[i] + 0.5 * hm * f_.fy[i];
-  }
-  for (int k = 2; k <= 4; ++k) {
-    forces_.evaluate(stage_, f_);
-    const double w = k == 4 ? 1.0 : 2.0, a = k == 3 ? h : 0.5 * h, am = a / p_.cell_mass;
+void NativeBatch::substep_rk4(double h) {
+  run_lanes([&] {
+    const double hm = h / p_.cell_mass;
+    const std::size_t nw = std::size_t(n_) * w_;
+    forces_.evaluate(s_, f_);  // k1
 #pragma omp simd
     for (std::size_t i = 0; i < nw; ++i) {
-      sum_x_[i] += w * stage_.vx[i];
-      sum_y_[i] += w * stage_.vy[i];
-      sum_fx_[i] += w * f_.fx[i];
-      sum_fy_[i] += w * f_.fy[i];
-      if (k == 4) continue;
-      const double vx = stage_.vx[i], vy = stage_.vy[i];
-      stage_.x[i] = s_.x[i] + a * vx;
-      stage_.y[i] = s_.y[i] + a * vy;
-      stage_.vx[i] = s_.vx[i] + am * f_.fx[i];
-      stage_.vy[i] = s_.vy[i] + am * f_.fy[i];
+      sum_x_[i] = s_.vx[i];
+      sum_y_[i] = s_.vy[i];
+      sum_fx_[i] = f_.fx[i];
+      sum_fy_[i] = f_.fy[i];
+      stage_.x[i] = s_.x[i] + 0.5 * h * s_.vx[i];
+      stage_.y[i] = s_.y[i] + 0.5 * h * s_.vy[i];
+      stage_.vx[i] = s_.vx[i] + 0.5 * hm * f_.fx[i];
+      stage_.vy[i] = s_.vy[i] + 0.5 * hm * f_.fy[i];
     }
-  }
+    for (int k = 2; k <= 4; ++k) {
+      forces_.evaluate(stage_, f_);
+      const double w = k == 4 ? 1.0 : 2.0, a = k == 3 ? h : 0.5 * h, am = a / p_.cell_mass;
 #pragma omp simd
-  for (std::size_t i = 0; i < nw; ++i) {
-    s_.x[i] += (h / 6.0) * sum_x_[i];
-    s_.y[i] += (h / 6.0) * sum_y_[i];
-    s_.vx[i] += (hm / 6.0) * sum_fx_[i];
-    s_.vy[i] += (hm / 6.0) * sum_fy_[i];
-  }
+      for (std::size_t i = 0; i < nw; ++i) {
+        sum_x_[i] += w * stage_.vx[i];
+        sum_y_[i] += w * stage_.vy[i];
+        sum_fx_[i] += w * f_.fx[i];
+        sum_fy_[i] += w * f_.fy[i];
+        if (k == 4) continue;
+        const double vx = stage_.vx[i], vy = stage_.vy[i];
+        stage_.x[i] = s_.x[i] + a * vx;
+        stage_.y[i] = s_.y[i] + a * vy;
+        stage_.vx[i] = s_.vx[i] + am * f_.fx[i];
+        stage_.vy[i] = s_.vy[i] + am * f_.fy[i];
+      }
+    }
+#pragma omp simd
+    for (std::size_t i = 0; i < nw; ++i) {
+      s_.x[i] += (h / 6.0) * sum_x_[i];
+      s_.y[i] += (h / 6.0) * sum_y_[i];
+      s_.vx[i] += (hm / 6.0) * sum_fx_[i];
+      s_.vy[i] += (hm / 6.0) * sum_fy_[i];
+    }
+  });
 }
 
 void NativeBatch::retire(int lane) {

@@ -227,16 +227,18 @@ void BatchForces::prepare(const BodyScene& scene, const PhysicsParams& p, int la
   push_order_ = spread_order(keys);
 }
 
-ANIMAT_LANE_KERNEL void BatchForces::set_actuation(std::span<const double> act) {
-  const int w = w_;
-  for (int e = 0; e < ns_; ++e) {
-    const double* __restrict aa = act.data() + a_[e] * w;
-    const double* __restrict ab = act.data() + b_[e] * w;
-    double* __restrict r = rest_.data() + e * w;
-    const double l0 = rest0_[e], amax = p_.actuation_max;
+void BatchForces::set_actuation(std::span<const double> act) {
+  run_lanes([&] {
+    const int w = w_;
+    for (int e = 0; e < ns_; ++e) {
+      const double* __restrict aa = act.data() + a_[e] * w;
+      const double* __restrict ab = act.data() + b_[e] * w;
+      double* __restrict r = rest_.data() + e * w;
+      const double l0 = rest0_[e], amax = p_.actuation_max;
 #pragma omp simd
-    for (int l = 0; l < w; ++l) r[l] = (1.0 + amax * (aa[l] + ab[l])) * l0;
-  }
+      for (int l = 0; l < w; ++l) r[l] = (1.0 + amax * (aa[l] + ab[l])) * l0;
+    }
+  });
 }
 
 void BatchForces::set_rest_lengths(int lane, std::span<const double> rest) {
@@ -336,19 +338,21 @@ void BatchForces::evaluate_pressure(const BatchState& s) {
   }
 }
 
-ANIMAT_LANE_KERNEL void BatchForces::evaluate(const BatchState& s, BatchForceOut& out) {
-  switch (w_) {
-    case 1:
-      return evaluate_lanes<1>(s, out);
-    case 4:
-      return evaluate_lanes<4>(s, out);
-    case 8:
-      return evaluate_lanes<8>(s, out);
-    case 16:
-      return evaluate_lanes<16>(s, out);
-    default:
-      return evaluate_lanes<0>(s, out);
-  }
+void BatchForces::evaluate(const BatchState& s, BatchForceOut& out) {
+  run_lanes([&] {
+    switch (w_) {
+      case 1:
+        return evaluate_lanes<1>(s, out);
+      case 4:
+        return evaluate_lanes<4>(s, out);
+      case 8:
+        return evaluate_lanes<8>(s, out);
+      case 16:
+        return evaluate_lanes<16>(s, out);
+      default:
+        return evaluate_lanes<0>(s, out);
+    }
+  });
 }
 
 }  // namespace animat

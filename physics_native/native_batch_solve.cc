@@ -277,18 +277,20 @@ void BatchDragSolve::solve_lanes(double hm, bool coupled, const BatchForceOut& f
   std::copy_n(ry, std::size_t(n_) * w, dvy);
 }
 
-ANIMAT_LANE_KERNEL void BatchDragSolve::solve(double hm, bool coupled, const BatchForceOut& f,
-                                              std::vector<double>& dvx, std::vector<double>& dvy) {
-  switch (w_) {
-    case 1:
-      return solve_lanes<1>(hm, coupled, f, dvx.data(), dvy.data());
-    case 4:
-      return solve_lanes<4>(hm, coupled, f, dvx.data(), dvy.data());
-    case 8:
-      return solve_lanes<8>(hm, coupled, f, dvx.data(), dvy.data());
-    default:
-      return solve_lanes<0>(hm, coupled, f, dvx.data(), dvy.data());
-  }
+void BatchDragSolve::solve(double hm, bool coupled, const BatchForceOut& f,
+                           std::vector<double>& dvx, std::vector<double>& dvy) {
+  run_lanes([&] {
+    switch (w_) {
+      case 1:
+        return solve_lanes<1>(hm, coupled, f, dvx.data(), dvy.data());
+      case 4:
+        return solve_lanes<4>(hm, coupled, f, dvx.data(), dvy.data());
+      case 8:
+        return solve_lanes<8>(hm, coupled, f, dvx.data(), dvy.data());
+      default:
+        return solve_lanes<0>(hm, coupled, f, dvx.data(), dvy.data());
+    }
+  });
 }
 
 }  // namespace animat

@@ -181,3 +181,12 @@ add_executable(golden_tests golden/golden_test.cc)
 target_link_libraries(golden_tests PRIVATE animat_first_party animat_evolution GTest::gtest_main)
 target_compile_definitions(golden_tests PRIVATE ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 60)
+# Every version of the dispatched loops this machine runs: the same hashes, the same Gabriel
+# graphs as the brute force, the same bits at every batch width.
+foreach(target v3 build)
+  foreach(suite golden topology physics_native)
+    add_test(NAME ${suite}.lane_target_${target} COMMAND ${suite}_tests)
+    set_tests_properties(${suite}.lane_target_${target} PROPERTIES
+      ENVIRONMENT ANIMAT_LANE_TARGET=${target})
+  endforeach()
+endforeach()

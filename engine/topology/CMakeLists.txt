@@ -4,5 +4,5 @@
 # -Wno-psabi: without AVX-512 GCC notes that passing 8-double vectors by value has another ABI;
 # they only pass between internal functions of one file.
 add_library(animat_topology STATIC topology_gabriel.cc topology_faces.cc)
-target_link_libraries(animat_topology PUBLIC animat_flags Eigen3::Eigen)
+target_link_libraries(animat_topology PUBLIC animat_base Eigen3::Eigen)
 target_compile_options(animat_topology PRIVATE -ffp-contract=off -Wno-psabi)

@@ -29,18 +29,30 @@ inline bool blocks(double xk, double yk, double xi, double yi, double xj, double
 #pragma GCC push_options
 #pragma GCC target("arch=x86-64-v4")
 namespace sieve_v4 {
+#define ANIMAT_SIEVE_BLOCK 8
 #include "engine/topology/topology_gabriel_sieve.inc"
+#undef ANIMAT_SIEVE_BLOCK
 }  // namespace sieve_v4
 #pragma GCC pop_options
 #pragma GCC push_options
 #pragma GCC target("arch=x86-64-v3")
 namespace sieve_v3 {
+#define ANIMAT_SIEVE_BLOCK 4
 #include "engine/topology/topology_gabriel_sieve.inc"
+#undef ANIMAT_SIEVE_BLOCK
 }  // namespace sieve_v3
 #pragma GCC pop_options
 #endif
 namespace sieve_build {
+#if defined(__AVX512F__)
+#define ANIMAT_SIEVE_BLOCK 8
+#elif defined(__AVX__)
+#define ANIMAT_SIEVE_BLOCK 4
+#else
+#define ANIMAT_SIEVE_BLOCK 2
+#endif
 #include "engine/topology/topology_gabriel_sieve.inc"
+#undef ANIMAT_SIEVE_BLOCK
 }  // namespace sieve_build
 
 }  // namespace
@@ -48,7 +60,7 @@ namespace sieve_build {
 void gabriel_graph(std::span<const double> x, std::span<const double> y, std::vector<Edge>& out) {
 #if ANIMAT_PER_TARGET
   static const auto best = [] {
-    switch (best_lane_target()) {
+    switch (lane_target()) {
       case LaneTarget::kV4:
         return &sieve_v4::gabriel_graph;
       case LaneTarget::kV3:

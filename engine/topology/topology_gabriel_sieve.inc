@@ -3,12 +3,19 @@
 // target before inlining, so every helper must be compiled for the target of its caller.
 // No includes here.
 
-// Cells per vector: one AVX-512 register of doubles (two AVX or four SSE2 registers on smaller
-// targets).
-constexpr int kBlock = 8;
+// Cells per vector: one register of doubles of the target (ANIMAT_SIEVE_BLOCK, set by the
+// includer: 8 for AVX-512, 4 for AVX2, 2 for SSE2; wider vectors than the target's are
+// lowered to scalar code and spills).
+constexpr int kBlock = ANIMAT_SIEVE_BLOCK;
 using Doubles = double __attribute__((vector_size(kBlock * sizeof(double))));
 using Mask = long long __attribute__((vector_size(kBlock * sizeof(long long))));
+#if ANIMAT_SIEVE_BLOCK == 8
 constexpr Mask kLane = {0, 1, 2, 3, 4, 5, 6, 7};
+#elif ANIMAT_SIEVE_BLOCK == 4
+constexpr Mask kLane = {0, 1, 2, 3};
+#else
+constexpr Mask kLane = {0, 1};
+#endif
 
 // The sieve keeps one bit per cell in a 64-bit word, so it takes up to 64 cells (a body has at
 // most 32); larger sets get the direct scan for every pair, still exact.
@@ -44,10 +51,13 @@ inline unsigned bits(Mask m) {
   return r;
 }
 
-// The least lane, by a tree of depth 3 rather than a chain of 8 on every row's critical path.
+// The least lane, by a tree rather than a chain on every row's critical path.
 inline double min_lane(Doubles v) {
-  const auto m = [](double a, double b) { return a < b ? a : b; };
-  return m(m(m(v[0], v[1]), m(v[2], v[3])), m(m(v[4], v[5]), m(v[6], v[7])));
+  double m[kBlock];
+  for (int l = 0; l < kBlock; ++l) m[l] = v[l];
+  for (int half = kBlock / 2; half >= 1; half /= 2)
+    for (int l = 0; l < half; ++l) m[l] = m[l + half] < m[l] ? m[l + half] : m[l];
+  return m[0];
 }
 
 // Start of the block of cells [k, k + kBlock), for n >= kBlock: the last block is aligned to

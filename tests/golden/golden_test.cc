@@ -8,12 +8,14 @@
 
 #include <bit>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 
+#include "base/lane_dispatch.h"
 #include "engine/config/experiment.h"
 #include "engine/evaluation/evaluator.h"
 #include "engine/evaluation/experiment_scene.h"
@@ -96,6 +98,20 @@ void check_champion(const std::string& genome_name) {
   }
   h.add(static_cast<std::uint64_t>(ev.simulated_steps));
   expect_stored("evaluation/" + genome_name, h);
+}
+
+// ctest runs this file also with ANIMAT_LANE_TARGET=v3 and =build, so that every version of the
+// dispatched loops this machine can run is checked against the same hashes.
+TEST(Golden, TheLaneTargetIsTheOneAskedFor) {
+  const char* asked = std::getenv("ANIMAT_LANE_TARGET");
+  if (!asked) GTEST_SKIP() << "no ANIMAT_LANE_TARGET: the best the CPU runs";
+  const std::string a = asked;
+  if (a == "build") {
+    EXPECT_EQ(lane_target(), LaneTarget::kBuild);
+  }
+  if (a == "v3") {
+    EXPECT_LE(lane_target(), LaneTarget::kV3);
+  }
 }
 
 TEST(Golden, ShippedChampionsEvaluateToTheStoredBits) {
