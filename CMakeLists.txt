@@ -12,7 +12,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # The default build is portable: the solver's lane loops are dispatched at run time
-# (physics_native/native_dispatch.h), so one binary runs on every x86-64 at full width, and every
+# (base/lane_dispatch.h), so one binary runs on every x86-64 at full width, and every
 # build gives the same bits. ANIMAT_NATIVE_ARCH compiles the rest for the building CPU (a binary
 # only that CPU runs); ANIMAT_DISPATCH=OFF leaves the lane loops at the build's own target.
 option(ANIMAT_NATIVE_ARCH "Compile for the building machine's CPU (-march=native)" OFF)
