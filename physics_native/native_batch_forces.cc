@@ -12,6 +12,39 @@ void zero(std::vector<double>& v) {
   std::fill(v.begin(), v.end(), 0.0);
 }
 
+// The terms of one spring and one outline edge, shared by the loop over lanes (a batch) and the
+// loop over items (one body), so both compute them with the same operations.
+struct SpringTerms {
+  double gx, gy, len, inv_len, ex, ey;  // end a to end b (u), 1/length, force on end a
+};
+
+inline SpringTerms spring_terms(double k, double c, double xa, double xb, double ya, double yb,
+                                double vxa, double vxb, double vya, double vyb, double rest) {
+  const double gx = xb - xa, gy = yb - ya;
+  const double L = std::sqrt(gx * gx + gy * gy);
+  const double inv = L > 0.0 ? 1.0 / L : 0.0;
+  const double ux = gx * inv, uy = gy * inv;
+  const double rel = (vxb - vxa) * ux + (vyb - vya) * uy;
+  const double f = k * (L - rest) + c * rel;
+  return {gx, gy, L, inv, f * ux, f * uy};
+}
+
+struct DragTerms {
+  double ox, oy, oxx, oxy, oyy;  // the force on each end, and the edge's block G_e
+};
+
+inline DragTerms drag_terms(double dt, double dn, double vxa, double vxb, double vya, double vyb,
+                            double dx, double dy, double len, double inv_len) {
+  const double tx = dx * inv_len, ty = dy * inv_len;
+  const double vx = 0.5 * (vxa + vxb), vy = 0.5 * (vya + vyb);
+  const double vt = vx * tx + vy * ty;
+  const double vn = -vx * ty + vy * tx;
+  const double gt = 0.5 * len * dt * std::abs(vt);
+  const double gn = 0.5 * len * dn * std::abs(vn);
+  return {-(gt * vt * tx - gn * vn * ty), -(gt * vt * ty + gn * vn * tx),
+          gt * tx * tx + gn * ty * ty, (gt - gn) * tx * ty, gt * ty * ty + gn * tx * tx};
+}
+
 // The loops over the lanes of one item take restrict pointer parameters, which GCC honours (it
 // does not for local pointers), so that they vectorise.
 template <int W>
@@ -26,21 +59,16 @@ inline void spring_lanes(int w, double k, double c, const double* __restrict xa,
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    const double gx = xb[l] - xa[l], gy = yb[l] - ya[l];
-    const double L = std::sqrt(gx * gx + gy * gy);
-    const double inv = L > 0.0 ? 1.0 / L : 0.0;
-    dx[l] = gx;
-    dy[l] = gy;
-    len[l] = L;
-    inv_len[l] = inv;
-    const double ux = gx * inv, uy = gy * inv;
-    const double rel = (vxb[l] - vxa[l]) * ux + (vyb[l] - vya[l]) * uy;
-    const double f = k * (L - rest[l]) + c * rel;
-    const double ex = f * ux, ey = f * uy;
-    fxa[l] += ex;
-    fya[l] += ey;
-    fxb[l] -= ex;
-    fyb[l] -= ey;
+    const SpringTerms t =
+        spring_terms(k, c, xa[l], xb[l], ya[l], yb[l], vxa[l], vxb[l], vya[l], vyb[l], rest[l]);
+    dx[l] = t.gx;
+    dy[l] = t.gy;
+    len[l] = t.len;
+    inv_len[l] = t.inv_len;
+    fxa[l] += t.ex;
+    fya[l] += t.ey;
+    fxb[l] -= t.ex;
+    fyb[l] -= t.ey;
   }
 }
 
@@ -57,30 +85,21 @@ inline void drag_lanes(int w, double dt, double dn, const double* __restrict vxa
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    const double tx = dx[l] * inv_len[l], ty = dy[l] * inv_len[l];
-    const double vx = 0.5 * (vxa[l] + vxb[l]), vy = 0.5 * (vya[l] + vyb[l]);
-    const double vt = vx * tx + vy * ty;
-    const double vn = -vx * ty + vy * tx;
-    const double gt = 0.5 * len[l] * dt * std::abs(vt);
-    const double gn = 0.5 * len[l] * dn * std::abs(vn);
-    const double ox = -(gt * vt * tx - gn * vn * ty);
-    const double oy = -(gt * vt * ty + gn * vn * tx);
-    const double oxx = gt * tx * tx + gn * ty * ty;
-    const double oxy = (gt - gn) * tx * ty;
-    const double oyy = gt * ty * ty + gn * tx * tx;
-    exx[l] = oxx;
-    exy[l] = oxy;
-    eyy[l] = oyy;
-    fxa[l] += ox;
-    fya[l] += oy;
-    gxxa[l] += oxx;
-    gxya[l] += oxy;
-    gyya[l] += oyy;
-    fxb[l] += ox;
-    fyb[l] += oy;
-    gxxb[l] += oxx;
-    gxyb[l] += oxy;
-    gyyb[l] += oyy;
+    const DragTerms t =
+        drag_terms(dt, dn, vxa[l], vxb[l], vya[l], vyb[l], dx[l], dy[l], len[l], inv_len[l]);
+    exx[l] = t.oxx;
+    exy[l] = t.oxy;
+    eyy[l] = t.oyy;
+    fxa[l] += t.ox;
+    fya[l] += t.oy;
+    gxxa[l] += t.oxx;
+    gxya[l] += t.oxy;
+    gyya[l] += t.oyy;
+    fxb[l] += t.ox;
+    fyb[l] += t.oy;
+    gxxb[l] += t.oxx;
+    gxyb[l] += t.oxy;
+    gyyb[l] += t.oyy;
   }
 }
 
