@@ -43,20 +43,20 @@ add_library(animat_flags INTERFACE)
 # choice per target and per loop shape, and results must not depend on the build.
 target_compile_options(animat_flags INTERFACE -Wall -Wextra -Werror -fno-math-errno
   -ffp-contract=off)
-# Eigen calls FMA intrinsics itself where the target has them; without them its float tanh rounds
-# alike on every x86-64 target.
-include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag(-mno-fma ANIMAT_HAS_MNO_FMA)
-if(ANIMAT_HAS_MNO_FMA AND NOT ANIMAT_NATIVE_ARCH)
-  target_compile_options(animat_flags INTERFACE -mno-fma)
+# GCC 12 warns falsely inside its own AVX-512 headers (_mm512_undefined_ps in avx512fintrin.h)
+# once Eigen's packet min/max or reductions are inlined, whenever the target has AVX-512 (from
+# ANIMAT_NATIVE_ARCH or a -march in CMAKE_CXX_FLAGS); the warning is not about our code.
+include(CheckCXXSourceCompiles)
+check_cxx_source_compiles("#ifndef __AVX512F__\n#error\n#endif\nint main() { return 0; }"
+  ANIMAT_TARGET_HAS_AVX512)
+if(ANIMAT_TARGET_HAS_AVX512 OR ANIMAT_NATIVE_ARCH)
+  target_compile_options(animat_flags INTERFACE -Wno-maybe-uninitialized)
 endif()
 if(ANIMAT_DISPATCH)
   target_compile_definitions(animat_flags INTERFACE ANIMAT_DISPATCH=1)
 endif()
 if(ANIMAT_NATIVE_ARCH)
-  # GCC 12 warns falsely inside its own AVX-512 headers (_mm512_undefined_ps in
-  # avx512fintrin.h) once Eigen's packet min/max are inlined; the warning is not about our code.
-  target_compile_options(animat_flags INTERFACE -march=native -Wno-maybe-uninitialized)
+  target_compile_options(animat_flags INTERFACE -march=native)
 endif()
 target_include_directories(animat_flags INTERFACE ${PROJECT_SOURCE_DIR})
 

@@ -15,6 +15,7 @@
 #include "engine/evaluation/evaluator.h"
 #include "engine/evaluation/experiment_scene.h"
 #include "engine/evaluation/fitness.h"
+#include "engine/model/ordered_sum.h"
 
 namespace animat {
 namespace {
@@ -30,7 +31,7 @@ struct Point {
 };
 
 Point centre(const BodySimulation& sim) {
-  return {sim.state().x.mean(), sim.state().y.mean()};
+  return {ordered_mean(sim.state().x), ordered_mean(sim.state().y)};
 }
 
 // The adult body at the end of test 1, as the evaluation simulates it.
@@ -79,9 +80,9 @@ Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c)
 
 // The principal (major) axis of the cells' positions, oriented along (mx, my).
 Point principal_axis(const BodyState& s, double mx, double my) {
-  const double cx = s.x.mean(), cy = s.y.mean();
-  const double sxx = (s.x - cx).square().mean(), syy = (s.y - cy).square().mean();
-  const double sxy = ((s.x - cx) * (s.y - cy)).mean();
+  const double cx = ordered_mean(s.x), cy = ordered_mean(s.y);
+  const double sxx = ordered_mean((s.x - cx).square()), syy = ordered_mean((s.y - cy).square());
+  const double sxy = ordered_mean(((s.x - cx) * (s.y - cy)));
   const double a = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
   Point axis{std::cos(a), std::sin(a)};
   if (axis.x * mx + axis.y * my < 0) axis = {-axis.x, -axis.y};
@@ -107,7 +108,7 @@ Point heading_of(const BodyState& s, double mx, double my) {
 // Unsigned angle (degrees, 0-180) between the heading and the bearing from the centre of mass
 // to the food.
 double off_bearing_deg(const BodyState& s, Point heading, const FoodParticle& food) {
-  const double bx = food.x - s.x.mean(), by = food.y - s.y.mean();
+  const double bx = food.x - ordered_mean(s.x), by = food.y - ordered_mean(s.y);
   return std::abs(std::atan2(heading.x * by - heading.y * bx, heading.x * bx + heading.y * by)) *
          kDegrees;
 }
@@ -240,7 +241,7 @@ ActivationTrace free_swimming_trace(Adult& a, int steps) {
   t.cells = sim.num_cells();
   const BodyState& s = sim.state();
   const double hx = a.test1.heading_x, hy = a.test1.heading_y;
-  const double cx = s.x.mean(), cy = s.y.mean();
+  const double cx = ordered_mean(s.x), cy = ordered_mean(s.y);
   std::vector<double> along(t.cells), across(t.cells);
   for (int i = 0; i < t.cells; ++i) {
     along[i] = (s.x[i] - cx) * hx + (s.y[i] - cy) * hy;
@@ -288,9 +289,9 @@ AssaySide side_summary(const std::vector<AssayPlacement>& pls, int side) {
   }
   if (s.placements > 0) {
     const double n = s.placements;
-    for (double* v : {&s.reach_signal, &s.reach_blind, &s.final_signal, &s.final_blind,
-                      &s.closed_signal, &s.closed_blind, &s.path_signal, &s.path_blind,
-                      &s.turn_signal, &s.turn_blind})
+    for (double* v :
+         {&s.reach_signal, &s.reach_blind, &s.final_signal, &s.final_blind, &s.closed_signal,
+          &s.closed_blind, &s.path_signal, &s.path_blind, &s.turn_signal, &s.turn_blind})
       *v /= n;
   }
   s.travel_reached = median(std::move(travel));
@@ -344,7 +345,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   // The held-out placements, drawn in order from the assay's own stream.
   Rng rng(derive_seed(ap.seed, {kAssayPlacements}));
   std::vector<FoodParticle> foods;
-  const double cx = s.x.mean(), cy = s.y.mean();
+  const double cx = ordered_mean(s.x), cy = ordered_mean(s.y);
   for (int k = 0; k < ap.placements; ++k) {
     AssayPlacement pl;
     pl.side = k % 2 == 0 ? 1 : -1;
@@ -435,9 +436,9 @@ std::string assay_report(const Assay& a, const AssayParams& p) {
       "held-out placements: {} (seed {}) at {:.4g}-{:.4g} u ({}), {:.4g}-{:.4g} degrees off the "
       "main axis, each with the signal and blind{}\n",
       a.placements.size(), p.seed, a.distance_min, a.distance_max,
-      p.experiment_geometry ? "the experiment's tests.food_distance_*"
-                            : fmt::format("{:.4g}-{:.4g} body lengths", p.min_lengths,
-                                          p.max_lengths),
+      p.experiment_geometry
+          ? "the experiment's tests.food_distance_*"
+          : fmt::format("{:.4g}-{:.4g} body lengths", p.min_lengths, p.max_lengths),
       a.angle_min_deg, a.angle_max_deg,
       unclear ? fmt::format(", {} touching the body in every draw", unclear) : "");
   if (a.distance_max > a.food_range)
@@ -452,11 +453,12 @@ std::string assay_report(const Assay& a, const AssayParams& p) {
   for (int k = 0; k < 2; ++k) {
     const AssaySide& s = a.sides[k];
     out += fmt::format(
-        "  {:<5} {:>3}   {:.2f}/{:.2f} {:>6.1f} / {:<6.1f}      {:>5.2f} / {:<5.2f} {:>6.0f} / {:<6.0f} "
+        "  {:<5} {:>3}   {:.2f}/{:.2f} {:>6.1f} / {:<6.1f}      {:>5.2f} / {:<5.2f} {:>6.0f} / "
+        "{:<6.0f} "
         "{:>6.1f} / {:<6.1f} {:>8.1f}\n",
         names[k], s.placements, s.reach_signal, s.reach_blind, s.final_signal, s.final_blind,
-        s.closed_signal, s.closed_blind, s.path_signal, s.path_blind, s.turn_signal,
-        s.turn_blind, s.travel_reached);
+        s.closed_signal, s.closed_blind, s.path_signal, s.path_blind, s.turn_signal, s.turn_blind,
+        s.travel_reached);
   }
   out += fmt::format(
       "foraging ({} steps, the body never reset): {} particles with the signal, {} "
@@ -468,9 +470,10 @@ std::string assay_report(const Assay& a, const AssayParams& p) {
 std::string assay_csv(const Assay& a) {
   std::string out = "placement,side,angle_deg,distance,distance_body_lengths,clear";
   for (const char* run : {"signal", "blind"})
-    out += fmt::format(",{0}_reached,{0}_steps,{0}_final_distance,{0}_closed,{0}_path,{0}_travel,"
-                       "{0}_turn_deg",
-                       run);
+    out += fmt::format(
+        ",{0}_reached,{0}_steps,{0}_final_distance,{0}_closed,{0}_path,{0}_travel,"
+        "{0}_turn_deg",
+        run);
   out += "\n";
   for (std::size_t k = 0; k < a.placements.size(); ++k) {
     const AssayPlacement& pl = a.placements[k];

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/model/ordered_sum.h"
+
 namespace animat {
 
 double centre_of_mass_distance(const BodyState& s, const FoodParticle& food) {
-  return std::hypot(s.x.mean() - food.x, s.y.mean() - food.y);
+  return std::hypot(ordered_mean(s.x) - food.x, ordered_mean(s.y) - food.y);
 }
 
 bool touches_food(const BodyState& s, const FoodParticle& food, const ModelParams& p) {
@@ -26,7 +28,7 @@ FoodPlacement place_food(const BodyState& s, double heading_x, double heading_y,
     const double c = std::cos(angle), sn = std::sin(angle);
     const double dx = c * heading_x - sn * heading_y;
     const double dy = sn * heading_x + c * heading_y;
-    out.food = {s.x.mean() + dist * dx, s.y.mean() + dist * dy};
+    out.food = {ordered_mean(s.x) + dist * dx, ordered_mean(s.y) + dist * dy};
     out.clear = !touches_food(s, out.food, p);
     if (out.clear) break;
   }

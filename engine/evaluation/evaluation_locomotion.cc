@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/model/ordered_sum.h"
+
 namespace animat {
 namespace {
 
@@ -12,7 +14,7 @@ struct Centre {
 };
 
 Centre centre_of_mass(const BodyState& s) {
-  return {s.x.mean(), s.y.mean()};  // cells have equal mass
+  return {ordered_mean(s.x), ordered_mean(s.y)};  // cells have equal mass
 }
 
 // Viability (iii): per cell, the range of the expansion and contraction outputs seen so far.

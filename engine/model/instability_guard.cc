@@ -1,6 +1,7 @@
 #include "engine/model/instability_guard.h"
 
 #include <cmath>
+#include "engine/model/ordered_sum.h"
 
 #include <fmt/format.h>
 
@@ -14,7 +15,7 @@ std::optional<Instability> check_stability(const BodyState& s, const GuardParams
   const int n = s.num_cells();
   if (n == 0) return std::nullopt;
   const double max_speed2 = g.max_speed * g.max_speed;
-  const double cx = s.x.mean(), cy = s.y.mean();
+  const double cx = ordered_mean(s.x), cy = ordered_mean(s.y);
   const double max_extent2 = g.max_extent * g.max_extent;
   // The usual case in one pass with no early exit (it vectorises): a NaN or infinity anywhere
   // fails a comparison (an infinite position makes the centre, and so every offset, NaN), so

@@ -12,6 +12,7 @@
 #include "base/statistics.h"
 #include "engine/body/body_shapes.h"
 #include "engine/evaluation/evaluator.h"
+#include "engine/model/ordered_sum.h"
 #include "genome/genome_random.h"
 
 namespace animat {
@@ -46,8 +47,8 @@ Trajectory run_backend(const Experiment& e, const std::string& name, const Compo
   BodySimulation sim = start_scene(e, name, make);
   if (delta != 0.0) perturb(sim, delta);
   Trajectory t;
-  t.com_x0 = sim.state().x.mean();
-  t.com_y0 = sim.state().y.mean();
+  t.com_x0 = ordered_mean(sim.state().x);
+  t.com_y0 = ordered_mean(sim.state().y);
   const auto begin = Clock::now();
   int done = 0;
   for (int h : horizons) {
@@ -68,11 +69,11 @@ double diameter(const BodyState& s, double floor) {
 
 double rms_difference(const BodyState& a, const BodyState& b) {
   if (a.num_cells() != b.num_cells()) return kNaN;
-  return std::sqrt(((a.x - b.x).square() + (a.y - b.y).square()).mean());
+  return std::sqrt(ordered_mean(((a.x - b.x).square() + (a.y - b.y).square())));
 }
 
 double displacement(const Trajectory& t, std::size_t k) {
-  return std::hypot(t.at[k].x.mean() - t.com_x0, t.at[k].y.mean() - t.com_y0);
+  return std::hypot(ordered_mean(t.at[k].x) - t.com_x0, ordered_mean(t.at[k].y) - t.com_y0);
 }
 
 std::string number(double v) {

@@ -13,6 +13,7 @@
 #include "engine/body/body_shapes.h"
 #include "engine/evaluation/evaluator.h"
 #include "engine/evaluation/experiment_scene.h"
+#include "engine/model/ordered_sum.h"
 #include "engine/view/svg_chart.h"
 #include "genome/genome_random.h"
 
@@ -62,7 +63,8 @@ Run run_once(const Experiment& scene, const PrecisionMethod& m, int steps, const
 }
 
 double relative_rms(const BodyState& a, const BodyState& ref) {
-  return std::sqrt(((a.x - ref.x).square() + (a.y - ref.y).square()).mean()) / body_diameter(ref);
+  return std::sqrt(ordered_mean(((a.x - ref.x).square() + (a.y - ref.y).square()))) /
+         body_diameter(ref);
 }
 
 }  // namespace

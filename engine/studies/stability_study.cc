@@ -14,6 +14,7 @@
 #include "engine/body/body_topology.h"
 #include "engine/evaluation/evaluator.h"
 #include "engine/evaluation/experiment_scene.h"
+#include "engine/model/ordered_sum.h"
 #include "genome/genome_random.h"
 #include "genome/grn_viability.h"
 
@@ -67,7 +68,7 @@ bool survives(const Experiment& e, const std::string& backend, const Components&
 
 double energy(const BodySimulation& sim, double k, double m) {
   const BodyState& s = sim.state();
-  double e = 0.5 * m * (s.vx.square() + s.vy.square()).sum();
+  double e = 0.5 * m * ordered_sum((s.vx.square() + s.vy.square()));
   const BodyScene& sc = sim.scene();
   for (int j = 0; j < sc.num_springs(); ++j) {
     const Edge& ed = sc.springs[j];

@@ -7,6 +7,7 @@
 
 #include "base/statistics.h"
 #include "engine/evaluation/evaluation_locomotion.h"
+#include "engine/model/ordered_sum.h"
 
 namespace animat {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 FoodParticle food_at(const BodyState& s, double hx, double hy, double angle_deg, double distance) {
   const double a = angle_deg * std::numbers::pi / 180.0;
   const double dx = std::cos(a) * hx - std::sin(a) * hy, dy = std::sin(a) * hx + std::cos(a) * hy;
-  return {s.x.mean() + distance * dx, s.y.mean() + distance * dy};
+  return {ordered_mean(s.x) + distance * dx, ordered_mean(s.y) + distance * dy};
 }
 
 double side_angle(FoodSide side, double angle_deg) {

@@ -19,6 +19,7 @@
 #include "engine/config/experiment.h"
 #include "engine/evaluation/evaluator.h"
 #include "engine/evaluation/experiment_scene.h"
+#include "engine/model/ordered_sum.h"
 #include "genome/genome_file.h"
 #include "plugins/first_party.h"
 
@@ -120,7 +121,8 @@ TEST(Golden, ShippedChampionsEvaluateToTheStoredBits) {
 }
 
 // 300 steps of each shipped cross-validation scene on each backend: every cell's position and
-// velocity after each step.
+// velocity, and the centre of mass, after each step (the embryo grows from 1 to 28 cells, so
+// the means cover bodies of every size the vector widths round differently).
 TEST(Golden, ShippedScenesStepToTheStoredBits) {
   for (const char* name : {"crossval_embryo", "crossval_pulsating", "crossval_stiff"}) {
     const Experiment e = read_experiment_file(fs::path(ANIMAT_SOURCE_DIR "/experiments") /
@@ -135,6 +137,8 @@ TEST(Golden, ShippedScenesStepToTheStoredBits) {
         h.add(static_cast<std::uint64_t>(s.num_cells()));
         for (int i = 0; i < s.num_cells(); ++i)
           for (double v : {s.x[i], s.y[i], s.vx[i], s.vy[i]}) h.add(v);
+        h.add(ordered_mean(s.x));
+        h.add(ordered_mean(s.y));
       }
       expect_stored(std::string("scene/") + name + "/" + backend, h);
     }
