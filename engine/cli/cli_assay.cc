@@ -9,6 +9,7 @@
 
 #include "base/atomic_file.h"
 #include "base/input_error.h"
+#include "base/provenance.h"
 #include "engine/cli/cli_champion.h"
 #include "engine/evaluation/assay.h"
 #include "engine/view/trajectory_svg.h"
@@ -42,7 +43,7 @@ void run_assay_command(const AssayOptions& o) {
   if (c.recorded_fitness && a.evaluation.viable)
     fmt::print("{} fitness\n", recorded_fitness_note(*c.recorded_fitness, a.evaluation.fitness));
   if (!o.csv.empty()) {
-    write_file_atomic(o.csv, assay_csv(a));
+    write_file_atomic(o.csv, csv_with_provenance(assay_csv(a), {omp_get_max_threads()}));
     fmt::print("wrote {} ({} placements)\n", o.csv, a.placements.size());
   }
   if (!o.trajectories.empty() && a.placements.size() >= 2) {

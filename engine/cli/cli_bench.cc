@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
+#include "base/provenance.h"
 #include "engine/cli/cli_plugins.h"
 #include "engine/studies/precision_study.h"
 #include "engine/studies/stability_study.h"
@@ -45,7 +46,7 @@ void run_stability(const StabilityOptions& o) {
                                       plugins_for(embryo));
   fmt::print("Random genomes through development and test 1 ({}):\n{}", o.embryo,
              genome_stability_report(g));
-  if (!o.csv.empty()) write_file_atomic(o.csv, stability_csv(rows));
+  if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(stability_csv(rows)));
 }
 
 struct PrecisionOptions {
@@ -68,7 +69,7 @@ void run_precision(const PrecisionOptions& o) {
   if (o.quick) p.reference_substeps = 256, p.repeats = 1;
   const PrecisionStudy s = run_precision_study(e, p, plugins_for(e));
   fmt::print("{}", precision_summary(s));
-  if (!o.csv.empty()) write_file_atomic(o.csv, precision_csv(s));
+  if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(precision_csv(s)));
   if (!o.svg.empty())
     write_file_atomic(o.svg, precision_svg(s, fmt::format("work-precision, scene {}", e.name)));
   if (o.genomes == 0) return;

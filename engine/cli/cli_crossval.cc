@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
+#include "base/provenance.h"
 #include "engine/cli/cli_plugins.h"
 #include "engine/studies/crossval.h"
 
@@ -32,7 +33,7 @@ void run(const CrossvalOptions& o) {
       fmt::print("{}: {}", e.name, genome_crossval_report(g, e.model.tests.min_cells));
       csv += genome_crossval_csv(g);
     }
-    if (!o.csv.empty()) write_file_atomic(o.csv, csv);
+    if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(csv));
     return;
   }
   std::string csv = crossval_csv_header();
@@ -41,7 +42,7 @@ void run(const CrossvalOptions& o) {
     fmt::print("{}\n", crossval_table(rows));
     for (const CrossvalRow& r : rows) csv += crossval_csv_row(r);
   }
-  if (!o.csv.empty()) write_file_atomic(o.csv, csv);
+  if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(csv));
 }
 
 }  // namespace

@@ -141,8 +141,11 @@ void note(const std::string& n) {
   fmt::print(stderr, "animat: note: {}\n", n);
 }
 
-RunOptions run_options(const std::string& dir, bool force, int max_generations) {
+// ranks: the processes that serve this run (1 for each run of --runs).
+RunOptions run_options(const std::string& dir, bool force, int max_generations, const Experiment& e,
+                       int ranks) {
   RunOptions ro;
+  ro.context = {omp_get_max_threads(), ranks, e.model.physics.batch_lanes};
   ro.dir = dir;
   ro.force = force;
   ro.on_generation = progress(max_generations);
@@ -187,7 +190,8 @@ void resume(const EvolveOptions& o) {
   check_plugin_names(e);
   const PluginRegistry& components = plugins_for(e);
   auto ran = std::make_shared<bool>(false);
-  RunOptions ro = run_options(dir, false, o.generations.value_or(e.ga.max_generations));
+  RunOptions ro =
+      run_options(dir, false, o.generations.value_or(e.ga.max_generations), e, mpi::size());
   ro.on_generation = [ran, show = ro.on_generation](const GenerationStats& g,
                                                     const EvolutionState& s) {
     *ran = true;
@@ -234,7 +238,7 @@ void run(const EvolveOptions& o) {
     indices.push_back(*o.run_index);
   }
   if (indices.empty()) {
-    RunOptions ro = run_options(base, o.force, e.ga.max_generations);
+    RunOptions ro = run_options(base, o.force, e.ga.max_generations, e, mpi::size());
     const EvolutionState s = [&] {
       const Workers workers(e);
       ro.dealer = workers.dealer();
@@ -261,8 +265,8 @@ void run(const EvolveOptions& o) {
     Experiment ei = e;
     ei.seed = run_index_seed(e.seed, i);
     const std::string dir = run_dir(i);
-    report(run_evolution(ei, run_options(dir, o.force, ei.ga.max_generations), components), dir, ei,
-           o.program);
+    report(run_evolution(ei, run_options(dir, o.force, ei.ga.max_generations, ei, 1), components),
+           dir, ei, o.program);
   }
 }
 

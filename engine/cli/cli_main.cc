@@ -9,6 +9,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -16,9 +17,11 @@
 #include <system_error>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "base/atomic_file.h"
 #include "base/input_error.h"
+#include "base/provenance.h"
 #include "engine/cli/cli_analyze.h"
 #include "engine/cli/cli_assay.h"
 #include "engine/cli/cli_bench.h"
@@ -31,6 +34,7 @@
 #include "engine/cli/cli_plot.h"
 #include "engine/cli/cli_plugins.h"
 #include "engine/cli/cli_replay.h"
+#include "engine/cli/cli_suggest.h"
 #include "engine/evolution/evolution_run.h"
 
 namespace {
@@ -93,14 +97,35 @@ void hold_closed_standard_streams() {
     }
 }
 
+// A first argument that names no command gets the nearest command's name, and no arguments the
+// list (CLI11 says "A subcommand is required" for both).
+void check_command_name(CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    names.push_back(sub->get_name());
+  const auto list = [&] { return fmt::format("{}", fmt::join(names, ", ")); };
+  if (argc < 2)
+    throw animat::InputError(fmt::format(
+        "a command is required: one of {} (animat --help says what each does)", list()));
+  const std::string first = argv[1];
+  if (first.empty() || first[0] == '-') return;
+  if (std::find(names.begin(), names.end(), first) != names.end()) return;
+  if (const auto near = animat::closest_name(first, names))
+    throw animat::InputError(fmt::format("unknown command '{}'; did you mean '{}'?", first, *near));
+  throw animat::InputError(fmt::format("unknown command '{}'; the commands are {}", first, list()));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  animat::note_start_time();
   hold_closed_standard_streams();
   remove_temp_files_on_signals();
   const animat::mpi::Session mpi(&argc, &argv);
   CLI::App app{"animat: soft-bodied animats grown and driven by a gene regulatory network"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", animat::version_text(),
+                       "Print the version, commit, compiler and build");
   animat::add_genome_command(app);
   animat::add_plugins_commands(app);
   animat::add_bench_commands(app);
@@ -113,10 +138,13 @@ int main(int argc, char** argv) {
   animat::add_plot_command(app);
   animat::check_numeric_options(app);
   try {
+    check_command_name(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return flushed(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
+    return flushed(app.exit(e));
+  } catch (const CLI::CallForVersion& e) {
     return flushed(app.exit(e));
   } catch (const CLI::ParseError& e) {
     say("animat: {}\n", e.what());

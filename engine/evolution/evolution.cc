@@ -189,6 +189,10 @@ GenerationStats Evolution::stats(const EvolutionState& s, long long evaluations,
   g.best = *std::max_element(f.begin(), f.end());
   g.mean = mean(f);
   g.median = median(f);
+  g.min = *std::min_element(f.begin(), f.end());
+  double squares = 0.0;
+  for (const double v : f) squares += (v - g.mean) * (v - g.mean);
+  g.stddev = std::sqrt(squares / n);
   g.viable_fraction = evaluations ? static_cast<double>(viable) / evaluations : 1.0;
   g.mean_genome_size = size / n;
   g.mean_cells = cells / n;

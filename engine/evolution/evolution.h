@@ -24,8 +24,10 @@ struct Individual {
 struct GenerationStats {
   int generation = 0;
   double best = 0.0, mean = 0.0, median = 0.0;
-  double viable_fraction = 0.0;   // viable evaluations / all evaluations of the generation
-  double mean_genome_size = 0.0;  // elements
+  double stddev = 0.0, min = 0.0;  // population standard deviation (divided by n), lowest
+  double best_so_far = 0.0;        // the highest best of this and every earlier generation
+  double viable_fraction = 0.0;    // viable evaluations / all evaluations of the generation
+  double mean_genome_size = 0.0;   // elements
   double mean_cells = 0.0;
   long long evaluations = 0;
   double seconds = 0.0;

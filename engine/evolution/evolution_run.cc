@@ -9,14 +9,19 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <limits>
 #include <memory>
 #include <mutex>
+#include <string_view>
 #include <system_error>
+#include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "base/atomic_file.h"
 #include "base/input_error.h"
+#include "base/provenance.h"
 #include "base/rng.h"
 #include "engine/evolution/evolution_checkpoint.h"
 #include "engine/evolution/run_directory.h"
@@ -77,6 +82,21 @@ class DescriptorSink final : public spdlog::sinks::base_sink<std::mutex> {
   int fd_;
 };
 
+// The best_so_far of the last row of a generations.csv in today's columns.
+double last_best_so_far(const std::string& csv) {
+  const std::size_t end = csv.find_last_not_of('\n');
+  if (end == std::string::npos) return -std::numeric_limits<double>::infinity();
+  const std::size_t begin = csv.rfind('\n', end);
+  if (begin == std::string::npos) return -std::numeric_limits<double>::infinity();  // header only
+  std::string_view line = std::string_view(csv).substr(begin + 1, end - begin);
+  for (int k = 0; k < 6; ++k) line.remove_prefix(std::min(line.find(',') + 1, line.size()));
+  try {
+    return std::stod(std::string(line.substr(0, line.find(','))));
+  } catch (const std::exception&) {
+    return -std::numeric_limits<double>::infinity();
+  }
+}
+
 class Run {
  public:
   Run(const Experiment& e, const RunOptions& o, const Components& make)
@@ -109,6 +129,7 @@ class Run {
         "after {:.2f} s",
         s.seed_trial, s.population[0].genome.elements.size(), s.population[0].eval.cells,
         s.population[0].eval.fitness, search_seconds_);
+    record_session(0);
     csv_ = generations_csv_header();
     after_generation(s, g);
     return loop(s);
@@ -116,16 +137,34 @@ class Run {
 
   EvolutionState resumed(Checkpoint c, const std::vector<std::string>& notes) {
     open_log(notes);
-    csv_ = c.generations_csv;
+    csv_ = upgraded_generations_csv(c.generations_csv);
+    best_so_far_ = last_best_so_far(csv_);
     EvolutionState s = std::move(c.state);
     last_checkpoint_ = s.generation;
     logger_->info("resumed at generation {} (best fitness {:.6g})", s.generation,
                   s.champion.eval.fitness);
+    record_session(s.generation);
     dir_->write("generations.csv", csv_);
     return loop(s);
   }
 
  private:
+  // provenance.yaml gains an entry for this start or resume (a file the run did not write, or
+  // cannot read, is started again).
+  void record_session(int generation) {
+    std::string text;
+    try {
+      text = dir_->read("provenance.yaml", 1 << 20);
+    } catch (const InputError&) {
+    }
+    if (text.find("sessions:\n") != 0) text = "sessions:\n";
+    text += fmt::format("  - from_generation: {}\n", generation);
+    text += provenance_yaml(o_.context, 4);
+    dir_->write("provenance.yaml", text);
+    const std::string line = provenance_comment(o_.context);
+    logger_->info("{}", line.substr(2, line.size() - 3));
+  }
+
   void open_log(const std::vector<std::string>& notes) {
     logger_ = std::make_shared<spdlog::logger>(
         "evolve", std::make_shared<DescriptorSink>(dir_->open_append("evolve.log")));
@@ -175,7 +214,9 @@ class Run {
       if (generation(p) < previous) dir_->remove(p.filename().string());
   }
 
-  void after_generation(EvolutionState& s, const GenerationStats& g) {
+  void after_generation(EvolutionState& s, GenerationStats g) {
+    best_so_far_ = std::max(best_so_far_, g.best);
+    g.best_so_far = best_so_far_;
     csv_ += generations_csv_row(g);
     dir_->write("generations.csv", csv_);
     // With shared placements the champion is measured again every generation.
@@ -184,7 +225,8 @@ class Run {
                                 {"generation", std::to_string(s.champion_generation)},
                                 {"fitness", fmt::format("{:.17g}", s.champion.eval.fitness)},
                                 {"seed", std::to_string(e_.seed)},
-                                {"evaluation_seed", std::to_string(s.champion.eval_seed)}};
+                                {"evaluation_seed", std::to_string(s.champion.eval_seed)},
+                                {"program", "animat " + program_version()}};
       dir_->write("champion.yaml", genome_to_yaml(s.champion.genome, origin));
     }
     if (s.finished || s.generation % e_.output.checkpoint_every == 0) write_checkpoint(s);
@@ -201,6 +243,7 @@ class Run {
   std::string hash_;
   std::string evaluation_hash_;
   std::string csv_;
+  double best_so_far_ = -std::numeric_limits<double>::infinity();
   double search_seconds_ = 0;
   int last_checkpoint_ = -1;
   std::shared_ptr<spdlog::logger> logger_;
@@ -294,15 +337,61 @@ int run_index_seed(int base_seed, int index) {
 }
 
 std::string generations_csv_header() {
-  return "generation,best_fitness,mean_fitness,median_fitness,viable_fraction,mean_genome_size,"
-         "mean_cells,evaluations,seconds,evaluations_per_second\n";
+  return "generation,best_fitness,mean_fitness,median_fitness,std_fitness,min_fitness,"
+         "best_so_far,viable_fraction,mean_genome_size,mean_cells,evaluations,seconds,"
+         "evaluations_per_second\n";
 }
 
 std::string generations_csv_row(const GenerationStats& g) {
-  return fmt::format("{},{:.17g},{:.17g},{:.17g},{:.6g},{:.6g},{:.6g},{},{:.3f},{:.3f}\n",
-                     g.generation, g.best, g.mean, g.median, g.viable_fraction, g.mean_genome_size,
-                     g.mean_cells, g.evaluations, g.seconds,
-                     g.seconds > 0 ? g.evaluations / g.seconds : 0.0);
+  return fmt::format(
+      "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.6g},{:.6g},{:.6g},{},{:.3f},{:.3f}\n",
+      g.generation, g.best, g.mean, g.median, g.stddev, g.min, g.best_so_far, g.viable_fraction,
+      g.mean_genome_size, g.mean_cells, g.evaluations, g.seconds,
+      g.seconds > 0 ? g.evaluations / g.seconds : 0.0);
+}
+
+std::string upgraded_generations_csv(const std::string& csv) {
+  const std::string header = generations_csv_header();
+  if (csv.rfind(header, 0) == 0) return csv;
+  const auto split = [](std::string_view line) {
+    std::vector<std::string> fields;
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = line.find(',', start);
+      fields.emplace_back(line.substr(start, comma - start));
+      if (comma == std::string_view::npos) return fields;
+      start = comma + 1;
+    }
+  };
+  std::string_view rest = csv;
+  const auto next_line = [&] {
+    const std::size_t end = std::min(rest.find('\n'), rest.size());
+    const std::string_view line = rest.substr(0, end);
+    rest.remove_prefix(std::min(end + 1, rest.size()));
+    return line;
+  };
+  const std::vector<std::string> old_names = split(next_line());
+  std::vector<std::string> names = split(std::string_view(header).substr(0, header.size() - 1));
+  std::string out = header;
+  double best_so_far = -std::numeric_limits<double>::infinity();
+  while (!rest.empty()) {
+    const std::vector<std::string> old = split(next_line());
+    std::vector<std::string> row;
+    for (const std::string& name : names) {
+      const auto at = std::find(old_names.begin(), old_names.end(), name);
+      row.push_back(at != old_names.end() && std::size_t(at - old_names.begin()) < old.size()
+                        ? old[at - old_names.begin()]
+                        : "");
+    }
+    const auto best = std::find(names.begin(), names.end(), "best_fitness") - names.begin();
+    const auto so_far = std::find(names.begin(), names.end(), "best_so_far") - names.begin();
+    try {
+      best_so_far = std::max(best_so_far, std::stod(row[best]));
+      row[so_far] = fmt::format("{:.17g}", best_so_far);
+    } catch (const std::exception&) {
+    }
+    out += fmt::format("{}\n", fmt::join(row, ","));
+  }
+  return out;
 }
 
 void check_new_run_dir(const fs::path& dir, bool force) {

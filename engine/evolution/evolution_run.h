@@ -5,6 +5,8 @@
 //   generations.csv   one row per generation
 //   champion.yaml     the best genome so far, with the experiment's hash
 //   evolve.log        the run's log (spdlog), appended to by every resume
+//   provenance.yaml   what ran it: version, commit, build, host, threads, ranks, start time, one
+//                     entry per start and resume (base/provenance.h)
 //   checkpoint_NNNNNN.yaml   every output.checkpoint_every generations, the last two (by
 //                            generation) kept
 // Every file is written atomically. A run killed at any moment resumes from its newest
@@ -18,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/provenance.h"
 #include "engine/evolution/evolution.h"
 
 namespace animat {
@@ -44,6 +47,8 @@ struct RunOptions {
   std::function<void(const std::string&)> on_note;
   // Where the GA's tasks run (other processes, say); nullptr: this process's threads.
   const TaskDealer* dealer = nullptr;
+  // Threads, ranks and batch width, for provenance.yaml.
+  RunContext context;
 };
 
 // Thrown when a StopRequest or an abandoned batch ended a run: what was saved, for the message and
@@ -93,5 +98,8 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
 
 std::string generations_csv_header();
 std::string generations_csv_row(const GenerationStats& g);
+// A generations.csv of an older version (without std_fitness, min_fitness, best_so_far) in
+// today's columns: the missing ones empty, best_so_far computed from best_fitness.
+std::string upgraded_generations_csv(const std::string& csv);
 
 }  // namespace animat

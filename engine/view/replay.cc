@@ -15,6 +15,7 @@ Replay record_replay(const Genome& genome, const Experiment& experiment, const C
   Replay r;
   r.evaluation = evaluate(genome, e, c, eval_seed, &recorder);
   r.experiment = e.name;
+  r.provenance = provenance_fields();
   r.backend = e.backend;
   r.controller = e.scene.controller;
   r.cell_radius = e.model.physics.cell_radius;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "base/provenance.h"
 #include "engine/config/experiment.h"
 #include "engine/evaluation/components.h"
 #include "engine/evaluation/evaluation_result.h"
@@ -23,6 +24,7 @@ struct Replay {
   int stride = 1;                                                   // steps between frames
   ReplayChannels channels;
   std::vector<ReplayPhase> phases;
+  ProvenanceFields provenance;  // the program that re-simulated it
 };
 
 Replay record_replay(const Genome& genome, const Experiment& e, const Components& c,

@@ -5,6 +5,7 @@
 #include <span>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "engine/view/embedded_viewer.h"
 #include "engine/view/svg_chart.h"
@@ -89,16 +90,19 @@ std::string replay_json(const Replay& r) {
   std::vector<std::string> max;
   for (const double m : r.channels.max) max.push_back(fmt::format("{:.9g}", m));
   const Evaluation& ev = r.evaluation;
+  std::vector<std::string> provenance;
+  for (const auto& [k, v] : r.provenance)
+    provenance.push_back(fmt::format("{}:{}", json_string(k), json_string(v)));
   return fmt::format(
       R"({{"format":"animat-replay","version":1,"title":{},"experiment":{},"backend":{},)"
       R"("controller":{},"fitness":{{"recorded":{},"replayed":{}}},"viable":{},"reason":{},)"
       R"("cell_radius":{:.9g},"food_radius":{:.9g},"signal_range":{:.9g},"stride":{},)"
-      R"("channels":{},"channel_max":{},"phases":{}}})",
+      R"("channels":{},"channel_max":{},"provenance":{{{}}},"phases":{}}})",
       json_string(r.title), json_string(r.experiment), json_string(r.backend),
       json_string(r.controller), number_or_null(r.recorded_fitness),
       number_or_null(ev.viable ? std::optional(ev.fitness) : std::nullopt),
       ev.viable ? "true" : "false", json_string(ev.reason), r.cell_radius, r.food_radius,
-      r.signal_range, r.stride, list(names), list(max), list(phases));
+      r.signal_range, r.stride, list(names), list(max), fmt::join(provenance, ","), list(phases));
 }
 
 std::string replay_html(const Replay& r) {

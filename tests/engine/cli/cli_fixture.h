@@ -56,6 +56,14 @@ inline int lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
 }
 
+// A CSV the program wrote without its first line, which must be the provenance comment
+// (base/provenance.h); empty when it is not.
+inline std::string csv_body(const std::string& csv) {
+  if (csv.rfind("# provenance: version=", 0) != 0 || csv.find("; commit=") == std::string::npos)
+    return {};
+  return csv.substr(csv.find('\n') + 1);
+}
+
 // Only the columns of generations.csv that do not measure time: what an uninterrupted and a
 // resumed run must agree on.
 inline std::string untimed(const std::string& csv) {
@@ -63,7 +71,7 @@ inline std::string untimed(const std::string& csv) {
   std::string line, out;
   while (std::getline(in, line)) {
     std::size_t cut = 0;
-    for (int k = 0; k < 8 && cut != std::string::npos; ++k) cut = line.find(',', cut + 1);
+    for (int k = 0; k < 11 && cut != std::string::npos; ++k) cut = line.find(',', cut + 1);
     out += line.substr(0, cut) + "\n";
   }
   return out;

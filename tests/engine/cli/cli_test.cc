@@ -104,7 +104,7 @@ TEST_F(Cli, BenchStabilityQuickWritesAWellFormedGrid) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("largest_stable_h"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("crashed"), std::string::npos) << r.out;
-  const std::string text = slurp(csv);
+  const std::string text = csv_body(slurp(csv));
   EXPECT_EQ(lines(text), 1 + 2 * 2 * 4 * 3);  // header, scenes x stiffness x methods x steps
   std::istringstream in(text);
   std::string line;
@@ -119,7 +119,7 @@ TEST_F(Cli, BenchPrecisionQuickWritesCsvAndSvg) {
           "/experiments/crossval_embryo.yaml --csv " + csv.string() + " --svg " + svg.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("Pareto"), std::string::npos) << r.out;
-  EXPECT_EQ(lines(slurp(csv)), 1 + 4);  // header and the four quick methods
+  EXPECT_EQ(lines(csv_body(slurp(csv))), 1 + 4);  // header and the four quick methods
   const std::string plot = slurp(svg);
   EXPECT_EQ(plot.rfind("<svg", 0), 0u);
   EXPECT_NE(plot.find("</svg>"), std::string::npos);
@@ -234,10 +234,10 @@ TEST_F(Cli, AnalyzeWritesFigures7And8AsSvgAndCsv) {
   const Result r =
       run("analyze " + kEmbryo + " --free-steps 200 --average-steps 50 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string cells = slurp(out / "activation_change.csv");
+  const std::string cells = csv_body(slurp(out / "activation_change.csv"));
   EXPECT_EQ(cells.rfind("cell,x,y,front,left,right,front_minus_left,front_minus_right\n", 0), 0u);
   EXPECT_EQ(lines(cells), 1 + 12);  // a row per cell of the quick experiment's body
-  const std::string turns = slurp(out / "turn_correlation.csv");
+  const std::string turns = csv_body(slurp(out / "turn_correlation.csv"));
   EXPECT_EQ(lines(turns), 1 + 2 * 50);
   EXPECT_EQ(slurp(out / "activation_change.svg").rfind("<svg", 0), 0u);
   EXPECT_NE(slurp(out / "turn_correlation.svg").find(">contraction<"), std::string::npos);
@@ -287,7 +287,8 @@ TEST_F(Cli, CrossvalWritesItsTableAndCsv) {
   const Result r = run("crossval " + scene.string() + " --csv " + csv.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("scene tiny: native vs box2d"), std::string::npos) << r.out;
-  EXPECT_EQ(lines(slurp(csv)), 1 + 2 * 2);  // header, 2 horizons x (box2d, perturbed native)
+  EXPECT_EQ(lines(csv_body(slurp(csv))),
+            1 + 2 * 2);  // header, 2 horizons x (box2d, perturbed native)
 
   const Result set = run("crossval " + scene.string() + " --set 'crossval.horizons=[2]'");
   ASSERT_EQ(set.code, 0) << set.err;

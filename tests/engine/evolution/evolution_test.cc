@@ -234,6 +234,37 @@ TEST(Evolution, ResumeFromACheckpointMatchesTheUninterruptedRun) {
   fs::remove_all(whole);
 }
 
+// generations.csv: the spread of each generation and the best so far, which a resume carries on.
+TEST(Evolution, GenerationsCsvHasTheSpreadAndTheBestSoFar) {
+  const Experiment e = tiny();
+  const fs::path dir = temp_dir("spread");
+  std::vector<GenerationStats> seen;
+  const EvolutionState s = run_evolution(
+      e, in(dir, [&](const GenerationStats& g, const EvolutionState&) { seen.push_back(g); }),
+      make);
+  ASSERT_EQ(seen.size(), std::size_t(e.ga.max_generations) + 1);
+  double so_far = -1e300;
+  for (const GenerationStats& g : seen) {
+    EXPECT_LE(g.min, g.median);
+    EXPECT_LE(g.median, g.best);
+    EXPECT_GE(g.stddev, 0.0);
+    so_far = std::max(so_far, g.best);
+    EXPECT_EQ(g.best_so_far, so_far);
+  }
+  EXPECT_EQ(read_file(dir / "generations.csv").rfind(generations_csv_header(), 0), 0u);
+  // An older run's file: the new columns empty, best_so_far computed.
+  const std::string old =
+      "generation,best_fitness,mean_fitness,median_fitness,viable_fraction,mean_genome_size,"
+      "mean_cells,evaluations,seconds,evaluations_per_second\n"
+      "0,2,1,1,1,40,12,10,0.100,100.000\n1,1.5,1,1,1,40,12,10,0.100,100.000\n";
+  EXPECT_EQ(upgraded_generations_csv(old), generations_csv_header() +
+                                               "0,2,1,1,,,2,1,40,12,10,0.100,100.000\n" +
+                                               "1,1.5,1,1,,,2,1,40,12,10,0.100,100.000\n");
+  EXPECT_EQ(upgraded_generations_csv(generations_csv_header()), generations_csv_header());
+  EXPECT_TRUE(s.finished);
+  fs::remove_all(dir);
+}
+
 // A dealer that gives up one batch, as one stopped by a signal does (the MPI dealer).
 class AbandoningDealer final : public TaskDealer {
  public:
