@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -19,6 +21,8 @@ namespace fs = std::filesystem;
 
 constexpr std::array<std::string_view, 4> kColumns{"generation", "best_fitness", "mean_fitness",
                                                    "median_fitness"};
+// Newer columns: read where the header has them (empty fields are NaN).
+constexpr std::array<std::string_view, 2> kOptional{"std_fitness", "best_so_far"};
 
 struct Field {
   std::string_view text;
@@ -49,9 +53,12 @@ std::string experiment_name(const fs::path& run_dir) {
   }
 }
 
-}  // namespace
+// The columns of one run's generations.csv.
+struct Generations {
+  std::vector<double> generation, best, mean, median, stddev, best_so_far;
+};
 
-Chart fitness_chart(const fs::path& run_dir, const std::string& title) {
+Generations read_generations(const fs::path& run_dir) {
   std::error_code ec;
   if (!fs::is_directory(run_dir, ec))
     throw InputError(fmt::format("{}: no such run directory", run_dir.string()));
@@ -61,12 +68,10 @@ Chart fitness_chart(const fs::path& run_dir, const std::string& title) {
         fmt::format("{}: missing (not a run directory of animat evolve?)", file.string()));
   const std::string text = read_file(file);
   const std::string name = file.string();
-
-  Chart chart;
-  chart.x.label = "generation";
-  chart.y.label = "fitness";
-  for (const char* s : {"best", "mean", "median"}) chart.series.push_back({.name = s});
-  std::array<std::size_t, kColumns.size()> index{};
+  Generations g;
+  std::array<std::vector<double>*, kColumns.size() + kOptional.size()> out{
+      &g.generation, &g.best, &g.mean, &g.median, &g.stddev, &g.best_so_far};
+  std::array<std::ptrdiff_t, kColumns.size() + kOptional.size()> index{};
   std::size_t width = 0;
   std::string_view rest = text;
   for (int line_no = 1; !rest.empty(); ++line_no) {
@@ -76,13 +81,14 @@ Chart fitness_chart(const fs::path& run_dir, const std::string& title) {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     const std::vector<Field> fields = split(line);
     if (line_no == 1) {
-      for (std::size_t k = 0; k < kColumns.size(); ++k) {
+      for (std::size_t k = 0; k < index.size(); ++k) {
+        const std::string_view column =
+            k < kColumns.size() ? kColumns[k] : kOptional[k - kColumns.size()];
         const auto found = std::find_if(fields.begin(), fields.end(),
-                                        [&](const Field& f) { return f.text == kColumns[k]; });
-        if (found == fields.end())
-          throw InputError(
-              fmt::format("{}:1:1: {}: no such column in the header", name, kColumns[k]));
-        index[k] = found - fields.begin();
+                                        [&](const Field& f) { return f.text == column; });
+        if (found == fields.end() && k < kColumns.size())
+          throw InputError(fmt::format("{}:1:1: {}: no such column in the header", name, column));
+        index[k] = found == fields.end() ? -1 : found - fields.begin();
       }
       width = fields.size();
       continue;
@@ -90,21 +96,67 @@ Chart fitness_chart(const fs::path& run_dir, const std::string& title) {
     if (fields.size() != width)
       throw InputError(fmt::format("{}:{}:1: {} fields where the header has {}", name, line_no,
                                    fields.size(), width));
-    std::array<double, kColumns.size()> v{};
-    for (std::size_t k = 0; k < kColumns.size(); ++k) {
-      const Field& f = fields[index[k]];
-      const auto [ptr, err] = std::from_chars(f.text.data(), f.text.data() + f.text.size(), v[k]);
-      if (err != std::errc() || ptr != f.text.data() + f.text.size() || f.text.empty())
-        throw InputError(fmt::format("{}:{}:{}: {}: not a number ('{}')", name, line_no, f.column,
-                                     kColumns[k], f.text.substr(0, 40)));
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      double v = std::numeric_limits<double>::quiet_NaN();
+      if (index[k] >= 0) {
+        const Field& f = fields[index[k]];
+        const bool optional = k >= kColumns.size();
+        if (!(optional && f.text.empty())) {
+          const auto [ptr, err] = std::from_chars(f.text.data(), f.text.data() + f.text.size(), v);
+          if (err != std::errc() || ptr != f.text.data() + f.text.size() || f.text.empty())
+            throw InputError(fmt::format(
+                "{}:{}:{}: {}: not a number ('{}')", name, line_no, f.column,
+                optional ? kOptional[k - kColumns.size()] : kColumns[k], f.text.substr(0, 40)));
+        }
+      }
+      out[k]->push_back(v);
     }
-    for (std::size_t s = 0; s < chart.series.size(); ++s)
-      chart.series[s].points.push_back(
-          {v[0], v[s + 1],
-           fmt::format("generation {:g}: {} {:.6g}", v[0], chart.series[s].name, v[s + 1])});
   }
-  if (chart.series[0].points.empty()) throw InputError(fmt::format("{}: no generations yet", name));
+  if (g.generation.empty()) throw InputError(fmt::format("{}: no generations yet", name));
+  // best_so_far of files without it (or with gaps): the running maximum of best_fitness.
+  double so_far = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < g.best.size(); ++i) {
+    so_far = std::max(so_far, g.best[i]);
+    if (std::isnan(g.best_so_far[i])) g.best_so_far[i] = so_far;
+  }
+  return g;
+}
 
+ChartSeries series(std::string name, const std::vector<double>& x, const std::vector<double>& y) {
+  ChartSeries s{.name = std::move(name)};
+  for (std::size_t i = 0; i < x.size(); ++i)
+    s.points.push_back({x[i], y[i], fmt::format("generation {:g}: {} {:.6g}", x[i], s.name, y[i])});
+  return s;
+}
+
+std::string run_label(const fs::path& dir) {
+  const fs::path p = dir.lexically_normal();
+  const std::string leaf = (p.has_filename() ? p : p.parent_path()).filename().string();
+  return leaf.empty() ? dir.string() : leaf;
+}
+
+}  // namespace
+
+Chart fitness_chart(const fs::path& run_dir, const std::string& title) {
+  const Generations g = read_generations(run_dir);
+  Chart chart;
+  chart.x.label = "generation";
+  chart.y.label = "fitness";
+  chart.series.push_back(series("best so far", g.generation, g.best_so_far));
+  ChartSeries best = series("best", g.generation, g.best);
+  best.line = false;  // each generation's own best: points, since it may fall from one to the next
+  best.markers = true;
+  chart.series.push_back(std::move(best));
+  ChartSeries mean = series("mean", g.generation, g.mean);
+  if (std::any_of(g.stddev.begin(), g.stddev.end(), [](double v) { return !std::isnan(v); })) {
+    mean.name = "mean ± sd";
+    for (std::size_t i = 0; i < g.mean.size(); ++i) {
+      mean.band_lo.push_back(g.mean[i] - g.stddev[i]);
+      mean.band_hi.push_back(g.mean[i] + g.stddev[i]);
+    }
+  }
+  chart.series.push_back(std::move(mean));
+  chart.series.push_back(series("median", g.generation, g.median));
   chart.title = title;
   if (chart.title.empty()) {
     const std::string experiment = experiment_name(run_dir);
@@ -114,8 +166,39 @@ Chart fitness_chart(const fs::path& run_dir, const std::string& title) {
   return chart;
 }
 
-std::string fitness_plot_svg(const fs::path& run_dir, const std::string& title) {
-  return chart_svg(fitness_chart(run_dir, title));
+Chart fitness_chart(const std::vector<fs::path>& run_dirs, const std::string& title) {
+  if (run_dirs.size() == 1) return fitness_chart(run_dirs[0], title);
+  Chart chart;
+  chart.x.label = "generation";
+  chart.y.label = "best fitness so far";
+  std::vector<Generations> runs;
+  for (const fs::path& d : run_dirs) runs.push_back(read_generations(d));
+  // Across runs, at each generation every run has reached: the median and the range.
+  std::size_t common = runs[0].generation.size();
+  for (const Generations& r : runs) common = std::min(common, r.generation.size());
+  ChartSeries median{
+      .name = fmt::format("median of {} runs (band: lowest to highest)", runs.size()),
+      .color = "#222"};
+  for (std::size_t i = 0; i < common; ++i) {
+    std::vector<double> v;
+    for (const Generations& r : runs) v.push_back(r.best_so_far[i]);
+    std::sort(v.begin(), v.end());
+    const double m = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    median.points.push_back(
+        {runs[0].generation[i], m,
+         fmt::format("generation {:g}: median {:.6g}", runs[0].generation[i], m)});
+    median.band_lo.push_back(v.front());
+    median.band_hi.push_back(v.back());
+  }
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    chart.series.push_back(series(run_label(run_dirs[k]), runs[k].generation, runs[k].best_so_far));
+  chart.series.push_back(std::move(median));
+  chart.title = title.empty() ? fmt::format("best fitness so far, {} runs", runs.size()) : title;
+  return chart;
+}
+
+std::string fitness_plot_svg(const std::vector<fs::path>& run_dirs, const std::string& title) {
+  return chart_svg(fitness_chart(run_dirs, title));
 }
 
 }  // namespace animat

@@ -135,9 +135,15 @@ AxisTicks chart_ticks(const Chart& c, bool y_axis) {
   const bool log = y_axis ? c.y.log : c.x.log;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   const auto take = [&](double v) { lo = std::min(lo, v), hi = std::max(hi, v); };
-  for (const ChartSeries& s : c.series)
+  for (const ChartSeries& s : c.series) {
     for (const ChartPoint& p : s.points)
       if (usable(p, c)) take(y_axis ? p.y : p.x);
+    if (!y_axis || s.band_lo.size() != s.points.size() || s.band_hi.size() != s.points.size())
+      continue;
+    for (std::size_t i = 0; i < s.points.size(); ++i)
+      for (const double v : {s.band_lo[i], s.band_hi[i]})
+        if (usable(ChartPoint{s.points[i].x, v}, c)) take(v);
+  }
   for (const ChartReference& r : c.references)
     if (r.vertical != y_axis && usable(r.value, log)) take(r.value);
   return nice_ticks(lo, hi, log);
@@ -182,6 +188,27 @@ std::string chart_svg(const Chart& c) {
   for (std::size_t k = 0; k < c.series.size(); ++k) {
     const ChartSeries& s = c.series[k];
     const std::string color = s.color.empty() ? kPalette[k % std::size(kPalette)] : s.color;
+    if (s.band_lo.size() == s.points.size() && s.band_hi.size() == s.points.size()) {
+      // One polygon per run of usable band values, below the lines.
+      std::string upper, lower;
+      const auto close = [&] {
+        if (!upper.empty())
+          out += fmt::format("<polygon points=\"{}{}\" fill=\"{}\" fill-opacity=\"0.18\"/>\n",
+                             upper, lower, color);
+        upper.clear();
+        lower.clear();
+      };
+      for (std::size_t i = 0; i < s.points.size(); ++i) {
+        const ChartPoint lo{s.points[i].x, s.band_lo[i]}, hi{s.points[i].x, s.band_hi[i]};
+        if (!usable(lo, c) || !usable(hi, c)) {
+          close();
+          continue;
+        }
+        upper += fmt::format("{:.1f},{:.1f} ", px(hi.x), py(hi.y));
+        lower = fmt::format("{:.1f},{:.1f} ", px(lo.x), py(lo.y)) + lower;
+      }
+      close();
+    }
     // One polyline per run of usable points: a non-finite point breaks the line.
     std::string pts, marks;
     const auto flush = [&] {

@@ -20,6 +20,8 @@ struct ChartSeries {
   std::vector<ChartPoint> points{};
   bool line = true;
   bool markers = false;
+  // A shaded band from band_lo to band_hi at each point's x (both empty, or one per point).
+  std::vector<double> band_lo{}, band_hi{};
 };
 
 struct ChartAxis {

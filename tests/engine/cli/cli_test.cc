@@ -140,6 +140,7 @@ TEST_F(Cli, PlotWritesTheFitnessChartOfARunDirectory) {
   EXPECT_EQ(plot.rfind("<svg", 0), 0u);
   EXPECT_NE(plot.find("(plotted)"), std::string::npos);
   EXPECT_NE(plot.find(">median<"), std::string::npos);
+  EXPECT_NE(plot.find(">best so far<"), std::string::npos);
 }
 
 TEST_F(Cli, PlotOfAMissingRunDirectoryExitsTwoAndWritesNothing) {

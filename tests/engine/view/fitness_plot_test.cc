@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -19,7 +20,8 @@ constexpr const char* kCsv =
     "generation,mean_fitness,extra,best_fitness,median_fitness\n"
     "0,0.5,x,1.5,0.25\n"
     "1,0.75,y,2.5,0.5\n"
-    "2,-0.5,z,3.75,0.125\n";
+    "2,-0.5,z,3.75,0.125\n"
+    "3,0,w,3.5,0\n";
 
 class FitnessPlot : public ::testing::Test {
  protected:
@@ -51,30 +53,72 @@ class FitnessPlot : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(FitnessPlot, ThreeSeriesByColumnName) {
+TEST_F(FitnessPlot, SeriesByColumnNameWithTheBestSoFar) {
   write("generations.csv", kCsv);
   write("experiment.yaml", "format: animat-experiment\nversion: 1\nname: tiny_run\n");
   const Chart c = fitness_chart(dir_);
-  ASSERT_EQ(c.series.size(), 3u);
-  EXPECT_EQ(c.series[0].name, "best");
-  EXPECT_EQ(c.series[1].name, "mean");
-  EXPECT_EQ(c.series[2].name, "median");
-  for (const ChartSeries& s : c.series) ASSERT_EQ(s.points.size(), 3u);
-  EXPECT_EQ(c.series[0].points[2].x, 2);
-  EXPECT_EQ(c.series[0].points[2].y, 3.75);
-  EXPECT_EQ(c.series[1].points[2].y, -0.5);
-  EXPECT_EQ(c.series[2].points[1].y, 0.5);
+  ASSERT_EQ(c.series.size(), 4u);
+  EXPECT_EQ(c.series[0].name, "best so far");
+  EXPECT_EQ(c.series[1].name, "best");
+  EXPECT_EQ(c.series[2].name, "mean");  // no std_fitness column: no band
+  EXPECT_EQ(c.series[3].name, "median");
+  for (const ChartSeries& s : c.series) ASSERT_EQ(s.points.size(), 4u);
+  EXPECT_TRUE(c.series[2].band_lo.empty());
+  EXPECT_FALSE(c.series[1].line);  // each generation's best as points
+  EXPECT_EQ(c.series[1].points[2].x, 2);
+  EXPECT_EQ(c.series[1].points[2].y, 3.75);
+  EXPECT_EQ(c.series[1].points[3].y, 3.5);
+  EXPECT_EQ(c.series[0].points[3].y, 3.75);  // the best so far does not fall
+  EXPECT_EQ(c.series[2].points[2].y, -0.5);
+  EXPECT_EQ(c.series[3].points[1].y, 0.5);
   EXPECT_EQ(c.title, "fitness over generations, " + dir_.string() + " (tiny_run)");
   const AxisTicks y = chart_ticks(c, true), x = chart_ticks(c, false);
   EXPECT_LE(y.lo, -0.5);
   EXPECT_GE(y.hi, 3.75);
   EXPECT_LE(x.lo, 0);
-  EXPECT_GE(x.hi, 2);
+  EXPECT_GE(x.hi, 3);
 
-  const std::string svg = fitness_plot_svg(dir_, "my title");
+  const std::string svg = fitness_plot_svg({dir_}, "my title");
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
-  for (const char* s : {">best<", ">mean<", ">median<", ">my title<", ">generation<"})
+  for (const char* s :
+       {">best so far<", ">best<", ">mean<", ">median<", ">my title<", ">generation<"})
     EXPECT_NE(svg.find(s), std::string::npos) << s;
+}
+
+TEST_F(FitnessPlot, TheSpreadIsABandAroundTheMean) {
+  write("generations.csv",
+        "generation,best_fitness,mean_fitness,median_fitness,std_fitness,min_fitness,best_so_far\n"
+        "0,2,1,1,0.5,0,2\n1,3,2,2,,0,3\n");
+  const Chart c = fitness_chart(dir_);
+  EXPECT_EQ(c.series[2].name, "mean ± sd");
+  ASSERT_EQ(c.series[2].band_lo.size(), 2u);
+  EXPECT_EQ(c.series[2].band_lo[0], 0.5);
+  EXPECT_EQ(c.series[2].band_hi[0], 1.5);
+  EXPECT_TRUE(std::isnan(c.series[2].band_lo[1]));  // an empty field leaves a gap
+  EXPECT_NE(chart_svg(c).find("<polygon"), std::string::npos);
+}
+
+TEST_F(FitnessPlot, SeveralRunsGiveTheirMedianAndRange) {
+  const fs::path a = dir_ / "seed1", b = dir_ / "seed2", d = dir_ / "seed3";
+  for (const fs::path& p : {a, b, d}) fs::create_directories(p);
+  std::ofstream(a / "generations.csv") << "generation,best_fitness,mean_fitness,median_fitness\n"
+                                          "0,1,0,0\n1,4,0,0\n2,2,0,0\n";
+  std::ofstream(b / "generations.csv") << "generation,best_fitness,mean_fitness,median_fitness\n"
+                                          "0,2,0,0\n1,2,0,0\n";
+  std::ofstream(d / "generations.csv") << "generation,best_fitness,mean_fitness,median_fitness\n"
+                                          "0,3,0,0\n1,5,0,0\n";
+  const Chart c = fitness_chart(std::vector<fs::path>{a, b, d});
+  ASSERT_EQ(c.series.size(), 4u);
+  EXPECT_EQ(c.series[0].name, "seed1");
+  EXPECT_EQ(c.series[0].points.size(), 3u);
+  EXPECT_EQ(c.series[0].points[2].y, 4);  // best so far
+  const ChartSeries& m = c.series[3];
+  ASSERT_EQ(m.points.size(), 2u);  // the generations every run reached
+  EXPECT_EQ(m.points[0].y, 2);
+  EXPECT_EQ(m.points[1].y, 4);
+  EXPECT_EQ(m.band_lo[1], 2);
+  EXPECT_EQ(m.band_hi[1], 5);
+  EXPECT_EQ(c.title, "best fitness so far, 3 runs");
 }
 
 TEST_F(FitnessPlot, ABrokenExperimentFileOnlyDropsTheNameFromTheTitle) {
@@ -89,9 +133,9 @@ TEST_F(FitnessPlot, CrlfLinesAndSpacesAreRead) {
   write("generations.csv",
         "generation, best_fitness ,mean_fitness,median_fitness\r\n0, 1 ,2,3\r\n1,4,5,6\r\n");
   const Chart c = fitness_chart(dir_);
-  ASSERT_EQ(c.series[0].points.size(), 2u);
-  EXPECT_EQ(c.series[0].points[0].y, 1);
-  EXPECT_EQ(c.series[2].points[1].y, 6);
+  ASSERT_EQ(c.series[1].points.size(), 2u);
+  EXPECT_EQ(c.series[1].points[0].y, 1);
+  EXPECT_EQ(c.series[3].points[1].y, 6);
 }
 
 TEST_F(FitnessPlot, MissingRunDirectoryOrFile) {
