@@ -80,6 +80,27 @@ class Reader : public YamlReader {
 
 }  // namespace
 
+namespace {
+
+// One element as a YAML flow mapping, shortest round-trip coordinates.
+std::string element_flow(const Element& e) {
+  std::string out = fmt::format("{{type: {}, ", type_letter(e.type));
+  if (e.type == ElementType::kInput) out += fmt::format("role: {}, ", input_role_name(e.role));
+  if (e.type == ElementType::kOutput) out += fmt::format("role: {}, ", output_role_name(e.role));
+  return out + fmt::format("sign: {}, coords: [{}, {}]}}", e.sign > 0 ? "+1" : "-1",
+                           shortest_double(e.coords[0]), shortest_double(e.coords[1]));
+}
+
+}  // namespace
+
+std::string genome_to_flow_yaml(const Genome& genome) {
+  std::string out =
+      fmt::format("{{format: animat-genome, version: {}, elements: [", kGenomeFormatVersion);
+  for (std::size_t i = 0; i < genome.elements.size(); ++i)
+    out += (i ? ", " : "") + element_flow(genome.elements[i]);
+  return out + "]}";
+}
+
 std::string genome_to_yaml(const Genome& genome, const GenomeOrigin& origin) {
   std::string out = fmt::format(
       "# animat genome: one element a line (types P T D I O)\n"
@@ -90,13 +111,7 @@ std::string genome_to_yaml(const Genome& genome, const GenomeOrigin& origin) {
     for (const auto& [k, v] : origin) out += fmt::format("  {}: {}\n", k, yaml_double_quoted(v));
   }
   out += fmt::format("elements:{}\n", genome.elements.empty() ? " []" : "");
-  for (const Element& e : genome.elements) {
-    out += fmt::format("  - {{type: {}, ", type_letter(e.type));
-    if (e.type == ElementType::kInput) out += fmt::format("role: {}, ", input_role_name(e.role));
-    if (e.type == ElementType::kOutput) out += fmt::format("role: {}, ", output_role_name(e.role));
-    out += fmt::format("sign: {}, coords: [{}, {}]}}\n", e.sign > 0 ? "+1" : "-1",
-                       shortest_double(e.coords[0]), shortest_double(e.coords[1]));
-  }
+  for (const Element& e : genome.elements) out += "  - " + element_flow(e) + "\n";
   return out;
 }
 

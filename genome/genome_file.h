@@ -29,6 +29,8 @@ inline constexpr std::size_t kMaxGenomeBytes = 1 << 20;
 using GenomeOrigin = std::vector<std::pair<std::string, std::string>>;
 
 std::string genome_to_yaml(const Genome& genome, const GenomeOrigin& origin = {});
+// The same genome (no origin) as one line, a YAML flow mapping that parse_genome reads.
+std::string genome_to_flow_yaml(const Genome& genome);
 void write_genome_file(const std::filesystem::path& path, const Genome& genome);
 
 // Throws InputError "SOURCE:LINE:COL: KEY: problem" on any malformed input. `origin_at`, if

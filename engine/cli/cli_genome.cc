@@ -1,14 +1,18 @@
 #include "engine/cli/cli_genome.h"
 
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
 #include "base/input_error.h"
+#include "engine/evolution/evolution_run.h"
+#include "engine/evolution/hall_of_fame.h"
 #include "engine/model/sense_morphogens.h"
 #include "genome/genome_file.h"
 #include "genome/genome_random.h"
@@ -28,6 +32,8 @@ struct GenomeOptions {
   std::string out;
   int steps = 200;
   int max_trials = 100000;
+  std::string from_run;
+  std::optional<int> generation, rank;
 };
 
 Genome random_from_seed(std::uint64_t seed, std::uint64_t trial) {
@@ -80,9 +86,57 @@ void run_demo(const GenomeOptions& o) {
   throw InputError(fmt::format("--seed {}: no viable genome in {} trials", o.seed, o.max_trials));
 }
 
+// A genome of a run's champions.yaml (--generation) or hall_of_fame.yaml (--rank), as a genome
+// file whose origin names the run's experiment, so that replay and assay take it as it was.
+std::string genome_of_run(const GenomeOptions& o) {
+  namespace fs = std::filesystem;
+  const fs::path dir = o.from_run;
+  const Experiment e = read_run_experiment(dir);
+  const fs::path file = dir / (o.rank ? "hall_of_fame.yaml" : "champions.yaml");
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(file, ec)))
+    throw InputError(
+        fmt::format("{}: {}", file.string(),
+                    fs::exists(fs::symlink_status(file, ec))
+                        ? "not a regular file; run files are never read through links"
+                        : "missing (a run of an older animat keeps only champion.yaml)"));
+  const std::string text = read_file(file);
+  const std::vector<FameEntry> entries =
+      text.empty() ? std::vector<FameEntry>{} : parse_fame_entries(text, file.string());
+  const FameEntry* found = nullptr;
+  if (o.rank) {
+    if (*o.rank > static_cast<int>(entries.size()))
+      throw InputError(
+          fmt::format("--rank {}: {} holds {} genomes", *o.rank, file.string(), entries.size()));
+    found = &entries[*o.rank - 1];
+  } else {
+    for (const FameEntry& f : entries)
+      if (f.generation == *o.generation) found = &f;
+    if (!found)
+      throw InputError(fmt::format("--generation {}: not in {} (generations 0 to {})",
+                                   *o.generation, file.string(),
+                                   entries.empty() ? -1 : entries.back().generation));
+  }
+  const GenomeOrigin origin{{"experiment", fs::absolute(dir / "experiment.yaml").string()},
+                            {"experiment_hash", evaluation_hash(e)},
+                            {"generation", std::to_string(found->generation)},
+                            {"fitness", fmt::format("{:.17g}", found->fitness)},
+                            {"seed", std::to_string(e.seed)},
+                            {"evaluation_seed", std::to_string(found->eval_seed)}};
+  return genome_to_yaml(found->genome, origin);
+}
+
 void run_genome(const GenomeOptions& o) {
   check_output_file(o.out);
   if (o.demo) return run_demo(o);
+  if (!o.from_run.empty()) {
+    const std::string text = genome_of_run(o);
+    if (o.out.empty())
+      std::cout << text;
+    else
+      write_file_atomic(o.out, text);
+    return;
+  }
   if (o.random) {
     const Genome g = random_from_seed(o.seed, o.index);
     if (o.out.empty()) {
@@ -117,10 +171,26 @@ void add_genome_command(CLI::App& app) {
   cmd->add_option("--steps", o->steps, "GRN steps run by --demo")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  auto* from =
+      cmd->add_option("--from-run", o->from_run,
+                      "Write a genome of this run directory (with --generation or --rank)");
+  auto* generation = cmd->add_option("--generation", o->generation,
+                                     "the best individual of this generation (champions.yaml)");
+  auto* rank = cmd->add_option("--rank", o->rank,
+                               "the K-th best genome of the whole run (hall_of_fame.yaml), 1: best")
+                   ->check(CLI::Range(1, kHallOfFameSize));
+  generation->needs(from);
+  rank->needs(from);
+  generation->excludes(rank);
+  from->excludes(random)->excludes(demo);
   random->excludes(demo);
   cmd->callback([o] {
-    if (!o->random && !o->demo && o->file.empty())
-      throw CLI::ValidationError("genome", "give a genome FILE, --random or --demo");
+    if (!o->from_run.empty() && !o->generation && !o->rank)
+      throw CLI::ValidationError("genome", "--from-run needs --generation G or --rank K");
+    if (!o->from_run.empty() && !o->file.empty())
+      throw CLI::ValidationError("genome", "a FILE cannot be combined with --from-run");
+    if (!o->random && !o->demo && o->file.empty() && o->from_run.empty())
+      throw CLI::ValidationError("genome", "give a genome FILE, --random, --demo or --from-run");
     if (!o->file.empty() && (o->random || o->demo))
       throw CLI::ValidationError("genome", "a FILE cannot be combined with --random or --demo");
     run_genome(*o);

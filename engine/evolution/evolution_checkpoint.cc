@@ -138,6 +138,7 @@ std::string checkpoint_to_yaml(const Checkpoint& c) {
     out += one;
   }
   out += "generations_csv: " + block(c.generations_csv, 2);
+  if (!c.hall_of_fame.empty()) out += "hall_of_fame: " + block(c.hall_of_fame, 2);
   // Of everything above it, so a file edited by hand or damaged is refused.
   return out + std::string(kChecksumKey) + content_hash(out) + "\n";
 }
@@ -149,7 +150,7 @@ Checkpoint parse_checkpoint(std::string_view text, std::string_view source) {
   rd.check_keys(root, "",
                 {"format", "version", "experiment_hash", "generation", "seed_trial", "finished",
                  "stop_reason", "champion_generation", "champion", "population", "generations_csv",
-                 "checksum"});
+                 "hall_of_fame", "checksum"});
   rd.check_header(root, "animat-checkpoint", kCheckpointFormatVersion);
   if (rd.number(root["version"], "version") < kCheckpointFormatVersion)
     rd.fail(root["version"].Mark(), "version",
@@ -189,6 +190,7 @@ Checkpoint parse_checkpoint(std::string_view text, std::string_view source) {
     s.population.push_back(rd.individual(pop[i], fmt::format("population[{}]", i)));
   c.generations_csv =
       rd.scalar(rd.need(root, "generations_csv", "generations_csv"), "generations_csv");
+  if (const YAML::Node h = root["hall_of_fame"]) c.hall_of_fame = rd.scalar(h, "hall_of_fame");
   if (s.champion_generation > s.generation)
     rd.fail(root["champion_generation"].Mark(), "champion_generation",
             "is not between 0 and generation");

@@ -17,6 +17,7 @@ struct Checkpoint {
   std::string experiment_hash;
   EvolutionState state;
   std::string generations_csv;  // header and one row per completed generation
+  std::string hall_of_fame;     // hall_of_fame.yaml as of this generation (older: empty)
 };
 
 // FNV-1a of the text, as 16 hex digits.

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -24,6 +25,7 @@
 #include "base/provenance.h"
 #include "base/rng.h"
 #include "engine/evolution/evolution_checkpoint.h"
+#include "engine/evolution/hall_of_fame.h"
 #include "engine/evolution/run_directory.h"
 #include "genome/genome_file.h"
 
@@ -97,6 +99,17 @@ double last_best_so_far(const std::string& csv) {
   }
 }
 
+// Writes all of text to fd (an append: a short write continues); false on an error.
+bool write_all(int fd, std::string_view text) {
+  while (!text.empty()) {
+    const ssize_t w = ::write(fd, text.data(), text.size());
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    text.remove_prefix(static_cast<std::size_t>(w));
+  }
+  return true;
+}
+
 class Run {
  public:
   Run(const Experiment& e, const RunOptions& o, const Components& make)
@@ -130,6 +143,7 @@ class Run {
         s.seed_trial, s.population[0].genome.elements.size(), s.population[0].eval.cells,
         s.population[0].eval.fitness, search_seconds_);
     record_session(0);
+    dir_->write("champions.yaml", "");
     csv_ = generations_csv_header();
     after_generation(s, g);
     return loop(s);
@@ -144,6 +158,17 @@ class Run {
     logger_->info("resumed at generation {} (best fitness {:.6g})", s.generation,
                   s.champion.eval.fitness);
     record_session(s.generation);
+    // The generations after the checkpoint come again, the same.
+    std::string champions;
+    try {
+      champions = dir_->read("champions.yaml");
+    } catch (const InputError&) {
+    }
+    dir_->write("champions.yaml", champions_up_to(champions, s.generation));
+    if (!c.hall_of_fame.empty())
+      hall_.set_entries(parse_fame_entries(c.hall_of_fame, "checkpoint hall_of_fame"));
+    else  // a checkpoint of an older version: the hall begins with its population
+      hall_.add(s.population, s.generation);
     dir_->write("generations.csv", csv_);
     return loop(s);
   }
@@ -163,6 +188,23 @@ class Run {
     dir_->write("provenance.yaml", text);
     const std::string line = provenance_comment(o_.context);
     logger_->info("{}", line.substr(2, line.size() - 3));
+  }
+
+  // champions.yaml gains the generation's best individual; hall_of_fame.yaml is rewritten.
+  void record_fame(const EvolutionState& s) {
+    const auto best = std::max_element(
+        s.population.begin(), s.population.end(),
+        [](const Individual& a, const Individual& b) { return a.eval.fitness < b.eval.fitness; });
+    const std::string line =
+        champion_line({s.generation, best->eval.fitness, best->eval_seed, best->genome});
+    const int fd = dir_->open_append("champions.yaml");
+    const bool written = write_all(fd, line);
+    ::close(fd);
+    if (!written)
+      throw InputError(fmt::format("{}: cannot write: {}", (o_.dir / "champions.yaml").string(),
+                                   std::strerror(errno)));
+    hall_.add(s.population, s.generation);
+    dir_->write("hall_of_fame.yaml", hall_.to_yaml());
   }
 
   void open_log(const std::vector<std::string>& notes) {
@@ -199,7 +241,7 @@ class Run {
 
   void write_checkpoint(const EvolutionState& s) {
     dir_->write(checkpoint_path(o_.dir, s.generation).filename().string(),
-                checkpoint_to_yaml({hash_, s, csv_}));
+                checkpoint_to_yaml({hash_, s, csv_, hall_.to_yaml()}));
     last_checkpoint_ = s.generation;
     // Kept: this one and the newest of the run's own before it. Files the run did not write,
     // and its own of later generations (skipped as unusable by a resume), stay.
@@ -219,6 +261,7 @@ class Run {
     g.best_so_far = best_so_far_;
     csv_ += generations_csv_row(g);
     dir_->write("generations.csv", csv_);
+    record_fame(s);
     // With shared placements the champion is measured again every generation.
     if (s.champion_generation == s.generation || e_.ga.placements == FoodPlacements::kGeneration) {
       const GenomeOrigin origin{{"experiment_hash", evaluation_hash_},
@@ -243,6 +286,7 @@ class Run {
   std::string hash_;
   std::string evaluation_hash_;
   std::string csv_;
+  HallOfFame hall_;
   double best_so_far_ = -std::numeric_limits<double>::infinity();
   double search_seconds_ = 0;
   int last_checkpoint_ = -1;

@@ -16,6 +16,7 @@
 #include "engine/evolution/evolution_checkpoint.h"
 #include "engine/evolution/evolution_run.h"
 #include "engine/evolution/evolution_wire.h"
+#include "engine/evolution/hall_of_fame.h"
 #include "plugins/first_party.h"
 
 namespace animat {
@@ -140,7 +141,7 @@ EvolutionState after_generation_one() {
 TEST(Evolution, CheckpointRoundTripsExactly) {
   EvolutionState s = after_generation_one();
   s.population[0].eval.reason = "a \"quoted\" reason: with \\ and :";
-  const Checkpoint c{"0123456789abcdef", s, "generation,best\n0,1\n"};
+  const Checkpoint c{"0123456789abcdef", s, "generation,best\n0,1\n", "[]\n"};
   const Checkpoint back = parse_checkpoint(checkpoint_to_yaml(c), "checkpoint");
   EXPECT_EQ(back.experiment_hash, c.experiment_hash);
   EXPECT_EQ(back.generations_csv, c.generations_csv);
@@ -225,6 +226,8 @@ TEST(Evolution, ResumeFromACheckpointMatchesTheUninterruptedRun) {
     EXPECT_NE(read_file(dir / "evolve.log").find("resumed at generation"), std::string::npos);
     EXPECT_EQ(population_hash(s.population), population_hash(ref.population)) << stop_after;
     EXPECT_EQ(read_file(dir / "champion.yaml"), read_file(whole / "champion.yaml"));
+    for (const char* kept : {"champions.yaml", "hall_of_fame.yaml"})
+      EXPECT_EQ(read_file(dir / kept), read_file(whole / kept)) << kept << " " << stop_after;
     fs::remove_all(dir);
   }
   // A finished run resumes to itself without running anything.
@@ -262,6 +265,52 @@ TEST(Evolution, GenerationsCsvHasTheSpreadAndTheBestSoFar) {
                                                "1,1.5,1,1,,,2,1,40,12,10,0.100,100.000\n");
   EXPECT_EQ(upgraded_generations_csv(generations_csv_header()), generations_csv_header());
   EXPECT_TRUE(s.finished);
+  fs::remove_all(dir);
+}
+
+// Each generation's best is kept, and the ten best genomes of the run, each read back exactly.
+TEST(Evolution, TheHallOfFameKeepsEachGenerationsBestAndTheTenBest) {
+  const Experiment e = tiny();
+  const fs::path dir = temp_dir("fame");
+  std::vector<double> best;
+  run_evolution(
+      e, in(dir, [&](const GenerationStats& g, const EvolutionState&) { best.push_back(g.best); }),
+      make);
+  const std::vector<FameEntry> each =
+      parse_fame_entries(read_file(dir / "champions.yaml"), "champions.yaml");
+  ASSERT_EQ(each.size(), best.size());
+  for (std::size_t g = 0; g < each.size(); ++g) {
+    EXPECT_EQ(each[g].generation, static_cast<int>(g));
+    EXPECT_EQ(each[g].fitness, best[g]);
+  }
+  const std::vector<FameEntry> hall =
+      parse_fame_entries(read_file(dir / "hall_of_fame.yaml"), "hall_of_fame.yaml");
+  ASSERT_FALSE(hall.empty());
+  EXPECT_LE(hall.size(), std::size_t(kHallOfFameSize));
+  EXPECT_EQ(hall[0].fitness, *std::max_element(best.begin(), best.end()));
+  for (std::size_t k = 1; k < hall.size(); ++k) {
+    EXPECT_GE(hall[k - 1].fitness, hall[k].fitness);
+    for (std::size_t j = 0; j < k; ++j) EXPECT_NE(hall[j].genome, hall[k].genome);
+  }
+  // The same genome twice keeps its best fitness; the list is cut at the size.
+  HallOfFame h;
+  std::vector<Individual> pop(kHallOfFameSize + 3);
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    pop[i].genome = each[0].genome;
+    pop[i].genome.elements[0].coords[0] += static_cast<double>(i);
+    pop[i].eval.viable = true;
+    pop[i].eval.fitness = static_cast<double>(i);
+  }
+  h.add(pop, 0);
+  pop[0].eval.fitness = 100;
+  h.add(pop, 1);
+  ASSERT_EQ(h.entries().size(), std::size_t(kHallOfFameSize));
+  EXPECT_EQ(h.entries()[0].fitness, 100);
+  EXPECT_EQ(h.entries()[0].generation, 1);
+  EXPECT_EQ(h.entries()[1].fitness, kHallOfFameSize + 2);
+  EXPECT_EQ(parse_fame_entries(h.to_yaml(), "h")[0].genome, pop[0].genome);
+  EXPECT_EQ(champions_up_to(read_file(dir / "champions.yaml"), 1).size(),
+            read_file(dir / "champions.yaml").find("- {generation: 2,"));
   fs::remove_all(dir);
 }
 
@@ -390,7 +439,7 @@ TEST(Evolution, RunsAreMatchedByTheirValuesAndOlderRunsByTheirFile) {
 
 TEST(Evolution, EditedCheckpointIsRefusedByItsChecksum) {
   const EvolutionState s = after_generation_one();
-  const std::string text = checkpoint_to_yaml({"0123456789abcdef", s, "generation\n0\n1\n"});
+  const std::string text = checkpoint_to_yaml({"0123456789abcdef", s, "generation\n0\n1\n", ""});
   EXPECT_NO_THROW(parse_checkpoint(text, "c.yaml"));
   std::string edited = text;
   const std::size_t at = edited.find("\ngeneration: 1\n");

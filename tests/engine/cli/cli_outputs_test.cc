@@ -1,5 +1,5 @@
-// What produced an output is recorded in it: the version, the commit, the build and the run's
-// parallelism (base/provenance.h).
+// What the commands write besides their results: the provenance of every output (the version,
+// the commit, the build, the parallelism; base/provenance.h) and the genomes a run keeps.
 #include "tests/engine/cli/cli_fixture.h"
 
 namespace animat_test {
@@ -58,6 +58,25 @@ TEST_F(Cli, AssayCsvAndReplayPageCarryTheProvenance) {
   const Result r = run("replay " + genome + " --html " + html.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(slurp(html).find("\"provenance\":{\"version\":"), std::string::npos);
+}
+
+TEST_F(Cli, AGenerationsBestReplaysFromTheRunDirectory) {
+  const fs::path exp = write("tiny.yaml", kTiny), run_dir = dir_ / "run", g = dir_ / "g1.yaml";
+  ASSERT_EQ(run("evolve " + exp.string() + " --out " + run_dir.string()).code, 0);
+  const Result w =
+      run("genome --from-run " + run_dir.string() + " --generation 1 --out " + g.string());
+  ASSERT_EQ(w.code, 0) << w.err;
+  EXPECT_NE(slurp(g).find("  generation: \"1\"\n"), std::string::npos);
+  const Result r = run("replay " + g.string() + " --html " + (dir_ / "r.html").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find(": identical)"), std::string::npos) << r.out;
+  const Result best = run("genome --from-run " + run_dir.string() + " --rank 1");
+  ASSERT_EQ(best.code, 0) << best.err;
+  EXPECT_NE(best.out.find("origin:\n  experiment: "), std::string::npos) << best.out;
+  const Result none = run("genome --from-run " + run_dir.string() + " --generation 99");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_EQ(lines(none.err), 1) << none.err;
+  EXPECT_NE(none.err.find("--generation 99: not in "), std::string::npos) << none.err;
 }
 
 }  // namespace
