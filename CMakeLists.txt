@@ -19,6 +19,7 @@ option(ANIMAT_NATIVE_ARCH "Compile for the building machine's CPU (-march=native
 option(ANIMAT_DISPATCH "Dispatch the solver's lane loops at run time (x86-64, GCC)" ON)
 option(ANIMAT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ANIMAT_BUILD_BENCH "Build the Google Benchmark executable animat_bench" ON)
+option(ANIMAT_BUILD_PYTHON "Build the Python module (where pybind11 and Python 3 are found)" ON)
 
 # Every dependency is a Debian package (see README.md); nothing is vendored or downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -77,4 +78,8 @@ if(ANIMAT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(ANIMAT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -1,0 +1,40 @@
+# python/: `import animat`, the library's experiments, genomes, evaluation, assay and replay from
+# Python (docs/python.md). Built into build/python/, beside which the plugins are found.
+
+# The interpreter must import numpy (the module's arrays). Without a choice given
+# (-DPython3_EXECUTABLE=...), the python3 on PATH is taken if it has numpy, else Debian's.
+if(NOT DEFINED Python3_EXECUTABLE)
+  find_program(animat_path_python NAMES python3 NO_CACHE)
+  foreach(candidate IN ITEMS ${animat_path_python} /usr/bin/python3)
+    execute_process(COMMAND ${candidate} -c "import numpy" RESULT_VARIABLE rc
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(Python3_EXECUTABLE ${candidate} CACHE FILEPATH "Python interpreter of the animat module")
+      break()
+    endif()
+  endforeach()
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+if(NOT Python3_FOUND)
+  message(STATUS "animat Python module skipped: no Python 3 with development files and numpy "
+                 "(Debian: python3-dev python3-numpy)")
+  return()
+endif()
+# Only after Python3 is found: pybind11 then uses the same interpreter.
+find_package(pybind11 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "animat Python module skipped: pybind11 not found (Debian: pybind11-dev)")
+  return()
+endif()
+message(STATUS "animat Python module: ${Python3_EXECUTABLE} (${Python3_VERSION}), "
+               "pybind11 ${pybind11_VERSION}")
+
+pybind11_add_module(animat_python MODULE NO_EXTRAS animat_module.cc bind_inputs.cc
+  bind_runs.cc module_parts.cc)
+target_link_libraries(animat_python PRIVATE animat_flags animat_plugins animat_view
+  ${CMAKE_DL_LIBS})
+target_compile_definitions(animat_python PRIVATE ANIMAT_VERSION="${PROJECT_VERSION}")
+set_target_properties(animat_python PROPERTIES OUTPUT_NAME animat
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The module finds the first-party plugins in the folder above its own (build/).
+add_dependencies(animat_python animat_first_party_plugins)
