@@ -38,3 +38,13 @@ set_target_properties(animat_python PROPERTIES OUTPUT_NAME animat
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # The module finds the first-party plugins in the folder above its own (build/).
 add_dependencies(animat_python animat_first_party_plugins)
+
+if(ANIMAT_BUILD_TESTS)
+  set(python_env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1
+    ANIMAT_BINARY=$<TARGET_FILE:animat>)
+  add_test(NAME python.module
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_animat.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.module PROPERTIES LABELS python ENVIRONMENT "${python_env}"
+    TIMEOUT 300)
+endif()
