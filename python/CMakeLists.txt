@@ -47,4 +47,11 @@ if(ANIMAT_BUILD_TESTS)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.module PROPERTIES LABELS python ENVIRONMENT "${python_env}"
     TIMEOUT 300)
+  # The worked example: a short evolution by build/animat, then its champion from Python.
+  add_test(NAME python.example_evolve_and_plot
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/evolve_and_plot.py
+                   --animat $<TARGET_FILE:animat>
+                   ${PROJECT_BINARY_DIR}/test_artefacts/evolve_and_plot.png)
+  set_tests_properties(python.example_evolve_and_plot PROPERTIES LABELS python
+    ENVIRONMENT "${python_env}" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
