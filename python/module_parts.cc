@@ -11,6 +11,7 @@
 
 #include "base/input_error.h"
 #include "engine/evaluation/experiment_scene.h"
+#include "engine/evaluation/in_process_grn.h"
 
 namespace animat::python {
 namespace {
@@ -57,30 +58,6 @@ Registry& registry() {
   return r;
 }
 
-class InProcessGrnParts final : public Parts {
- public:
-  InProcessGrnParts(std::unique_ptr<const Parts> plugins, const Experiment& e)
-      : plugins_(std::move(plugins)), e_(e) {}
-  std::unique_ptr<PhysicsBackend> backend() const override { return plugins_->backend(); }
-  std::unique_ptr<CellController> controller(const Genome& genome) const override {
-    return make_grn_controller(decode(genome, e_.model.grn, e_.model.skips.prune_grn), e_.model);
-  }
-  const TaskRules& task() const override { return plugins_->task(); }
-
- private:
-  std::unique_ptr<const Parts> plugins_;
-  Experiment e_;
-};
-
-class InProcessGrn final : public Components {
- public:
-  std::unique_ptr<const Parts> parts(const Experiment& e) const override {
-    auto from_plugins = plugins().parts(e);
-    if (e.scene.controller != "grn") return from_plugins;
-    return std::make_unique<InProcessGrnParts>(std::move(from_plugins), e);
-  }
-};
-
 }  // namespace
 
 const PluginRegistry& plugins() {
@@ -105,7 +82,7 @@ std::vector<const PluginInfo*> load_plugin_dir(const fs::path& dir) {
 }
 
 const Components& components() {
-  static const InProcessGrn c;
+  static const InProcessGrn c(plugins());
   return c;
 }
 

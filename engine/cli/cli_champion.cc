@@ -11,6 +11,7 @@
 #include "engine/cli/cli_plugins.h"
 #include "engine/config/embedded_experiments.h"
 #include "engine/evaluation/experiment_scene.h"
+#include "engine/evaluation/in_process_grn.h"
 #include "engine/evolution/evolution_checkpoint.h"
 #include "engine/evolution/evolution_run.h"
 #include "genome/genome_file.h"
@@ -31,37 +32,6 @@ std::optional<OriginValue> origin_value(const GenomeOrigin& origin,
     if (origin[i].first == key) return OriginValue{origin[i].second, at[i]};
   return std::nullopt;
 }
-
-// The plugins' parts with the GRN made in-process: a replay and the turning analyses read the
-// GRN's state (engine/view/replay_recorder.h), which the plugin ABI does not carry. The
-// first-party plugins' GRN is the same code (tests/plugins/first_party_identity_test.cc).
-class InProcessGrnParts final : public Parts {
- public:
-  InProcessGrnParts(std::unique_ptr<const Parts> plugins, const Experiment& e)
-      : plugins_(std::move(plugins)), e_(e) {}
-  std::unique_ptr<PhysicsBackend> backend() const override { return plugins_->backend(); }
-  std::unique_ptr<CellController> controller(const Genome& genome) const override {
-    return make_grn_controller(decode(genome, e_.model.grn, e_.model.skips.prune_grn), e_.model);
-  }
-  const TaskRules& task() const override { return plugins_->task(); }
-
- private:
-  std::unique_ptr<const Parts> plugins_;
-  Experiment e_;
-};
-
-class InProcessGrn final : public Components {
- public:
-  explicit InProcessGrn(const Components& c) : c_(c) {}
-  std::unique_ptr<const Parts> parts(const Experiment& e) const override {
-    auto plugins = c_.parts(e);
-    if (e.scene.controller != "grn") return plugins;
-    return std::make_unique<InProcessGrnParts>(std::move(plugins), e);
-  }
-
- private:
-  const Components& c_;
-};
 
 }  // namespace
 
