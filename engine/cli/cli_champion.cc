@@ -93,7 +93,10 @@ Champion load_champion(const ChampionOptions& o) {
     Experiment x = c.experiment;
     const std::string& v = seed->value;
     const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x.seed);
-    if (ec == std::errc() && end == v.data() + v.size()) seeded_hash = evaluation_hash(x);
+    if (ec == std::errc() && end == v.data() + v.size()) {
+      seeded_hash = evaluation_hash(x);
+      c.run_seed = x.seed;
+    }
   }
   if (hash && hash->value != evaluation_hash(c.experiment) &&
       hash->value != experiment_hash(c.experiment) && hash->value != file_hash &&

@@ -29,6 +29,7 @@ struct Champion {
   Experiment experiment;
   std::optional<double> recorded_fitness;  // origin.fitness, when evolved under this experiment
   std::uint64_t eval_seed = 0;             // origin.evaluation_seed unless --eval-seed
+  std::optional<int> run_seed;             // origin.seed: the seed of the run that evolved it
 };
 
 // Adds the genome argument and --experiment, --set, --eval-seed to a command.

@@ -35,6 +35,7 @@
 #include "engine/cli/cli_plugins.h"
 #include "engine/cli/cli_replay.h"
 #include "engine/cli/cli_suggest.h"
+#include "engine/cli/cli_summary.h"
 #include "engine/evolution/evolution_run.h"
 
 namespace {
@@ -136,6 +137,7 @@ int main(int argc, char** argv) {
   animat::add_analyze_command(app);
   animat::add_assay_command(app);
   animat::add_plot_command(app);
+  animat::add_summary_command(app);
   animat::check_numeric_options(app);
   try {
     check_command_name(app, argc, argv);
