@@ -4,6 +4,9 @@ add_executable(animat cli_main.cc cli_numbers.cc cli_analyze.cc cli_assay.cc cli
   cli_plugins.cc cli_replay.cc cli_suggest.cc cli_summary.cc)
 target_link_libraries(animat PRIVATE animat_plugins animat_evolution animat_studies CLI11::CLI11
   spdlog::spdlog)
+# Where `animat bench` finds its shipped scenes when run from another folder.
+set_source_files_properties(cli_bench.cc PROPERTIES COMPILE_DEFINITIONS
+  "ANIMAT_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 # One run across processes under mpirun or srun, where Open MPI is installed.
 if(MPI_C_FOUND)
   target_link_libraries(animat PRIVATE MPI::MPI_C)

@@ -81,6 +81,12 @@ void run_analyze(const AnalyzeOptions& o) {
                              "turn_correlation.csv", "turn_correlation.svg"});
   const Champion ch = load_champion(o.champion);
   const Experiment& e = ch.experiment;
+  // Food beyond the signal's range is not sensed: Fig 7 would show no change at all.
+  if (o.turning.distance >= e.model.food.range)
+    fmt::print(stderr,
+               "animat: warning: --distance {:g} u is not inside food.range ({:g} u) of {}: the "
+               "body senses no food there, and Fig 7 shows no change\n",
+               o.turning.distance, e.model.food.range, e.name);
   const Components& c = champion_components(e);
   BodySimulation sim(e.model, c.backend(e.backend, e),
                      c.controller(e.scene.controller, e, ch.genome));

@@ -1,5 +1,7 @@
 #include "engine/cli/cli_bench.h"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
@@ -10,6 +12,18 @@
 
 namespace animat {
 namespace {
+
+// A scene named relative to the working folder, else to the source tree this binary was built
+// from (the defaults name the shipped scenes, which live there), so that the studies run from
+// any folder.
+Experiment read_scene(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path in_source = fs::path(ANIMAT_SOURCE_DIR) / path;
+  if (!fs::exists(path, ec) && fs::path(path).is_relative() && fs::is_regular_file(in_source, ec))
+    return read_experiment_file(in_source);
+  return read_experiment_file(path);
+}
 
 struct StabilityOptions {
   std::string adult = "experiments/crossval_pulsating.yaml";
@@ -22,8 +36,8 @@ struct StabilityOptions {
 
 void run_stability(const StabilityOptions& o) {
   check_output_file(o.csv);
-  Experiment adult = read_experiment_file(o.adult);
-  Experiment embryo = read_experiment_file(o.embryo);
+  Experiment adult = read_scene(o.adult);
+  Experiment embryo = read_scene(o.embryo);
   check_plugin_names(adult);
   check_plugin_names(embryo);
   StabilityGrid grid;
@@ -61,7 +75,7 @@ struct PrecisionOptions {
 void run_precision(const PrecisionOptions& o) {
   check_output_file(o.csv);
   check_output_file(o.svg);
-  const Experiment e = read_experiment_file(o.scene);
+  const Experiment e = read_scene(o.scene);
   check_plugin_names(e);
   PrecisionParams p;
   p.horizon = o.horizon;
@@ -73,7 +87,7 @@ void run_precision(const PrecisionOptions& o) {
   if (!o.svg.empty())
     write_file_atomic(o.svg, precision_svg(s, fmt::format("work-precision, scene {}", e.name)));
   if (o.genomes == 0) return;
-  Experiment ge = read_experiment_file(o.genome_scene);
+  Experiment ge = read_scene(o.genome_scene);
   check_plugin_names(ge);
   std::vector<PrecisionMethod> methods{{"native", Integrator::kSemiImplicitEuler, 2},
                                        {"native", Integrator::kSemiImplicitEuler, 4},

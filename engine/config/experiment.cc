@@ -9,6 +9,8 @@
 #include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "base/yaml_reader.h"
+#include "engine/body/body_file.h"
+#include "genome/genome_file.h"
 
 namespace animat {
 
@@ -103,6 +105,15 @@ void check_experiment(const Experiment& e) {
     if (!std::filesystem::exists(st)) fail({key}, fmt::format("{}: no such file", p.string()));
     if (!std::filesystem::is_regular_file(st))
       fail({key}, fmt::format("{}: not a regular file", p.string()));
+    // And it must read as what it is named for.
+    try {
+      if (key == "scene.genome")
+        read_genome_file(p);
+      else
+        read_body_file(p);
+    } catch (const InputError& err) {
+      fail({key}, err.what());
+    }
   };
   if (e.scene.start == SceneStart::kBody) check_input("scene.body", e.scene.body);
   check_input("scene.genome", e.scene.genome);

@@ -330,6 +330,11 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   out.body_length = body_length(s, p.physics.cell_radius);
   out.swims = ev.displacement >= out.body_length;
   out.behaviour = classify_behaviour(free_swimming_trace(first, ap.behaviour_steps));
+  if (out.food_tests == 0) {  // a locomotion task: whether it swims is the whole verdict
+    out.verdict =
+        fmt::format("{} (the task has no food tests)", out.swims ? "swims" : "does not swim");
+    return out;
+  }
   const ModelParams placing = placing_params(p, ap, out.body_length);
   out.distance_min = placing.tests.food_distance_min;
   out.distance_max = placing.tests.food_distance_max;
@@ -423,13 +428,14 @@ std::string assay_report(const Assay& a, const AssayParams& p) {
   for (int n = 0; n < a.food_tests; ++n)
     out += fmt::format("  test {} ({}): d_n = {:.4g} u, t_n = {}, term = {:.4g}\n", n + 2,
                        n < 2 ? "left" : "right", ev.remaining[n], ev.food_steps[n], a.terms[1 + n]);
-  if (a.placements.empty()) return out + assay_verdict_line(a) + "\n";
+  if (!ev.viable) return out + assay_verdict_line(a) + "\n";
   out += fmt::format("body: {} cells, {:.4g} u long; swims if d >= its length\n", ev.cells,
                      a.body_length);
   out +=
       fmt::format("behaviour: {}{} (synchrony {:.2f}, mean activation rising {:.2f} of the time)\n",
                   a.behaviour.name, a.behaviour.detail.empty() ? "" : ", " + a.behaviour.detail,
                   a.behaviour.synchrony, a.behaviour.rise_fraction);
+  if (a.placements.empty()) return out + assay_verdict_line(a) + "\n";
   int unclear = 0;
   for (const AssayPlacement& pl : a.placements) unclear += !pl.clear;
   out += fmt::format(

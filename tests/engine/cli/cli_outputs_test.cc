@@ -103,5 +103,41 @@ TEST_F(Cli, SummaryTabulatesRunsAndGenomes) {
   EXPECT_EQ(lines(bad.err), 1) << bad.err;
 }
 
+TEST_F(Cli, ALocomotionTaskGetsALocomotionVerdict) {
+  const Result r = run("assay " ANIMAT_SOURCE_DIR
+                       "/experiments/genomes/chemotactic_seed6.yaml --set task=locomotion");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("verdict: does not swim (the task has no food tests)\n"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find(" chemotactic"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, BenchFindsItsShippedScenesFromAnyFolder) {
+  const Result r = run("bench precision --quick --genomes 0", "cd " + dir_.string() + " &&");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Pareto"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, ValidateReadsTheFilesAnExperimentNames) {
+  const fs::path not_a_genome = write("x.yaml", kTiny);
+  const fs::path e = write("e.yaml", kHeader + "scene:\n  start: zygote\n  genome: x.yaml\n");
+  const Result r = run("validate " + e.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(e.string() + ":5:11: scene.genome: " + not_a_genome.string() + ":"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST_F(Cli, AnalyzeWarnsWhenTheFoodIsOutOfRange) {
+  const Result r = run("analyze " ANIMAT_SOURCE_DIR
+                       "/experiments/genomes/embryo_1015.yaml --free-steps 10 --average-steps 10 "
+                       "--distance 5000 --out " +
+                       (dir_ / "a").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: --distance 5000 u is not inside food.range"), std::string::npos)
+      << r.err;
+}
+
 }  // namespace
 }  // namespace animat_test
