@@ -1,0 +1,270 @@
+#!/usr/bin/env python3
+"""The figures README.md and docs/ quote, checked against the commands that produce them.
+
+Each figure below runs its command (each under a minute) and formats what it prints the way the
+page quotes it; the check fails when a page no longer holds that text: a number edited by hand,
+or a change to the program that moved the figure. docs/figures.md lists these and the longer
+figures (with their commands, dates and commits), which are re-run by hand.
+
+    check_figures.py --animat build/animat [--root DIR] [--only ID] [--list] [--self-test]
+                     [--write-cli-reference]
+"""
+import argparse
+import csv
+import io
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+FIGURES = {}
+
+
+def figure(fid, pages):
+    def register(fn):
+        FIGURES[fid] = (pages, fn)
+        return fn
+    return register
+
+
+def minus(text):
+    """The pages write negative numbers with a minus sign (U+2212)."""
+    return text.replace("-", "\u2212")
+
+
+class Runner:
+    def __init__(self, animat, root):
+        self.animat, self.root = animat, root
+
+    def __call__(self, *args):
+        out = subprocess.run([self.animat, *args], cwd=self.root, capture_output=True, text=True,
+                             timeout=300)
+        if out.returncode != 0:
+            raise RuntimeError(f"animat {' '.join(args)}: exit {out.returncode}: {out.stderr}")
+        return out.stdout
+
+
+SHIPPED = [f"experiments/genomes/chemotactic_seed{s}.yaml" for s in (2, 6, 9)]
+
+
+@figure("reproduction.shipped_champions", ["docs/reproduction.md"])
+def shipped_champions(run):
+    """The ten-seed table's rows of the three shipped champions (the columns their assay gives)
+    and their recorded fitness."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "s.csv")
+        run("summary", *SHIPPED, "--csv", path)
+        with open(path) as f:
+            rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    needles = []
+    for r in rows:
+        cells = [r["fitness"], f"{r['displacement']} / {r['body_length']}", r["swims"],
+                 f"{r['reach_left_signal']} / {r['reach_left_blind']}",
+                 f"{r['reach_right_signal']} / {r['reach_right_blind']}",
+                 f"{r['final_left_signal']} / {r['final_right_signal']}",
+                 f"{r['closed_left_signal']} / {r['closed_right_signal']}",
+                 f"{r['travel_left_lengths']} / {r['travel_right_lengths']}",
+                 f"{r['turn_left_signal']} / {r['turn_left_blind']}",
+                 f"{r['turn_right_signal']} / {r['turn_right_blind']}",
+                 f"{r['forage_signal']} / {r['forage_blind']}"]
+        verdict = "**chemotactic**" if r["verdict"].endswith(", chemotactic") else "not chemotactic"
+        needles.append(f"| {r['seed']} | ")
+        needles.append(" | ".join(cells) + f" | {verdict} | {r['behaviour']} |")
+    fitness = []
+    for g in SHIPPED:
+        m = re.search(r"^score card: fitness (\S+)$", run("assay", g, "--placements", "2",
+                                                         "--forage-tests", "1"), re.M)
+        fitness.append(m.group(1))
+    needles.append(f"({', '.join(fitness)})")
+    return needles
+
+
+@figure("reproduction.seed6_assay", ["docs/reproduction.md"])
+def seed6_assay(run):
+    """The seed-6 champion's assay table."""
+    out = run("assay", "experiments/genomes/chemotactic_seed6.yaml")
+    side = {}
+    for name in ("left", "right"):
+        m = re.search(rf"^  {name}\s+\d+\s+(\S+)/(\S+)\s+(\S+) / (\S+)\s+(\S+) / (\S+)\s+\S+ / \S+"
+                      rf"\s+(\S+) / (\S+)\s+(\S+)$", out, re.M)
+        side[name] = [float(x) for x in m.groups()]
+    body = float(re.search(r"^body: \d+ cells, (\S+) u long", out, re.M).group(1))
+    forage = re.search(r"(\d+) particles with the signal, (\d+) blind", out)
+    L, R = side["left"], side["right"]
+    f0 = lambda v: minus(f"{v:.0f}")
+    f2 = lambda v: minus(f"{v:.2f}")
+    signed = lambda v: minus(f"{v:+.0f}")
+    return [
+        f"| reached with the signal / blind | **{L[0]:.2f}** / {L[1]:.2f} | **{R[0]:.2f}** / {R[1]:.2f} |",
+        f"| final centre-of-mass distance with the signal / blind | {f0(L[2])} / {f0(L[3])} u | "
+        f"{f0(R[2])} / {f0(R[3])} u |",
+        f"| distance closed with the signal / blind | {f2(L[4])} / {f2(L[5])} | {f2(R[4])} / {f2(R[5])} |",
+        f"| turn toward the food with the signal / blind | **{signed(L[6])}** / {f0(L[7])} degrees | "
+        f"**{signed(R[6])}** / {f0(R[7])} degrees |",
+        f"| median travel to the food | {L[8] / body:.1f} body lengths | {R[8] / body:.1f} body lengths |",
+        f"| foraging, 60,000 steps | {forage.group(1)} particles with the signal, {forage.group(2)} blind | |",
+    ]
+
+
+def crossval_rows(out, title):
+    """The rows of one table of `animat crossval`, by horizon."""
+    block = out.split(title, 1)[1].split("\n\n", 1)[0].strip().splitlines()[2:]
+    rows = {}
+    for line in block:
+        f = line.split()
+        rows[int(f[0])] = {"cells": int(f[1]), "rms": float(f[3]), "a": float(f[4]),
+                           "b": float(f[5]), "rel": f[6]}
+    return rows
+
+
+@figure("physics.crossval_embryo", ["docs/physics.md", "README.md"])
+def crossval_embryo(run):
+    """The embryo's cross-validation table, and the README's sentence on it."""
+    rows = crossval_rows(run("crossval", "experiments/crossval_embryo.yaml"),
+                         "scene embryo: native vs box2d")
+    pct = lambda rel: minus(f"{float(rel.rstrip('%')):.1f}")
+    needles = []
+    for h in (100, 1000, 2000):
+        r = rows[h]
+        rms = f"{100 * r['rms']:.1g}"
+        needles.append(f"| {h:,} | {r['cells']} | {rms} % | {r['a']:.3f} | {r['b']:.3f} | "
+                       f"{pct(r['rel'])} % |")
+    dev = max(abs(float(rows[h]["rel"].rstrip("%"))) for h in (1000, 2000))
+    needles.append(f"agree on the centre of mass to {dev:.1f} % over\n2,000 steps")
+    return needles
+
+
+@figure("benchmarks.development_substeps", ["docs/benchmarks.md", "README.md"])
+def development_substeps(run):
+    """The development sub-step table (the embryo at 3 ... 32 development sub-steps against
+    Box2D) and the README's summary of it."""
+    needles = []
+    rel = {}
+    for n in (3, 4, 6, 8, 16, 32):
+        out = run("crossval", "experiments/crossval_embryo.yaml", "--set",
+                  f"physics.development_substeps={n}")
+        block = out.split("scene embryo: native vs box2d", 1)[1].split("\n\n", 1)[0]
+        rows = {int(l.split()[0]): l.split() for l in block.strip().splitlines()[2:]}
+        cells = rows[100][1].split("/")[0]
+        rel[n] = float(rows[1000][6].rstrip("%"))
+        head = f"**{n}**" if n == 6 else f"{n}"
+        needles.append(f"| {head} | {cells} | {float(rows[100][4]):.3f} | {float(rows[1000][4]):.3f} | ")
+        needles.append(f" | {minus(f'{rel[n]:+.3g}')} % | {float(rows[3000][4]):.3f} |")
+    needles.append(f"3 gives {minus(f'{rel[3]:.0f}')} % against Box2D")
+    needles.append(f"and {minus(f'{rel[6]:.1f}')} %**")
+    return needles
+
+
+@figure("usage.replay_sizes", ["docs/usage.md"])
+def replay_sizes(run):
+    """The sizes of three replay pages."""
+    needles = []
+    with tempfile.TemporaryDirectory() as tmp:
+        page = os.path.join(tmp, "r.html")
+        for genome, extra in (("chemotactic_seed6", []), ("chemotactic_seed2", []),
+                              ("embryo_1015", ["--experiment", "experiments/paper_chemotaxis.yaml"])):
+            out = run("replay", f"experiments/genomes/{genome}.yaml", *extra, "--html", page)
+            m = re.search(r"\((\S+ MB), \d+ phases, (\d+) frames", out)
+            needles.append(f"{m.group(1)}\n(" if genome == "embryo_1015" else f"{m.group(1)} (")
+            needles[-1] += f"{int(m.group(2)):,} frames"
+    return needles
+
+
+def subcommands(help_text):
+    """The names listed under "Subcommands:" in a CLI11 help text."""
+    if "Subcommands:" not in help_text:
+        return []
+    block = help_text.split("Subcommands:", 1)[1]
+    return [line.split()[0] for line in block.splitlines() if line.startswith("  ") and line.split()]
+
+
+def cli_reference(run):
+    """docs/cli.md: every command's --help, as the binary prints it."""
+    def helped(*cmd):
+        return run(*cmd, "--help").replace(run.animat, "animat")
+    out = ["# Command reference",
+           "",
+           "Every command and option as `animat COMMAND --help` prints it, generated from the",
+           "binary (`python3 tests/docs/check_figures.py --animat build/animat --write-cli-reference`;",
+           "`ctest -L docs` fails when it is out of date). [usage.md](usage.md) explains them.",
+           ""]
+    queue = [[]]
+    while queue:
+        cmd = queue.pop(0)
+        text = helped(*cmd)
+        out += [f"## animat {' '.join(cmd)}".rstrip(), "", "```", text.rstrip("\n"), "```", ""]
+        queue += [cmd + [c] for c in subcommands(text)]
+    return "\n".join(out)
+
+
+@figure("usage.cli_reference", ["docs/cli.md"])
+def cli_reference_figure(run):
+    """The whole command reference, generated from the binary's help."""
+    return [cli_reference(run)]
+
+
+def check(fid, run, root):
+    pages, fn = FIGURES[fid]
+    text = {p: open(os.path.join(root, p), encoding="utf-8").read() for p in pages}
+    missing = []
+    for needle in fn(run):
+        if not any(needle in t for t in text.values()):
+            missing.append(needle)
+    for m in missing:
+        print(f"{fid}: not in {', '.join(pages)}: {m!r}")
+    return not missing
+
+
+def self_test(args):
+    """An edited figure is caught: the embryo table with one digit changed must fail."""
+    with tempfile.TemporaryDirectory() as tmp:
+        for p in ("README.md", "docs/physics.md"):
+            os.makedirs(os.path.dirname(os.path.join(tmp, p)), exist_ok=True)
+            shutil.copy(os.path.join(args.root, p), os.path.join(tmp, p))
+        page = os.path.join(tmp, "docs/physics.md")
+        text = open(page, encoding="utf-8").read()
+        edited = text.replace("| 1,000 | 32 | 0.004 % | 3.647 |", "| 1,000 | 32 | 0.004 % | 3.648 |")
+        if edited == text:
+            print("self-test: the figure to edit is not in docs/physics.md")
+            return False
+        open(page, "w", encoding="utf-8").write(edited)
+        run = Runner(args.animat, args.root)
+        if check("physics.crossval_embryo", run, tmp):
+            print("self-test: an edited figure passed")
+            return False
+    print("self-test: an edited figure is caught")
+    return True
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--animat", required=True)
+    ap.add_argument("--root", default=os.path.dirname(os.path.dirname(os.path.dirname(
+        os.path.abspath(__file__)))))
+    ap.add_argument("--only")
+    ap.add_argument("--list", action="store_true")
+    ap.add_argument("--self-test", action="store_true")
+    ap.add_argument("--write-cli-reference", action="store_true",
+                    help="write docs/cli.md from the binary's help")
+    args = ap.parse_args()
+    args.animat = os.path.abspath(args.animat)
+    if args.list:
+        print("\n".join(FIGURES))
+        return 0
+    if args.self_test:
+        return 0 if self_test(args) else 1
+    if args.write_cli_reference:
+        with open(os.path.join(args.root, "docs/cli.md"), "w", encoding="utf-8") as f:
+            f.write(cli_reference(Runner(args.animat, args.root)))
+        return 0
+    ids = [args.only] if args.only else list(FIGURES)
+    run = Runner(args.animat, args.root)
+    ok = all([check(fid, run, args.root) for fid in ids])
+    print("all figures hold" if ok else "figures that do not hold: see above")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
