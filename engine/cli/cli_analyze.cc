@@ -1,5 +1,7 @@
 #include "engine/cli/cli_analyze.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -105,10 +107,12 @@ void run_analyze(const AnalyzeOptions& o) {
   const std::string title = fs::path(o.champion.genome).filename().string();
   create_output_dir(o.out);
   const fs::path dir = o.out;
-  write_file_atomic(dir / "activation_change.csv", csv_with_provenance(activation_change_csv(a)));
+  write_file_atomic(dir / "activation_change.csv",
+                    csv_with_provenance(activation_change_csv(a), {omp_get_max_threads()}));
   write_file_atomic(dir / "activation_change.svg",
                     activation_change_svg(a, e.model.physics.cell_radius, title));
-  write_file_atomic(dir / "turn_correlation.csv", csv_with_provenance(turn_correlation_csv(a)));
+  write_file_atomic(dir / "turn_correlation.csv",
+                    csv_with_provenance(turn_correlation_csv(a), {omp_get_max_threads()}));
   write_file_atomic(dir / "turn_correlation.svg", turn_correlation_svg(a, o.window, title));
   fmt::print(
       "wrote activation_change.{{csv,svg}} (Fig 7) and turn_correlation.{{csv,svg}} (Fig 8) "

@@ -43,7 +43,9 @@ void run_assay_command(const AssayOptions& o) {
   if (c.recorded_fitness && a.evaluation.viable)
     fmt::print("{} fitness\n", recorded_fitness_note(*c.recorded_fitness, a.evaluation.fitness));
   if (!o.csv.empty()) {
-    write_file_atomic(o.csv, csv_with_provenance(assay_csv(a), {omp_get_max_threads()}));
+    write_file_atomic(o.csv,
+                      csv_with_provenance(assay_csv(a), {omp_get_max_threads(), 0,
+                                                         c.experiment.model.physics.batch_lanes}));
     fmt::print("wrote {} ({} placements)\n", o.csv, a.placements.size());
   }
   if (!o.trajectories.empty() && a.placements.size() >= 2) {

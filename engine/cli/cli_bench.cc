@@ -1,5 +1,7 @@
 #include "engine/cli/cli_bench.h"
 
+#include <omp.h>
+
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -60,7 +62,8 @@ void run_stability(const StabilityOptions& o) {
                                       plugins_for(embryo));
   fmt::print("Random genomes through development and test 1 ({}):\n{}", o.embryo,
              genome_stability_report(g));
-  if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(stability_csv(rows)));
+  if (!o.csv.empty())
+    write_file_atomic(o.csv, csv_with_provenance(stability_csv(rows), {omp_get_max_threads()}));
 }
 
 struct PrecisionOptions {
@@ -83,7 +86,8 @@ void run_precision(const PrecisionOptions& o) {
   if (o.quick) p.reference_substeps = 256, p.repeats = 1;
   const PrecisionStudy s = run_precision_study(e, p, plugins_for(e));
   fmt::print("{}", precision_summary(s));
-  if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(precision_csv(s)));
+  if (!o.csv.empty())
+    write_file_atomic(o.csv, csv_with_provenance(precision_csv(s), {omp_get_max_threads()}));
   if (!o.svg.empty())
     write_file_atomic(o.svg, precision_svg(s, fmt::format("work-precision, scene {}", e.name)));
   if (o.genomes == 0) return;

@@ -1,5 +1,7 @@
 #include "engine/cli/cli_crossval.h"
 
+#include <omp.h>
+
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
@@ -33,7 +35,7 @@ void run(const CrossvalOptions& o) {
       fmt::print("{}: {}", e.name, genome_crossval_report(g, e.model.tests.min_cells));
       csv += genome_crossval_csv(g);
     }
-    if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(csv));
+    if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(csv, {omp_get_max_threads()}));
     return;
   }
   std::string csv = crossval_csv_header();
@@ -42,7 +44,7 @@ void run(const CrossvalOptions& o) {
     fmt::print("{}\n", crossval_table(rows));
     for (const CrossvalRow& r : rows) csv += crossval_csv_row(r);
   }
-  if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(csv));
+  if (!o.csv.empty()) write_file_atomic(o.csv, csv_with_provenance(csv, {omp_get_max_threads()}));
 }
 
 }  // namespace

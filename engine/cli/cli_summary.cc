@@ -283,7 +283,10 @@ void run_summary(const SummaryOptions& o) {
   for (const Row& r : rows) chemotactic += r.a.chemotactic;
   fmt::print("\nchemotactic: {} of {}\n", chemotactic, rows.size());
   if (!o.csv.empty()) {
-    write_file_atomic(o.csv, csv_with_provenance(csv(rows), {omp_get_max_threads()}));
+    write_file_atomic(
+        o.csv,
+        csv_with_provenance(csv(rows), {omp_get_max_threads(), 0,
+                                        champions.front().experiment.model.physics.batch_lanes}));
     fmt::print("wrote {} ({} rows)\n", o.csv, rows.size());
   }
 }

@@ -270,7 +270,12 @@ class Run {
                                 {"seed", std::to_string(e_.seed)},
                                 {"evaluation_seed", std::to_string(s.champion.eval_seed)},
                                 {"program", "animat " + program_version()}};
-      dir_->write("champion.yaml", genome_to_yaml(s.champion.genome, origin));
+      GenomeOrigin written = origin;  // and the session that wrote it (provenance.yaml has all)
+      for (const auto& [k, v] : provenance_fields(o_.context))
+        if (k == "build" || k == "lanes" || k == "host" || k == "threads" || k == "ranks" ||
+            k == "batch_lanes" || k == "started")
+          written.emplace_back(k, v);
+      dir_->write("champion.yaml", genome_to_yaml(s.champion.genome, written));
     }
     if (s.finished || s.generation % e_.output.checkpoint_every == 0) write_checkpoint(s);
     logger_->info(

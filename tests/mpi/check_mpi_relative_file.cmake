@@ -23,6 +23,9 @@ foreach(file generations.csv champion.yaml)
   if(file STREQUAL generations.csv)  # without the timed columns: seconds, evaluations_per_second
     list(TRANSFORM want REPLACE ",[^,]*,[^,]*$" "")
     list(TRANSFORM got REPLACE ",[^,]*,[^,]*$" "")
+  else()  # without the session that wrote it: start time, threads, ranks
+    list(FILTER want EXCLUDE REGEX "^  (started|threads|ranks): ")
+    list(FILTER got EXCLUDE REGEX "^  (started|threads|ranks): ")
   endif()
   if(NOT got STREQUAL want)
     message(FATAL_ERROR "e.yaml under mpirun: ${file} is not that of one process")

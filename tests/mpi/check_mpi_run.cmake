@@ -23,7 +23,10 @@ function(columns dir out)
     string(REGEX REPLACE ",[^,]*,[^,]*$" "" row "${row}")
     string(APPEND kept "${row}\n")
   endforeach()
-  file(READ ${dir}/champion.yaml champion)
+  # The champion without the lines naming the session that wrote it (start time, threads, ranks).
+  file(STRINGS ${dir}/champion.yaml champion)
+  list(FILTER champion EXCLUDE REGEX "^  (started|threads|ranks): ")
+  string(REPLACE ";" "\n" champion "${champion}")
   set(${out} "${kept}${champion}" PARENT_SCOPE)
 endfunction()
 

@@ -117,9 +117,11 @@ to=$((g + 2))
   >resume.out 2>resume.err || fail "--resume under mpirun failed"
 "$animat" evolve endless.yaml --generations $to --threads 1 --out ref >ref.out 2>&1 ||
   fail "the uninterrupted run failed"
-untimed() { cut -d, -f1-8 "$1/generations.csv"; }
+untimed() { cut -d, -f1-11 "$1/generations.csv"; }
 [ "$(untimed run)" = "$(untimed ref)" ] || fail "generations.csv is not the uninterrupted run's"
-[ "$(<run/champion.yaml)" = "$(<ref/champion.yaml)" ] ||
+# The champion without the lines naming the session that wrote it (start time, threads, ranks).
+unsessioned() { grep -v -E '^  (started|threads|ranks): ' "$1/champion.yaml"; }
+[ "$(unsessioned run)" = "$(unsessioned ref)" ] ||
   fail "champion.yaml is not the uninterrupted run's"
 echo "SIG$sig to $target: stopped after generation $g, every rank exit $rank_code, mpirun $rc," \
   "resumed to $to as the uninterrupted run"

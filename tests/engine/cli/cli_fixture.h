@@ -64,6 +64,18 @@ inline std::string csv_body(const std::string& csv) {
   return csv.substr(csv.find('\n') + 1);
 }
 
+// A champion file without the lines that say which session wrote it (its start time, threads
+// and ranks): what an uninterrupted and a resumed run, or two processes, must agree on.
+inline std::string unsessioned(const std::string& champion) {
+  std::istringstream in(champion);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.rfind("  started: ", 0) != 0 && line.rfind("  threads: ", 0) != 0 &&
+        line.rfind("  ranks: ", 0) != 0)
+      out += line + "\n";
+  return out;
+}
+
 // Only the columns of generations.csv that do not measure time: what an uninterrupted and a
 // resumed run must agree on.
 inline std::string untimed(const std::string& csv) {

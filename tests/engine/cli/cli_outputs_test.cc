@@ -42,7 +42,9 @@ TEST_F(Cli, EveryStartAndResumeOfARunIsRecorded) {
   for (const char* key :
        {"commit", "dirty", "compiler", "build", "lanes", "host", "ranks", "batch_lanes", "started"})
     EXPECT_NE(p.find(std::string("    ") + key + ": "), std::string::npos) << key;
-  EXPECT_NE(slurp(run_dir / "champion.yaml").find("  program: \"animat "), std::string::npos);
+  const std::string champion = slurp(run_dir / "champion.yaml");
+  for (const char* key : {"  program: \"animat ", "  host: ", "  threads: \"2\"\n", "  started: "})
+    EXPECT_NE(champion.find(key), std::string::npos) << key << "\n" << champion;
   EXPECT_NE(slurp(run_dir / "evolve.log").find("provenance: version="), std::string::npos);
 }
 

@@ -331,7 +331,9 @@ TEST_F(Cli, EvolveKilledAtAnyMomentResumesToTheUninterruptedRun) {
     const Result r = run("evolve --resume " + dir.string());
     ASSERT_EQ(r.code, 0) << r.err;
     resumed += slurp(dir / "evolve.log").find("resumed at generation") != std::string::npos;
-    EXPECT_EQ(slurp(dir / "champion.yaml"), slurp(whole / "champion.yaml")) << fraction;
+    EXPECT_EQ(unsessioned(slurp(dir / "champion.yaml")),
+              unsessioned(slurp(whole / "champion.yaml")))
+        << fraction;
     EXPECT_EQ(untimed(slurp(dir / "generations.csv")), untimed(slurp(whole / "generations.csv")))
         << fraction;
   }
@@ -358,11 +360,11 @@ TEST_F(Cli, RunIndexReproducesTheSameRunOfRuns) {
   const fs::path all = dir_ / "all", one = dir_ / "one";
   ASSERT_EQ(run("evolve " + exp.string() + " --runs 2 --out " + all.string()).code, 0);
   ASSERT_EQ(run("evolve " + exp.string() + " --run-index 1 --out " + one.string()).code, 0);
-  const std::string c0 = slurp(all / "run_000" / "champion.yaml");
-  const std::string c1 = slurp(all / "run_001" / "champion.yaml");
+  const std::string c0 = unsessioned(slurp(all / "run_000" / "champion.yaml"));
+  const std::string c1 = unsessioned(slurp(all / "run_001" / "champion.yaml"));
   EXPECT_FALSE(c0.empty());
   EXPECT_NE(c0, c1);  // different seeds
-  EXPECT_EQ(slurp(one / "run_001" / "champion.yaml"), c1);
+  EXPECT_EQ(unsessioned(slurp(one / "run_001" / "champion.yaml")), c1);
   EXPECT_NE(slurp(all / "run_001" / "experiment.yaml").find("seed: "), std::string::npos);
 }
 
