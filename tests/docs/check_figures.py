@@ -110,7 +110,7 @@ def seed6_assay(run):
 
 def crossval_rows(out, title):
     """The rows of one table of `animat crossval`, by horizon."""
-    block = out.split(title, 1)[1].split("\n\n", 1)[0].strip().splitlines()[2:]
+    block = out.split(title, 1)[1].split("\n\n", 1)[0].strip().splitlines()[1:]
     rows = {}
     for line in block:
         f = line.split()
@@ -136,6 +136,22 @@ def crossval_embryo(run):
     return needles
 
 
+@figure("physics.crossval_scenes", ["docs/physics.md"])
+def crossval_scenes(run):
+    """The pulsating and stiff scenes' cross-validation tables (all but the perturbation column)."""
+    out = run("crossval", "experiments/crossval_pulsating.yaml", "experiments/crossval_stiff.yaml")
+    needles = []
+    for scene in ("pulsating", "stiff"):
+        rows = crossval_rows(out, f"scene {scene}: native vs box2d")
+        for h in (1, 10, 100, 1000):
+            r = rows[h]
+            com = lambda v: f"{v:.3g}" if v < 1 else f"{v:.4g}"
+            rel = minus(f"{float(r['rel'].rstrip('%')):+.2g}").replace("+", "", 1 if h != 1000 else 0)
+            rel = f"**{rel} %**" if h == 1000 else f"{rel} %"
+            needles.append(f"| {h:,} | {100 * r['rms']:.2g} % | {com(r['a'])} | {com(r['b'])} | {rel} |")
+    return needles
+
+
 @figure("benchmarks.development_substeps", ["docs/benchmarks.md", "README.md"])
 def development_substeps(run):
     """The development sub-step table (the embryo at 3 ... 32 development sub-steps against
@@ -146,7 +162,7 @@ def development_substeps(run):
         out = run("crossval", "experiments/crossval_embryo.yaml", "--set",
                   f"physics.development_substeps={n}")
         block = out.split("scene embryo: native vs box2d", 1)[1].split("\n\n", 1)[0]
-        rows = {int(l.split()[0]): l.split() for l in block.strip().splitlines()[2:]}
+        rows = {int(l.split()[0]): l.split() for l in block.strip().splitlines()[1:]}
         cells = rows[100][1].split("/")[0]
         rel[n] = float(rows[1000][6].rstrip("%"))
         head = f"**{n}**" if n == 6 else f"{n}"
