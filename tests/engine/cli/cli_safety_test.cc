@@ -135,7 +135,8 @@ TEST_F(Cli, ResumeWithGenerationsRunsAFinishedRunFurther) {
   EXPECT_TRUE(has(r.err, "ga.max_generations 3 -> 5")) << r.err;
   EXPECT_TRUE(has(slurp(run_dir / "evolve.log"), "ga.max_generations 3 -> 5"));
   ASSERT_EQ(run("evolve " + exp.string() + " --generations 5 --out " + ref.string()).code, 0);
-  EXPECT_EQ(slurp(run_dir / "champion.yaml"), slurp(ref / "champion.yaml"));
+  EXPECT_EQ(unsessioned(slurp(run_dir / "champion.yaml")),
+            unsessioned(slurp(ref / "champion.yaml")));
   EXPECT_EQ(untimed(slurp(run_dir / "generations.csv")), untimed(slurp(ref / "generations.csv")));
   EXPECT_EQ(slurp(run_dir / "experiment.yaml"), slurp(ref / "experiment.yaml"));
   // Not below the generation reached.
@@ -216,7 +217,8 @@ TEST_F(Cli, ASecondProcessIsRefusedAndSigtermStopsWithACheckpoint) {
   const fs::path ref = dir_ / "ref";
   ASSERT_EQ(run("evolve " + exp.string() + " --generations " + to + " --out " + ref.string()).code,
             0);
-  EXPECT_EQ(slurp(run_dir / "champion.yaml"), slurp(ref / "champion.yaml"));
+  EXPECT_EQ(unsessioned(slurp(run_dir / "champion.yaml")),
+            unsessioned(slurp(ref / "champion.yaml")));
   EXPECT_EQ(untimed(slurp(run_dir / "generations.csv")), untimed(slurp(ref / "generations.csv")));
 }
 
@@ -490,7 +492,7 @@ TEST_F(Cli, AnEditedCheckpointIsSkippedForThePreviousOne) {
   EXPECT_TRUE(has(r.err, "skipped " + last.string())) << r.err;
   EXPECT_TRUE(has(r.err, "checksum")) << r.err;
   EXPECT_EQ(untimed(slurp(run_dir / "generations.csv")), untimed(csv));
-  EXPECT_EQ(slurp(run_dir / "champion.yaml"), champion);
+  EXPECT_EQ(unsessioned(slurp(run_dir / "champion.yaml")), unsessioned(champion));
 }
 
 TEST_F(Cli, TitlesWithInvalidUtf8GiveValidSvgAndHtml) {
