@@ -10,8 +10,6 @@ figures (with their commands, dates and commits), which are re-run by hand.
                      [--write-cli-reference]
 """
 import argparse
-import csv
-import io
 import os
 import re
 import shutil
@@ -47,31 +45,28 @@ class Runner:
 
 
 SHIPPED = [f"experiments/genomes/chemotactic_seed{s}.yaml" for s in (2, 6, 9)]
+STUDY = [f"docs/chemotaxis/study/seed_{s}" for s in range(1, 11)]
+
+
+def summary_table(run, inputs):
+    """The Markdown table `animat summary` prints, one needle a line, and its count ("2 of 10")."""
+    out = run("summary", *inputs)
+    count = re.search(r"^chemotactic: (\d+ of \d+)$", out, re.M).group(1)
+    return [l for l in out.splitlines() if l.startswith("|")], count
+
+
+@figure("reproduction.study_table", ["docs/reproduction.md"])
+def study_table(run):
+    """The ten-seed study's table: `animat summary` of the ten runs kept in docs/chemotaxis/study/
+    (each run's champion, experiment, generations.csv and provenance)."""
+    table, count = summary_table(run, STUDY)
+    return table + [f"**Chemotactic champions: {count}**"]
 
 
 @figure("reproduction.shipped_champions", ["docs/reproduction.md"])
 def shipped_champions(run):
-    """The ten-seed table's rows of the three shipped champions (the columns their assay gives)
-    and their recorded fitness."""
-    with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "s.csv")
-        run("summary", *SHIPPED, "--csv", path)
-        with open(path) as f:
-            rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    needles = []
-    for r in rows:
-        cells = [r["fitness"], f"{r['displacement']} / {r['body_length']}", r["swims"],
-                 f"{r['reach_left_signal']} / {r['reach_left_blind']}",
-                 f"{r['reach_right_signal']} / {r['reach_right_blind']}",
-                 f"{r['final_left_signal']} / {r['final_right_signal']}",
-                 f"{r['closed_left_signal']} / {r['closed_right_signal']}",
-                 f"{r['travel_left_lengths']} / {r['travel_right_lengths']}",
-                 f"{r['turn_left_signal']} / {r['turn_left_blind']}",
-                 f"{r['turn_right_signal']} / {r['turn_right_blind']}",
-                 f"{r['forage_signal']} / {r['forage_blind']}"]
-        verdict = "**chemotactic**" if r["verdict"].endswith(", chemotactic") else "not chemotactic"
-        needles.append(f"| {r['seed']} | ")
-        needles.append(" | ".join(cells) + f" | {verdict} | {r['behaviour']} |")
+    """The table of the three shipped champions and their recorded fitness."""
+    needles, _ = summary_table(run, SHIPPED)
     fitness = []
     for g in SHIPPED:
         m = re.search(r"^score card: fitness (\S+)$", run("assay", g, "--placements", "2",
