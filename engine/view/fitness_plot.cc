@@ -176,9 +176,7 @@ Chart fitness_chart(const std::vector<fs::path>& run_dirs, const std::string& ti
   // Across runs, at each generation every run has reached: the median and the range.
   std::size_t common = runs[0].generation.size();
   for (const Generations& r : runs) common = std::min(common, r.generation.size());
-  ChartSeries median{
-      .name = fmt::format("median of {} runs (band: lowest to highest)", runs.size()),
-      .color = "#222"};
+  ChartSeries median{.name = "median, band: min to max", .color = "#222"};
   for (std::size_t i = 0; i < common; ++i) {
     std::vector<double> v;
     for (const Generations& r : runs) v.push_back(r.best_so_far[i]);

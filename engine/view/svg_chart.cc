@@ -12,7 +12,8 @@ namespace {
 
 // px: room for the title above, the tick labels and axis label below and left, the legend right.
 constexpr double kLeft = 80, kRight = 230, kTop = 40, kBottom = 60;
-const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                                "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
 bool usable(double v, bool log) {
   return std::isfinite(v) && (!log || v > 0);
