@@ -46,6 +46,7 @@ class Runner:
 
 SHIPPED = [f"experiments/genomes/chemotactic_seed{s}.yaml" for s in (2, 6, 9)]
 STUDY = [f"docs/chemotaxis/study/seed_{s}" for s in range(1, 11)]
+LONGER = [f"docs/chemotaxis/study_500/seed_{s}" for s in (1, 2, 3, 9)]
 
 
 def summary_table(run, inputs):
@@ -61,6 +62,13 @@ def study_table(run):
     (each run's champion, experiment, generations.csv and provenance)."""
     table, count = summary_table(run, STUDY)
     return table + [f"**Chemotactic champions: {count}**"]
+
+
+@figure("reproduction.longer_runs", ["docs/reproduction.md"])
+def longer_runs(run):
+    """Four of the study's runs resumed to 500 generations (kept in docs/chemotaxis/study_500/)."""
+    table, _ = summary_table(run, LONGER)
+    return table
 
 
 @figure("reproduction.shipped_champions", ["docs/reproduction.md"])

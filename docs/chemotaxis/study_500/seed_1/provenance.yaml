@@ -1,0 +1,25 @@
+sessions:
+  - from_generation: 0
+    version: "0.1.0"
+    commit: "d3da7038c55f"
+    dirty: false
+    compiler: "GCC 12.2.0"
+    build: "x86_64 Release, default flags, lane loops dispatched at run time"
+    lanes: "x86-64-v4 (AVX-512)"
+    host: "vm"
+    threads: 1
+    ranks: 1
+    batch_lanes: 4
+    started: "2026-12-22T06:01:50Z"
+  - from_generation: 250
+    version: "0.1.0"
+    commit: "a52262a6d461"
+    dirty: true
+    compiler: "GCC 12.2.0"
+    build: "x86_64 Release, default flags, lane loops dispatched at run time"
+    lanes: "x86-64-v4 (AVX-512)"
+    host: "vm"
+    threads: 1
+    ranks: 1
+    batch_lanes: 4
+    started: "2026-12-22T08:55:23Z"
