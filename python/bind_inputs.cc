@@ -14,6 +14,7 @@
 #include "base/input_error.h"
 #include "engine/config/embedded_experiments.h"
 #include "engine/config/experiment.h"
+#include "engine/evolution/evolution.h"
 #include "genome/genome_random.h"
 #include "python/bindings.h"
 #include "python/module_parts.h"
@@ -194,6 +195,22 @@ void bind_inputs(py::module_& m) {
       },
       py::arg("seed"), py::arg("index") = 0,
       "Random genome `index` of `seed`, as `animat genome --random --seed S --index K`.");
+  m.def(
+      "seed_trial",
+      [](const Experiment& e, int trial) {
+        if (trial < 0) throw InputError(fmt::format("trial: {} is below 0", trial));
+        const Individual ind = seed_trial(e, trial);
+        GenomeRecord g;
+        g.genome = ind.genome;
+        g.origin = {{"seed", std::to_string(e.seed)},
+                    {"evaluation_seed", std::to_string(ind.eval_seed)}};
+        g.source = fmt::format("<seed trial {} of seed {}>", trial, e.seed);
+        return g;
+      },
+      py::arg("experiment"), py::arg("trial"),
+      "Random genome `trial` of the seed search of a run of the experiment (its seed: "
+      "e.with_set(['seed=S'])), with its evaluation seed; the seed genome is the first viable "
+      "trial.");
 
   m.def(
       "plugins",

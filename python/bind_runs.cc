@@ -12,6 +12,7 @@
 
 #include "base/input_error.h"
 #include "engine/evaluation/assay.h"
+#include "engine/evaluation/body_shape.h"
 #include "engine/evaluation/evaluator.h"
 #include "engine/view/replay.h"
 #include "python/bindings.h"
@@ -164,6 +165,29 @@ void bind_runs(py::module_& m) {
       .def_readonly("turn_blind", &AssaySide::turn_blind)
       .def_readonly("travel_reached", &AssaySide::travel_reached);
 
+  py::class_<BodyShape>(m, "BodyShape",
+                        "A grown body's shape: cells, chambers, extent along and across its "
+                        "principal axis (u, cell centres) and a class (line, chain, chambered).")
+      .def_readonly("cells", &BodyShape::cells)
+      .def_readonly("chambers", &BodyShape::chambers)
+      .def_readonly("along", &BodyShape::along, "u")
+      .def_readonly("across", &BodyShape::across, "u")
+      .def_property_readonly(
+          "kind", [](const BodyShape& b) { return std::string(shape_class_name(b.kind)); },
+          "line (no chamber, every cell on the axis), chain (no chamber) or chambered")
+      .def("__repr__",
+           [](const BodyShape& b) { return fmt::format("<animat.BodyShape {}>", shape_line(b)); });
+
+  m.def(
+      "body_shape",
+      [](const GenomeRecord& g, const Experiment& e) {
+        const py::gil_scoped_release free;
+        const auto in_use = plugins_in_use();
+        return grown_shape(g.genome, e, components());
+      },
+      py::arg("genome"), py::arg("experiment"),
+      "The shape of the body a genome grows under an experiment (at maturation).");
+
   py::class_<AssayResult>(m, "Assay", "The chemotaxis assay of a genome (animat assay).")
       .def_property_readonly("evaluation", [](const AssayResult& r) { return r.assay.evaluation; })
       .def_property_readonly("verdict", [](const AssayResult& r) { return r.assay.verdict; })
@@ -172,6 +196,8 @@ void bind_runs(py::module_& m) {
                              [](const AssayResult& r) { return r.assay.chemotactic; })
       .def_property_readonly(
           "body_length", [](const AssayResult& r) { return r.assay.body_length; }, "u")
+      .def_property_readonly(
+          "shape", [](const AssayResult& r) { return r.assay.shape; }, "the body as grown")
       .def_property_readonly("left", [](const AssayResult& r) { return r.assay.sides[0]; })
       .def_property_readonly("right", [](const AssayResult& r) { return r.assay.sides[1]; })
       .def_property_readonly("forage_signal",

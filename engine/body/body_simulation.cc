@@ -4,10 +4,13 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "base/input_error.h"
+#include "base/rng.h"
 #include "engine/body/body_topology.h"
 #include "engine/model/force_laws.h"
 
@@ -16,6 +19,13 @@ namespace {
 
 constexpr int kBias = static_cast<int>(InputRole::kBias);
 constexpr int kFood = static_cast<int>(InputRole::kFood);
+// The seed stream of the placement jitter, apart from every stream evolution derives.
+constexpr std::uint64_t kPlacementJitter = 0xd1ce0001;
+
+std::pair<double, double> rotated(double x, double y, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * x - s * y, s * x + c * y};
+}
 
 }  // namespace
 
@@ -132,10 +142,17 @@ unsigned BodySimulation::sense_inputs() {
 }
 
 // A cell whose division output crosses the threshold upward divides: its orientation turns by
-// pi (rotate_left - rotate_right) and the daughter is placed along it, copying the mother's
-// velocity, orientation and concentrations. Edits work_, a copy of the physics state.
+// rotation_max (rotate_left - rotate_right) and the daughter is placed along it (off it by the
+// seeded jitter, if any), copying the mother's velocity, orientation and concentrations. The
+// jitter of the daughter that becomes cell n is drawn from (jitter_seed, n): the same for
+// every genome and thread. Edits work_, a copy of the physics state.
 bool BodySimulation::divide_cells() {
   const DevelopmentParams& dev = params_.development;
+  // At 180 deg exactly pi, the bits of the rule before rotation_max_deg.
+  const double rotation_max = dev.rotation_max_deg == 180.0
+                                  ? std::numbers::pi
+                                  : dev.rotation_max_deg * (std::numbers::pi / 180.0);
+  const double jitter = dev.placement_jitter_deg * (std::numbers::pi / 180.0);
   const int n0 = scene_.num_cells;
   int n = n0;
   for (int i = 0; i < n0; ++i) {
@@ -143,17 +160,22 @@ bool BodySimulation::divide_cells() {
     const bool crossed = division_prev_[i] < dev.division_threshold && d >= dev.division_threshold;
     division_prev_[i] = d;
     if (!crossed || n >= dev.max_cells) continue;
-    const double angle = std::numbers::pi * (controller_->output(OutputRole::kRotateLeft, i) -
-                                             controller_->output(OutputRole::kRotateRight, i));
-    const double c = std::cos(angle), s = std::sin(angle);
-    const double ox = c * orient_x_[i] - s * orient_y_[i], oy = s * orient_x_[i] + c * orient_y_[i];
+    const double angle = rotation_max * (controller_->output(OutputRole::kRotateLeft, i) -
+                                         controller_->output(OutputRole::kRotateRight, i));
+    const auto [ox, oy] = rotated(orient_x_[i], orient_y_[i], angle);
     orient_x_[i] = orient_x_[n] = ox;
     orient_y_[i] = orient_y_[n] = oy;
+    double px = ox, py = oy;
+    if (dev.placement_jitter_deg > 0) {
+      Rng rng(derive_seed(kPlacementJitter, {static_cast<std::uint64_t>(dev.jitter_seed),
+                                             static_cast<std::uint64_t>(n)}));
+      std::tie(px, py) = rotated(ox, oy, jitter * rng.uniform(-1.0, 1.0));
+    }
     // Only here, at most max_cells - 1 times per development, does the state grow.
     for (Eigen::ArrayXd* a : {&work_.x, &work_.y, &work_.vx, &work_.vy})
       a->conservativeResize(n + 1);
-    work_.x[n] = work_.x[i] + dev.daughter_distance * ox;
-    work_.y[n] = work_.y[i] + dev.daughter_distance * oy;
+    work_.x[n] = work_.x[i] + dev.daughter_distance * px;
+    work_.y[n] = work_.y[i] + dev.daughter_distance * py;
     work_.vx[n] = work_.vx[i];
     work_.vy[n] = work_.vy[i];
     controller_->set_num_cells(n + 1);

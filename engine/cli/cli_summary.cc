@@ -108,6 +108,8 @@ struct Column {
   const char* markdown;
   std::vector<const char*> csv;  // one CSV column per value
   std::function<std::vector<std::string>(const Row&)> values;
+  // The Markdown cell of several values (unset: joined by " / ").
+  std::function<std::string(const std::vector<std::string>&)> cell = nullptr;
 };
 
 std::vector<Column> columns() {
@@ -129,7 +131,8 @@ std::vector<Column> columns() {
        [](const Row& r) {
          return std::vector<std::string>{r.record.minutes ? number(*r.record.minutes, 1) : "",
                                          r.record.threads ? std::to_string(*r.record.threads) : ""};
-       }},
+       },
+       [](const std::vector<std::string>& v) { return fmt::format("{} ({})", v[0], v[1]); }},
       {"fitness",
        {"fitness"},
        [](const Row& r) {
@@ -141,6 +144,18 @@ std::vector<Column> columns() {
        [](const Row& r) {
          return std::vector<std::string>{number(r.a.evaluation.displacement, 0),
                                          number(r.a.body_length, 0)};
+       }},
+      {"shape: cells, chambers, along / across (u)",
+       {"shape", "cells", "chambers", "along", "across"},
+       [](const Row& r) {
+         if (!r.a.evaluation.viable) return std::vector<std::string>(5);
+         const BodyShape& b = r.a.shape;
+         return std::vector<std::string>{std::string(shape_class_name(b.kind)),
+                                         std::to_string(b.cells), std::to_string(b.chambers),
+                                         number(b.along, 0), number(b.across, 0)};
+       },
+       [](const std::vector<std::string>& v) {
+         return fmt::format("{} {}, {}, {} / {}", v[0], v[1], v[2], v[3], v[4]);
        }},
       {"swims",
        {"swims"},
@@ -225,8 +240,8 @@ std::string markdown(const std::vector<Row>& rows) {
         cells.emplace_back();
       else if (v.size() == 1)
         cells.push_back(v[0]);
-      else if (std::string_view(c.markdown) == "minutes (threads)")
-        cells.push_back(fmt::format("{} ({})", v[0], v[1]));
+      else if (c.cell)
+        cells.push_back(c.cell(v));
       else
         cells.push_back(fmt::format("{}", fmt::join(v, " / ")));
     }
@@ -279,9 +294,15 @@ void run_summary(const SummaryOptions& o) {
         run_assay(c.genome, c.experiment, champion_components(c.experiment), c.eval_seed, o.assay);
   }
   fmt::print("{}", markdown(rows));
-  int chemotactic = 0;
-  for (const Row& r : rows) chemotactic += r.a.chemotactic;
+  int chemotactic = 0, lines = 0, turners_of_lines = 0;
+  for (const Row& r : rows) {
+    chemotactic += r.a.chemotactic;
+    const bool line = r.a.evaluation.viable && r.a.shape.kind == ShapeClass::kLine;
+    lines += line;
+    turners_of_lines += line && r.a.chemotactic;
+  }
   fmt::print("\nchemotactic: {} of {}\n", chemotactic, rows.size());
+  fmt::print("lines: {} of {} ({} of them chemotactic)\n", lines, rows.size(), turners_of_lines);
   if (!o.csv.empty()) {
     write_file_atomic(
         o.csv,

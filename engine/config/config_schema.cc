@@ -40,6 +40,8 @@ std::string format_list(std::span<const T> v) {
   return out + "]";
 }
 
+}  // namespace
+
 std::string value_text(const FieldTarget& t) {
   struct Visitor {
     std::string operator()(double* p) const { return format_number(*p); }
@@ -56,6 +58,8 @@ std::string value_text(const FieldTarget& t) {
   };
   return std::visit(Visitor{}, t);
 }
+
+namespace {
 
 std::string type_text(const FieldTarget& t) {
   struct Visitor {
@@ -305,6 +309,7 @@ std::string ConfigSchema::to_yaml(bool comments) const {
   std::string out;
   std::vector<std::string> open;  // sections printed so far, outermost first
   for (const ConfigField& f : fields_) {
+    if (!comments && !f.omitted_at.empty() && value_text(f.target) == f.omitted_at) continue;
     std::vector<std::string> parts;
     for (std::size_t b = 0, e; b <= f.path.size(); b = e + 1) {
       e = std::min(f.path.find('.', b), f.path.size());

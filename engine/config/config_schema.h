@@ -38,7 +38,14 @@ struct ConfigField {
   FieldTarget target;
   double min = -1e300;  // inclusive range of numbers and of list elements
   double max = 1e300;
+  // A key added after files were written: the value those files mean by leaving it out. At that
+  // value the key is left out of the values (what content hashes are taken of), so a file
+  // written before the key existed keeps its hash. Empty: always written.
+  std::string omitted_at;
 };
+
+// A field's value as the YAML text of a key.
+std::string value_text(const FieldTarget& t);
 
 class ConfigSchema {
  public:
@@ -58,7 +65,8 @@ class ConfigSchema {
   void assign(std::string_view assignment, std::string_view source) const;
 
   // The whole configuration as YAML, every key with its unit and meaning as a comment (or the
-  // values alone: what does not change when a description is reworded).
+  // values alone: what does not change when a description is reworded, less the keys added
+  // later that hold the value older files mean).
   std::string to_yaml(bool comments = true) const;
 
   const std::vector<ConfigField>& fields() const { return fields_; }
@@ -87,7 +95,16 @@ class SchemaKeys {
   template <typename T>
   void operator()(std::string_view name, T& field, const char* unit, const char* meaning,
                   double min = -kUnbounded, double max = kUnbounded) {
-    schema_.add({prefix_ + std::string(name), unit, meaning, target(field), min, max});
+    schema_.add({prefix_ + std::string(name), unit, meaning, target(field), min, max, ""});
+  }
+
+  // A key added after files were written without it: `old` is what those files mean, the rule
+  // before the key (left out of content hashes at that value).
+  template <typename T>
+  void added(std::string_view name, T& field, T old, const char* unit, const char* meaning,
+             double min = -kUnbounded, double max = kUnbounded) {
+    schema_.add({prefix_ + std::string(name), unit, meaning, target(field), min, max,
+                 value_text(target(old))});
   }
 
   // An enumeration: its names in the order of the enum's values.
@@ -96,7 +113,8 @@ class SchemaKeys {
               const char* meaning) {
     EnumBinding b{std::move(names), [&field] { return static_cast<int>(field); },
                   [&field](int v) { field = static_cast<E>(v); }};
-    schema_.add({prefix_ + std::string(name), "", meaning, std::move(b)});
+    schema_.add(
+        {prefix_ + std::string(name), "", meaning, std::move(b), -kUnbounded, kUnbounded, ""});
   }
 
   // A nested struct, its keys under `name.`; a non-empty meaning heads the section.

@@ -77,6 +77,8 @@ struct GaParams {
   int plateau_generations = 500;
   int seed_trials = 5000;
   int offspring_attempts = 20;  // then the slot keeps a non-viable one (fitness 0)
+  // Viability (iv) from this generation on: a body that grows a line is not viable (-1: never).
+  int no_lines_from = -1;
   FoodPlacements placements = FoodPlacements::kGeneration;
   MutationParams mutation;
   RandomGenomeParams random_genome;
@@ -97,6 +99,10 @@ struct GaParams {
       1, 100000000);
     k("offspring_attempts", offspring_attempts, "", "tries to replace a non-viable offspring", 1,
       100000);
+    k.added("no_lines_from", no_lines_from, -1, "generation",
+            "viability (iv) from this generation on (0: also the seed search): a body that grows "
+            "a line (no chamber, every cell on one axis) is not viable; -1: never",
+            -1, 100000000);
     k.choice("placements", placements, {"individual", "generation"},
              "food placements: generation (the same for all of a generation, elites "
              "re-evaluated, champion the best of the latest generation) or individual (each its "

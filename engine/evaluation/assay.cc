@@ -43,6 +43,7 @@ int turn_window(const ModelParams& p) {
 
 struct Adult {
   std::unique_ptr<BodySimulation> sim;
+  BodyShape shape;  // as grown (at maturation)
   LocomotionResult test1;
   SimulationSnapshot end_of_test1;
   // Where the body was going at the end of test 1, for the turn: the motion over its last
@@ -55,12 +56,8 @@ Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c)
   Adult a;
   a.sim = std::make_unique<BodySimulation>(e.model, c.backend(e.backend, e),
                                            c.controller(e.scene.controller, e, genome));
-  if (e.scene.start == SceneStart::kZygote) {
-    a.sim->start_zygote();
-    a.sim->develop();
-  } else {
-    a.sim->start_adult(scene_body(e));
-  }
+  grow_body(*a.sim, e);
+  a.shape = body_shape(a.sim->state(), a.sim->scene().num_chambers());
   const int steps = e.model.tests.locomotion_steps;
   const int from = steps - std::min(steps, turn_window(e.model));
   Point start = centre(*a.sim);
@@ -78,21 +75,10 @@ Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c)
   return a;
 }
 
-// The principal (major) axis of the cells' positions, oriented along (mx, my).
-Point principal_axis(const BodyState& s, double mx, double my) {
-  const double cx = ordered_mean(s.x), cy = ordered_mean(s.y);
-  const double sxx = ordered_mean((s.x - cx).square()), syy = ordered_mean((s.y - cy).square());
-  const double sxy = ordered_mean(((s.x - cx) * (s.y - cy)));
-  const double a = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
-  Point axis{std::cos(a), std::sin(a)};
-  if (axis.x * mx + axis.y * my < 0) axis = {-axis.x, -axis.y};
-  return axis;
-}
-
 // Largest extent of the body along its principal axis, cells whole.
 double body_length(const BodyState& s, double cell_radius) {
-  const Point axis = principal_axis(s, 1.0, 0.0);
-  const Eigen::ArrayXd along = s.x * axis.x + s.y * axis.y;
+  const auto [ax, ay] = principal_axis(s);
+  const Eigen::ArrayXd along = s.x * ax + s.y * ay;
   return along.maxCoeff() - along.minCoeff() + 2.0 * cell_radius;
 }
 
@@ -102,7 +88,8 @@ double body_length(const BodyState& s, double cell_radius) {
 Point heading_of(const BodyState& s, double mx, double my) {
   const double len = std::hypot(mx, my);
   if (len > 0) return {mx / len, my / len};
-  return principal_axis(s, 1.0, 0.0);
+  const auto [ax, ay] = principal_axis(s);
+  return {ax, ay};
 }
 
 // Unsigned angle (degrees, 0-180) between the heading and the bearing from the centre of mass
@@ -328,6 +315,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
   Adult first = grow_adult(genome, e, c);
   const BodyState& s = first.end_of_test1.state;
   out.body_length = body_length(s, p.physics.cell_radius);
+  out.shape = first.shape;
   out.swims = ev.displacement >= out.body_length;
   out.behaviour = classify_behaviour(free_swimming_trace(first, ap.behaviour_steps));
   if (out.food_tests == 0) {  // a locomotion task: whether it swims is the whole verdict
@@ -431,6 +419,7 @@ std::string assay_report(const Assay& a, const AssayParams& p) {
   if (!ev.viable) return out + assay_verdict_line(a) + "\n";
   out += fmt::format("body: {} cells, {:.4g} u long; swims if d >= its length\n", ev.cells,
                      a.body_length);
+  out += "shape: " + shape_line(a.shape) + "\n";
   out +=
       fmt::format("behaviour: {}{} (synchrony {:.2f}, mean activation rising {:.2f} of the time)\n",
                   a.behaviour.name, a.behaviour.detail.empty() ? "" : ", " + a.behaviour.detail,

@@ -12,6 +12,7 @@
 
 #include "engine/config/experiment.h"
 #include "engine/evaluation/behaviour_class.h"
+#include "engine/evaluation/body_shape.h"
 #include "engine/evaluation/components.h"
 #include "engine/evaluation/evaluation_result.h"
 #include "genome/genome.h"
@@ -76,6 +77,7 @@ struct Assay {
   int food_tests = 0;                             // food tests of the task (0: locomotion)
   // u, the adult's largest extent along its principal axis at the end of test 1, cells whole
   double body_length = 0.0;
+  BodyShape shape;  // the body as grown, at maturation
   double distance_min = 0.0, distance_max = 0.0;  // u, where the placements were drawn
   double angle_min_deg = 0.0, angle_max_deg = 0.0;
   double food_range = 0.0;   // u, the signal's range (food.range)

@@ -16,6 +16,8 @@ struct Evaluation {
   std::array<double, kNumFoodTests> remaining{};  // u, d_n
   std::array<int, kNumFoodTests> food_steps{};    // t_n
   int cells = 0;
+  int chambers = 0;   // of the adult as grown
+  bool line = false;  // it grew a line: no chamber, every cell on one axis (body_shape.h)
   long long simulated_steps = 0;  // for evaluations-per-second figures
 };
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/evaluation/body_shape.h"
 #include "engine/evaluation/evaluation_food_tests.h"
 #include "engine/evaluation/evaluation_locomotion.h"
 #include "genome/grn_viability.h"
@@ -68,6 +69,9 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Parts& part
   const bool developed = !grows || sim.develop();
   ev.simulated_steps = sim.steps_done();
   ev.cells = sim.num_cells();
+  const BodyShape shape = body_shape(sim.state(), sim.scene().num_chambers());
+  ev.chambers = shape.chambers;
+  ev.line = shape.kind == ShapeClass::kLine;
   if (!developed) {
     failed("unstable in development: " + sim.instability()->describe());
     end(ev.reason);

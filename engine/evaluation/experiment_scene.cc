@@ -48,6 +48,15 @@ BodySimulation start_scene(const Experiment& e, std::string_view backend, const 
   return sim;
 }
 
+bool grow_body(BodySimulation& sim, const Experiment& e) {
+  if (e.scene.start != SceneStart::kZygote) {
+    sim.start_adult(scene_body(e));
+    return true;
+  }
+  sim.start_zygote();
+  return sim.develop();
+}
+
 bool advance_scene(BodySimulation& sim, const ModelParams& p) {
   if (sim.developing() && sim.steps_done() >= p.development.steps) sim.mature();
   return sim.step();

@@ -27,6 +27,10 @@ BodyState scene_body(const Experiment& e);
 // A simulation of the scene on the named backend, started (zygote or adult body).
 BodySimulation start_scene(const Experiment& e, std::string_view backend, const Components& c);
 
+// Starts `sim` on the experiment's body and grows it to the adult: a zygote developed and
+// matured, or the body of a `start: body` scene. False if the guard stopped the development.
+bool grow_body(BodySimulation& sim, const Experiment& e);
+
 // One step of a scene: a developing body matures after development.steps steps.
 bool advance_scene(BodySimulation& sim, const ModelParams& p);
 

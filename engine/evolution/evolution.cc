@@ -63,6 +63,15 @@ void check_finite(const std::vector<TaskResult>& results, const TaskBatch& batch
 
 }  // namespace
 
+Individual seed_trial(const Experiment& e, int trial) {
+  const std::uint64_t run = static_cast<std::uint64_t>(e.seed);
+  Individual out;
+  Rng rng(derive_seed(run, {kSeedSearch, static_cast<std::uint64_t>(trial)}));
+  out.genome = random_genome(e.ga.random_genome, rng);
+  out.eval_seed = derive_seed(run, {kSeedSearch, kEvaluation, static_cast<std::uint64_t>(trial)});
+  return out;
+}
+
 std::vector<TaskResult> ThreadDealer::run(const Evolution& evolution,
                                           const TaskBatch& batch) const {
   std::vector<TaskResult> out(batch.count);
@@ -78,20 +87,27 @@ Evolution::Evolution(const Experiment& e, const Components& make)
 
 TaskResult Evolution::run_task(const TaskBatch& b, int k) const {
   const GaParams& ga = e_.ga;
-  const std::uint64_t run = static_cast<std::uint64_t>(e_.seed);
   TaskResult r;
   Individual& out = r.individual;
+  // Viability (iv), the GA's own: a line is not viable from generation ga.no_lines_from on.
+  const bool no_lines = ga.no_lines_from >= 0 && b.generation >= ga.no_lines_from;
   const auto counted = [&](Individual& ind) {
     ind.eval = evaluate(ind.genome, e_, *parts_, ind.eval_seed);
+    if (no_lines && ind.eval.viable && ind.eval.line) {
+      Evaluation& v = ind.eval;  // what a non-viable individual keeps (evaluator.cc)
+      v.viable = false;
+      v.reason = fmt::format("(iv) a line, from generation {} on", ga.no_lines_from);
+      v.fitness = v.displacement = 0.0;
+      v.remaining = {};
+      v.food_steps = {};
+    }
     ++r.evaluations;
     r.viable += ind.eval.viable;
     return ind.eval.viable;
   };
   const int i = b.first + k;
   if (b.kind == TaskKind::kSeedTrial) {
-    Rng rng(derive_seed(run, {kSeedSearch, static_cast<std::uint64_t>(i)}));
-    out.genome = random_genome(ga.random_genome, rng);
-    out.eval_seed = derive_seed(run, {kSeedSearch, kEvaluation, static_cast<std::uint64_t>(i)});
+    out = seed_trial(e_, i);
     counted(out);
     return r;
   }

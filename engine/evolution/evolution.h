@@ -20,6 +20,10 @@ struct Individual {
   std::uint64_t eval_seed = 0;  // the seed its evaluation used: a replay places the same food
 };
 
+// Random genome `trial` of the seed search of a run of `e` (e.seed), with the seed of its
+// evaluation, not yet evaluated: the seed genome is the first viable trial.
+Individual seed_trial(const Experiment& e, int trial);
+
 // Summary of one generation (a row of generations.csv).
 struct GenerationStats {
   int generation = 0;

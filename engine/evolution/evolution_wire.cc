@@ -34,6 +34,8 @@ class Writer {
     put(v.remaining);
     put(v.food_steps);
     put(v.cells);
+    put(v.chambers);
+    put(v.line);
     put(v.simulated_steps);
     put(ind.eval_seed);
   }
@@ -76,6 +78,8 @@ class Reader {
     v.remaining = get<decltype(v.remaining)>();
     v.food_steps = get<decltype(v.food_steps)>();
     v.cells = get<int>();
+    v.chambers = get<int>();
+    v.line = get<bool>();
     v.simulated_steps = get<long long>();
     ind.eval_seed = get<std::uint64_t>();
     return ind;

@@ -146,6 +146,13 @@ struct DevelopmentParams {
   // section 4).
   bool reset_division_output = true;
   double daughter_distance = 8.0;
+  // The turn at division is rotation_max (c_rotL - c_rotR); 180 deg is the rule files written
+  // before the key mean (docs/model.md section 4).
+  double rotation_max_deg = 180.0;
+  // The daughter is placed off the mother's orientation by an angle uniform in +-jitter, drawn
+  // from jitter_seed and the index the daughter gets (the same for every genome).
+  double placement_jitter_deg = 0.0;
+  int jitter_seed = 0;
   MorphogenParams morphogens;
 
   template <typename Keys>
@@ -158,6 +165,17 @@ struct DevelopmentParams {
       "reset mother's and daughter's division output to 0 after a division");
     k("daughter_distance", daughter_distance, "u",
       "where the daughter is placed along the orientation (< 2 r)", 1e-9);
+    k.added("rotation_max_deg", rotation_max_deg, 180.0, "deg",
+            "the mother turns by this times (rotate_left - rotate_right) at division; at 180 "
+            "saturated or equal outputs turn 0 or 180 deg, keeping a line a line",
+            0, 360);
+    k.added("placement_jitter_deg", placement_jitter_deg, 0.0, "deg",
+            "the daughter is placed off the mother's orientation by a seeded angle in "
+            "+-this (0: on it)",
+            0, 180);
+    k.added("jitter_seed", jitter_seed, 0, "",
+            "seed of the placement jitter (with the daughter's index; the same for every genome)",
+            0, 2147483647);
     k.section("morphogens", morphogens);
   }
 };

@@ -85,6 +85,41 @@ TEST(Evolution, TheCappedLocomotionTermCannotOutscoreAReachedTest) {
   EXPECT_DOUBLE_EQ(chemotaxis_fitness(ev, f, 4), 2000.0 / 80.0);
 }
 
+// Viability (iv): from ga.no_lines_from on, no viable individual is a line; before it lines are
+// viable and the run is the run without the key, to the bit.
+TEST(Evolution, LinesAreNotViableFromTheirGeneration) {
+  Experiment e = tiny();
+  e.ga.population = 12;
+  const auto lines = [](const EvolutionState& s) {
+    int n = 0;
+    for (const Individual& ind : s.population) n += ind.eval.viable && ind.eval.line;
+    return n;
+  };
+  // A run whose population holds lines at generation 1.
+  EvolutionState a;
+  for (e.seed = 1; e.seed <= 20; ++e.seed) {
+    const Evolution plain(e, make);
+    plain.start(a);
+    plain.next(a);
+    if (lines(a) > 0) break;
+  }
+  ASSERT_GT(lines(a), 0) << "no run of seeds 1-20 holds a line";
+  e.ga.no_lines_from = 2;
+  const Evolution later(e, make);
+  EvolutionState b;
+  later.start(b);
+  later.next(b);
+  EXPECT_EQ(population_hash(b.population), population_hash(a.population));
+  later.next(b);  // generation 2
+  EXPECT_EQ(lines(b), 0);
+  // From the start: the seed genome itself is no line.
+  e.ga.no_lines_from = 0;
+  const Evolution never(e, make);
+  EvolutionState c;
+  never.start(c);
+  EXPECT_EQ(lines(c), 0);
+}
+
 // ga.placements: generation: every individual of a generation is measured on the same food
 // placements, elites included (re-evaluated), and the champion is that generation's best.
 TEST(Evolution, SharedPlacementsMeasureEveryIndividualOnTheGenerationsFood) {
