@@ -132,6 +132,8 @@ void bind_runs(py::module_& m) {
           "food_steps", [](const Evaluation& e) { return array_of(e.food_steps); },
           "t_n: steps of each food test")
       .def_readonly("cells", &Evaluation::cells)
+      .def_readonly("chambers", &Evaluation::chambers, "of the adult as grown")
+      .def_readonly("line", &Evaluation::line, "it grew a line (docs/model.md, section 4)")
       .def_readonly("simulated_steps", &Evaluation::simulated_steps)
       .def("__repr__", [](const Evaluation& e) {
         return e.viable ? fmt::format("<animat.Evaluation fitness {:.17g}, {} cells>", e.fitness,

@@ -184,10 +184,32 @@ class Runs(unittest.TestCase):
         self.assertTrue(rows[0].startswith("placement,side,"))
         self.assertEqual(len(rows), 1 + 4)
         self.assertIn("verdict", a.report)
+        self.assertEqual(a.shape.kind, "chambered")
+        self.assertIn("shape: chambered: 12 cells", a.report)
         if BINARY:
             cli = subprocess.run([BINARY, "assay", str(CHAMPION), "--placements", "4", "--seed",
                                   "2"], check=True, capture_output=True, text=True).stdout
             self.assertIn(a.report, cli)
+
+
+    def test_body_shape_and_the_seed_search(self):
+        shape = animat.body_shape(self.genome, self.experiment)
+        self.assertEqual((shape.kind, shape.cells), ("chambered", 12))
+        self.assertGreater(shape.chambers, 0)
+        self.assertGreater(shape.along, shape.across)
+        line = animat.load_genome(SOURCE / "docs" / "chemotaxis" / "study" / "seed_1" /
+                                  "champion.yaml")
+        s = animat.body_shape(line, self.experiment)
+        self.assertEqual((s.kind, s.chambers, s.across), ("line", 0, 0.0))
+        bent = animat.body_shape(line, self.experiment.with_set(
+            ["development.placement_jitter_deg=5"]))
+        self.assertEqual(bent.kind, "chambered")
+        # The seed search's trials, as a run draws them: the same trial, the same genome.
+        e = self.experiment.with_set(["seed=3"])
+        self.assertEqual(animat.seed_trial(e, 7), animat.seed_trial(e, 7))
+        self.assertNotEqual(animat.seed_trial(e, 7), animat.seed_trial(e, 8))
+        with self.assertRaises(Exception):
+            animat.seed_trial(e, -1)
 
 
 class Plugins(unittest.TestCase):

@@ -90,15 +90,17 @@ TEST_F(Cli, SummaryTabulatesRunsAndGenomes) {
   const Result r = run("summary " + run_dir.string() + " " + seed6 + " --csv " + csv.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("\n| tinyrun | 1 | 3 | "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\n| chemotactic_seed6 | 6 |  |  | 15.038 | 70 / 101 | no | 1.00 / 0.00 | "
-                       "1.00 / 0.00 | 34 / 34 | 0.89 / 0.89 | 3.0 / 2.7 | 60 / -83 | 60 / -86 | "
-                       "9 / 0 | **does not swim, chemotactic** | pulsation, slow expansion, fast "
-                       "contraction |\n"),
+  EXPECT_NE(r.out.find("\n| chemotactic_seed6 | 6 |  |  | 15.038 | 70 / 101 | chambered 12, 10, "
+                       "83 / 32 | no | 1.00 / 0.00 | 1.00 / 0.00 | 34 / 34 | 0.89 / 0.89 | 3.0 / "
+                       "2.7 | 60 / -83 | 60 / -86 | 9 / 0 | **does not swim, chemotactic** | "
+                       "pulsation, slow expansion, fast contraction |\n"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("chemotactic: 1 of 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nlines: "), std::string::npos) << r.out;
   const std::string body = csv_body(slurp(csv));
   EXPECT_EQ(body.rfind("run,seed,generations,minutes,threads,fitness,", 0), 0u) << body;
+  EXPECT_NE(body.find(",shape,cells,chambers,along,across,"), std::string::npos) << body;
   EXPECT_EQ(lines(body), 3);
   const Result bad = run("summary " + (dir_ / "nothing").string());
   EXPECT_EQ(bad.code, 2);
