@@ -1,6 +1,8 @@
 // BM_PaperEvaluation: one full evaluation under experiments/paper_chemotaxis.yaml (development,
 // test 1 and the four food tests) of the 32-cell genome experiments/genomes/embryo_1015.yaml
-// (viable with (iii) over all of test 1), on the native backend, one thread. The argument switches
+// (viable with (iii) over all of test 1; it grows a line), on the native backend, one thread;
+// BM_PaperEvaluationChambered the same of genomes/embryo2d_2253.yaml (32 cells, 44 chambers:
+// chamber pressure and normal drag at work). The argument switches
 // one skip off: 0 none, 1 skips.prune_grn, 2 skips.stop_at_food, 3 skips.viability_early_out, 4
 // skips.reuse_topology, 5 skips.chambers_only_in_adult, 6 skips.silent_inputs, 7
 // skips.diffusive_products_only, 8 skips.actuation_precheck. 0 runs the food tests as the four
@@ -15,7 +17,7 @@
 namespace animat {
 namespace {
 
-void BM_PaperEvaluation(benchmark::State& state) {
+void paper_evaluation(benchmark::State& state, const char* genome) {
   Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/paper_chemotaxis.yaml");
   // The reference genome's actuation fades before test 1 ends: with (iii) over all of test 1 it
   // stays viable, and the benchmark measures the whole evaluation.
@@ -51,7 +53,7 @@ void BM_PaperEvaluation(benchmark::State& state) {
   }
   const auto parts = first_party_components().parts(e);
   const Parts& used = *parts;
-  const Genome g = read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
+  const Genome g = read_genome_file(genome);
   long long steps = 0;
   double fitness = 0.0;
   for (auto _ : state) {
@@ -66,7 +68,15 @@ void BM_PaperEvaluation(benchmark::State& state) {
   state.counters["fitness"] = fitness;
 }
 
+void BM_PaperEvaluation(benchmark::State& state) {
+  paper_evaluation(state, ANIMAT_SOURCE_DIR "/experiments/genomes/embryo_1015.yaml");
+}
+void BM_PaperEvaluationChambered(benchmark::State& state) {
+  paper_evaluation(state, ANIMAT_SOURCE_DIR "/experiments/genomes/embryo2d_2253.yaml");
+}
+
 BENCHMARK(BM_PaperEvaluation)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperEvaluationChambered)->DenseRange(0, 10)->Unit(benchmark::kMillisecond);
 
 // BM_Development: the development alone (2,000 steps from the zygote to 32 cells) of the same
 // genome on the backend of the second argument (0 native, 1 box2d). The first argument switches

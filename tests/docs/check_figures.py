@@ -139,6 +139,20 @@ def crossval_embryo(run):
     return needles
 
 
+@figure("physics.crossval_embryo2d", ["docs/physics.md"])
+def crossval_embryo2d(run):
+    """The two-dimensional embryo's cross-validation table."""
+    rows = crossval_rows(run("crossval", "experiments/crossval_embryo2d.yaml"),
+                         "scene embryo2d: native vs box2d")
+    needles = []
+    for h in (100, 1000, 2000, 3000):
+        r = rows[h]
+        rel = minus(f"{float(r['rel'].rstrip('%')):.1f}")
+        needles.append(f"| {h:,} | {r['cells']} | {100 * r['rms']:.3g} % | {r['a']:.3f} | "
+                       f"{r['b']:.3f} | {rel} % |")
+    return needles
+
+
 @figure("physics.crossval_scenes", ["docs/physics.md"])
 def crossval_scenes(run):
     """The pulsating and stiff scenes' cross-validation tables (all but the perturbation column)."""
