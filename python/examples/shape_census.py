@@ -12,7 +12,7 @@ Prints Markdown tables of
   - genomes named on the command line (--champions: run folders or genome files), grown under
     each rule;
   - over generations (--runs: run folders): the shape of each generation's best (champions.yaml),
-    the first generation that leaves the line and whether a later one comes back to it.
+    the first that is a line, the first after it that is not, and whether a line comes back.
 """
 import argparse
 import os
@@ -124,26 +124,28 @@ def census_of_genomes(paths):
 
 def census_of_runs(runs):
     print("### Over generations: the shape of each generation's best\n")
-    print("| run | generations | lines among the best | first generation off the line | "
-          "comes back to a line | shapes (generation: class chambers) |")
-    print("|---|---|---|---|---|---|")
+    print("| run | generations | lines among the best | first line | leaves the line | "
+          "comes back to a line | shapes (generation: class cells/chambers) |")
+    print("|---|---|---|---|---|---|---|")
     for run in runs:
         e = animat.load_experiment(os.path.join(run, "experiment.yaml"))
         kept = yaml.safe_load(open(os.path.join(run, "champions.yaml")))
         shapes = [(k["generation"], animat.body_shape(
             animat.parse_genome(yaml.safe_dump(k["genome"])), e)) for k in kept]
-        first_off = next((g for g, s in shapes if s.kind != "line"), None)
-        back = first_off is not None and any(
-            s.kind == "line" for g, s in shapes if g > first_off)
+        first_line = next((g for g, s in shapes if s.kind == "line"), None)
+        leaves = None if first_line is None else next(
+            (g for g, s in shapes if g > first_line and s.kind != "line"), None)
+        back = leaves is not None and any(s.kind == "line" for g, s in shapes if g > leaves)
         lines = sum(s.kind == "line" for _, s in shapes)
         changes, last = [], None
         for g, s in shapes:
-            label = f"{s.kind} {s.chambers}"
+            label = f"{s.kind} {s.cells}/{s.chambers}"
             if label != last:
                 changes.append(f"{g}: {label}")
                 last = label
-        print(f"| {run} | {len(shapes)} | {lines} | "
-              f"{first_off if first_off is not None else 'never'} | {'yes' if back else 'no'} | "
+        never = lambda g: "never" if g is None else g
+        print(f"| {run} | {len(shapes)} | {lines} | {never(first_line)} | {never(leaves)} | "
+              f"{'yes' if back else 'no'} | "
               f"{'; '.join(changes[:12])}{' ...' if len(changes) > 12 else ''} |")
     print()
 
