@@ -77,8 +77,10 @@ struct GaParams {
   int plateau_generations = 500;
   int seed_trials = 5000;
   int offspring_attempts = 20;  // then the slot keeps a non-viable one (fitness 0)
-  // Viability (iv) from this generation on: a body that grows a line is not viable (-1: never).
+  // Viability (iv) from this generation on: a body that grows a line is not viable (-1: never);
+  // with chambers_from, one that grows no chamber (a line or a chain).
   int no_lines_from = -1;
+  int chambers_from = -1;
   FoodPlacements placements = FoodPlacements::kGeneration;
   MutationParams mutation;
   RandomGenomeParams random_genome;
@@ -102,6 +104,10 @@ struct GaParams {
     k.added("no_lines_from", no_lines_from, -1, "generation",
             "viability (iv) from this generation on (0: also the seed search): a body that grows "
             "a line (no chamber, every cell on one axis) is not viable; -1: never",
+            -1, 100000000);
+    k.added("chambers_from", chambers_from, -1, "generation",
+            "viability (iv) from this generation on (0: also the seed search): a body that grows "
+            "no chamber (a line or a chain) is not viable; -1: never",
             -1, 100000000);
     k.choice("placements", placements, {"individual", "generation"},
              "food placements: generation (the same for all of a generation, elites "

@@ -89,14 +89,19 @@ TaskResult Evolution::run_task(const TaskBatch& b, int k) const {
   const GaParams& ga = e_.ga;
   TaskResult r;
   Individual& out = r.individual;
-  // Viability (iv), the GA's own: a line is not viable from generation ga.no_lines_from on.
-  const bool no_lines = ga.no_lines_from >= 0 && b.generation >= ga.no_lines_from;
+  // Viability (iv), the GA's own: from generation ga.no_lines_from on a line is not viable, from
+  // ga.chambers_from on a body without a chamber.
+  const auto from = [&](int g) { return g >= 0 && b.generation >= g; };
+  const bool no_lines = from(ga.no_lines_from), chambers = from(ga.chambers_from);
   const auto counted = [&](Individual& ind) {
     ind.eval = evaluate(ind.genome, e_, *parts_, ind.eval_seed);
-    if (no_lines && ind.eval.viable && ind.eval.line) {
-      Evaluation& v = ind.eval;  // what a non-viable individual keeps (evaluator.cc)
+    Evaluation& v = ind.eval;
+    const bool refused = v.viable && ((no_lines && v.line) || (chambers && v.chambers == 0));
+    if (refused) {  // what a non-viable individual keeps (evaluator.cc)
       v.viable = false;
-      v.reason = fmt::format("(iv) a line, from generation {} on", ga.no_lines_from);
+      v.reason = chambers && v.chambers == 0
+                     ? fmt::format("(iv) no chamber, from generation {} on", ga.chambers_from)
+                     : fmt::format("(iv) a line, from generation {} on", ga.no_lines_from);
       v.fitness = v.displacement = 0.0;
       v.remaining = {};
       v.food_steps = {};

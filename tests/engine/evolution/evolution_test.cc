@@ -86,7 +86,8 @@ TEST(Evolution, TheCappedLocomotionTermCannotOutscoreAReachedTest) {
 }
 
 // Viability (iv): from ga.no_lines_from on, no viable individual is a line; before it lines are
-// viable and the run is the run without the key, to the bit.
+// viable and the run is the run without the key, to the bit; from ga.chambers_from on, every
+// viable individual has a chamber.
 TEST(Evolution, LinesAreNotViableFromTheirGeneration) {
   Experiment e = tiny();
   e.ga.population = 12;
@@ -118,6 +119,15 @@ TEST(Evolution, LinesAreNotViableFromTheirGeneration) {
   EvolutionState c;
   never.start(c);
   EXPECT_EQ(lines(c), 0);
+  // ga.chambers_from: no viable body without a chamber, chains too.
+  e.ga.no_lines_from = -1;
+  e.ga.chambers_from = 0;
+  const Evolution chambered(e, make);
+  EvolutionState d;
+  chambered.start(d);
+  chambered.next(d);
+  for (const Individual& ind : d.population)
+    EXPECT_TRUE(!ind.eval.viable || ind.eval.chambers > 0) << ind.eval.reason;
 }
 
 // ga.placements: generation: every individual of a generation is measured on the same food
