@@ -47,6 +47,7 @@ class Runner:
 SHIPPED = [f"experiments/genomes/chemotactic_seed{s}.yaml" for s in (2, 6, 9)]
 STUDY = [f"docs/chemotaxis/study/seed_{s}" for s in range(1, 11)]
 LONGER = [f"docs/chemotaxis/study_500/seed_{s}" for s in (1, 2, 3, 9)]
+PILOTS = "docs/chemotaxis/pilots"
 
 
 def summary_table(run, inputs):
@@ -68,6 +69,14 @@ def study_table(run):
 def longer_runs(run):
     """Four of the study's runs resumed to 500 generations (kept in docs/chemotaxis/study_500/)."""
     table, _ = summary_table(run, LONGER)
+    return table
+
+
+@figure("reproduction.pilots", ["docs/reproduction.md"])
+def pilots(run):
+    """The table of the shape options' pilots (kept in docs/chemotaxis/pilots/)."""
+    root = os.path.join(run.root, PILOTS)
+    table, _ = summary_table(run, [f"{PILOTS}/{d}" for d in sorted(os.listdir(root))])
     return table
 
 
