@@ -286,7 +286,16 @@ GenerationStats Evolution::next(EvolutionState& s) const {
   s.population = std::move(children);
   s.generation = g;
   update_champion(s);
-  if (s.generation - s.champion_generation >= ga.plateau_generations) {
+  // A generation without one viable individual (viability (iv) on a population that cannot
+  // grow the shape it asks for) has nothing to select from: the run ends there.
+  const bool extinct = std::none_of(s.population.begin(), s.population.end(),
+                                    [](const Individual& ind) { return ind.eval.viable; });
+  if (extinct) {
+    s.finished = true;
+    s.stop_reason = fmt::format(
+        "the population died out (no viable individual in generation {}, {} offspring tried)", g,
+        evaluations);
+  } else if (s.generation - s.champion_generation >= ga.plateau_generations) {
     s.finished = true;
     s.stop_reason = fmt::format("best fitness stable for {} generations", ga.plateau_generations);
   } else if (s.generation >= ga.max_generations) {

@@ -130,6 +130,24 @@ TEST(Evolution, LinesAreNotViableFromTheirGeneration) {
     EXPECT_TRUE(!ind.eval.viable || ind.eval.chambers > 0) << ind.eval.reason;
 }
 
+// A generation in which no individual is viable ends the run: two-cell bodies never have a
+// chamber, so under ga.chambers_from: 1 every offspring of generation 1 fails (iv).
+TEST(Evolution, ARunEndsWhenItsPopulationDiesOut) {
+  Experiment e = tiny();
+  e.model.development.max_cells = 2;
+  e.model.tests.min_cells = 2;
+  e.ga.chambers_from = 1;
+  const Evolution evo(e, make);
+  EvolutionState s;
+  evo.start(s);
+  EXPECT_FALSE(s.finished);
+  evo.next(s);
+  for (const Individual& ind : s.population) EXPECT_FALSE(ind.eval.viable);
+  EXPECT_TRUE(s.finished);
+  EXPECT_EQ(s.generation, 1);
+  EXPECT_NE(s.stop_reason.find("died out"), std::string::npos) << s.stop_reason;
+}
+
 // ga.placements: generation: every individual of a generation is measured on the same food
 // placements, elites included (re-evaluated), and the champion is that generation's best.
 TEST(Evolution, SharedPlacementsMeasureEveryIndividualOnTheGenerationsFood) {
