@@ -285,11 +285,12 @@ GenerationStats Evolution::next(EvolutionState& s) const {
   }
   s.population = std::move(children);
   s.generation = g;
-  update_champion(s);
   // A generation without one viable individual (viability (iv) on a population that cannot
-  // grow the shape it asks for) has nothing to select from: the run ends there.
+  // grow the shape it asks for) has nothing to select from: the run ends there, its champion
+  // the previous generation's.
   const bool extinct = std::none_of(s.population.begin(), s.population.end(),
                                     [](const Individual& ind) { return ind.eval.viable; });
+  if (!extinct) update_champion(s);
   if (extinct) {
     s.finished = true;
     s.stop_reason = fmt::format(

@@ -130,8 +130,9 @@ TEST(Evolution, LinesAreNotViableFromTheirGeneration) {
     EXPECT_TRUE(!ind.eval.viable || ind.eval.chambers > 0) << ind.eval.reason;
 }
 
-// A generation in which no individual is viable ends the run: two-cell bodies never have a
-// chamber, so under ga.chambers_from: 1 every offspring of generation 1 fails (iv).
+// A generation in which no individual is viable ends the run, and the champion stays the one
+// before: two-cell bodies never have a chamber, so under ga.chambers_from: 1 every offspring of
+// generation 1 fails (iv).
 TEST(Evolution, ARunEndsWhenItsPopulationDiesOut) {
   Experiment e = tiny();
   e.model.development.max_cells = 2;
@@ -141,11 +142,16 @@ TEST(Evolution, ARunEndsWhenItsPopulationDiesOut) {
   EvolutionState s;
   evo.start(s);
   EXPECT_FALSE(s.finished);
+  const Individual champion = s.champion;
+  ASSERT_TRUE(champion.eval.viable);
   evo.next(s);
   for (const Individual& ind : s.population) EXPECT_FALSE(ind.eval.viable);
   EXPECT_TRUE(s.finished);
   EXPECT_EQ(s.generation, 1);
   EXPECT_NE(s.stop_reason.find("died out"), std::string::npos) << s.stop_reason;
+  // The champion stays the last viable generation's best.
+  EXPECT_EQ(s.champion.genome, champion.genome);
+  EXPECT_EQ(s.champion_generation, 0);
 }
 
 // ga.placements: generation: every individual of a generation is measured on the same food
