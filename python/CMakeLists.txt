@@ -11,52 +11,20 @@ if(NOT DEFINED Python3_EXECUTABLE)
     if(rc EQUAL 0)
       set(Python3_EXECUTABLE ${candidate} CACHE FILEPATH "Python interpreter of the animat module")
       break()
-      # The shipped body file of the two-dimensional adult is what the example writes.
-  add_test(NAME python.example_grown_body
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/grown_body.py
-                   experiments/genomes/embryo2d_2253.yaml experiments/crossval_embryo2d.yaml
-                   experiments/bodies/embryo2d_2253_adult.yaml --check
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.example_grown_body PROPERTIES LABELS python
-    ENVIRONMENT "${python_env}" TIMEOUT 120)
-endif()
+    endif()
   endforeach()
-  # The shipped body file of the two-dimensional adult is what the example writes.
-  add_test(NAME python.example_grown_body
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/grown_body.py
-                   experiments/genomes/embryo2d_2253.yaml experiments/crossval_embryo2d.yaml
-                   experiments/bodies/embryo2d_2253_adult.yaml --check
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.example_grown_body PROPERTIES LABELS python
-    ENVIRONMENT "${python_env}" TIMEOUT 120)
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
 if(NOT Python3_FOUND)
   message(STATUS "animat Python module skipped: no Python 3 with development files and numpy "
                  "(Debian: python3-dev python3-numpy)")
   return()
-  # The shipped body file of the two-dimensional adult is what the example writes.
-  add_test(NAME python.example_grown_body
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/grown_body.py
-                   experiments/genomes/embryo2d_2253.yaml experiments/crossval_embryo2d.yaml
-                   experiments/bodies/embryo2d_2253_adult.yaml --check
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.example_grown_body PROPERTIES LABELS python
-    ENVIRONMENT "${python_env}" TIMEOUT 120)
 endif()
 # Only after Python3 is found: pybind11 then uses the same interpreter.
 find_package(pybind11 CONFIG QUIET)
 if(NOT pybind11_FOUND)
   message(STATUS "animat Python module skipped: pybind11 not found (Debian: pybind11-dev)")
   return()
-  # The shipped body file of the two-dimensional adult is what the example writes.
-  add_test(NAME python.example_grown_body
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/grown_body.py
-                   experiments/genomes/embryo2d_2253.yaml experiments/crossval_embryo2d.yaml
-                   experiments/bodies/embryo2d_2253_adult.yaml --check
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.example_grown_body PROPERTIES LABELS python
-    ENVIRONMENT "${python_env}" TIMEOUT 120)
 endif()
 message(STATUS "animat Python module: ${Python3_EXECUTABLE} (${Python3_VERSION}), "
                "pybind11 ${pybind11_VERSION}")
