@@ -54,11 +54,19 @@ extern "C" void on_fatal_signal(int sig) {
   ::raise(sig);
 }
 
+// Every catchable signal whose default action ends the process: a scheduler's time-limit
+// warning (SIGUSR1, SIGALRM, SIGXCPU) and a fault alike. An output over `ulimit -f` is an error
+// of its write (EFBIG), reported like a full disk, not a kill (SIGXFSZ ignored).
 void remove_temp_files_on_signals() {
   struct sigaction sa {};
   sa.sa_handler = on_fatal_signal;
   sigemptyset(&sa.sa_mask);
-  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) ::sigaction(sig, &sa, nullptr);
+  for (const int sig : {SIGINT,  SIGTERM,   SIGHUP,  SIGPIPE, SIGQUIT, SIGUSR1,  SIGUSR2,
+                        SIGALRM, SIGVTALRM, SIGPROF, SIGXCPU, SIGPOLL, SIGABRT,  SIGSEGV,
+                        SIGBUS,  SIGFPE,    SIGILL,  SIGTRAP, SIGSYS,  SIGSTKFLT})
+    ::sigaction(sig, &sa, nullptr);
+  for (int sig = SIGRTMIN; sig <= SIGRTMAX; ++sig) ::sigaction(sig, &sa, nullptr);
+  ::signal(SIGXFSZ, SIG_IGN);
 }
 
 // The last word of a command: never throws, even when standard error cannot be written (a full

@@ -148,15 +148,16 @@ TEST_F(Reliability, TextYamlGivesMeaningToRoundTripsThroughRunFiles) {
   EXPECT_TRUE(has(replay.out, "identical")) << replay.out;
 }
 
-// A disk that takes no byte (ulimit -f 0), or only a few: the start fails and leaves no folder
-// that neither --resume nor a new run would accept.
+// A disk that takes no byte (ulimit -f 0), or only a few: the start fails with a message (the
+// program ignores SIGXFSZ; the shell does not) and leaves no folder that neither --resume nor a
+// new run would accept.
 TEST_F(Reliability, AStartOnAFullDiskLeavesNothing) {
   const fs::path exp = write("tiny.yaml", kTiny);
   for (const int blocks : {0, 1}) {
     SCOPED_TRACE(blocks);
     const auto before = tree(dir_);
-    const std::string cmd = "(trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " +
-                            ANIMAT_BINARY + " evolve " + exp.string() + " --out " +
+    const std::string cmd = "(ulimit -f " + std::to_string(blocks) + "; exec " + ANIMAT_BINARY +
+                            " evolve " + exp.string() + " --out " +
                             (dir_ / "runs" / "run").string() + ") 2>&1 | cat >" +
                             (dir_ / "err").string();
     const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
@@ -170,6 +171,23 @@ TEST_F(Reliability, AStartOnAFullDiskLeavesNothing) {
     expected.erase("err");
     EXPECT_EQ(after, expected);
   }
+}
+
+// Any command's output over `ulimit -f`: one line naming the file, exit code 2, and no
+// temporary or partial file left.
+TEST_F(Reliability, AnOutputOverTheFileSizeLimitIsAnError) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  const std::string genome = ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed6.yaml";
+  const std::string cmd = "(ulimit -f 16; exec " + std::string(ANIMAT_BINARY) + " replay " +
+                          genome + " --stride 50 --html " + (out / "r.html").string() + ") 2>" +
+                          (dir_ / "err").string();
+  const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string err = slurp(dir_ / "err");
+  EXPECT_TRUE(has(err, "r.html") && has(err, "File too large")) << err;
+  EXPECT_TRUE(fs::is_empty(out));
 }
 
 // Checkpoints edited with a recomputed checksum, or relabelled to the version without one, are

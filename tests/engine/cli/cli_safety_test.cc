@@ -11,12 +11,15 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <regex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "tests/engine/cli/cli_fixture.h"
 
@@ -230,6 +233,44 @@ TEST_F(Cli, SigintStopsEvolveWithExitCode130) {
   EXPECT_EQ(exit_code(a.pid), 128 + SIGINT);
   EXPECT_TRUE(has(slurp(a.err), "interrupted by SIGINT")) << slurp(a.err);
   EXPECT_TRUE(has(slurp(a.err), "--resume")) << slurp(a.err);
+}
+
+// The signal dispositions of a running command, from /proc: bit s - 1 of each mask is signal s.
+std::uint64_t signal_mask(pid_t pid, const std::string& field) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind(field + ":", 0) == 0)
+      return std::stoull(line.substr(field.size() + 1), nullptr, 16);
+  return 0;
+}
+
+// Every catchable signal whose default action ends the process is caught, so that the
+// temporary file of a write under way is removed (the removal mid-write itself:
+// AtomicFile.PendingTemporaryFilesAreRemovedMidWrite), and the process still ends by that
+// signal; SIGXFSZ is ignored, so an output over `ulimit -f` is a write error, not a kill.
+TEST_F(Cli, EverySignalThatEndsTheProcessIsCaughtAndSigxfszIgnored) {
+  const fs::path exp = write("endless.yaml", kEndless), run_dir = dir_ / "run";
+  std::vector<int> ending{SIGINT,  SIGTERM,   SIGHUP,  SIGPIPE, SIGQUIT, SIGUSR1,  SIGUSR2,
+                          SIGALRM, SIGVTALRM, SIGPROF, SIGXCPU, SIGPOLL, SIGABRT,  SIGSEGV,
+                          SIGBUS,  SIGFPE,    SIGILL,  SIGTRAP, SIGSYS,  SIGSTKFLT};
+  for (int sig = SIGRTMIN; sig <= SIGRTMAX; ++sig) ending.push_back(sig);
+  for (const int sig : {SIGUSR1, SIGALRM, SIGXCPU}) {
+    SCOPED_TRACE(sig);
+    const Process a = start({"evolve", exp.string(), "--threads", "1", "--out", run_dir.string()},
+                            dir_ / "a.err");
+    ASSERT_TRUE(wait_for(run_dir / "generations.csv"));
+    const std::uint64_t caught = signal_mask(a.pid, "SigCgt");
+    for (const int s : ending) EXPECT_TRUE(caught >> (s - 1) & 1) << "signal " << s;
+    EXPECT_TRUE(signal_mask(a.pid, "SigIgn") >> (SIGXFSZ - 1) & 1);
+    ::kill(a.pid, sig);
+    int status = 0;
+    ::waitpid(a.pid, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << status;
+    for (const auto& f : fs::directory_iterator(run_dir))
+      EXPECT_FALSE(has(f.path().filename().string(), ".tmp.")) << f.path();
+    fs::remove_all(run_dir);
+  }
 }
 
 // --- 4. code named by a file runs only with --allow-plugin-dirs ---------------------------
