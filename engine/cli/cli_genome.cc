@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -100,7 +101,8 @@ std::string genome_of_run(const GenomeOptions& o) {
                     fs::exists(fs::symlink_status(file, ec))
                         ? "not a regular file; run files are never read through links"
                         : "missing (a run of an older animat keeps only champion.yaml)"));
-  const std::string text = read_file(file);
+  const std::string read = read_file(file);
+  const std::string_view text = o.rank ? std::string_view(read) : complete_champion_lines(read);
   const std::vector<FameEntry> entries =
       text.empty() ? std::vector<FameEntry>{} : parse_fame_entries(text, file.string());
   const FameEntry* found = nullptr;
@@ -113,11 +115,21 @@ std::string genome_of_run(const GenomeOptions& o) {
     for (const FameEntry& f : entries)
       if (f.generation == *o.generation) found = &f;
     if (!found)
-      throw InputError(fmt::format("--generation {}: not in {} (generations 0 to {})",
-                                   *o.generation, file.string(),
-                                   entries.empty() ? -1 : entries.back().generation));
+      throw InputError(entries.empty()
+                           ? fmt::format("--generation {}: {} holds no generation yet",
+                                         *o.generation, file.string())
+                           : fmt::format("--generation {}: not in {} (generations {} to {})",
+                                         *o.generation, file.string(), entries.front().generation,
+                                         entries.back().generation));
   }
-  const GenomeOrigin origin{{"experiment", fs::absolute(dir / "experiment.yaml").string()},
+  // origin.experiment is read relative to the genome file: written relative to where the file
+  // goes (the current folder for standard output), so that the two can move together.
+  const fs::path base =
+      o.out.empty() ? fs::current_path() : fs::absolute(fs::path(o.out)).parent_path();
+  std::error_code ec_relative;
+  fs::path named = fs::relative(fs::absolute(dir / "experiment.yaml"), base, ec_relative);
+  if (ec_relative || named.empty()) named = fs::absolute(dir / "experiment.yaml");
+  const GenomeOrigin origin{{"experiment", named.generic_string()},
                             {"experiment_hash", evaluation_hash(e)},
                             {"generation", std::to_string(found->generation)},
                             {"fitness", fmt::format("{:.17g}", found->fitness)},

@@ -296,14 +296,20 @@ GenerationStats Evolution::next(EvolutionState& s) const {
     s.stop_reason = fmt::format(
         "the population died out (no viable individual in generation {}, {} offspring tried)", g,
         evaluations);
-  } else if (s.generation - s.champion_generation >= ga.plateau_generations) {
+  } else {
+    stop_where_due(s, ga);
+  }
+  return stats(s, evaluations, viable, seconds_since(begin));
+}
+
+void stop_where_due(EvolutionState& s, const GaParams& ga) {
+  if (s.generation - s.champion_generation >= ga.plateau_generations) {
     s.finished = true;
     s.stop_reason = fmt::format("best fitness stable for {} generations", ga.plateau_generations);
   } else if (s.generation >= ga.max_generations) {
     s.finished = true;
     s.stop_reason = fmt::format("reached ga.max_generations = {}", ga.max_generations);
   }
-  return stats(s, evaluations, viable, seconds_since(begin));
 }
 
 std::uint64_t population_hash(const std::vector<Individual>& pop) {

@@ -131,6 +131,11 @@ class Evolution {
   const TaskDealer* dealer_;
 };
 
+// Ends the run of `s` (s.finished, with the reason) where the GA stops it: a plateau of
+// ga.plateau_generations without a better champion, or ga.max_generations reached. Every
+// generation and every resumed checkpoint passes through it.
+void stop_where_due(EvolutionState& s, const GaParams& ga);
+
 // A hash of every genome and fitness of the population (the determinism tests' fingerprint).
 std::uint64_t population_hash(const std::vector<Individual>& pop);
 

@@ -550,6 +550,9 @@ EvolutionState resume_evolution(const Experiment& e, const RunOptions& o, const 
       const Writing writing(o.stop);
       extend(c, *it, e, run_e, ro, lock);
     }
+    // A checkpoint at the run's end that is not marked finished (an edit) goes no further than
+    // its experiment allows.
+    if (!c.state.finished) stop_where_due(c.state, run_e.ga);
     if (c.state.finished) return c.state;
     const Writing writing(o.stop);
     Run run(run_e, o, make);

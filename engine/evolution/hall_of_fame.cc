@@ -60,7 +60,13 @@ std::vector<FameEntry> parse_fame_entries(std::string_view text, std::string_vie
   return out;
 }
 
+std::string_view complete_champion_lines(std::string_view text) {
+  const std::size_t end = text.rfind('\n');
+  return end == std::string_view::npos ? std::string_view{} : text.substr(0, end + 1);
+}
+
 std::string champions_up_to(std::string_view text, int last) {
+  text = complete_champion_lines(text);
   std::string out;
   while (!text.empty()) {
     const std::size_t end = std::min(text.find('\n'), text.size());

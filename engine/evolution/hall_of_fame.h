@@ -28,6 +28,9 @@ struct FameEntry {
 std::string champion_line(const FameEntry& e);
 // Entries of a champions.yaml or hall_of_fame.yaml; InputError "FILE:LINE:COL: key: problem".
 std::vector<FameEntry> parse_fame_entries(std::string_view text, std::string_view source);
+// The whole lines of champions.yaml: a last line without its newline is an append that a killed
+// process left torn, and no reader takes it.
+std::string_view complete_champion_lines(std::string_view text);
 // The lines of champions.yaml up to generation `last` (what a resume from there keeps).
 std::string champions_up_to(std::string_view text, int last);
 

@@ -69,9 +69,17 @@ TEST_F(Cli, AGenerationsBestReplaysFromTheRunDirectory) {
       run("genome --from-run " + run_dir.string() + " --generation 1 --out " + g.string());
   ASSERT_EQ(w.code, 0) << w.err;
   EXPECT_NE(slurp(g).find("  generation: \"1\"\n"), std::string::npos);
-  const Result r = run("replay " + g.string() + " --html " + (dir_ / "r.html").string());
+  // The experiment it names is relative to the file: the two move together.
+  EXPECT_NE(slurp(g).find("  experiment: \"run/experiment.yaml\"\n"), std::string::npos)
+      << slurp(g);
+  fs::create_directories(dir_ / "moved");
+  fs::rename(run_dir, dir_ / "moved" / "run");
+  fs::rename(g, dir_ / "moved" / "g1.yaml");
+  const Result r = run("replay " + (dir_ / "moved" / "g1.yaml").string() + " --html " +
+                       (dir_ / "r.html").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find(": identical)"), std::string::npos) << r.out;
+  fs::rename(dir_ / "moved" / "run", run_dir);
   const Result best = run("genome --from-run " + run_dir.string() + " --rank 1");
   ASSERT_EQ(best.code, 0) << best.err;
   EXPECT_NE(best.out.find("origin:\n  experiment: "), std::string::npos) << best.out;
@@ -79,6 +87,18 @@ TEST_F(Cli, AGenerationsBestReplaysFromTheRunDirectory) {
   EXPECT_EQ(none.code, 2);
   EXPECT_EQ(lines(none.err), 1) << none.err;
   EXPECT_NE(none.err.find("--generation 99: not in "), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("(generations 0 to 3)"), std::string::npos) << none.err;
+  // A last line torn by a killed process: the whole lines before it are still read.
+  const std::string whole = slurp(run_dir / "champions.yaml");
+  write("run/champions.yaml", whole + whole.substr(0, whole.find('\n') / 2));
+  const Result torn =
+      run("genome --from-run " + run_dir.string() + " --generation 2 --out " + g.string());
+  EXPECT_EQ(torn.code, 0) << torn.err;
+  EXPECT_NE(slurp(g).find("  generation: \"2\"\n"), std::string::npos);
+  write("run/champions.yaml", "");
+  const Result empty = run("genome --from-run " + run_dir.string() + " --generation 1");
+  EXPECT_EQ(empty.code, 2);
+  EXPECT_NE(empty.err.find("holds no generation yet"), std::string::npos) << empty.err;
 }
 
 // One table of runs and genome files: each champion assayed; the shipped seed-6 champion gives

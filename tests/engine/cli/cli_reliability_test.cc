@@ -317,6 +317,24 @@ TEST_F(Reliability, AUserFileUnderARunFileNameIsRefused) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+// A checkpoint at ga.max_generations that is not marked finished: the resume ends there, and
+// no generation past the maximum is run.
+TEST_F(Reliability, ACheckpointAtTheMaximumIsNotRunFurther) {
+  const fs::path run_dir = tiny_run();
+  const fs::path last = run_dir / "checkpoint_000003.yaml";
+  const std::string body = std::regex_replace(
+      std::regex_replace(without_checksum(slurp(last)), std::regex("\nfinished: true\n"),
+                         "\nfinished: false\n"),
+      std::regex("\nstop_reason: \"[^\"]*\"\n"), "\nstop_reason: \"\"\n");
+  ASSERT_NE(body, without_checksum(slurp(last)));
+  write("run/checkpoint_000003.yaml", with_checksum(body));
+  const std::string csv = slurp(run_dir / "generations.csv");
+  const Result r = run("evolve --resume " + run_dir.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(r.out + r.err, "reached ga.max_generations = 3")) << r.out << r.err;
+  EXPECT_EQ(slurp(run_dir / "generations.csv"), csv);
+}
+
 // --force on a full disk: the old run stays whole and resumable.
 TEST_F(Reliability, AFailedForceLeavesTheOldRun) {
   const fs::path run_dir = tiny_run();
