@@ -35,7 +35,8 @@ std::string tick_label(double v, const AxisTicks& t, bool log) {
 // Maps a value of an axis to a fraction of the plot's extent, 0 at lo and 1 at hi.
 double fraction(double v, const AxisTicks& t, bool log) {
   if (log) return (std::log10(v) - std::log10(t.lo)) / (std::log10(t.hi) - std::log10(t.lo));
-  return (v - t.lo) / (t.hi - t.lo);
+  // In halves: an axis from -1.7e308 to 1.7e308 spans more than a double holds.
+  return (v / 2 - t.lo / 2) / (t.hi / 2 - t.lo / 2);
 }
 
 }  // namespace
@@ -111,18 +112,20 @@ AxisTicks nice_ticks(double lo, double hi, bool log) {
   if (!(lo <= hi)) lo = 0, hi = 1;
   // A span of a few ulps (clones' fitness) is drawn as one value: its steps would be too small
   // to count with.
-  if (hi - lo <= 1e-9 * std::max(std::abs(lo), std::abs(hi))) {
-    const double mid = lo + (hi - lo) / 2;
+  if (hi / 2 - lo / 2 <= 0.5e-9 * std::max(std::abs(lo), std::abs(hi))) {
+    const double mid = lo / 2 + hi / 2;
     lo = hi = mid;
     const double pad = lo == 0 ? 1.0 : std::abs(lo) * 0.1;
     lo -= pad, hi += pad;
   }
   // About five intervals; the tolerance keeps a bound that is a multiple of the step a tick.
-  const double raw = (hi - lo) / 5, magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  const double raw = (hi / 2 - lo / 2) / 2.5,
+               magnitude = std::pow(10.0, std::floor(std::log10(raw)));
   const double f = raw / magnitude;
   const double step = (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * magnitude;
   const double first = std::floor(lo / step + 1e-9), last = std::ceil(hi / step - 1e-9);
-  if (!std::isfinite(step) || !(last - first >= 0 && last - first <= 100)) {  // its two ends
+  if (!std::isfinite(step) || !(last - first >= 0 && last - first <= 100) ||
+      !std::isfinite(first * step) || !std::isfinite(last * step)) {  // its two ends
     t.ticks = {lo, hi};
     t.lo = lo, t.hi = hi;
     return t;

@@ -301,6 +301,22 @@ TEST_F(Reliability, APlotOfClonesEnds) {
   EXPECT_TRUE(has(slurp(svg), "</svg>"));
 }
 
+// Values that span the whole range of a double: every coordinate drawn is a number.
+TEST_F(Reliability, APlotOfTheWidestValuesDrawsNumbers) {
+  std::string csv =
+      "generation,best_fitness,mean_fitness,median_fitness,viable_fraction,"
+      "mean_genome_size,mean_cells,evaluations,seconds,evaluations_per_second\n";
+  csv += "0,1.7e308,-1.7e308,0,1,40,20,100,1.000,100.000\n";
+  csv += "1,1.7e308,1.7e308,-1.7e308,1,40,20,100,1.000,100.000\n";
+  write("wide/generations.csv", csv);
+  const fs::path svg = dir_ / "wide.svg";
+  const Result r = run("plot " + (dir_ / "wide").string() + " --svg " + svg.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  const std::string text = slurp(svg);
+  EXPECT_TRUE(has(text, "</svg>"));
+  EXPECT_FALSE(has(text, "nan") || has(text, "inf")) << text;
+}
+
 // Files under run-file names that the run did not write: the run would overwrite them when it
 // got there (and rotation would delete them), so --resume and --force refuse, changing nothing.
 TEST_F(Reliability, AUserFileUnderARunFileNameIsRefused) {
