@@ -107,10 +107,15 @@ void check_experiment(const Experiment& e) {
       fail({key}, fmt::format("{}: not a regular file", p.string()));
     // And it must read as what it is named for.
     try {
-      if (key == "scene.genome")
+      if (key == "scene.genome") {
         read_genome_file(p);
-      else
-        read_body_file(p);
+      } else if (const int cells = read_body_file(p).num_cells();
+                 cells > e.model.development.max_cells) {
+        // Every buffer of a simulation is sized by max_cells: a larger body cannot start.
+        fail({key, "development.max_cells"},
+             fmt::format("{} has {} cells, more than development.max_cells ({})", p.string(), cells,
+                         e.model.development.max_cells));
+      }
     } catch (const InputError& err) {
       fail({key}, err.what());
     }

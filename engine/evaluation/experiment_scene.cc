@@ -27,7 +27,7 @@ std::unique_ptr<CellController> make_scene_controller(const Experiment& e, const
 
 BodyState scene_body(const Experiment& e) {
   if (e.scene.body.empty()) return rows_body(e.scene.rows, e.scene.row_spacing);
-  // The rows are checked with the experiment; a body file only once it is read.
+  // Checked with the experiment too; the file may have changed since.
   BodyState body = read_body_file(e.resolve(e.scene.body));
   if (body.num_cells() > e.model.development.max_cells)
     throw InputError(

@@ -54,12 +54,18 @@ TEST_F(CliParallelErrors, ARowsBodyAboveMaxCellsIsRefusedByEvolveAndValidate) {
   EXPECT_EQ(tree(work()), written);
 }
 
-// A body file is read only when the scene starts, in every thread of the evaluation at once.
+// A body file larger than development.max_cells: validate refuses it as every run command does,
+// with one line, before any thread of the evaluation starts.
 TEST_F(CliParallelErrors, AnErrorInTheParallelEvaluationIsOneLineAndExitCode2) {
   const std::string body = ANIMAT_SOURCE_DIR "/experiments/bodies/reference_32.yaml";
   const fs::path e = write(
       "w/e.yaml", kHeader + "name: body\nscene: {start: body, body: " + body + "}\n" + kTinyKeys);
   const auto before = tree(work());
+  const Result v = run("validate " + e.string());
+  EXPECT_EQ(v.code, 2) << v.err;
+  EXPECT_EQ(lines(v.err), 1) << v.err;
+  EXPECT_TRUE(has(v.err, "scene.body: " + body + " has 32 cells, more than development.max_cells"))
+      << v.err;
   for (const std::string threads : {"1", "2"}) {
     const Result r = run(
         "evolve " + e.string() + " --threads " + threads + " --out " + (work() / "run").string(),
