@@ -3,7 +3,9 @@
 # 30-90 degrees off the main axis, its signal fading to 0 at 600 u, food tests of 15,000 steps
 # (the paper's). Eq. 1 with the first term capped at one reached test's worth
 # (fitness.cap_locomotion), so that speed alone cannot outscore food, and viability (iii) over
-# the last quarter of test 1. docs/reproduction.md has the pilots, the ten-seed study and the
+# the last quarter of test 1. From generation 100 on, a body without a chamber (a straight line
+# of cells, or a chain) is not viable (ga.chambers_from): a line can never turn, and most runs
+# grew one without this rule. docs/reproduction.md has the pilots, the ten-seed study and the
 # assay of its champions.
 # Run: build/animat evolve experiments/chemotaxis.yaml --seed S --out runs/chemotaxis/seed_S
 format: animat-experiment
@@ -39,5 +41,6 @@ ga:
   plateau_generations: 100
   seed_trials: 20000
   placements: generation
+  chambers_from: 100
 output:
   checkpoint_every: 10

@@ -1,3 +1,6 @@
+# experiments/chemotaxis.yaml without its shape rule (ga.chambers_from): every body shape is
+# viable, lines included. The study of docs/reproduction.md's "without a shape rule" section and
+# the shipped champions experiments/genomes/chemotactic_seed{2,6,9}.yaml were evolved under it.
 # The paper's chemotaxis task at the paper's geometry, sized for 2 cores: bodies of up to 12
 # cells (about 75-145 u long), food 200-400 u from the centre of mass (2-4 body lengths) and
 # 30-90 degrees off the main axis, its signal fading to 0 at 600 u, food tests of 15,000 steps
@@ -5,7 +8,7 @@
 # (fitness.cap_locomotion), so that speed alone cannot outscore food, and viability (iii) over
 # the last quarter of test 1. docs/reproduction.md has the pilots, the ten-seed study and the
 # assay of its champions.
-# Run: build/animat evolve experiments/chemotaxis.yaml --seed S --out runs/chemotaxis/seed_S
+# Run: build/animat evolve experiments/chemotaxis_any_shape.yaml --seed S --out runs/chemotaxis_any_shape/seed_S
 format: animat-experiment
 version: 1
 name: chemotaxis

@@ -1,14 +1,15 @@
 # The embedded default experiment (`animat evolve` with no FILE): the first stage of
 # experiments/chemotaxis.yaml in a few minutes on 2 cores. The same bodies (up to 12 cells),
 # food 200-400 u away and viability (iii) over the end of test 1, with food tests of 5,000
-# steps instead of 15,000 and Eq. 1 uncapped with c_m 25, so that swimming in test 1 pays:
-# with seed 1, after 150 generations, its champion swims (the assay's verdict; chemotaxis takes
-# the whole of chemotaxis.yaml, docs/reproduction.md).
+# steps instead of 15,000, Eq. 1 uncapped with c_m 25, so that swimming in test 1 pays, and a
+# body without a chamber not viable from generation 50 on: with seed 3, after 100 generations,
+# its champion is a two-dimensional body that swims (the assay's verdict; chemotaxis takes the
+# whole of chemotaxis.yaml, docs/reproduction.md).
 format: animat-experiment
 version: 1
 name: quick
 task: chemotaxis
-seed: 1
+seed: 3
 development:
   steps: 600
   max_cells: 12
@@ -33,9 +34,10 @@ ga:
   tournament: 5
   elitism: 3
   crossover_share: 0.2
-  max_generations: 150
-  plateau_generations: 150
+  max_generations: 100
+  plateau_generations: 100
   seed_trials: 20000
   placements: generation
+  chambers_from: 50
 output:
   checkpoint_every: 10

@@ -2,7 +2,7 @@
 format: animat-genome
 version: 1
 origin:
-  experiment: "../chemotaxis.yaml"
+  experiment: "../chemotaxis_any_shape.yaml"
   experiment_hash: "263fc1c08d9dfcda"
   generation: "250"
   fitness: "5.9430472250267572"

@@ -2,7 +2,7 @@
 format: animat-genome
 version: 1
 origin:
-  experiment: "../chemotaxis.yaml"
+  experiment: "../chemotaxis_any_shape.yaml"
   experiment_hash: "b10fde941c964a26"
   generation: "247"
   fitness: "15.037673513250333"

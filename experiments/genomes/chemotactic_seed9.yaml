@@ -2,7 +2,7 @@
 format: animat-genome
 version: 1
 origin:
-  experiment: "../chemotaxis.yaml"
+  experiment: "../chemotaxis_any_shape.yaml"
   experiment_hash: "fa335561d9a30051"
   generation: "250"
   fitness: "15.530936982329109"

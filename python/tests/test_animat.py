@@ -56,7 +56,7 @@ class Inputs(unittest.TestCase):
 
     def test_genome_file(self):
         g = animat.load_genome(CHAMPION)
-        self.assertEqual(g.origin["experiment"], "../chemotaxis.yaml")
+        self.assertEqual(g.origin["experiment"], "../chemotaxis_any_shape.yaml")
         self.assertEqual(g.recorded_fitness, float(g.origin["fitness"]))
         self.assertEqual(g.evaluation_seed, int(g.origin["evaluation_seed"]))
         self.assertEqual(animat.parse_genome(g.to_yaml()), g)
@@ -108,7 +108,7 @@ class Runs(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.genome = animat.load_genome(CHAMPION)
-        cls.experiment = animat.load_experiment(EXPERIMENTS / "chemotaxis.yaml")
+        cls.experiment = animat.load_experiment(EXPERIMENTS / "chemotaxis_any_shape.yaml")
 
     def test_evaluation_reproduces_the_recorded_fitness(self):
         ev = animat.evaluate(self.genome, self.experiment)
@@ -197,7 +197,7 @@ class Runs(unittest.TestCase):
         self.assertEqual((shape.kind, shape.cells), ("chambered", 12))
         self.assertGreater(shape.chambers, 0)
         self.assertGreater(shape.along, shape.across)
-        line = animat.load_genome(SOURCE / "docs" / "chemotaxis" / "study" / "seed_1" /
+        line = animat.load_genome(SOURCE / "docs" / "chemotaxis" / "study_any_shape" / "seed_1" /
                                   "champion.yaml")
         s = animat.body_shape(line, self.experiment)
         self.assertEqual((s.kind, s.chambers, s.across), ("line", 0, 0.0))

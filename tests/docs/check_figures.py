@@ -45,8 +45,10 @@ class Runner:
 
 
 SHIPPED = [f"experiments/genomes/chemotactic_seed{s}.yaml" for s in (2, 6, 9)]
+TURNERS = [f"experiments/genomes/turner_seed{s}.yaml" for s in (6, 8)]
 STUDY = [f"docs/chemotaxis/study/seed_{s}" for s in range(1, 11)]
-LONGER = [f"docs/chemotaxis/study_500/seed_{s}" for s in (1, 2, 3, 9)]
+ANY_SHAPE = [f"docs/chemotaxis/study_any_shape/seed_{s}" for s in range(1, 11)]
+LONGER = [f"docs/chemotaxis/study_any_shape_500/seed_{s}" for s in (1, 2, 3, 9)]
 PILOTS = "docs/chemotaxis/pilots"
 
 
@@ -65,9 +67,18 @@ def study_table(run):
     return table + [f"**Chemotactic champions: {count}**"]
 
 
+@figure("reproduction.any_shape_table", ["docs/reproduction.md"])
+def any_shape_table(run):
+    """The study without a shape rule (experiments/chemotaxis_any_shape.yaml), kept in
+    docs/chemotaxis/study_any_shape/."""
+    table, count = summary_table(run, ANY_SHAPE)
+    return table + [f"**Chemotactic champions: {count}**"]
+
+
 @figure("reproduction.longer_runs", ["docs/reproduction.md"])
 def longer_runs(run):
-    """Four of the study's runs resumed to 500 generations (kept in docs/chemotaxis/study_500/)."""
+    """Four of the runs without a shape rule resumed to 500 generations (kept in
+    docs/chemotaxis/study_any_shape_500/)."""
     table, _ = summary_table(run, LONGER)
     return table
 
@@ -90,6 +101,13 @@ def shipped_champions(run):
                                                          "--forage-tests", "1"), re.M)
         fitness.append(m.group(1))
     needles.append(f"({', '.join(fitness)})")
+    return needles
+
+
+@figure("reproduction.shipped_turners", ["docs/reproduction.md"])
+def shipped_turners(run):
+    """The table of the study's two shipped turners."""
+    needles, _ = summary_table(run, TURNERS)
     return needles
 
 

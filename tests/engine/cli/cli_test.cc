@@ -183,7 +183,8 @@ TEST_F(Cli, ReplayOfAnEvolvedChampionReproducesItsRecordedFitness) {
 TEST_F(Cli, ShippedChampionsKeepTheirAssayVerdicts) {
   int shipped = 0;
   for (const auto& f : fs::directory_iterator(ANIMAT_SOURCE_DIR "/experiments/genomes")) {
-    if (f.path().filename().string().rfind("chemotactic_", 0) != 0) continue;
+    const std::string name = f.path().filename().string();
+    if (name.rfind("chemotactic_", 0) != 0 && name.rfind("turner_", 0) != 0) continue;
     ++shipped;
     const Result r = run("assay " + f.path().string());
     ASSERT_EQ(r.code, 0) << r.err;

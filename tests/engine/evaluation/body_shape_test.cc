@@ -79,7 +79,7 @@ TEST(BodyShape, ALineStaysOnItsAxisToTheBitThroughAWholeEvaluation) {
   // The ten-seed study's seed-1 champion (a swimming line), and random genomes that grow lines
   // on the x axis: each actuates in its own way.
   std::vector<Genome> lines{
-      read_genome_file(ANIMAT_SOURCE_DIR "/docs/chemotaxis/study/seed_1/champion.yaml")};
+      read_genome_file(ANIMAT_SOURCE_DIR "/docs/chemotaxis/study_any_shape/seed_1/champion.yaml")};
   for (std::uint64_t k = 0; lines.size() < 4 && k < 400; ++k) {
     const Genome g = random_genome_at(RandomGenomeParams{}, 7, k);
     const BodyShape s = grown_shape(g, e, parts);
@@ -106,7 +106,7 @@ TEST(BodyShape, AFewDegreesOfJitterMakeALineBuckleIntoChambers) {
   Experiment e = chemotaxis();
   const Components& parts = first_party_components();
   const Genome g =
-      read_genome_file(ANIMAT_SOURCE_DIR "/docs/chemotaxis/study/seed_1/champion.yaml");
+      read_genome_file(ANIMAT_SOURCE_DIR "/docs/chemotaxis/study_any_shape/seed_1/champion.yaml");
   EXPECT_EQ(grown_shape(g, e, parts).kind, ShapeClass::kLine);
   // A jitter of a few degrees: the line buckles into a body with chambers.
   e.model.development.placement_jitter_deg = 5;

@@ -1,0 +1,49 @@
+sessions:
+  - from_generation: 0
+    version: "0.1.0"
+    commit: "2daa45afe040"
+    dirty: false
+    compiler: "GCC 12.2.0"
+    build: "x86_64 Release, default flags, lane loops dispatched at run time"
+    lanes: "x86-64-v4 (AVX-512)"
+    host: "vm"
+    threads: 1
+    ranks: 1
+    batch_lanes: 4
+    started: "2026-12-25T01:46:49Z"
+  - from_generation: 250
+    version: "0.1.0"
+    commit: "cc4b290bd18c"
+    dirty: true
+    compiler: "GCC 12.2.0"
+    build: "x86_64 Release, default flags, lane loops dispatched at run time"
+    lanes: "x86-64-v4 (AVX-512)"
+    host: "vm"
+    threads: 1
+    ranks: 1
+    batch_lanes: 4
+    started: "2026-12-25T03:44:42Z"
+  - from_generation: 251
+    version: "0.1.0"
+    commit: "cc4b290bd18c"
+    dirty: true
+    compiler: "GCC 12.2.0"
+    build: "x86_64 Release, default flags, lane loops dispatched at run time"
+    lanes: "x86-64-v4 (AVX-512)"
+    host: "vm"
+    threads: 1
+    ranks: 1
+    batch_lanes: 4
+    started: "2026-12-25T03:45:48Z"
+  - from_generation: 263
+    version: "0.1.0"
+    commit: "f232386a83db"
+    dirty: true
+    compiler: "GCC 12.2.0"
+    build: "x86_64 Release, default flags, lane loops dispatched at run time"
+    lanes: "x86-64-v4 (AVX-512)"
+    host: "vm"
+    threads: 1
+    ranks: 1
+    batch_lanes: 4
+    started: "2026-12-25T04:08:57Z"
