@@ -138,6 +138,16 @@ void check_experiment(const Experiment& e) {
                        cells, e.model.development.max_cells));
   }
   if (e.crossval.backends.size() < 2) fail({"crossval.backends"}, "needs at least two backends");
+  for (std::size_t i = 0; i < e.crossval.backends.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (e.crossval.backends[i] == e.crossval.backends[j])
+        fail({"crossval.backends"},
+             fmt::format("'{}' is named twice: a backend compared with itself measures nothing",
+                         e.crossval.backends[i]));
+  for (std::size_t i = 1; i < e.crossval.horizons.size(); ++i)
+    if (e.crossval.horizons[i] <= e.crossval.horizons[i - 1])
+      fail({"crossval.horizons"}, fmt::format("expected increasing steps, got {} after {}",
+                                              e.crossval.horizons[i], e.crossval.horizons[i - 1]));
   if (ga.elitism >= ga.population)
     fail({"ga.elitism", "ga.population"},
          fmt::format("ga.elitism ({}) must be smaller than ga.population ({})", ga.elitism,

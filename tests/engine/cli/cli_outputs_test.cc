@@ -153,6 +153,24 @@ TEST_F(Cli, ValidateReadsTheFilesAnExperimentNames) {
       << r.err;
 }
 
+// A cross-validation that would measure nothing: a backend against itself, or horizons out of
+// order or twice.
+TEST_F(Cli, ValidateRefusesACrossvalOfOneBackendOrUnorderedHorizons) {
+  for (const auto& [crossval, why] :
+       {std::pair<std::string, std::string>{"crossval: {backends: [native, native]}\n",
+                                            "crossval.backends: 'native' is named twice"},
+        {"crossval: {horizons: [1, 100, 10]}\n",
+         "crossval.horizons: expected increasing steps, "
+         "got 10 after 100"},
+        {"crossval: {horizons: [1, 10, 10]}\n", "got 10 after 10"}}) {
+    const fs::path e = write("e.yaml", kHeader + crossval);
+    const Result r = run("validate " + e.string());
+    EXPECT_EQ(r.code, 2) << crossval;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+  }
+}
+
 TEST_F(Cli, AnalyzeWarnsWhenTheFoodIsOutOfRange) {
   const Result r = run("analyze " ANIMAT_SOURCE_DIR
                        "/experiments/genomes/embryo_1015.yaml --free-steps 10 --average-steps 10 "
