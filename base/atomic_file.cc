@@ -9,7 +9,6 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <functional>
 #include <memory>
 
@@ -78,6 +77,7 @@ std::filesystem::path replaced_file(const std::filesystem::path& path) {
 constexpr int kSlotFree = 0, kSlotBusy = 1, kSlotSet = 2;
 struct PendingSlot {
   std::atomic<int> state{kSlotFree};
+  int dir_fd = AT_FDCWD;  // `path` is relative to it
   char path[4096];
 };
 PendingSlot pending_slots[8];
@@ -91,9 +91,10 @@ class PendingTemp {
   ~PendingTemp() {
     if (slot_) slot_->state = kSlotFree;
   }
-  // Creates the file with `open_it` (which returns its descriptor, or -1).
+  // Creates the file with `open_it` (which returns its descriptor, or -1); `path` names it
+  // relative to `dir_fd`.
   template <typename Open>
-  int create(Open open_it, const std::string& path) {
+  int create(Open open_it, const std::string& path, int dir_fd = AT_FDCWD) {
     for (PendingSlot& s : pending_slots) {
       int expected = kSlotFree;
       if (path.size() < sizeof s.path && s.state.compare_exchange_strong(expected, kSlotBusy)) {
@@ -104,6 +105,7 @@ class PendingTemp {
     const int fd = open_it();
     if (slot_ && fd >= 0) {
       std::memcpy(slot_->path, path.c_str(), path.size() + 1);
+      slot_->dir_fd = dir_fd;
       slot_->state = kSlotSet;
     }
     return fd;
@@ -114,13 +116,15 @@ class PendingTemp {
 };
 
 // Writes, syncs and closes `fd` (the temporary file `tmp`), renames it over `target` and syncs
-// the folder; on failure the temporary file is removed and InputError names `path`.
-void finish_replace(const std::filesystem::path& path, const std::filesystem::path& target,
-                    const std::string& tmp, int fd, std::string_view content) {
+// the folder `dir_fd` (both names relative to it; AT_FDCWD: `folder` is opened to sync it); on
+// failure the temporary file is removed and InputError names `path`.
+void finish_replace(const std::filesystem::path& path, int dir_fd, const std::string& target,
+                    const std::string& tmp, int fd, std::string_view content,
+                    const std::filesystem::path& folder = {}) {
   auto abandon = [&](std::string_view what) {
     const int err = errno;
     ::close(fd);
-    ::unlink(tmp.c_str());
+    ::unlinkat(dir_fd, tmp.c_str(), 0);
     fail(path, what, err);
   };
   write_all(fd, content, [&] { abandon("cannot write"); });
@@ -128,20 +132,53 @@ void finish_replace(const std::filesystem::path& path, const std::filesystem::pa
   if (::fsync(fd) != 0) abandon("cannot fsync");
   if (::close(fd) != 0) {
     const int err = errno;
-    ::unlink(tmp.c_str());
+    ::unlinkat(dir_fd, tmp.c_str(), 0);
     fail(path, "cannot close", err);
   }
-  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+  if (::renameat(dir_fd, tmp.c_str(), dir_fd, target.c_str()) != 0) {
     const int err = errno;
-    ::unlink(tmp.c_str());
+    ::unlinkat(dir_fd, tmp.c_str(), 0);
     fail(path, "cannot rename the temporary file over it", err);
   }
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd != AT_FDCWD) {
+    ::fsync(dir_fd);
+    return;
+  }
+  const int dfd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     ::fsync(dfd);
     ::close(dfd);
   }
+}
+
+// Reads the regular file open as `fd` (closed here) named `path`, at most max_bytes.
+std::string read_descriptor(int fd, const std::filesystem::path& path, std::size_t max_bytes) {
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) fail(path, "cannot read", errno);
+  if (!S_ISREG(st.st_mode)) throw InputError(fmt::format("{}: not a regular file", path.string()));
+  const auto too_big = [&](std::uintmax_t size) {
+    return InputError(fmt::format("{}:1:1: file: {} bytes is more than the limit of {}",
+                                  path.string(), size, max_bytes));
+  };
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) throw too_big(st.st_size);
+  // Read at most one byte past the limit: a file that grew meanwhile is still refused.
+  std::string text;
+  char buf[1 << 16];
+  while (text.size() <= max_bytes) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(path, "cannot read", errno);
+    }
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  if (text.size() > max_bytes) throw too_big(text.size());
+  return text;
 }
 
 }  // namespace
@@ -165,24 +202,35 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   PendingTemp pending;
   const int fd = pending.create([&] { return ::mkstemp(tmpl.data()); }, tmpl);
   if (fd < 0) fail(path, "cannot create a temporary file beside it", errno);
-  finish_replace(path, target, tmpl, fd, content);
+  finish_replace(path, AT_FDCWD, target.string(), tmpl, fd, content, dir);
 }
 
-void replace_file_through(const std::filesystem::path& target, const std::filesystem::path& temp,
-                          std::string_view content) {
+void replace_file_at(int dir_fd, const std::string& name, const std::string& temp_name,
+                     std::string_view content, const std::filesystem::path& shown) {
   PendingTemp pending;
   const int fd = pending.create(
       [&] {
-        return ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+        return ::openat(dir_fd, temp_name.c_str(),
+                        O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
       },
-      temp.string());
-  if (fd < 0) fail(temp, "cannot create the temporary file", errno);
-  finish_replace(target, target, temp.string(), fd, content);
+      temp_name, dir_fd);
+  if (fd < 0) fail(shown.parent_path() / temp_name, "cannot create the temporary file", errno);
+  finish_replace(shown, dir_fd, name, temp_name, fd, content);
+}
+
+std::string read_file_at(int dir_fd, const std::string& name, const std::filesystem::path& shown,
+                         std::size_t max_bytes) {
+  const int fd = ::openat(dir_fd, name.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENOENT) throw InputError(fmt::format("{}: no such file", shown.string()));
+    fail(shown, "cannot open", errno);
+  }
+  return read_descriptor(fd, shown, max_bytes);
 }
 
 void remove_pending_temp_files() noexcept {
   for (PendingSlot& slot : pending_slots)
-    if (slot.state.load() == kSlotSet) ::unlink(slot.path);
+    if (slot.state.load() == kSlotSet) ::unlinkat(slot.dir_fd, slot.path, 0);
 }
 
 void check_output_file(const std::filesystem::path& path) {
@@ -243,24 +291,9 @@ std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) 
     throw InputError(fmt::format("{}: no such file", path.string()));
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(fmt::format("{}: not a regular file", path.string()));
-  const auto too_big = [&](std::uintmax_t size) {
-    return InputError(fmt::format("{}:1:1: file: {} bytes is more than the limit of {}",
-                                  path.string(), size, max_bytes));
-  };
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > max_bytes) throw too_big(size);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open", errno);
-  // Read at most one byte past the limit: a file that grew meanwhile is still refused.
-  std::string text;
-  char buf[1 << 16];
-  while (in && text.size() <= max_bytes) {
-    in.read(buf, sizeof buf);
-    text.append(buf, static_cast<std::size_t>(in.gcount()));
-  }
-  if (in.bad()) fail(path, "cannot read", errno);
-  if (text.size() > max_bytes) throw too_big(text.size());
-  return text;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) fail(path, "cannot open", errno);
+  return read_descriptor(fd, path, max_bytes);
 }
 
 }  // namespace animat

@@ -17,11 +17,13 @@ namespace animat {
 // Throws InputError naming the path when any step fails; the target is then untouched.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
-// The same steps through a temporary file of the caller's choosing, `temp` in the folder of
-// `target`: created exclusively (never through a link), renamed over `target`. For folders whose
-// owner records the temporary files it makes (run directories).
-void replace_file_through(const std::filesystem::path& target, const std::filesystem::path& temp,
-                          std::string_view content);
+// The same steps inside the folder open as `dir_fd`, for folders whose owner holds them open
+// and records the temporary files it makes (run directories): the temporary file `temp_name`
+// is created exclusively (never through a link) and renamed over `name`, both relative to
+// `dir_fd`, so a folder renamed or replaced by a link meanwhile changes nothing elsewhere.
+// `shown` is the path errors name.
+void replace_file_at(int dir_fd, const std::string& name, const std::string& temp_name,
+                     std::string_view content, const std::filesystem::path& shown);
 
 // Removes the temporary files of the writes under way, for a signal handler that ends the
 // process (async-signal-safe: only unlink).
@@ -45,6 +47,11 @@ void check_output_files(const std::filesystem::path& dir, std::initializer_list<
 // before reading).
 std::string read_file(const std::filesystem::path& path,
                       std::size_t max_bytes = std::numeric_limits<std::size_t>::max());
+
+// Reads regular file `name` of the folder open as `dir_fd`, never through a link, as read_file
+// does (errors name `shown`).
+std::string read_file_at(int dir_fd, const std::string& name, const std::filesystem::path& shown,
+                         std::size_t max_bytes = std::numeric_limits<std::size_t>::max());
 
 // The name of the file whose temporary file `file_name` is (write_file_atomic names them
 // ".NAME.tmp.XXXXXX"), or "" when it is not one.

@@ -1,5 +1,6 @@
 #include "engine/evolution/run_directory.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -41,16 +42,52 @@ std::string random_suffix() {
   return s;
 }
 
-// What is at `p` (links not followed): 0 nothing, 1 a regular file, -1 anything else.
-int kind_at(const fs::path& p) {
+// What is at `name` of the folder `dir_fd` (links not followed): 0 nothing, 1 a regular file,
+// -1 anything else.
+int kind_at(int dir_fd, const std::string& name) {
   struct stat st {};
-  if (::lstat(p.c_str(), &st) != 0) return 0;
+  if (::fstatat(dir_fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) return 0;
   return S_ISREG(st.st_mode) ? 1 : -1;
 }
 
-[[noreturn]] void refuse_special(const fs::path& p) {
+// The names in the folder `dir_fd`, "." and ".." left out; InputError naming `shown` when it
+// cannot be listed.
+std::vector<std::string> names_in(int dir_fd, const fs::path& shown) {
+  const int fd = ::openat(dir_fd, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  DIR* d = fd >= 0 ? ::fdopendir(fd) : nullptr;
+  if (!d) {
+    const int err = errno;
+    if (fd >= 0) ::close(fd);
+    throw InputError(
+        fmt::format("{}: cannot list the run directory: {}", shown.string(), std::strerror(err)));
+  }
+  std::vector<std::string> names;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string_view n = e->d_name;
+    if (n != "." && n != "..") names.emplace_back(n);
+  }
+  ::closedir(d);
+  return names;
+}
+
+// Opens the folder `dir` itself (never a link to one) for a run to work in.
+int open_folder(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd >= 0) return fd;
+  const int err = errno;
   struct stat st {};
-  const bool link = ::lstat(p.c_str(), &st) == 0 && S_ISLNK(st.st_mode);
+  if (::lstat(dir.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
+    throw InputError(fmt::format(
+        "{}: is a symbolic link; a run directory is never used through a link (name the folder "
+        "it points to)",
+        dir.string()));
+  throw InputError(fmt::format("{}: cannot open: {}", dir.string(), std::strerror(err)));
+}
+
+[[noreturn]] void refuse_special(int dir_fd, const std::string& name, const fs::path& p) {
+  struct stat st {};
+  const bool link =
+      ::fstatat(dir_fd, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISLNK(st.st_mode);
   throw InputError(fmt::format(
       "{}: is {}; a run directory's files are never written or read through links or special "
       "files; remove it (nothing was changed)",
@@ -70,7 +107,8 @@ constexpr std::string_view kLogFile = "evolve.log";
 }  // namespace
 
 bool is_run_directory(const fs::path& dir) {
-  return kind_at(dir / kRunMarker) == 1;
+  struct stat st {};
+  return ::lstat((dir / kRunMarker).c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
 long long checkpoint_generation(std::string_view name) {
@@ -90,32 +128,35 @@ long long checkpoint_generation(std::string_view name) {
 
 bool is_run_file(std::string_view name) {
   return name == "experiment.yaml" || name == "generations.csv" || name == "champion.yaml" ||
-         name == "evolve.log" || name == "provenance.yaml" ||
-         name == "champions.yaml" || name == "hall_of_fame.yaml" || checkpoint_generation(name) >= 0;
+         name == "evolve.log" || name == "provenance.yaml" || name == "champions.yaml" ||
+         name == "hall_of_fame.yaml" || checkpoint_generation(name) >= 0;
 }
 
-RunDirectory::RunDirectory(int fd, fs::path dir)
-    : fd_(fd), dir_(std::move(dir)), suffix_(random_suffix()) {}
+RunDirectory::RunDirectory(int dir_fd, int fd, fs::path dir)
+    : dir_fd_(dir_fd), fd_(fd), dir_(std::move(dir)), suffix_(random_suffix()) {}
 
 RunDirectory::RunDirectory(RunDirectory&& other) noexcept
-    : fd_(other.fd_),
+    : dir_fd_(other.dir_fd_),
+      fd_(other.fd_),
       dir_(std::move(other.dir_)),
       created_(std::move(other.created_)),
       old_suffixes_(std::move(other.old_suffixes_)),
       suffix_(std::move(other.suffix_)),
       suffix_saved_(other.suffix_saved_),
       made_dirs_(std::move(other.made_dirs_)) {
-  other.fd_ = -1;
+  other.dir_fd_ = other.fd_ = -1;
 }
 
 RunDirectory::~RunDirectory() {
   if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  if (dir_fd_ >= 0) ::close(dir_fd_);
 }
 
-RunDirectory RunDirectory::lock(int fd, const fs::path& dir) {
+RunDirectory RunDirectory::lock(int dir_fd, int fd, const fs::path& dir) {
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     ::close(fd);
+    ::close(dir_fd);
     if (err == EWOULDBLOCK)
       throw InputError(fmt::format(
           "{}: the run directory is in use by another animat process (one at a time); wait for "
@@ -124,40 +165,48 @@ RunDirectory RunDirectory::lock(int fd, const fs::path& dir) {
     throw InputError(
         fmt::format("{}: cannot lock {}: {}", dir.string(), kRunMarker, std::strerror(err)));
   }
-  return RunDirectory(fd, dir);
+  return RunDirectory(dir_fd, fd, dir);
 }
 
 RunDirectory RunDirectory::acquire(const fs::path& dir) {
   if (!is_run_directory(dir))
     throw InputError(fmt::format("{}: not a run directory of animat evolve (no {} in it)",
                                  dir.string(), kRunMarker));
+  // The folder is held open and the marker locked inside it: every later step is relative to
+  // the folder, whatever is renamed or linked in its place meanwhile.
+  const int dir_fd = open_folder(dir);
   const fs::path marker = dir / kRunMarker;
-  const int fd = ::open(marker.c_str(), O_RDWR | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
-  if (fd < 0)
-    throw InputError(fmt::format("{}: cannot open: {}", marker.string(), std::strerror(errno)));
+  const int fd = ::openat(dir_fd, std::string(kRunMarker).c_str(),
+                          O_RDWR | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) {
+    const int err = errno;
+    ::close(dir_fd);
+    throw InputError(fmt::format("{}: cannot open: {}", marker.string(), std::strerror(err)));
+  }
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink > 1) {
     ::close(fd);
+    ::close(dir_fd);
     refuse_shared(marker);  // the marker is rewritten in place: a second name would change too
   }
-  RunDirectory run = lock(fd, dir);
+  RunDirectory run = lock(dir_fd, fd, dir);
   run.load_marker();
   // A link or special file under a run file's name is refused before anything changes.
-  std::error_code ec;
-  for (const auto& f : fs::directory_iterator(dir, ec)) {
-    const std::string name = f.path().filename().string();
+  for (const std::string& name : names_in(dir_fd, dir)) {
     const std::string_view target = atomic_temp_target(name);
-    if ((is_run_file(name) || (!target.empty() && is_run_file(target))) && kind_at(f.path()) < 0)
-      refuse_special(f.path());
+    if ((is_run_file(name) || (!target.empty() && is_run_file(target))) &&
+        kind_at(dir_fd, name) < 0)
+      refuse_special(dir_fd, name, dir / name);
     // A file of the user's under a run file's name would be overwritten when the run gets there.
     if (is_run_file(name) && !run.created_.count(name))
       throw InputError(fmt::format(
           "{}: not written by this run ({} does not list it); move it out of the run directory "
           "(nothing was changed)",
-          f.path().string(), kRunMarker));
+          (dir / name).string(), kRunMarker));
   }
   struct stat log {};
-  if (::lstat((dir / kLogFile).c_str(), &log) == 0 && log.st_nlink > 1)
+  if (::fstatat(dir_fd, std::string(kLogFile).c_str(), &log, AT_SYMLINK_NOFOLLOW) == 0 &&
+      log.st_nlink > 1)
     refuse_shared(dir / kLogFile);
   return run;
 }
@@ -195,19 +244,36 @@ RunDirectory RunDirectory::create(const fs::path& dir) {
   }
   made.push_back(dir);
   const fs::path marker = dir / kRunMarker;
-  const int fd = ::open(marker.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0644);
+  int dir_fd = -1;
+  try {
+    dir_fd = open_folder(dir);
+    // Still the empty folder just made (not one put in its place meanwhile).
+    if (!names_in(dir_fd, dir).empty())
+      throw InputError(
+          fmt::format("{}: exists (created meanwhile by another process?)", dir.string()));
+  } catch (const InputError&) {
+    if (dir_fd >= 0) ::close(dir_fd);
+    made.pop_back();
+    undo();
+    throw;
+  }
+  const int fd = ::openat(dir_fd, std::string(kRunMarker).c_str(),
+                          O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) {
     const int err = errno;
+    ::close(dir_fd);
     undo();
     throw InputError(fmt::format("{}: cannot create: {}", marker.string(), std::strerror(err)));
   }
   try {
-    RunDirectory run = lock(fd, dir);
+    RunDirectory run = lock(::dup(dir_fd), fd, dir);
     run.made_dirs_ = made;
     run.save_marker();
+    ::close(dir_fd);
     return run;
   } catch (const InputError&) {
-    ::unlink(marker.c_str());
+    ::unlinkat(dir_fd, std::string(kRunMarker).c_str(), 0);
+    ::close(dir_fd);
     undo();
     throw;
   }
@@ -238,13 +304,9 @@ void RunDirectory::load_marker() {
   }
   // A marker of a run begun before runs recorded their files: its run files by name are its
   // own, and the names of its temporary files are unknown (they stay).
-  if (!recorded) {
-    std::error_code ec;
-    for (const auto& f : fs::directory_iterator(dir_, ec)) {
-      const std::string name = f.path().filename().string();
-      if (is_run_file(name) && kind_at(f.path()) == 1) created_.insert(name);
-    }
-  }
+  if (!recorded)
+    for (const std::string& name : names_in(dir_fd_, dir_))
+      if (is_run_file(name) && kind_at(dir_fd_, name) == 1) created_.insert(name);
 }
 
 void RunDirectory::save_marker() {
@@ -262,43 +324,44 @@ void RunDirectory::save_marker() {
   suffix_saved_ = true;
 }
 
-fs::path RunDirectory::temp_path(std::string_view name, std::string_view suffix) const {
-  return dir_ / fmt::format(".{}.tmp.{}", name, suffix);
+std::string RunDirectory::temp_name(std::string_view name, std::string_view suffix) {
+  return fmt::format(".{}.tmp.{}", name, suffix);
 }
 
 void RunDirectory::write(std::string_view name, std::string_view content) {
-  const fs::path target = dir_ / name;
-  if (kind_at(target) < 0) refuse_special(target);
+  const std::string file(name);
+  if (kind_at(dir_fd_, file) < 0) refuse_special(dir_fd_, file, dir_ / name);
   // Recorded before it exists: a crash in between leaves a record of nothing, never a file
-  // without one.
-  // this process's temporary files are named in the marker before it makes any.
+  // without one; this process's temporary files are named in the marker before it makes any.
   if (created_.emplace(name).second || !suffix_saved_) save_marker();
-  replace_file_through(target, temp_path(name, suffix_), content);
+  replace_file_at(dir_fd_, file, temp_name(name, suffix_), content, dir_ / name);
 }
 
 std::string RunDirectory::read(std::string_view name, std::size_t max_bytes) const {
-  const fs::path p = dir_ / name;
-  const int kind = kind_at(p);
-  if (kind == 0) throw InputError(fmt::format("{}: no such file", p.string()));
-  if (kind < 0) refuse_special(p);
-  return read_file(p, max_bytes);
+  const std::string file(name);
+  const int kind = kind_at(dir_fd_, file);
+  if (kind == 0) throw InputError(fmt::format("{}: no such file", (dir_ / name).string()));
+  if (kind < 0) refuse_special(dir_fd_, file, dir_ / name);
+  return read_file_at(dir_fd_, file, dir_ / name, max_bytes);
 }
 
 int RunDirectory::open_append(std::string_view name) {
+  const std::string file(name);
   const fs::path p = dir_ / name;
-  if (kind_at(p) < 0) refuse_special(p);
+  if (kind_at(dir_fd_, file) < 0) refuse_special(dir_fd_, file, p);
   if (created_.emplace(name).second || !suffix_saved_) save_marker();
   // O_NONBLOCK: a FIFO put there meanwhile fails at once instead of waiting for a reader.
   const int fd =
-      ::open(p.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+      ::openat(dir_fd_, file.c_str(),
+               O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
   if (fd < 0) {
-    if (errno == ELOOP || errno == ENXIO) refuse_special(p);
+    if (errno == ELOOP || errno == ENXIO) refuse_special(dir_fd_, file, p);
     throw InputError(fmt::format("{}: cannot open: {}", p.string(), std::strerror(errno)));
   }
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
-    refuse_special(p);
+    refuse_special(dir_fd_, file, p);
   }
   if (st.st_nlink > 1) {
     ::close(fd);
@@ -311,21 +374,20 @@ int RunDirectory::open_append(std::string_view name) {
 void RunDirectory::remove(std::string_view name) {
   const auto it = created_.find(name);
   if (it == created_.end()) return;
-  const fs::path p = dir_ / name;
-  if (kind_at(p) == 1 && ::unlink(p.c_str()) != 0 && errno != ENOENT)
-    throw InputError(fmt::format("{}: cannot remove: {}", p.string(), std::strerror(errno)));
+  const std::string file(name);
+  if (kind_at(dir_fd_, file) == 1 && ::unlinkat(dir_fd_, file.c_str(), 0) != 0 && errno != ENOENT)
+    throw InputError(
+        fmt::format("{}: cannot remove: {}", (dir_ / name).string(), std::strerror(errno)));
   created_.erase(it);
   save_marker();
 }
 
 std::vector<fs::path> RunDirectory::checkpoints(bool own) const {
   std::vector<std::pair<long long, fs::path>> found;
-  std::error_code ec;
-  for (const auto& f : fs::directory_iterator(dir_, ec)) {
-    const std::string name = f.path().filename().string();
+  for (const std::string& name : names_in(dir_fd_, dir_)) {
     const long long g = checkpoint_generation(name);
-    if (g >= 0 && kind_at(f.path()) == 1 && (!own || created_.count(name)))
-      found.emplace_back(g, f.path());
+    if (g >= 0 && kind_at(dir_fd_, name) == 1 && (!own || created_.count(name)))
+      found.emplace_back(g, dir_ / name);
   }
   std::sort(found.begin(), found.end());
   std::vector<fs::path> out;
@@ -334,10 +396,8 @@ std::vector<fs::path> RunDirectory::checkpoints(bool own) const {
 }
 
 int RunDirectory::remove_run_files(bool all_files, std::string_view keep) {
-  std::vector<fs::path> doomed;
-  std::error_code ec;
-  for (const auto& f : fs::directory_iterator(dir_, ec)) {
-    const std::string name = f.path().filename().string();
+  std::vector<std::string> doomed;
+  for (const std::string& name : names_in(dir_fd_, dir_)) {
     const std::string_view target = atomic_temp_target(name);
     bool ours = all_files && created_.count(name) > 0 && name != keep;
     if (!target.empty() && is_run_file(target)) {
@@ -345,14 +405,12 @@ int RunDirectory::remove_run_files(bool all_files, std::string_view keep) {
       ours = ours ||
              std::find(old_suffixes_.begin(), old_suffixes_.end(), suffix) != old_suffixes_.end();
     }
-    if (ours && kind_at(f.path()) == 1) doomed.push_back(f.path());
+    if (ours && kind_at(dir_fd_, name) == 1) doomed.push_back(name);
   }
-  if (ec)
-    throw InputError(
-        fmt::format("{}: cannot list the run directory: {}", dir_.string(), ec.message()));
-  for (const fs::path& p : doomed)
-    if (::unlink(p.c_str()) != 0 && errno != ENOENT)
-      throw InputError(fmt::format("{}: cannot remove: {}", p.string(), std::strerror(errno)));
+  for (const std::string& name : doomed)
+    if (::unlinkat(dir_fd_, name.c_str(), 0) != 0 && errno != ENOENT)
+      throw InputError(
+          fmt::format("{}: cannot remove: {}", (dir_ / name).string(), std::strerror(errno)));
   old_suffixes_.clear();
   if (all_files) {
     const bool kept = !keep.empty() && created_.count(keep);
@@ -367,11 +425,18 @@ void RunDirectory::abandon() noexcept {
   if (made_dirs_.empty()) return;  // not made by this process
   try {
     for (const std::string& name : created_)
-      if (kind_at(dir_ / name) == 1) ::unlink((dir_ / name).c_str());
-    for (const std::string& name : created_) ::unlink(temp_path(name, suffix_).c_str());
+      if (kind_at(dir_fd_, name) == 1) ::unlinkat(dir_fd_, name.c_str(), 0);
+    for (const std::string& name : created_)
+      ::unlinkat(dir_fd_, temp_name(name, suffix_).c_str(), 0);
   } catch (...) {
   }
-  ::unlink((dir_ / kRunMarker).c_str());
+  ::unlinkat(dir_fd_, std::string(kRunMarker).c_str(), 0);
+  // The folders are removed by name only while the name is still the folder the run made.
+  struct stat held {
+  }, named{};
+  if (::fstat(dir_fd_, &held) != 0 || ::lstat(dir_.c_str(), &named) != 0 ||
+      held.st_dev != named.st_dev || held.st_ino != named.st_ino)
+    return;
   for (auto it = made_dirs_.rbegin(); it != made_dirs_.rend(); ++it) ::rmdir(it->c_str());
 }
 

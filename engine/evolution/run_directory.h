@@ -28,14 +28,17 @@ bool is_run_file(std::string_view name);
 // The generation of a checkpoint file name (checkpoint_NNNNNN.yaml), or -1 when it is not one.
 long long checkpoint_generation(std::string_view name);
 
-// A locked run directory. Acquiring one refuses a link, special file or file of the user's under
-// a run file's name (a run records the files it writes in its marker).
+// A locked run directory, held open: every file is created, renamed, read and removed relative
+// to the folder it locked (openat, renameat, unlinkat), so renaming the folder or putting a
+// link in its place, or above it, while it runs changes nothing outside it. Acquiring one
+// refuses a link, special file or file of the user's under a run file's name (a run records
+// the files it writes in its marker).
 class RunDirectory {
  public:
   // Locks the run directory `dir`; InputError when it is not one, or another process holds it.
   static RunDirectory acquire(const std::filesystem::path& dir);
-  // Creates `dir` (and its parents) with its marker, locked; InputError when `dir` exists. What
-  // it made is removed again when it fails.
+  // Creates `dir` (and its parents) with its marker, locked; InputError when `dir` exists or is
+  // a link. What it made is removed again when it fails.
   static RunDirectory create(const std::filesystem::path& dir);
 
   RunDirectory(RunDirectory&& other) noexcept;
@@ -67,13 +70,14 @@ class RunDirectory {
   void abandon() noexcept;
 
  private:
-  RunDirectory(int fd, std::filesystem::path dir);
-  static RunDirectory lock(int fd, const std::filesystem::path& dir);
+  RunDirectory(int dir_fd, int fd, std::filesystem::path dir);
+  static RunDirectory lock(int dir_fd, int fd, const std::filesystem::path& dir);
   void load_marker();
   void save_marker();
-  std::filesystem::path temp_path(std::string_view name, std::string_view suffix) const;
+  static std::string temp_name(std::string_view name, std::string_view suffix);
 
-  int fd_;
+  int dir_fd_;  // the folder
+  int fd_;      // its marker, locked
   std::filesystem::path dir_;
   std::set<std::string, std::less<>> created_;    // run files this program made
   std::vector<std::string> old_suffixes_;         // of the temporary files of earlier processes

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <regex>
 #include <string>
@@ -184,6 +185,64 @@ TEST_F(Cli, ForceReplacesOnlyARunDirectoryAndOnlyOnceTheNewRunBegins) {
   EXPECT_EQ(slurp(run_dir / "mine.txt"), "not a run file\n");
   EXPECT_TRUE(has(slurp(run_dir / "experiment.yaml"), "max_generations: 2 "));
   EXPECT_FALSE(fs::exists(run_dir / "checkpoint_000003.yaml"));  // of the replaced run
+}
+
+// Waits (at most a minute) until the file has more than `n` lines: the run went on.
+bool wait_for_lines(const fs::path& file, int n) {
+  for (int i = 0; i < 6000; ++i) {
+    if (lines(slurp(file)) > n) return true;
+    ::usleep(10000);
+  }
+  return false;
+}
+
+// A run works inside the folder it locked: renaming it while it runs, with a link to another
+// run put under its old name, or re-pointing a link above it, changes nothing outside it, and
+// the run goes on (and resumes) in its folder under the new name.
+TEST_F(Cli, ARunFolderRenamedOrLinkedOverWhileItRunsKeepsItsFilesInside) {
+  const fs::path endless = write("endless.yaml", kEndless), tiny = write("tiny.yaml", kTiny);
+  ASSERT_EQ(run("evolve " + tiny.string() + " --out " + (dir_ / "other").string()).code, 0);
+  fs::create_directories(dir_ / "v1");
+  fs::create_directories(dir_ / "v2");
+  fs::copy(dir_ / "other", dir_ / "v2" / "run", fs::copy_options::recursive);
+  fs::create_directory_symlink("v1", dir_ / "runs");
+  const auto other = tree(dir_ / "other"), v2 = tree(dir_ / "v2");
+  struct Case {
+    fs::path out, moved;
+    std::function<void()> swap;
+  };
+  const std::vector<Case> cases{{dir_ / "a" / "run", dir_ / "a" / "moved",
+                                 [&] {
+                                   fs::rename(dir_ / "a" / "run", dir_ / "a" / "moved");
+                                   fs::create_directory_symlink("../other", dir_ / "a" / "run");
+                                 }},
+                                {dir_ / "runs" / "run", dir_ / "v1" / "run", [&] {
+                                   fs::remove(dir_ / "runs");
+                                   fs::create_directory_symlink("v2", dir_ / "runs");
+                                 }}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.out.string());
+    const Process a = start({"evolve", endless.string(), "--threads", "1", "--out", c.out.string()},
+                            dir_ / "a.err");
+    ASSERT_TRUE(wait_for(c.out / "generations.csv"));
+    ::kill(a.pid, SIGSTOP);
+    const int rows = lines(slurp(c.out / "generations.csv"));
+    c.swap();
+    ::kill(a.pid, SIGCONT);
+    // Two checkpoints later it is still writing in the folder it locked.
+    EXPECT_TRUE(wait_for_lines(c.moved / "generations.csv", rows + 6));
+    ::kill(a.pid, SIGTERM);
+    EXPECT_EQ(exit_code(a.pid), 128 + SIGTERM) << slurp(dir_ / "a.err");
+    EXPECT_TRUE(tree(dir_ / "other") == other) << "the other run was changed";
+    EXPECT_TRUE(tree(dir_ / "v2") == v2) << "the run behind the re-pointed link was changed";
+    EXPECT_TRUE(has(slurp(c.moved / "evolve.log"), "interrupted by SIGTERM after generation"));
+    const Process b = start({"evolve", "--resume", c.moved.string()}, dir_ / "b.err");
+    const int done = lines(slurp(c.moved / "generations.csv"));
+    EXPECT_TRUE(wait_for_lines(c.moved / "generations.csv", done + 1)) << slurp(dir_ / "b.err");
+    ::kill(b.pid, SIGTERM);
+    EXPECT_EQ(exit_code(b.pid), 128 + SIGTERM) << slurp(dir_ / "b.err");
+    EXPECT_TRUE(has(slurp(c.moved / "evolve.log"), "resumed at generation"));
+  }
 }
 
 // --- 3. one process per run directory; 10. signals --------------------------------------
