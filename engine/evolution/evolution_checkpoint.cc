@@ -138,7 +138,7 @@ std::string checkpoint_to_yaml(const Checkpoint& c) {
     out += one;
   }
   out += "generations_csv: " + block(c.generations_csv, 2);
-  if (!c.hall_of_fame.empty()) out += "hall_of_fame: " + block(c.hall_of_fame, 2);
+  if (c.hall_of_fame) out += "hall_of_fame: " + block(fame_yaml(*c.hall_of_fame), 2);
   // Of everything above it, so a file edited by hand or damaged is refused.
   return out + std::string(kChecksumKey) + content_hash(out) + "\n";
 }
@@ -190,7 +190,9 @@ Checkpoint parse_checkpoint(std::string_view text, std::string_view source) {
     s.population.push_back(rd.individual(pop[i], fmt::format("population[{}]", i)));
   c.generations_csv =
       rd.scalar(rd.need(root, "generations_csv", "generations_csv"), "generations_csv");
-  if (const YAML::Node h = root["hall_of_fame"]) c.hall_of_fame = rd.scalar(h, "hall_of_fame");
+  if (const YAML::Node h = root["hall_of_fame"])
+    c.hall_of_fame =
+        parse_fame_entries(rd.scalar(h, "hall_of_fame"), fmt::format("{}: hall_of_fame", source));
   if (s.champion_generation > s.generation)
     rd.fail(root["champion_generation"].Mark(), "champion_generation",
             "is not between 0 and generation");

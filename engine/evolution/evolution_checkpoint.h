@@ -3,10 +3,13 @@
 // resumed run continues exactly where the uninterrupted one would be.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "engine/evolution/evolution.h"
+#include "engine/evolution/hall_of_fame.h"
 
 namespace animat {
 
@@ -17,7 +20,9 @@ struct Checkpoint {
   std::string experiment_hash;
   EvolutionState state;
   std::string generations_csv;  // header and one row per completed generation
-  std::string hall_of_fame;     // hall_of_fame.yaml as of this generation (older: empty)
+  // hall_of_fame.yaml as of this generation (older versions: none), read and checked with the
+  // rest, so a resume refuses a bad one before anything in the run changes.
+  std::optional<std::vector<FameEntry>> hall_of_fame;
 };
 
 // FNV-1a of the text, as 16 hex digits.

@@ -165,8 +165,8 @@ class Run {
     } catch (const InputError&) {
     }
     dir_->write("champions.yaml", champions_up_to(champions, s.generation));
-    if (!c.hall_of_fame.empty())
-      hall_.set_entries(parse_fame_entries(c.hall_of_fame, "checkpoint hall_of_fame"));
+    if (c.hall_of_fame)
+      hall_.set_entries(std::move(*c.hall_of_fame));
     else  // a checkpoint of an older version: the hall begins with its population
       hall_.add(s.population, s.generation);
     dir_->write("generations.csv", csv_);
@@ -241,7 +241,7 @@ class Run {
 
   void write_checkpoint(const EvolutionState& s) {
     dir_->write(checkpoint_path(o_.dir, s.generation).filename().string(),
-                checkpoint_to_yaml({hash_, s, csv_, hall_.to_yaml()}));
+                checkpoint_to_yaml({hash_, s, csv_, hall_.entries()}));
     last_checkpoint_ = s.generation;
     // Kept: this one and the newest of the run's own before it. Files the run did not write,
     // and its own of later generations (skipped as unusable by a resume), stay.

@@ -104,13 +104,17 @@ void HallOfFame::keep_up_to(int last) {
   std::erase_if(entries_, [&](const FameEntry& e) { return e.generation > last; });
 }
 
-std::string HallOfFame::to_yaml() const {
+std::string fame_yaml(const std::vector<FameEntry>& entries) {
   std::string out = fmt::format(
       "# The {} best viable genomes of the run, best first (animat genome --from-run DIR --rank "
       "K)\n",
       kHallOfFameSize);
-  for (const FameEntry& e : entries_) out += champion_line(e);
-  return entries_.empty() ? out + "[]\n" : out;
+  for (const FameEntry& e : entries) out += champion_line(e);
+  return entries.empty() ? out + "[]\n" : out;
+}
+
+std::string HallOfFame::to_yaml() const {
+  return fame_yaml(entries_);
 }
 
 }  // namespace animat

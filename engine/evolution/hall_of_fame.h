@@ -34,6 +34,9 @@ std::string_view complete_champion_lines(std::string_view text);
 // The lines of champions.yaml up to generation `last` (what a resume from there keeps).
 std::string champions_up_to(std::string_view text, int last);
 
+// hall_of_fame.yaml of these entries.
+std::string fame_yaml(const std::vector<FameEntry>& entries);
+
 class HallOfFame {
  public:
   // The viable individuals of generation `generation` enter; a genome already in keeps its

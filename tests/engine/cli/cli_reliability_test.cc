@@ -219,6 +219,40 @@ TEST_F(Reliability, AnEditedCheckpointIsCheckedAgainstTheExperiment) {
   }
 }
 
+// Everything a checkpoint carries is checked before the run folder changes: a bad hall-of-fame
+// block makes the resume take the checkpoint before it, and with none left it changes nothing.
+TEST_F(Reliability, ABadHallOfFameInACheckpointIsFoundBeforeAnythingChanges) {
+  const fs::path run_dir = tiny_run();
+  const auto damaged = [&](const std::string& name) {
+    const std::string body = without_checksum(slurp(run_dir / name));
+    const std::size_t entry = body.find("- {generation: ", body.find("hall_of_fame:"));
+    EXPECT_NE(entry, std::string::npos);
+    std::string edited = body;
+    edited.replace(entry, 15, "- {generation: -3");
+    write("run/" + name, with_checksum(edited));
+  };
+  const fs::path saved = dir_ / "saved";
+  fs::copy(run_dir, saved, fs::copy_options::recursive);
+  damaged("checkpoint_000002.yaml");
+  damaged("checkpoint_000003.yaml");
+  refused("evolve --resume " + run_dir.string() + " --generations 5", "hall_of_fame");
+  // Only the newest damaged: the resume goes on from the one before, as a run from there would.
+  fs::remove_all(run_dir);
+  fs::copy(saved, run_dir, fs::copy_options::recursive);
+  damaged("checkpoint_000003.yaml");
+  const Result r = run("evolve --resume " + run_dir.string() + " --generations 5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(slurp(run_dir / "evolve.log"), "resumed at generation 2")) << r.err;
+  EXPECT_TRUE(has(slurp(run_dir / "evolve.log"), "checkpoint_000003.yaml: hall_of_fame"));
+  const fs::path whole = dir_ / "whole";
+  ASSERT_EQ(run("evolve " + (dir_ / "tiny.yaml").string() + " --out " + whole.string() +
+                " --set ga.max_generations=5")
+                .code,
+            0);
+  EXPECT_EQ(untimed(slurp(run_dir / "generations.csv")), untimed(slurp(whole / "generations.csv")));
+  EXPECT_EQ(slurp(run_dir / "hall_of_fame.yaml"), slurp(whole / "hall_of_fame.yaml"));
+}
+
 TEST_F(Reliability, UnwritableStandardOutputIsAnError) {
   for (const std::string& args : {std::string("genome --random --seed 1"), std::string("plugins"),
                                   std::string("config --defaults")}) {

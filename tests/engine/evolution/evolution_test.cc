@@ -210,7 +210,8 @@ EvolutionState after_generation_one() {
 TEST(Evolution, CheckpointRoundTripsExactly) {
   EvolutionState s = after_generation_one();
   s.population[0].eval.reason = "a \"quoted\" reason: with \\ and :";
-  const Checkpoint c{"0123456789abcdef", s, "generation,best\n0,1\n", "[]\n"};
+  const Checkpoint c{"0123456789abcdef", s, "generation,best\n0,1\n",
+                     std::vector<FameEntry>{{1, 2.5, 7, s.champion.genome}}};
   const Checkpoint back = parse_checkpoint(checkpoint_to_yaml(c), "checkpoint");
   EXPECT_EQ(back.experiment_hash, c.experiment_hash);
   EXPECT_EQ(back.generations_csv, c.generations_csv);
@@ -508,7 +509,7 @@ TEST(Evolution, RunsAreMatchedByTheirValuesAndOlderRunsByTheirFile) {
 
 TEST(Evolution, EditedCheckpointIsRefusedByItsChecksum) {
   const EvolutionState s = after_generation_one();
-  const std::string text = checkpoint_to_yaml({"0123456789abcdef", s, "generation\n0\n1\n", ""});
+  const std::string text = checkpoint_to_yaml({"0123456789abcdef", s, "generation\n0\n1\n", {}});
   EXPECT_NO_THROW(parse_checkpoint(text, "c.yaml"));
   std::string edited = text;
   const std::size_t at = edited.find("\ngeneration: 1\n");
