@@ -168,6 +168,14 @@ void check_experiment(const Experiment& e) {
     fail({"tests.settle_steps", "development.steps"},
          fmt::format("tests.settle_steps ({}) is longer than development.steps ({})",
                      t.settle_steps, e.model.development.steps));
+  // A run writes its experiment out with every key and absolute paths (experiment.yaml), and
+  // reads it back on a resume: what it writes must be within what its readers take.
+  const std::size_t written = experiment_to_yaml(with_absolute_paths(e)).size();
+  if (written > kMaxExperimentBytes)
+    fail({"crossval.horizons", "scene.rows", "crossval.backends", "plugin_dirs"},
+         fmt::format("written out with every key, as a run's experiment.yaml, the experiment is "
+                     "{} bytes, more than the {} an experiment file may have; shorten its lists",
+                     written, kMaxExperimentBytes));
 }
 
 Experiment with_absolute_paths(const Experiment& e) {

@@ -253,6 +253,40 @@ TEST_F(Reliability, ABadHallOfFameInACheckpointIsFoundBeforeAnythingChanges) {
   EXPECT_EQ(slurp(run_dir / "hall_of_fame.yaml"), slurp(whole / "hall_of_fame.yaml"));
 }
 
+// What a run writes, its readers take: an experiment whose experiment.yaml (every key, lists
+// spaced out) would pass the size limit of an experiment file is refused before any work, and
+// the largest one that is not runs and resumes.
+TEST_F(Reliability, TheLargestExperimentARunWritesIsReadBack) {
+  const auto experiment = [&](int horizons) {
+    std::string list;
+    for (int h = 1; h <= horizons; ++h) {
+      if (h > 1) list += ',';
+      list += std::to_string(h);
+    }
+    return write("big.yaml", kTiny + "crossval: {horizons: [" + list + "]}\n");
+  };
+  // Just below the limit as written by hand, above it as a run writes it.
+  int n = 160000;
+  while (fs::file_size(experiment(n)) > 1000000) n -= 1000;
+  refused("evolve " + experiment(n).string() + " --out " + (dir_ / "run").string(),
+          "crossval.horizons: written out with every key");
+  const Result over = run("validate " + experiment(n).string());
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(over.err, m, std::regex("experiment is ([0-9]+) bytes")))
+      << over.err;
+  // Each horizon of n or more digits takes n + 2 bytes written ("N, ").
+  long excess = std::stol(m[1]) - (1 << 20);
+  while (excess > 0) excess -= static_cast<long>(std::to_string(n--).size()) + 2;
+  EXPECT_EQ(run("validate " + experiment(n + 1).string()).code, 2);
+  ASSERT_EQ(run("validate " + experiment(n).string()).code, 0);
+  const fs::path run_dir = dir_ / "run";
+  ASSERT_EQ(run("evolve " + experiment(n).string() + " --out " + run_dir.string()).code, 0);
+  EXPECT_LE(fs::file_size(run_dir / "experiment.yaml"), std::uintmax_t{1} << 20);
+  const Result resumed = run("evolve --resume " + run_dir.string() + " --generations 4");
+  EXPECT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(run("assay " + (run_dir / "champion.yaml").string() + " --placements 2").code, 0);
+}
+
 TEST_F(Reliability, UnwritableStandardOutputIsAnError) {
   for (const std::string& args : {std::string("genome --random --seed 1"), std::string("plugins"),
                                   std::string("config --defaults")}) {
