@@ -38,9 +38,10 @@ extern "C" {
 #define ANIMAT_PLUGIN_ABI_VERSION 4
 /* Callbacks marked "ABI 2", "ABI 3" or "ABI 4" are appended to their tables and may be NULL.
  * The others may not: a table with one of them NULL, or with part of an all-or-none group, is
- * refused when it registers (the file is skipped and reported). The loader takes plugins of ABI 1 to 3 too: their tables end before the later callbacks,
- * which then read as NULL. A plugin of ABI 1 or 2 reads numbers only; a list or text key among its
- * config_keys that the experiment sets is refused with the key's place in the file. */
+ * refused when it registers (the file is skipped and reported). The loader takes plugins of ABI 1
+ * to 3 too: their tables end before the later callbacks, which then read as NULL. A plugin of ABI 1
+ * or 2 reads numbers only; a list or text key among its config_keys that the experiment sets is
+ * refused with the key's place in the file. */
 
 typedef enum animat_plugin_kind {
   ANIMAT_PLUGIN_BACKEND = 1,
@@ -206,7 +207,10 @@ typedef struct animat_plugin_descriptor {
 typedef struct animat_registrar {
   void* host;
   /* Returns 0, or non-zero if the descriptor is refused (the loader reports why and skips the
-   * whole file). */
+   * whole file). The host copies the descriptor, its strings, its key list and its callback
+   * table before it returns: none of them needs to outlive the call (they may live on the
+   * registration function's stack). The callbacks themselves must stay loaded: the host never
+   * dlcloses a plugin. */
   int (*add)(struct animat_registrar* r, const animat_plugin_descriptor* d);
 } animat_registrar;
 

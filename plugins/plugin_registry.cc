@@ -428,8 +428,12 @@ int PluginRegistry::add(animat_registrar* r, const animat_plugin_descriptor* d) 
         fmt::format("'{}': callback {} is NULL (required, or one of a group given in "
                     "part)",
                     d->name, m));
-  PluginInfo info{d->name, d->kind, d->description ? d->description : "", {}, self->loading_, d};
+  PluginInfo info{d->name, d->kind,        d->description ? d->description : "",
+                  {},      self->loading_, d->abi_version};
   for (const char* const* k = d->config_keys; k && *k; ++k) info.config_keys.emplace_back(*k);
+  if (d->kind == ANIMAT_PLUGIN_BACKEND) info.backend = backend_table(*d);
+  if (d->kind == ANIMAT_PLUGIN_CONTROLLER) info.controller = controller_table(*d);
+  if (d->kind == ANIMAT_PLUGIN_TASK) info.task = task_table(*d);
   self->plugins_.push_back(std::move(info));
   return 0;
 }
@@ -451,7 +455,7 @@ void PluginRegistry::load_file(const fs::path& file) {
     problems_.push_back(fmt::format("{}: not loadable: {}", file.string(), cut));
     return;
   }
-  // Never dlclosed: descriptors and callback tables live as long as the process.
+  // Never dlclosed: the callbacks live as long as the process.
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     problems_.push_back(fmt::format("{}: not loadable: {}", file.string(), dlerror()));
@@ -536,7 +540,7 @@ bool matches(std::string_view pattern, std::string_view key) {
 // A plugin of ABI 1 or 2 reads numbers only: the lists and texts among its keys that the
 // experiment sets would be lost, so they are refused.
 void check_numbers_only(const PluginInfo& p, const Experiment& e) {
-  if (p.descriptor->abi_version >= 3) return;
+  if (p.abi_version >= 3) return;
   Experiment copy = e;
   const ConfigSchema schema = experiment_schema(copy);
   for (const ConfigField& f : schema.fields()) {
@@ -549,7 +553,7 @@ void check_numbers_only(const PluginInfo& p, const Experiment& e) {
         throw InputError(fmt::format(
             "{}: {}: {} '{}' was built for ABI {}, which carries numbers only; it cannot read this "
             "key (rebuild it against ABI {})",
-            e.location(f.path), f.path, plugin_kind_name(p.kind), p.name, p.descriptor->abi_version,
+            e.location(f.path), f.path, plugin_kind_name(p.kind), p.name, p.abi_version,
             ANIMAT_PLUGIN_ABI_VERSION));
   }
 }
@@ -561,9 +565,9 @@ class PluginParts final : public Parts {
       : config_(std::make_shared<PluginConfig>(e)),
         backend_name_(backend.name),
         controller_name_(controller.name),
-        backend_api_(backend_table(*backend.descriptor)),
-        controller_api_(controller_table(*controller.descriptor)),
-        task_api_(task_table(*task.descriptor)),
+        backend_api_(backend.backend),
+        controller_api_(controller.controller),
+        task_api_(task.task),
         actuation_max_(e.model.physics.actuation_max),
         max_cells_(e.model.development.max_cells),
         backend_config_(backend_api_.create_configured ? backend_api_.configure : nullptr,

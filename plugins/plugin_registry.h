@@ -6,6 +6,7 @@
 // naming the plugin.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -24,7 +25,12 @@ struct PluginInfo {
   std::string description;
   std::vector<std::string> config_keys;
   std::filesystem::path file;
-  const animat_plugin_descriptor* descriptor = nullptr;
+  std::uint32_t abi_version = 0;
+  // Copies of the table the plugin registered (the one of its kind; the others stay empty): the
+  // host keeps nothing a plugin passes by pointer.
+  animat_backend_api backend{};
+  animat_controller_api controller{};
+  animat_task_api task{};
 };
 
 const char* plugin_kind_name(animat_plugin_kind kind);

@@ -95,6 +95,11 @@ target_include_directories(failing_parts PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(failing_parts PRIVATE m)
 set_target_properties(failing_parts PROPERTIES PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/failing_plugins)
+# A plugin whose descriptor lives on its registration function's stack.
+add_library(stack_descriptor MODULE plugins/stack_descriptor.c)
+target_include_directories(stack_descriptor PRIVATE ${PROJECT_SOURCE_DIR})
+set_target_properties(stack_descriptor PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/stack_plugins)
 foreach(throwing throwing_entry throwing_raw_entry)
   add_library(${throwing} MODULE plugins/${throwing}.cc)
   target_link_libraries(${throwing} PRIVATE animat_plugin_config)
@@ -108,9 +113,10 @@ target_link_libraries(cli_failure_tests PRIVATE animat_flags GTest::gtest_main)
 target_compile_definitions(cli_failure_tests
   PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ANIMAT_FAILING_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/failing_plugins"
-  ANIMAT_THROWING_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/throwing_plugins")
+  ANIMAT_THROWING_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/throwing_plugins"
+  ANIMAT_STACK_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/stack_plugins")
 add_dependencies(cli_failure_tests animat animat_first_party_plugins failing_parts
-  throwing_entry throwing_raw_entry)
+  throwing_entry throwing_raw_entry stack_descriptor)
 gtest_discover_tests(cli_failure_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(plugin_tests plugins/plugin_registry_test.cc plugins/plugin_config_test.cc

@@ -183,4 +183,19 @@ TEST_F(CliPluginFailures, OnlyRegularFilesOfAPluginFolderAreOpened) {
   EXPECT_EQ(tree(work()), before);
 }
 
+// The host copies what a plugin registers: a descriptor, strings and table on the stack of the
+// registration function, scrubbed after it, still give the plugin's name, keys and results.
+TEST_F(CliPluginFailures, ADescriptorOnTheRegistrationStackIsCopied) {
+  const std::string env = "ANIMAT_PLUGIN_PATH=" ANIMAT_STACK_PLUGIN_DIR;
+  const Result p = run("plugins", env);
+  EXPECT_EQ(p.code, 0) << p.err;
+  EXPECT_TRUE(has(p.out, "stacked")) << p.out;
+  EXPECT_TRUE(has(p.out, "test 1's displacement, registered from the stack")) << p.out;
+  EXPECT_TRUE(has(p.out, "fitness.t_max")) << p.out;
+  const fs::path e = write("w/e.yaml", experiment("native", "waveform", "stacked"));
+  const Result r = run("evolve " + e.string() + " --out " + (work() / "run").string(), env);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(slurp(work() / "run" / "champion.yaml"), "fitness: ")) << r.err;
+}
+
 }  // namespace
