@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "engine/cli/cli_champion.h"
 #include "engine/cli/cli_mpi.h"
@@ -20,6 +21,7 @@
 #include "engine/config/embedded_experiments.h"
 #include "engine/evaluation/assay.h"
 #include "engine/evolution/evolution_run.h"
+#include "genome/genome_file.h"
 
 namespace animat {
 namespace {
@@ -83,6 +85,20 @@ void report(const EvolutionState& s, const std::string& dir, const Experiment& e
   const std::string champion = (d / "champion.yaml").string();
   fmt::print("{}: {} at generation {}; champion fitness {:.6g} (generation {}) in {}\n", dir,
              s.stop_reason, s.generation, s.champion.eval.fitness, s.champion_generation, champion);
+  // The best so far, on placements common to every genome the hall of fame scored.
+  const std::filesystem::path best = d / "best.yaml";
+  GenomeOrigin origin;
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(best, ec)) {
+    parse_genome(read_file(best, kMaxGenomeBytes), best.string(), &origin);
+    std::string fitness, generation;
+    for (const auto& [k, v] : origin) {
+      if (k == "fitness") fitness = v;
+      if (k == "generation") generation = v;
+    }
+    fmt::print("best so far on the held-out placements: fitness {:.6g} (generation {}) in {}\n",
+               std::stod(fitness), generation, best.string());
+  }
   const Assay a = run_assay(s.champion.genome, e, champion_components(e), s.champion.eval_seed, {});
   fmt::print("champion {}\n", assay_verdict_line(a));
   fmt::print("see it: {} assay {}; {} replay {} --html {}; {} plot {} --svg {}\n", program,

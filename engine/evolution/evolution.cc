@@ -21,6 +21,7 @@ using Clock = std::chrono::steady_clock;
 constexpr std::uint64_t kSeedSearch = 0x5eed;
 constexpr std::uint64_t kOffspring = 0x0ff5;
 constexpr std::uint64_t kEvaluation = 0xe7a1;
+constexpr std::uint64_t kHeldOut = 0x4e1d;
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -179,6 +180,14 @@ bool Evolution::shared_placements() const {
 std::uint64_t Evolution::generation_seed(int generation) const {
   return derive_seed(static_cast<std::uint64_t>(e_.seed),
                      {kEvaluation, static_cast<std::uint64_t>(generation)});
+}
+
+std::uint64_t Evolution::held_out_seed() const {
+  return derive_seed(static_cast<std::uint64_t>(e_.seed), {kHeldOut, kEvaluation});
+}
+
+Evaluation Evolution::evaluate_held_out(const Genome& genome) const {
+  return evaluate(genome, e_, *parts_, held_out_seed());
 }
 
 // Shared placements: the best of this generation, on its placements; champion_generation is

@@ -112,6 +112,12 @@ class Evolution {
   // One generation; sets s.finished (with the reason) on a plateau or at the maximum.
   GenerationStats next(EvolutionState& s) const;
 
+  // The evaluation seed of the run's held-out food placements, on which the hall of fame scores
+  // its genomes: of no generation, so common to all.
+  std::uint64_t held_out_seed() const;
+  // `genome` evaluated on the held-out placements, in this thread.
+  Evaluation evaluate_held_out(const Genome& genome) const;
+
   // Order of fitness, best first; ties keep the lower index first.
   static std::vector<int> ranking(const std::vector<Individual>& pop);
 

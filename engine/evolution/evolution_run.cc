@@ -117,7 +117,8 @@ class Run {
         o_(o),
         evolution_(e, make),
         hash_(experiment_hash(e)),
-        evaluation_hash_(evaluation_hash(e)) {
+        evaluation_hash_(evaluation_hash(e)),
+        hall_(evolution_.held_out_seed()) {
     if (o.dealer) evolution_.set_dealer(*o.dealer);
   }
 
@@ -165,10 +166,17 @@ class Run {
     } catch (const InputError&) {
     }
     dir_->write("champions.yaml", champions_up_to(champions, s.generation));
+    // A hall of an older version, scored on each generation's own placements, is scored again
+    // on the held-out ones; a checkpoint without one begins it with the population's best.
+    std::vector<FameEntry> kept, again;
     if (c.hall_of_fame)
-      hall_.set_entries(std::move(*c.hall_of_fame));
-    else  // a checkpoint of an older version: the hall begins with its population
-      hall_.add(s.population, s.generation);
+      for (FameEntry& f : *c.hall_of_fame)
+        (f.eval_seed == hall_.held_out_seed() ? kept : again).push_back(std::move(f));
+    else
+      again.push_back({s.generation, 0.0, 0, best_of(s).genome});
+    hall_.set_entries(std::move(kept));
+    for (const FameEntry& f : again) enter(f.genome, f.generation);
+    best_written_ = hall_.entries().empty() ? Genome{} : hall_.entries()[0].genome;
     dir_->write("generations.csv", csv_);
     return loop(s);
   }
@@ -190,21 +198,57 @@ class Run {
     logger_->info("{}", line.substr(2, line.size() - 3));
   }
 
-  // champions.yaml gains the generation's best individual; hall_of_fame.yaml is rewritten.
-  void record_fame(const EvolutionState& s) {
-    const auto best = std::max_element(
+  static const Individual& best_of(const EvolutionState& s) {
+    return *std::max_element(
         s.population.begin(), s.population.end(),
         [](const Individual& a, const Individual& b) { return a.eval.fitness < b.eval.fitness; });
+  }
+
+  // A generation's best enters the hall of fame, scored on the held-out placements (once: a
+  // genome's score there never changes).
+  void enter(const Genome& genome, int generation) {
+    if (!hall_.contains(genome))
+      hall_.add(genome, generation, evolution_.evaluate_held_out(genome));
+  }
+
+  // What champion.yaml and best.yaml say of where a genome comes from, and the session that
+  // wrote it (provenance.yaml has all).
+  GenomeOrigin origin(int generation, double fitness, std::uint64_t eval_seed,
+                      const GenomeOrigin& more) const {
+    GenomeOrigin o{{"experiment_hash", evaluation_hash_},
+                   {"generation", std::to_string(generation)},
+                   {"fitness", fmt::format("{:.17g}", fitness)},
+                   {"seed", std::to_string(e_.seed)},
+                   {"evaluation_seed", std::to_string(eval_seed)}};
+    o.insert(o.end(), more.begin(), more.end());
+    o.emplace_back("program", "animat " + program_version());
+    for (const auto& [k, v] : provenance_fields(o_.context))
+      if (k == "build" || k == "lanes" || k == "host" || k == "threads" || k == "ranks" ||
+          k == "batch_lanes" || k == "started")
+        o.emplace_back(k, v);
+    return o;
+  }
+
+  // champions.yaml gains the generation's best individual; the hall of fame takes it, and
+  // hall_of_fame.yaml is rewritten (best.yaml too when its first changed).
+  void record_fame(const EvolutionState& s) {
+    const Individual& best = best_of(s);
     const std::string line =
-        champion_line({s.generation, best->eval.fitness, best->eval_seed, best->genome});
+        champion_line({s.generation, best.eval.fitness, best.eval_seed, best.genome});
     const int fd = dir_->open_append("champions.yaml");
     const bool written = write_all(fd, line);
     ::close(fd);
     if (!written)
       throw InputError(fmt::format("{}: cannot write: {}", (o_.dir / "champions.yaml").string(),
                                    std::strerror(errno)));
-    hall_.add(s.population, s.generation);
+    enter(best.genome, s.generation);
     dir_->write("hall_of_fame.yaml", hall_.to_yaml());
+    if (hall_.entries().empty() || hall_.entries()[0].genome == best_written_) return;
+    const FameEntry& top = hall_.entries()[0];
+    dir_->write("best.yaml",
+                genome_to_yaml(top.genome, origin(top.generation, top.fitness, top.eval_seed,
+                                                  {{"placements", "held-out"}})));
+    best_written_ = top.genome;
   }
 
   void open_log(const std::vector<std::string>& notes) {
@@ -263,20 +307,16 @@ class Run {
     dir_->write("generations.csv", csv_);
     record_fame(s);
     // With shared placements the champion is measured again every generation.
-    if (s.champion_generation == s.generation || e_.ga.placements == FoodPlacements::kGeneration) {
-      const GenomeOrigin origin{{"experiment_hash", evaluation_hash_},
-                                {"generation", std::to_string(s.champion_generation)},
-                                {"fitness", fmt::format("{:.17g}", s.champion.eval.fitness)},
-                                {"seed", std::to_string(e_.seed)},
-                                {"evaluation_seed", std::to_string(s.champion.eval_seed)},
-                                {"program", "animat " + program_version()}};
-      GenomeOrigin written = origin;  // and the session that wrote it (provenance.yaml has all)
-      for (const auto& [k, v] : provenance_fields(o_.context))
-        if (k == "build" || k == "lanes" || k == "host" || k == "threads" || k == "ranks" ||
-            k == "batch_lanes" || k == "started")
-          written.emplace_back(k, v);
-      dir_->write("champion.yaml", genome_to_yaml(s.champion.genome, written));
-    }
+    // Its fitness is of this generation's placements when they are shared, else of the
+    // generation it was measured in (champion_generation).
+    const bool shared = e_.ga.placements == FoodPlacements::kGeneration;
+    if (s.champion_generation == s.generation || shared)
+      dir_->write("champion.yaml",
+                  genome_to_yaml(s.champion.genome,
+                                 origin(shared ? s.generation : s.champion_generation,
+                                        s.champion.eval.fitness, s.champion.eval_seed,
+                                        {{"champion_since", std::to_string(s.champion_generation)},
+                                         {"placements", shared ? "generation" : "individual"}})));
     if (s.finished || s.generation % e_.output.checkpoint_every == 0) write_checkpoint(s);
     logger_->info(
         "generation {} best {:.6g} mean {:.6g} median {:.6g} viable {:.2f} evaluations {} "
@@ -292,6 +332,7 @@ class Run {
   std::string evaluation_hash_;
   std::string csv_;
   HallOfFame hall_;
+  Genome best_written_;  // the genome of best.yaml
   double best_so_far_ = -std::numeric_limits<double>::infinity();
   double search_seconds_ = 0;
   int last_checkpoint_ = -1;

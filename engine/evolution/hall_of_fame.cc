@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -82,32 +83,28 @@ std::string champions_up_to(std::string_view text, int last) {
   return out;
 }
 
-void HallOfFame::add(const std::vector<Individual>& population, int generation) {
-  for (const Individual& ind : population) {
-    if (!ind.eval.viable) continue;
-    const auto same = std::find_if(entries_.begin(), entries_.end(),
-                                   [&](const FameEntry& e) { return e.genome == ind.genome; });
-    if (same != entries_.end()) {
-      if (ind.eval.fitness <= same->fitness) continue;
-      entries_.erase(same);
-    }
-    entries_.push_back({generation, ind.eval.fitness, ind.eval_seed, ind.genome});
-  }
+bool HallOfFame::contains(const Genome& genome) const {
+  return std::any_of(entries_.begin(), entries_.end(),
+                     [&](const FameEntry& e) { return e.genome == genome; });
+}
+
+bool HallOfFame::add(const Genome& genome, int generation, const Evaluation& held_out) {
+  // Every number of the hall goes into checkpoints, whose readers take finite ones only.
+  if (!held_out.viable || !(std::abs(held_out.fitness) <= 1e300) || contains(genome)) return false;
+  entries_.push_back({generation, held_out.fitness, held_out_seed_, genome});
   // Best first; among equals the earlier generation.
   std::stable_sort(entries_.begin(), entries_.end(), [](const FameEntry& a, const FameEntry& b) {
     return a.fitness > b.fitness || (a.fitness == b.fitness && a.generation < b.generation);
   });
   if (entries_.size() > std::size_t(kHallOfFameSize)) entries_.resize(kHallOfFameSize);
-}
-
-void HallOfFame::keep_up_to(int last) {
-  std::erase_if(entries_, [&](const FameEntry& e) { return e.generation > last; });
+  return true;
 }
 
 std::string fame_yaml(const std::vector<FameEntry>& entries) {
   std::string out = fmt::format(
-      "# The {} best viable genomes of the run, best first (animat genome --from-run DIR --rank "
-      "K)\n",
+      "# The {} best genomes of the run's champions.yaml (distinct), best first, each scored on "
+      "the run's held-out food placements (its evaluation_seed, the same for every entry); "
+      "animat genome --from-run DIR --rank K\n",
       kHallOfFameSize);
   for (const FameEntry& e : entries) out += champion_line(e);
   return entries.empty() ? out + "[]\n" : out;

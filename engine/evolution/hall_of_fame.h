@@ -1,9 +1,12 @@
 // What a run keeps of its best genomes besides champion.yaml (engine/evolution/evolution_run.h):
-//   champions.yaml     each generation's best individual, one line a generation (appended)
-//   hall_of_fame.yaml  the kHallOfFameSize best viable genomes of the whole run, best first
+//   champions.yaml     each generation's best individual, one line a generation (appended), with
+//                      its fitness on that generation's food placements
+//   hall_of_fame.yaml  the kHallOfFameSize best of those genomes (distinct), best first, each
+//                      scored again on the run's held-out placements (one evaluation seed for
+//                      all), so that their fitnesses compare; best.yaml is its first
 // Each entry holds the generation, the fitness, the evaluation seed and the genome as a YAML flow
 // mapping; `animat genome --from-run RUN_DIR --generation G` (or --rank K) writes one out as a
-// genome file that replay and assay read.
+// genome file that replay and assay read, and that reproduces its fitness.
 #pragma once
 
 #include <cstdint>
@@ -39,16 +42,21 @@ std::string fame_yaml(const std::vector<FameEntry>& entries);
 
 class HallOfFame {
  public:
-  // The viable individuals of generation `generation` enter; a genome already in keeps its
-  // highest fitness (an elite is measured again every generation).
-  void add(const std::vector<Individual>& population, int generation);
-  // Only the entries of generations up to `last` (a resume from there).
-  void keep_up_to(int last);
+  // Entries are scored on the food placements of `held_out_seed`.
+  explicit HallOfFame(std::uint64_t held_out_seed = 0) : held_out_seed_(held_out_seed) {}
+  std::uint64_t held_out_seed() const { return held_out_seed_; }
+  // Whether `genome` is in.
+  bool contains(const Genome& genome) const;
+  // `genome`, the best of generation `generation`, enters with `held_out`, its evaluation on the
+  // held-out placements, unless it is in already or not viable there; the kHallOfFameSize best
+  // stay. Returns whether it entered.
+  bool add(const Genome& genome, int generation, const Evaluation& held_out);
   std::string to_yaml() const;
   const std::vector<FameEntry>& entries() const { return entries_; }
   void set_entries(std::vector<FameEntry> e) { entries_ = std::move(e); }
 
  private:
+  std::uint64_t held_out_seed_;
   std::vector<FameEntry> entries_;  // best first
 };
 

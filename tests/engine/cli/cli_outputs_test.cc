@@ -1,5 +1,7 @@
 // What the commands write besides their results: the provenance of every output (the version,
 // the commit, the build, the parallelism; base/provenance.h) and the genomes a run keeps.
+#include <regex>
+
 #include "tests/engine/cli/cli_fixture.h"
 
 namespace animat_test {
@@ -60,6 +62,47 @@ TEST_F(Cli, AssayCsvAndReplayPageCarryTheProvenance) {
   const Result r = run("replay " + genome + " --html " + html.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(slurp(html).find("\"provenance\":{\"version\":"), std::string::npos);
+}
+
+// champion.yaml's origin names the generation its fitness comes from; best.yaml and every
+// entry of the hall of fame are scored on the same held-out placements, and each reproduces its
+// fitness.
+TEST_F(Cli, TheChampionSaysItsGenerationAndTheBestSoFarIsScoredOnHeldOutPlacements) {
+  const fs::path exp = write("tiny.yaml", kTiny), run_dir = dir_ / "run";
+  const Result evolved =
+      run("evolve " + exp.string() + " --out " + run_dir.string() + " --set ga.max_generations=6");
+  ASSERT_EQ(evolved.code, 0) << evolved.err;
+  EXPECT_TRUE(has(evolved.out, "best so far on the held-out placements: fitness ")) << evolved.out;
+  const auto origin = [](const std::string& genome, const std::string& key) {
+    std::smatch m;
+    std::regex_search(genome, m, std::regex("\n  " + key + ": \"([^\"]*)\"\n"));
+    return m.size() > 1 ? m[1].str() : std::string();
+  };
+  const std::string champion = slurp(run_dir / "champion.yaml");
+  const std::string generation = origin(champion, "generation");
+  const std::string fitness = origin(champion, "fitness");
+  ASSERT_FALSE(fitness.empty()) << champion;
+  EXPECT_TRUE(has(slurp(run_dir / "champions.yaml"),
+                  "- {generation: " + generation + ", fitness: " + fitness + ","));
+  std::string seed;
+  for (int rank = 1; rank <= 3; ++rank) {
+    SCOPED_TRACE(rank);
+    const fs::path g = dir_ / ("rank" + std::to_string(rank) + ".yaml");
+    const Result w = run("genome --from-run " + run_dir.string() + " --rank " +
+                         std::to_string(rank) + " --out " + g.string());
+    if (w.code != 0 && has(w.err, "holds")) break;  // fewer distinct bests than that
+    ASSERT_EQ(w.code, 0) << w.err;
+    if (rank == 1) {
+      seed = origin(slurp(g), "evaluation_seed");
+      EXPECT_EQ(origin(slurp(run_dir / "best.yaml"), "fitness"), origin(slurp(g), "fitness"));
+      EXPECT_EQ(origin(slurp(run_dir / "best.yaml"), "evaluation_seed"), seed);
+    }
+    EXPECT_EQ(origin(slurp(g), "evaluation_seed"), seed);
+    const Result a = run("assay " + g.string() + " --placements 2");
+    EXPECT_TRUE(has(a.out, ": identical fitness")) << a.out << a.err;
+  }
+  const Result a = run("assay " + (run_dir / "best.yaml").string() + " --placements 2");
+  EXPECT_TRUE(has(a.out, ": identical fitness")) << a.out << a.err;
 }
 
 TEST_F(Cli, AGenerationsBestReplaysFromTheRunDirectory) {

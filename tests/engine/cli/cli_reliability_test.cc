@@ -452,8 +452,8 @@ TEST_F(Reliability, AClosedStandardOutputIsAnErrorAndWritesNothingElse) {
   EXPECT_EQ(WEXITSTATUS(status), 2) << slurp(dir_ / "err");
   EXPECT_TRUE(has(slurp(dir_ / "err"), "standard output")) << slurp(dir_ / "err");
   const std::string marker = slurp(run_dir / ".animat-run");
-  EXPECT_FALSE(has(marker, "best")) << marker;  // no progress line
-  EXPECT_TRUE(has(marker, "created: champion.yaml")) << marker;
+  EXPECT_FALSE(std::regex_search(marker, std::regex("best [-0-9]"))) << marker;  // no progress
+  EXPECT_TRUE(has(marker, " champion.yaml ")) << marker;
   const int help = std::system((std::string(ANIMAT_BINARY) + " --help >/dev/full 2>&-").c_str());
   ASSERT_TRUE(WIFEXITED(help));
   EXPECT_EQ(WEXITSTATUS(help), 2);

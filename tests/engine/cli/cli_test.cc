@@ -337,6 +337,9 @@ TEST_F(Cli, EvolveKilledAtAnyMomentResumesToTheUninterruptedRun) {
         << fraction;
     EXPECT_EQ(untimed(slurp(dir / "generations.csv")), untimed(slurp(whole / "generations.csv")))
         << fraction;
+    EXPECT_EQ(slurp(dir / "hall_of_fame.yaml"), slurp(whole / "hall_of_fame.yaml")) << fraction;
+    EXPECT_EQ(unsessioned(slurp(dir / "best.yaml")), unsessioned(slurp(whole / "best.yaml")))
+        << fraction;
   }
   EXPECT_GE(resumed, 1);
   const Result done = run("evolve --resume " + whole.string());

@@ -17,6 +17,7 @@
 #include "engine/evolution/evolution_run.h"
 #include "engine/evolution/evolution_wire.h"
 #include "engine/evolution/hall_of_fame.h"
+#include "genome/genome_file.h"
 #include "plugins/first_party.h"
 
 namespace animat {
@@ -338,9 +339,11 @@ TEST(Evolution, GenerationsCsvHasTheSpreadAndTheBestSoFar) {
   fs::remove_all(dir);
 }
 
-// Each generation's best is kept, and the ten best genomes of the run, each read back exactly.
-TEST(Evolution, TheHallOfFameKeepsEachGenerationsBestAndTheTenBest) {
-  const Experiment e = tiny();
+// Each generation's best is kept; the hall of fame holds the ten best of them, distinct, each
+// scored on the held-out placements, each read back exactly; best.yaml is its first.
+TEST(Evolution, TheHallOfFameKeepsTheTenBestOfTheGenerationsBestsOnHeldOutPlacements) {
+  Experiment e = tiny();
+  e.ga.max_generations = 6;
   const fs::path dir = temp_dir("fame");
   std::vector<double> best;
   run_evolution(
@@ -357,28 +360,43 @@ TEST(Evolution, TheHallOfFameKeepsEachGenerationsBestAndTheTenBest) {
       parse_fame_entries(read_file(dir / "hall_of_fame.yaml"), "hall_of_fame.yaml");
   ASSERT_FALSE(hall.empty());
   EXPECT_LE(hall.size(), std::size_t(kHallOfFameSize));
-  EXPECT_EQ(hall[0].fitness, *std::max_element(best.begin(), best.end()));
-  for (std::size_t k = 1; k < hall.size(); ++k) {
-    EXPECT_GE(hall[k - 1].fitness, hall[k].fitness);
+  const Evolution evo(with_absolute_paths(e), make);
+  for (std::size_t k = 0; k < hall.size(); ++k) {
+    EXPECT_EQ(hall[k].eval_seed, evo.held_out_seed());
+    EXPECT_EQ(evo.evaluate_held_out(hall[k].genome).fitness, hall[k].fitness);
+    // Each one a generation's best.
+    EXPECT_EQ(each[hall[k].generation].genome, hall[k].genome);
+    if (k > 0) {
+      EXPECT_GE(hall[k - 1].fitness, hall[k].fitness);
+    }
     for (std::size_t j = 0; j < k; ++j) EXPECT_NE(hall[j].genome, hall[k].genome);
   }
-  // The same genome twice keeps its best fitness; the list is cut at the size.
-  HallOfFame h;
-  std::vector<Individual> pop(kHallOfFameSize + 3);
-  for (std::size_t i = 0; i < pop.size(); ++i) {
-    pop[i].genome = each[0].genome;
-    pop[i].genome.elements[0].coords[0] += static_cast<double>(i);
-    pop[i].eval.viable = true;
-    pop[i].eval.fitness = static_cast<double>(i);
+  GenomeOrigin origin;
+  EXPECT_EQ(parse_genome(read_file(dir / "best.yaml"), "best.yaml", &origin), hall[0].genome);
+  const auto value = [&](const std::string& key) {
+    for (const auto& [k, v] : origin)
+      if (k == key) return v;
+    return std::string();
+  };
+  EXPECT_EQ(value("fitness"), fmt::format("{:.17g}", hall[0].fitness));
+  EXPECT_EQ(value("evaluation_seed"), std::to_string(evo.held_out_seed()));
+  EXPECT_EQ(value("generation"), std::to_string(hall[0].generation));
+  // A genome enters once, and only when viable; the list is cut at the size.
+  HallOfFame h(7);
+  Evaluation viable;
+  viable.viable = true;
+  for (int i = 0; i < kHallOfFameSize + 3; ++i) {
+    Genome g = each[0].genome;
+    g.elements[0].coords[0] += i;
+    viable.fitness = i;
+    EXPECT_TRUE(h.add(g, i, viable));
+    EXPECT_FALSE(h.add(g, i + 1, viable));
   }
-  h.add(pop, 0);
-  pop[0].eval.fitness = 100;
-  h.add(pop, 1);
+  EXPECT_FALSE(h.add(each[1].genome, 1, Evaluation{}));
   ASSERT_EQ(h.entries().size(), std::size_t(kHallOfFameSize));
-  EXPECT_EQ(h.entries()[0].fitness, 100);
-  EXPECT_EQ(h.entries()[0].generation, 1);
-  EXPECT_EQ(h.entries()[1].fitness, kHallOfFameSize + 2);
-  EXPECT_EQ(parse_fame_entries(h.to_yaml(), "h")[0].genome, pop[0].genome);
+  EXPECT_EQ(h.entries()[0].fitness, kHallOfFameSize + 2);
+  EXPECT_EQ(h.entries()[0].eval_seed, 7u);
+  EXPECT_EQ(parse_fame_entries(h.to_yaml(), "h")[0].genome, h.entries()[0].genome);
   EXPECT_EQ(champions_up_to(read_file(dir / "champions.yaml"), 1).size(),
             read_file(dir / "champions.yaml").find("- {generation: 2,"));
   fs::remove_all(dir);
