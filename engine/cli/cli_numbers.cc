@@ -1,57 +1,23 @@
 #include "engine/cli/cli_numbers.h"
 
-#include <cctype>
-#include <cmath>
-#include <cstdlib>
 #include <string>
+
+#include <fmt/format.h>
+
+#include "base/number_check.h"
 
 namespace animat {
 namespace {
 
-bool all_digits(const std::string& s, std::size_t from) {
-  if (from >= s.size()) return false;
-  for (std::size_t i = from; i < s.size(); ++i)
-    if (!std::isdigit(static_cast<unsigned char>(s[i]))) return false;
-  return true;
+CLI::Validator text_check(animat::NumberKind kind, const char* name) {
+  return CLI::Validator(
+      [kind](std::string& s) { return animat::number_text_problem(kind, s).value_or(""); }, "",
+      name);
 }
 
-// CLI11 reads integers with base 0: "010" would be eight.
-void drop_leading_zeros(std::string& s, std::size_t from) {
-  const std::size_t first = s.find_first_not_of('0', from);
-  s.erase(from, (first == std::string::npos ? s.size() - 1 : first) - from);
-}
-
-const CLI::Validator kFinite(
-    [](std::string& s) -> std::string {
-      char* end = nullptr;
-      const bool decimal = s.find_first_not_of("+-0123456789.eE") == std::string::npos;
-      const double v = std::strtod(s.c_str(), &end);
-      if (s.empty() || !decimal || end != s.c_str() + s.size() || !std::isfinite(v))
-        return "'" + s + "' is not a finite decimal number";
-      return {};
-    },
-    "", "finite");
-
-const CLI::Validator kWhole(
-    [](std::string& s) -> std::string {
-      const std::size_t from = s.rfind('-', 0) == 0 ? 1 : 0;
-      if (!all_digits(s, from)) return "'" + s + "' is not a whole number in decimal digits";
-      drop_leading_zeros(s, from);
-      if (s.size() - from > 19) return "'" + s + "' is out of range";
-      return {};
-    },
-    "", "whole");
-
-const CLI::Validator kUnsigned(
-    [](std::string& s) -> std::string {
-      if (!all_digits(s, 0)) return "'" + s + "' is not a whole number of 0 or more";
-      drop_leading_zeros(s, 0);
-      // strtoull clamps what is past 2^64 - 1 to it: refused here instead.
-      if (s.size() > 20 || (s.size() == 20 && s > "18446744073709551615"))
-        return "'" + s + "' is above 2^64 - 1";
-      return {};
-    },
-    "", "unsigned");
+const CLI::Validator kFinite = text_check(animat::NumberKind::kReal, "finite");
+const CLI::Validator kWhole = text_check(animat::NumberKind::kWhole, "whole");
+const CLI::Validator kUnsigned = text_check(animat::NumberKind::kUnsigned, "unsigned");
 
 // An output path given empty would be taken as "no output" (or the default folder) and the
 // command would end 0 having written nothing where it was asked to.
@@ -68,6 +34,17 @@ bool is_output_option(const CLI::Option& opt) {
 }
 
 }  // namespace
+
+CLI::Validator option_check(const NumberOption& o) {
+  // The help says the range as CLI::Range would ("INT in [1 - 4096]").
+  const std::string range =
+      o.kind == NumberKind::kUnsigned
+          ? ""
+          : fmt::format("{} in [{} - {}]", o.kind == NumberKind::kReal ? "FLOAT" : "INT", o.min,
+                        o.max);
+  return CLI::Validator([&o](std::string& s) { return option_problem(o, s).value_or(""); }, range,
+                        std::string(o.name));
+}
 
 void check_numeric_options(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {

@@ -6,7 +6,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/number_check.h"
+
 namespace animat {
+
+// The check of an option that the Python module shares (base/number_check.h): its text and its
+// range, in the words both give. `o` must outlive the app.
+CLI::Validator option_check(const NumberOption& o);
 
 // Adds the checks to every numeric option of `app` and of its subcommands.
 void check_numeric_options(CLI::App& app);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "base/input_error.h"
+#include "base/number_check.h"
 
 namespace animat {
 namespace {
@@ -214,14 +215,10 @@ void ConfigSchema::read_map(const YAML::Node& map, const std::string& prefix, co
 void ConfigSchema::read_value(const ConfigField& f, const YAML::Node& n,
                               const YamlReader& rd) const {
   const auto in_range = [&](double v, const YAML::Node& at) {
-    if (v >= f.min && v <= f.max) return v;
-    const std::string lo = shortest_double(f.min), hi = shortest_double(f.max);
-    // Bounds of +-1e300 stand for "none" and are not named.
-    if (f.max >= 1e300 && v < f.min)
-      rd.fail(at.Mark(), f.path, fmt::format("{} is below the minimum {}", at.Scalar(), lo));
-    if (f.min <= -1e300 && v > f.max)
-      rd.fail(at.Mark(), f.path, fmt::format("{} is above the maximum {}", at.Scalar(), hi));
-    rd.fail(at.Mark(), f.path, fmt::format("{} is outside [{}, {}]", at.Scalar(), lo, hi));
+    // The flags' and the Python arguments' range check, with the same words.
+    if (const auto bad = range_problem(v, at.Scalar(), f.min, f.max))
+      rd.fail(at.Mark(), f.path, *bad);
+    return v;
   };
   const auto integer = [&](const YAML::Node& at) {
     const double v = in_range(rd.number(at, f.path), at);
