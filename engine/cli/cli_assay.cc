@@ -11,7 +11,9 @@
 #include "base/input_error.h"
 #include "base/provenance.h"
 #include "engine/cli/cli_champion.h"
+#include "engine/cli/cli_numbers.h"
 #include "engine/evaluation/assay.h"
+#include "engine/evaluation/command_options.h"
 #include "engine/view/trajectory_svg.h"
 
 namespace animat {
@@ -74,45 +76,41 @@ void add_assay_command(CLI::App& app) {
       "Chemotaxis assay of a genome: score card, held-out placements with and without the food "
       "signal, foraging, verdict");
   add_champion_options(*cmd, o->champion);
-  cmd->add_option("--placements", o->assay.placements,
+  cmd->add_option(flag_name(options::kPlacements), o->assay.placements,
                   "held-out food placements, half left and half right (default 40)")
-      ->check(CLI::Range(2, 100000));
+      ->transform(option_check(options::kPlacements));
   cmd->add_option("--seed", o->assay.seed, "seed of the held-out placements (default 1)");
   cmd->add_option("--csv", o->csv, "write one row per placement here");
   cmd->add_option("--trajectories", o->trajectories,
                   "write pictures of the first left and right placements' runs, with the signal "
                   "and blind, into this folder");
-  cmd->add_option("--min-reach", o->assay.min_reach,
+  cmd->add_option(flag_name(options::kMinReach), o->assay.min_reach,
                   "chemotactic: reach rate with the signal on each side at least this (default "
                   "0.5)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--min-advantage", o->assay.min_advantage,
+      ->transform(option_check(options::kMinReach));
+  cmd->add_option(flag_name(options::kMinAdvantage), o->assay.min_advantage,
                   "and at least this above the blind rate (default 0.25)")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--min-travel", o->assay.min_travel,
+      ->transform(option_check(options::kMinAdvantage));
+  cmd->add_option(flag_name(options::kMinTravel), o->assay.min_travel,
                   "and a median centre-of-mass travel on the placements reached with the signal "
                   "of at least this many body lengths (default 1)")
-      ->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--min-lengths", o->assay.min_lengths,
+      ->transform(option_check(options::kMinTravel));
+  cmd->add_option(flag_name(options::kMinLengths), o->assay.min_lengths,
                   "food placed at least this many body lengths from the centre of mass (default 2)")
-      ->check(CLI::Range(0.0, 1000.0));
-  cmd->add_option("--max-lengths", o->assay.max_lengths, "and at most this many (default 4)")
-      ->check(CLI::Range(0.0, 1000.0));
+      ->transform(option_check(options::kMinLengths));
+  cmd->add_option(flag_name(options::kMaxLengths), o->assay.max_lengths,
+                  "and at most this many (default 4)")
+      ->transform(option_check(options::kMaxLengths));
   cmd->add_flag("--experiment-geometry", o->assay.experiment_geometry,
                 "place food as the experiment's tests.food_distance_* and food_angle_* do, "
                 "instead of in body lengths 30-90 degrees off the main axis");
-  cmd->add_option("--forage-tests", o->assay.forage_tests,
+  cmd->add_option(flag_name(options::kForageTests), o->assay.forage_tests,
                   "the foraging run lasts this many food tests (default 4)")
-      ->check(CLI::Range(1, 1000));
-  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
-      ->check(CLI::Range(1, 4096));
+      ->transform(option_check(options::kForageTests));
+  cmd->add_option(flag_name(options::kThreads), o->threads, "worker threads (default: all cores)")
+      ->transform(option_check(options::kThreads));
   cmd->callback([o] {
-    if (o->assay.placements % 2 != 0)
-      throw InputError(
-          fmt::format("--placements: {} is odd (half left, half right)", o->assay.placements));
-    if (o->assay.min_lengths > o->assay.max_lengths)
-      throw InputError(fmt::format("--min-lengths {} exceeds --max-lengths {}",
-                                   o->assay.min_lengths, o->assay.max_lengths));
+    if (const auto bad = options::assay_params_problem(o->assay, flag_name)) throw InputError(*bad);
     if (!o->trajectories.empty()) o->assay.kept_paths = 2;
     run_assay_command(*o);
   });

@@ -16,9 +16,11 @@
 #include "base/input_error.h"
 #include "engine/cli/cli_champion.h"
 #include "engine/cli/cli_mpi.h"
+#include "engine/cli/cli_numbers.h"
 #include "engine/cli/cli_plugins.h"
 #include "engine/config/embedded_experiments.h"
 #include "engine/evaluation/assay.h"
+#include "engine/evaluation/command_options.h"
 #include "engine/evolution/evolution_run.h"
 
 namespace animat {
@@ -279,8 +281,8 @@ void add_evolve_command(CLI::App& app, std::string program) {
       app.add_subcommand("evolve", "Evolve genomes (no FILE: the embedded experiments/quick.yaml)");
   cmd->add_option("file", o->file, "experiment file")->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "run directory (default runs/NAME-seedS)");
-  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
-      ->check(CLI::Range(1, 4096));
+  cmd->add_option(flag_name(options::kThreads), o->threads, "worker threads (default: all cores)")
+      ->transform(option_check(options::kThreads));
   cmd->add_option("--batch-lanes", o->batch_lanes,
                   "an individual's food tests stepped side by side as lanes of one batch "
                   "(native backend; the same results at every value)")

@@ -9,6 +9,8 @@
 #include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "engine/cli/cli_champion.h"
+#include "engine/cli/cli_numbers.h"
+#include "engine/evaluation/command_options.h"
 #include "engine/view/body_svg.h"
 #include "engine/view/replay_html.h"
 
@@ -132,9 +134,9 @@ void add_replay_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--out", o->out, "folder for the SVG frames");
   cmd->add_option("--phase", o->phase, "phase of the SVG frames: development, test 1 ... test 5");
-  cmd->add_option("--stride", o->stride,
+  cmd->add_option(flag_name(options::kStride), o->stride,
                   "record a frame every N steps (default 10 for HTML, 1 with --svg-frames)")
-      ->check(CLI::Range(1, 100000));
+      ->transform(option_check(options::kStride));
   cmd->callback([o] { run_replay(*o); });
 }
 

@@ -202,6 +202,7 @@ int forage(Adult& a, const Experiment& e, const ModelParams& placing, const Assa
   double hx = a.test1.heading_x, hy = a.test1.heading_y;
   int used = 0, reached = 0;
   for (int k = 0; used < budget; ++k) {
+    if (ap.checkpoint && omp_get_thread_num() == 0) ap.checkpoint();
     const double side = k % 2 == 0 ? 1.0 : -1.0;
     const FoodPlacement placed = place_food(a.sim->state(), hx, hy, side, p, rng);
     if (!placed.clear) break;
@@ -370,6 +371,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
 #pragma omp for schedule(dynamic)
     for (int r = 0; r < runs; ++r) {
       error.run([&] {
+        if (ap.checkpoint && omp_get_thread_num() == 0) ap.checkpoint();
         if (r < 2 * ap.placements)
           results[r] = food_run(own, out.placements[r / 2], foods[r / 2], e, r % 2 == 0,
                                 r / 2 < ap.kept_paths, track);

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,12 @@ struct AssayParams {
   double min_lengths = 2.0, max_lengths = 4.0;
   double angle_min_deg = 30.0, angle_max_deg = 90.0;
   bool experiment_geometry = false;
-  int kept_paths = 0;  // the first this many placements keep their paths (for pictures)
-  int forage_tests = 4;         // the foraging run lasts this many times tests.food_steps
-  int behaviour_steps = 1000;   // steps of free swimming after test 1 that are classified
+  int kept_paths = 0;          // the first this many placements keep their paths (for pictures)
+  int forage_tests = 4;        // the foraging run lasts this many times tests.food_steps
+  int behaviour_steps = 1000;  // steps of free swimming after test 1 that are classified
+  // Called by the assay's first thread between units of work (each run, each foraging food
+  // test): an exception from it stops the assay and leaves run_assay (Ctrl-C from Python).
+  std::function<void()> checkpoint;
 };
 
 // One food test of the assay, with or without the signal.
@@ -77,13 +81,13 @@ struct Assay {
   int food_tests = 0;                             // food tests of the task (0: locomotion)
   // u, the adult's largest extent along its principal axis at the end of test 1, cells whole
   double body_length = 0.0;
-  BodyShape shape;  // the body as grown, at maturation
+  BodyShape shape;                                // the body as grown, at maturation
   double distance_min = 0.0, distance_max = 0.0;  // u, where the placements were drawn
   double angle_min_deg = 0.0, angle_max_deg = 0.0;
-  double food_range = 0.0;   // u, the signal's range (food.range)
-  double food_radius = 0.0;  // u
-  double cell_radius = 0.0;  // u
-  std::vector<double> start_x, start_y;        // u, the cells at the end of test 1
+  double food_range = 0.0;                    // u, the signal's range (food.range)
+  double food_radius = 0.0;                   // u
+  double cell_radius = 0.0;                   // u
+  std::vector<double> start_x, start_y;       // u, the cells at the end of test 1
   std::array<double, 2> start_heading{1, 0};  // its principal axis, oriented by its motion
   std::vector<std::array<double, 2>> foods;   // u, each placement's particle
   std::vector<AssayPlacement> placements;
