@@ -1,5 +1,7 @@
 #include "engine/evolution/evolution.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -72,13 +74,18 @@ Individual seed_trial(const Experiment& e, int trial) {
   return out;
 }
 
+void run_parallel(int count, int threads, const std::function<void(int)>& task) {
+  FirstError error;
+  const int n = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic) num_threads(n)
+  for (int k = 0; k < count; ++k) error.run([&] { task(k); });
+  error.rethrow();
+}
+
 std::vector<TaskResult> ThreadDealer::run(const Evolution& evolution,
                                           const TaskBatch& batch) const {
   std::vector<TaskResult> out(batch.count);
-  FirstError error;
-#pragma omp parallel for schedule(dynamic)
-  for (int k = 0; k < batch.count; ++k) error.run([&] { out[k] = evolution.run_task(batch, k); });
-  error.rethrow();
+  run_parallel(batch.count, 0, [&](int k) { out[k] = evolution.run_task(batch, k); });
   return out;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -90,6 +91,11 @@ class TaskDealer {
   virtual ~TaskDealer() = default;
   virtual std::vector<TaskResult> run(const Evolution& evolution, const TaskBatch& batch) const = 0;
 };
+
+// Runs task(0) ... task(count - 1) on this process's OpenMP threads (`threads` of them, 0: as
+// many as OpenMP gives), in any order; the first exception goes on from here after the loop. The
+// GA's thread pool: ThreadDealer deals its batches to it.
+void run_parallel(int count, int threads, const std::function<void(int)>& task);
 
 // The OpenMP threads of this process.
 class ThreadDealer final : public TaskDealer {
