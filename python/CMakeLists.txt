@@ -1,5 +1,5 @@
 # python/: `import animat`, the library's experiments, genomes, evaluation, assay and replay from
-# Python (docs/python.md). Built into build/python/, beside which the plugins are found.
+# Python (docs/python.md). Built into the package build/python/animat/, its plugins in it.
 
 # The interpreter must import numpy (the module's arrays). Without a choice given
 # (-DPython3_EXECUTABLE=...), the python3 on PATH is taken if it has numpy, else Debian's.
@@ -29,15 +29,45 @@ endif()
 message(STATUS "animat Python module: ${Python3_EXECUTABLE} (${Python3_VERSION}), "
                "pybind11 ${pybind11_VERSION}")
 
-pybind11_add_module(animat_python MODULE NO_EXTRAS animat_module.cc bind_inputs.cc
-  bind_runs.cc module_parts.cc)
+# The package build/python/animat/: __init__.py, the extension _animat, its stubs and a plugins/
+# folder with copies of the first-party plugins, where the extension looks for them. pip
+# (setup.py) and `cmake --install` take this folder as it is.
+set(animat_package ${CMAKE_CURRENT_BINARY_DIR}/animat)
+pybind11_add_module(animat_python MODULE NO_EXTRAS animat_module.cc bind_batch.cc bind_genomes.cc
+  bind_inputs.cc bind_runs.cc interrupt.cc module_parts.cc option_args.cc)
 target_link_libraries(animat_python PRIVATE animat_flags animat_plugins animat_view animat_evolution
   ${CMAKE_DL_LIBS})
 target_compile_definitions(animat_python PRIVATE ANIMAT_VERSION="${PROJECT_VERSION}")
-set_target_properties(animat_python PROPERTIES OUTPUT_NAME animat
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-# The module finds the first-party plugins in the folder above its own (build/).
-add_dependencies(animat_python animat_first_party_plugins)
+set_target_properties(animat_python PROPERTIES OUTPUT_NAME _animat
+  LIBRARY_OUTPUT_DIRECTORY ${animat_package})
+configure_file(animat/__init__.py.in ${animat_package}/__init__.py @ONLY)
+configure_file(animat/__init__.pyi ${animat_package}/__init__.pyi COPYONLY)
+configure_file(animat/py.typed ${animat_package}/py.typed COPYONLY)
+set(first_party_plugins animat_backend_native animat_backend_box2d animat_controllers animat_tasks)
+set(plugin_copies "")
+foreach(plugin IN LISTS first_party_plugins)
+  list(APPEND plugin_copies $<TARGET_FILE:${plugin}>)
+endforeach()
+add_custom_target(animat_python_plugins ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${animat_package}/plugins
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${plugin_copies} ${animat_package}/plugins/
+  DEPENDS ${first_party_plugins}
+  COMMENT "Copying the first-party plugins into build/python/animat/plugins")
+add_dependencies(animat_python animat_python_plugins)
+
+# `cmake --install`: the package into ANIMAT_PYTHON_INSTALL_DIR under the prefix (default: the
+# interpreter's folder of site packages, relative; Debian's python3 reads /usr/local/lib/
+# python3.X/dist-packages).
+if(Python3_SITEARCH MATCHES "dist-packages")
+  set(animat_site dist-packages)
+else()
+  set(animat_site site-packages)
+endif()
+set(ANIMAT_PYTHON_INSTALL_DIR
+    lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${animat_site}
+    CACHE STRING "Where `cmake --install` puts the animat package, under the prefix")
+install(DIRECTORY ${animat_package} DESTINATION ${ANIMAT_PYTHON_INSTALL_DIR} COMPONENT python
+  PATTERN "__pycache__" EXCLUDE)
 
 if(ANIMAT_BUILD_TESTS)
   set(python_env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1
@@ -46,6 +76,23 @@ if(ANIMAT_BUILD_TESTS)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_animat.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.module PROPERTIES LABELS python ENVIRONMENT "${python_env}"
+    TIMEOUT 300)
+  foreach(suite IN ITEMS options batch package interrupt)
+    add_test(NAME python.${suite}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py -v)
+    set_tests_properties(python.${suite} PROPERTIES LABELS python ENVIRONMENT "${python_env}"
+      TIMEOUT 300)
+  endforeach()
+  # cmake --install into a new prefix (python/tests/cmake_install.sh).
+  add_test(NAME python.cmake_install
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_install.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE} ${ANIMAT_PYTHON_INSTALL_DIR})
+  set_tests_properties(python.cmake_install PROPERTIES LABELS python TIMEOUT 600)
+  # A genetic algorithm in Python over evaluate_many, small.
+  add_test(NAME python.example_ga
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/ga_evaluate_many.py
+                   --population 8 --generations 3 --threads 2 --check)
+  set_tests_properties(python.example_ga PROPERTIES LABELS python ENVIRONMENT "${python_env}"
     TIMEOUT 300)
   # The worked example: a short evolution by build/animat, then its champion from Python.
   add_test(NAME python.example_evolve_and_plot

@@ -14,10 +14,13 @@
 #include "base/input_error.h"
 #include "engine/config/embedded_experiments.h"
 #include "engine/config/experiment.h"
+#include "engine/evaluation/command_options.h"
 #include "engine/evolution/evolution.h"
 #include "genome/genome_random.h"
 #include "python/bindings.h"
 #include "python/module_parts.h"
+#include "python/option_args.h"
+#include "python/signatures.h"
 
 namespace animat::python {
 namespace {
@@ -128,75 +131,53 @@ void bind_inputs(py::module_& m) {
         return fmt::format("<animat.Experiment '{}' from {}>", e.name, e.source);
       });
 
-  m.def(
-      "load_experiment",
+  def_signed(
+      m, "load_experiment",
       [](const fs::path& path, const std::vector<std::string>& set) {
         return with_set(read_experiment_file(path), set);
       },
-      py::arg("path"), py::arg("set") = std::vector<std::string>{},
-      "Read an experiment file; `set` holds KEY=VALUE overrides as --set does.");
-  m.def(
-      "default_experiment",
+      "Read an experiment file; `set` holds KEY=VALUE overrides as --set does.", py::arg("path"),
+      py::arg("set") = std::vector<std::string>{});
+  def_signed(
+      m, "default_experiment",
       [](const std::vector<std::string>& set) {
         return with_set(parse_experiment(kQuickExperiment, "<embedded quick.yaml>", "."), set);
       },
-      py::arg("set") = std::vector<std::string>{},
       "The embedded default experiment (experiments/quick.yaml), what `animat evolve` runs "
-      "without a FILE.");
-  m.def(
-      "parse_experiment",
+      "without a FILE.",
+      py::arg("set") = std::vector<std::string>{});
+  def_signed(
+      m, "parse_experiment",
       [](const std::string& text, const std::string& source, const fs::path& base_dir,
          const std::vector<std::string>& set) {
         return with_set(parse_experiment(text, source, base_dir), set);
       },
-      py::arg("text"), py::arg("source") = "<string>", py::arg("base_dir") = fs::path("."),
-      py::arg("set") = std::vector<std::string>{},
-      "An experiment from YAML text; file names in it resolve against base_dir.");
+      "An experiment from YAML text; file names in it resolve against base_dir.", py::arg("text"),
+      py::arg("source") = "<string>", py::arg("base_dir") = fs::path("."),
+      py::arg("set") = std::vector<std::string>{});
 
-  py::class_<GenomeRecord>(m, "Genome", "A genome (format: animat-genome) and its origin.")
-      .def("__len__", [](const GenomeRecord& g) { return g.genome.elements.size(); })
-      .def_readonly("source", &GenomeRecord::source)
-      .def_property_readonly(
-          "origin",
-          [](const GenomeRecord& g) {
-            py::dict d;
-            for (const auto& [k, v] : g.origin) d[py::str(k)] = v;
-            return d;
-          },
-          "the file's origin: mapping (texts), e.g. fitness, evaluation_seed, experiment")
-      .def_property_readonly("recorded_fitness", &GenomeRecord::recorded_fitness,
-                             "origin.fitness as a number, or None")
-      .def_property_readonly(
-          "evaluation_seed", &GenomeRecord::evaluation_seed,
-          "origin.evaluation_seed (the seed that placed its food particles), or None")
-      .def("to_yaml", [](const GenomeRecord& g) { return genome_to_yaml(g.genome, g.origin); })
-      .def("__eq__",
-           [](const GenomeRecord& a, const GenomeRecord& b) { return a.genome == b.genome; })
-      .def("__repr__", [](const GenomeRecord& g) {
-        return fmt::format("<animat.Genome of {} elements from {}>", g.genome.elements.size(),
-                           g.source);
-      });
-
-  m.def(
-      "load_genome",
+  def_signed(
+      m, "load_genome",
       [](const fs::path& path) {
         return parse_genome_record(read_file(path, kMaxGenomeBytes), path.string());
       },
-      py::arg("path"), "Read a genome file (champion.yaml, experiments/genomes/*.yaml).");
-  m.def("parse_genome", &parse_genome_record, py::arg("text"), py::arg("source") = "<string>",
-        "A genome from YAML text.");
-  m.def(
-      "random_genome",
-      [](std::uint64_t seed, std::uint64_t index) {
+      "Read a genome file (champion.yaml, experiments/genomes/*.yaml).", py::arg("path"));
+  def_signed(m, "parse_genome", &parse_genome_record, "A genome from YAML text.", py::arg("text"),
+             py::arg("source") = "<string>");
+  def_signed(
+      m, "random_genome",
+      [](py::handle seed_arg, py::handle index_arg) {
+        const std::uint64_t seed = unsigned_arg(options::kGenomeSeed, seed_arg);
+        const std::uint64_t index = unsigned_arg(options::kGenomeIndex, index_arg);
         GenomeRecord g;
         g.genome = random_genome_at(RandomGenomeParams{}, seed, index);
         g.source = fmt::format("<random genome {} of seed {}>", index, seed);
         return g;
       },
-      py::arg("seed"), py::arg("index") = 0,
-      "Random genome `index` of `seed`, as `animat genome --random --seed S --index K`.");
-  m.def(
-      "seed_trial",
+      "Random genome `index` of `seed`, as `animat genome --random --seed S --index K`.",
+      py::arg("seed"), py::arg("index") = 0);
+  def_signed(
+      m, "seed_trial",
       [](const Experiment& e, int trial) {
         if (trial < 0) throw InputError(fmt::format("trial: {} is below 0", trial));
         const Individual ind = seed_trial(e, trial);
@@ -207,13 +188,13 @@ void bind_inputs(py::module_& m) {
         g.source = fmt::format("<seed trial {} of seed {}>", trial, e.seed);
         return g;
       },
-      py::arg("experiment"), py::arg("trial"),
       "Random genome `trial` of the seed search of a run of the experiment (its seed: "
       "e.with_set(['seed=S'])), with its evaluation seed; the seed genome is the first viable "
-      "trial.");
+      "trial.",
+      py::arg("experiment"), py::arg("trial"));
 
-  m.def(
-      "plugins",
+  def_signed(
+      m, "plugins",
       [] {
         const auto in_use = plugins_in_use();
         py::list out;
@@ -221,22 +202,22 @@ void bind_inputs(py::module_& m) {
         return out;
       },
       "The plugins loaded: name, kind, description, config_keys, file.");
-  m.def(
-      "skipped_plugins",
+  def_signed(
+      m, "skipped_plugins",
       [] {
         const auto in_use = plugins_in_use();
         return plugins().problems();
       },
       "The files of the plugin folders that were not loaded, as 'FILE: reason'.");
-  m.def(
-      "load_plugins",
+  def_signed(
+      m, "load_plugins",
       [](const fs::path& dir) {
         py::list out;
         for (const PluginInfo* p : load_plugin_dir(dir)) out.append(plugin_dict(*p));
         return out;
       },
-      py::arg("dir"),
-      "Load the plugin libraries (*.so) of a folder; returns the plugins it added.");
+      "Load the plugin libraries (*.so) of a folder; returns the plugins it added.",
+      py::arg("dir"));
 }
 
 }  // namespace animat::python

@@ -13,10 +13,14 @@
 #include "base/input_error.h"
 #include "engine/evaluation/assay.h"
 #include "engine/evaluation/body_shape.h"
+#include "engine/evaluation/command_options.h"
 #include "engine/evaluation/evaluator.h"
 #include "engine/view/replay.h"
 #include "python/bindings.h"
+#include "python/interrupt.h"
 #include "python/module_parts.h"
+#include "python/option_args.h"
+#include "python/signatures.h"
 
 namespace animat::python {
 namespace {
@@ -105,18 +109,6 @@ const ReplayPhase& phase_named(const Replay& r, const std::string& name) {
   throw py::key_error(fmt::format("no phase '{}'", name));
 }
 
-void check_assay_params(const AssayParams& a) {
-  if (a.placements < 2 || a.placements % 2 != 0)
-    throw InputError(
-        fmt::format("placements: {} is not an even number of at least 2 (half left, half right)",
-                    a.placements));
-  if (a.min_lengths > a.max_lengths)
-    throw InputError(
-        fmt::format("min_lengths {} exceeds max_lengths {}", a.min_lengths, a.max_lengths));
-  if (a.forage_tests < 1)
-    throw InputError(fmt::format("forage_tests: {} is below 1", a.forage_tests));
-}
-
 }  // namespace
 
 void bind_runs(py::module_& m) {
@@ -141,16 +133,17 @@ void bind_runs(py::module_& m) {
                         : fmt::format("<animat.Evaluation not viable: {}>", e.reason);
       });
 
-  m.def(
-      "evaluate",
-      [](const GenomeRecord& g, const Experiment& e, std::optional<std::uint64_t> seed) {
+  def_signed(
+      m, "evaluate",
+      [](const GenomeRecord& g, const Experiment& e, py::handle seed_arg) {
+        const auto seed = optional_unsigned_arg(options::kEvalSeed, seed_arg, "seed");
         const py::gil_scoped_release free;
         const auto in_use = plugins_in_use();
         return evaluate(g.genome, e, components(), eval_seed_of(g, seed));
       },
-      py::arg("genome"), py::arg("experiment"), py::arg("seed") = py::none(),
       "Evaluate a genome as the GA does. seed places the food particles (default: the "
-      "genome's origin.evaluation_seed, else 0).");
+      "genome's origin.evaluation_seed, else 0).",
+      py::arg("genome"), py::arg("experiment"), py::arg("seed") = py::none());
 
   py::class_<AssaySide>(m, "AssaySide",
                         "One side's held-out placements, with the signal and blind.")
@@ -180,15 +173,15 @@ void bind_runs(py::module_& m) {
       .def("__repr__",
            [](const BodyShape& b) { return fmt::format("<animat.BodyShape {}>", shape_line(b)); });
 
-  m.def(
-      "body_shape",
+  def_signed(
+      m, "body_shape",
       [](const GenomeRecord& g, const Experiment& e) {
         const py::gil_scoped_release free;
         const auto in_use = plugins_in_use();
         return grown_shape(g.genome, e, components());
       },
-      py::arg("genome"), py::arg("experiment"),
-      "The shape of the body a genome grows under an experiment (at maturation).");
+      "The shape of the body a genome grows under an experiment (at maturation).",
+      py::arg("genome"), py::arg("experiment"));
 
   py::class_<AssayResult>(m, "Assay", "The chemotaxis assay of a genome (animat assay).")
       .def_property_readonly("evaluation", [](const AssayResult& r) { return r.assay.evaluation; })
@@ -218,40 +211,44 @@ void bind_runs(py::module_& m) {
         return fmt::format("<animat.Assay {}>", assay_verdict_line(r.assay));
       });
 
-  m.def(
-      "assay",
-      [](const GenomeRecord& g, const Experiment& e, int placements, std::uint64_t seed,
-         std::optional<std::uint64_t> eval_seed, double min_reach, double min_advantage,
-         double min_travel, double min_lengths, double max_lengths, bool experiment_geometry,
-         int forage_tests) {
+  const AssayParams d;
+  def_signed(
+      m, "assay",
+      [](const GenomeRecord& g, const Experiment& e, py::handle placements, py::handle seed,
+         py::handle eval_seed, py::handle min_reach, py::handle min_advantage,
+         py::handle min_travel, py::handle min_lengths, py::handle max_lengths,
+         bool experiment_geometry, py::handle forage_tests) {
+        using namespace options;
         AssayResult r;
         AssayParams& a = r.params;
-        a.placements = placements;
-        a.seed = seed;
-        a.min_reach = min_reach;
-        a.min_advantage = min_advantage;
-        a.min_travel = min_travel;
-        a.min_lengths = min_lengths;
-        a.max_lengths = max_lengths;
+        a.placements = int_arg(kPlacements, placements);
+        a.seed = unsigned_arg(kAssaySeed, seed);
+        const auto own_eval_seed = optional_unsigned_arg(kEvalSeed, eval_seed);
+        a.min_reach = real_arg(kMinReach, min_reach);
+        a.min_advantage = real_arg(kMinAdvantage, min_advantage);
+        a.min_travel = real_arg(kMinTravel, min_travel);
+        a.min_lengths = real_arg(kMinLengths, min_lengths);
+        a.max_lengths = real_arg(kMaxLengths, max_lengths);
         a.experiment_geometry = experiment_geometry;
-        a.forage_tests = forage_tests;
-        check_assay_params(a);
+        a.forage_tests = int_arg(kForageTests, forage_tests);
+        const auto name = [](const NumberOption& o) { return std::string(o.name); };
+        if (const auto bad = assay_params_problem(a, name)) throw InputError(*bad);
+        a.checkpoint = check_signals;
         const py::gil_scoped_release free;
         const auto in_use = plugins_in_use();
-        r.assay = run_assay(g.genome, e, components(), eval_seed_of(g, eval_seed), a);
+        r.assay = run_assay(g.genome, e, components(), eval_seed_of(g, own_eval_seed), a);
+        r.params.checkpoint = nullptr;
         return r;
       },
-      py::arg("genome"), py::arg("experiment"), py::arg("placements") = AssayParams{}.placements,
-      py::arg("seed") = AssayParams{}.seed, py::arg("eval_seed") = py::none(),
-      py::arg("min_reach") = AssayParams{}.min_reach,
-      py::arg("min_advantage") = AssayParams{}.min_advantage,
-      py::arg("min_travel") = AssayParams{}.min_travel,
-      py::arg("min_lengths") = AssayParams{}.min_lengths,
-      py::arg("max_lengths") = AssayParams{}.max_lengths, py::arg("experiment_geometry") = false,
-      py::arg("forage_tests") = AssayParams{}.forage_tests,
-      "The chemotaxis assay, as `animat assay`: seed places the held-out food particles, "
-      "eval_seed those of the score card's evaluation (default: the genome's "
-      "origin.evaluation_seed, else 0).");
+      "The chemotaxis assay, as `animat assay`, whose flags the arguments are, with the same "
+      "checks: seed places the held-out food particles, eval_seed those of the score card's "
+      "evaluation (default: the genome's origin.evaluation_seed, else 0). Ctrl-C stops it.",
+      py::arg("genome"), py::arg("experiment"), py::arg("placements") = d.placements,
+      py::arg("seed") = d.seed, py::arg("eval_seed") = py::none(),
+      py::arg("min_reach") = d.min_reach, py::arg("min_advantage") = d.min_advantage,
+      py::arg("min_travel") = d.min_travel, py::arg("min_lengths") = d.min_lengths,
+      py::arg("max_lengths") = d.max_lengths, py::arg("experiment_geometry") = false,
+      py::arg("forage_tests") = d.forage_tests);
 
   py::class_<ReplayPhase>(m, "ReplayPhase",
                           "One phase of a replay (development, test 1 ... test 5), frame by frame")
@@ -335,28 +332,26 @@ void bind_runs(py::module_& m) {
                            r.experiment, r.phases.size(), r.stride);
       });
 
-  m.def(
-      "replay",
-      [](const GenomeRecord& g, const Experiment& e, std::optional<std::uint64_t> seed,
-         int stride) {
-        if (stride < 1) throw InputError(fmt::format("stride: {} is below 1", stride));
+  def_signed(
+      m, "replay",
+      [](const GenomeRecord& g, const Experiment& e, py::handle seed_arg, py::handle stride_arg) {
+        const auto seed = optional_unsigned_arg(options::kEvalSeed, seed_arg, "seed");
+        const int stride = int_arg(options::kStride, stride_arg);
         const py::gil_scoped_release free;
         const auto in_use = plugins_in_use();
         Replay r = record_replay(g.genome, e, components(), eval_seed_of(g, seed), stride);
         r.title = fmt::format("{} under {}", g.source, e.name);
         return r;
       },
-      py::arg("genome"), py::arg("experiment"), py::arg("seed") = py::none(), py::arg("stride") = 1,
       "Re-simulate a genome's whole evaluation (every phase, also of a genome that fails "
-      "viability) and record a frame every `stride` steps and at each phase's last step.");
+      "viability) and record a frame every `stride` steps and at each phase's last step.",
+      py::arg("genome"), py::arg("experiment"), py::arg("seed") = py::none(),
+      py::arg("stride") = 1);
 
-  m.def(
-      "set_threads",
-      [](int n) {
-        if (n < 1) throw InputError(fmt::format("threads: {} is below 1", n));
-        omp_set_num_threads(n);
-      },
-      py::arg("n"), "Worker threads of evaluations and assays (default: all cores).");
+  def_signed(
+      m, "set_threads",
+      [](py::handle n) { omp_set_num_threads(int_arg(options::kThreads, n, "n")); },
+      "Worker threads of evaluations and assays (default: all cores), as --threads.", py::arg("n"));
 }
 
 }  // namespace animat::python

@@ -1,5 +1,5 @@
-// The module's bindings, one file per concern: the inputs (experiments, genomes, plugins) and
-// the runs (evaluation, assay, replay).
+// The module's bindings, one file per concern: genomes (elements, operators), the inputs
+// (experiments, genome files, plugins) and the runs (evaluation, assay, replay).
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -25,7 +25,9 @@ struct GenomeRecord {
   std::optional<std::uint64_t> evaluation_seed() const;  // origin.evaluation_seed
 };
 
+void bind_genomes(pybind11::module_& m);
 void bind_inputs(pybind11::module_& m);
 void bind_runs(pybind11::module_& m);
+void bind_evaluate_many(pybind11::module_& m);
 
 }  // namespace animat::python

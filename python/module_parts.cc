@@ -18,7 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The folder of the module's shared object (build/python), found through one of its symbols.
+// The folder of the module's shared object (the animat package's), found through one of its
+// symbols.
 fs::path module_dir() {
   Dl_info info{};
   if (dladdr(reinterpret_cast<const void*>(&module_dir), &info) == 0 || !info.dli_fname) return {};
@@ -44,9 +45,11 @@ Registry& registry() {
   static Registry r;
   static const bool defaults = [] {
     std::vector<fs::path> dirs;
-    if (const fs::path here = module_dir(); !here.empty()) dirs.push_back(here.parent_path());
+    // The first-party plugins lie in the package's plugins/ (built or installed there with the
+    // module); no other folder of the module's is searched.
+    if (const fs::path here = module_dir(); !here.empty()) dirs.push_back(here / "plugins");
     // plugin_directories() begins with the executable's folder and ../lib/animat beside it:
-    // Python's here, which hold no plugins; the module's build tree stands in for them.
+    // Python's here, which hold no plugins of ours; the package's plugins/ stands in for them.
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();
     for (const fs::path& d : plugin_directories())

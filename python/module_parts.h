@@ -1,6 +1,6 @@
 // Where the Python module gets its parts: one plugin registry for the process, loaded from the
-// folder above the module's own file (the build tree, where the first-party plugins are built),
-// then ANIMAT_PLUGIN_PATH, then any folder given to animat.load_plugins.
+// plugins/ folder of the animat package (the first-party plugins, copied there by the build and
+// installed there), then ANIMAT_PLUGIN_PATH, then any folder given to animat.load_plugins.
 #pragma once
 
 #include <filesystem>

@@ -32,8 +32,8 @@ import animat
 
 
 def default_binary():
-    """build/animat beside the module's folder (build/python), else animat on PATH."""
-    beside = pathlib.Path(animat.__file__).resolve().parent.parent / "animat"
+    """build/animat above the package's folder (build/python/animat), else animat on PATH."""
+    beside = pathlib.Path(animat.__file__).resolve().parents[2] / "animat"
     return str(beside) if beside.is_file() else shutil.which("animat")
 
 

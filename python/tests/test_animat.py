@@ -215,7 +215,7 @@ class Runs(unittest.TestCase):
 class Plugins(unittest.TestCase):
     def test_a_plugin_folder_loads_once(self):
         # The example task plugin (plugins/examples/example_task.c), built beside the module.
-        folder = pathlib.Path(animat.__file__).resolve().parents[1] / "plugin_examples"
+        folder = pathlib.Path(animat.__file__).resolve().parents[2] / "plugin_examples"
         added = animat.load_plugins(folder)
         self.assertEqual([(p["kind"], p["name"]) for p in added], [("task", "distance")])
         self.assertEqual(animat.load_plugins(folder), [])
