@@ -83,11 +83,15 @@ if(ANIMAT_BUILD_TESTS)
     set_tests_properties(python.${suite} PROPERTIES LABELS python ENVIRONMENT "${python_env}"
       TIMEOUT 300)
   endforeach()
-  # cmake --install into a new prefix (python/tests/cmake_install.sh).
+  # pip into a new venv, driving this build (python/tests/pip_install.sh), and cmake --install.
+  add_test(NAME python.pip_install
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE})
   add_test(NAME python.cmake_install
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_install.sh ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE} ${ANIMAT_PYTHON_INSTALL_DIR})
-  set_tests_properties(python.cmake_install PROPERTIES LABELS python TIMEOUT 600)
+  set_tests_properties(python.pip_install python.cmake_install PROPERTIES LABELS python
+    TIMEOUT 600 RESOURCE_LOCK animat_build_tree)
   # A genetic algorithm in Python over evaluate_many, small.
   add_test(NAME python.example_ga
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/ga_evaluate_many.py
