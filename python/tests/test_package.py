@@ -4,9 +4,12 @@ ImportError without numpy, and where its plugins come from."""
 
 import ast
 import inspect
+import os
 import pathlib
+import shutil
 import subprocess
 import sys
+import tempfile
 import unittest
 
 import animat
@@ -58,6 +61,18 @@ class Import(unittest.TestCase):
         self.assertTrue(last.startswith("ImportError: animat needs numpy"), last)
         self.assertIn("python3-numpy", last)
         self.assertIn(animat.BUILT_FOR, last)
+
+    def test_without_an_extension_for_this_interpreter_the_import_names_the_builds(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            alone = pathlib.Path(tmp) / "animat"
+            alone.mkdir()
+            shutil.copy(PACKAGE / "__init__.py", alone)
+            r = subprocess.run([sys.executable, "-c", "import animat"], capture_output=True,
+                               text=True, env={**os.environ, "PYTHONPATH": tmp})
+        last = r.stderr.strip().splitlines()[-1]
+        self.assertTrue(last.startswith(f"ImportError: animat was built for {animat.BUILT_FOR}"),
+                        last)
+        self.assertIn("finds no extension for it", last)
 
 
 class Plugins(unittest.TestCase):
