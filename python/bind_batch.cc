@@ -99,9 +99,9 @@ void bind_evaluate_many(py::module_& m) {
              "any thread count), over the GA's worker threads (threads: default all, as "
              "set_threads). seeds: None (each genome's origin.evaluation_seed, else 0), one "
              "seed for all, or one per genome. Returns a dict of numpy arrays, one entry per "
-             "genome: fitness, viable, displacement, remaining and food_steps (n x 4: one column per food test), "
-             "cells, chambers, line, simulated_steps, seed, and reason (a list). Ctrl-C stops "
-             "it.",
+             "genome: fitness, viable, displacement, remaining and food_steps (n x 4: one column "
+             "per food test), cells, chambers, line, simulated_steps, seed, and reason (a list). "
+             "Ctrl-C stops it.",
              py::arg("genomes"), py::arg("experiment"), py::arg("seeds") = py::none(),
              py::arg("threads") = py::none());
 }
