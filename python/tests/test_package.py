@@ -68,7 +68,7 @@ class Import(unittest.TestCase):
             alone.mkdir()
             shutil.copy(PACKAGE / "__init__.py", alone)
             r = subprocess.run([sys.executable, "-c", "import animat"], capture_output=True,
-                               text=True, env={**os.environ, "PYTHONPATH": tmp})
+                               text=True, env={**os.environ, "PYTHONPATH": tmp}, cwd=tmp)
         last = r.stderr.strip().splitlines()[-1]
         self.assertTrue(last.startswith(f"ImportError: animat was built for {animat.BUILT_FOR}"),
                         last)
