@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 #include <elf.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -447,6 +448,10 @@ void PluginRegistry::load_file(const fs::path& file) {
         fmt::format("{}: not a regular file ({})", file.string(), file_type_name(st.type())));
     return;
   }
+  // A folder named twice (ANIMAT_PLUGIN_PATH=P:P), or a file reached by two names (a link), is
+  // one library: its plugins are not duplicates of themselves.
+  struct stat id {};
+  if (::stat(file.c_str(), &id) == 0 && !seen_.insert({id.st_dev, id.st_ino}).second) return;
   if (const std::string cut = truncated_elf(file); !cut.empty()) {
     problems_.push_back(fmt::format("{}: not loadable: {}", file.string(), cut));
     return;

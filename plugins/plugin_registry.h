@@ -6,10 +6,13 @@
 // naming the plugin.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "engine/evaluation/components.h"
@@ -41,7 +44,8 @@ class PluginRegistry final : public Components {
   PluginRegistry(const PluginRegistry&) = delete;
   PluginRegistry& operator=(const PluginRegistry&) = delete;
 
-  // Loads every *.so of the directories (sorted by name within each); missing ones are skipped.
+  // Loads every *.so of the directories (sorted by name within each); missing ones are skipped,
+  // and so is a file loaded before (the same folder named twice, a link to a loaded library).
   void load(const std::vector<std::filesystem::path>& directories);
   void load_file(const std::filesystem::path& file);
 
@@ -60,6 +64,7 @@ class PluginRegistry final : public Components {
   static int add(animat_registrar* r, const animat_plugin_descriptor* d);
   std::vector<PluginInfo> plugins_;
   std::vector<std::string> problems_;
+  std::set<std::pair<std::uintmax_t, std::uintmax_t>> seen_;  // device and inode of each file
   std::filesystem::path loading_;
   std::string refusal_;
 };

@@ -18,7 +18,7 @@ set_target_properties(constructor_marker PROPERTIES PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/marker_plugin)
 
 add_executable(cli_tests engine/cli/cli_test.cc engine/cli/cli_safety_test.cc
-  engine/cli/cli_reliability_test.cc engine/cli/cli_outputs_test.cc)
+  engine/cli/cli_reliability_test.cc engine/cli/cli_outputs_test.cc engine/cli/cli_records_test.cc)
 target_link_libraries(cli_tests PRIVATE animat_flags GTest::gtest_main)
 target_compile_definitions(cli_tests
   PRIVATE ANIMAT_BINARY="$<TARGET_FILE:animat>" ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
