@@ -26,9 +26,14 @@ LaneTarget chosen() {
     wanted = LaneTarget::kV3;
   else if (std::strcmp(cap, "v4") == 0)
     wanted = LaneTarget::kV4;
-  else
+  else {
     std::fprintf(stderr, "animat: note: ANIMAT_LANE_TARGET=%s is not build, v3 or v4; ignored\n",
                  cap);
+    // Each plugin library holds its own copy of this code: with the value ignored here, and
+    // removed, they choose as this one did without noting it again. The program's first call
+    // comes from main, before any thread or plugin (its --version text).
+    ::unsetenv("ANIMAT_LANE_TARGET");
+  }
   return wanted < best ? wanted : best;
 }
 

@@ -29,5 +29,13 @@ TEST_F(Cli, APluginFolderNamedTwiceIsLoadedOnce) {
   EXPECT_EQ(lines_with(r.out, "distance ").size(), 1u) << r.out;
 }
 
+TEST_F(Cli, ABadLaneTargetIsNotedOnce) {
+  const fs::path exp = write("tiny.yaml", kTiny);
+  const Result r = run("evolve " + exp.string() + " --generations 1 --out " + (dir_ / "r").string(),
+                       "ANIMAT_LANE_TARGET=v9");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "animat: note: ANIMAT_LANE_TARGET=v9 is not build, v3 or v4; ignored\n");
+}
+
 }  // namespace
 }  // namespace animat_test
