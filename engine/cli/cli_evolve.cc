@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "base/input_error.h"
+#include "base/number_text.h"
 #include "engine/cli/cli_champion.h"
 #include "engine/cli/cli_mpi.h"
 #include "engine/cli/cli_plugins.h"
@@ -62,9 +63,9 @@ std::function<void(const GenerationStats&, const EvolutionState&)> progress(int 
     const double rate = t > 0 ? c->evaluations / t : 0.0;
     const int left = std::max(0, max_generations - g.generation);
     const std::string eta = s.finished ? "done" : clock_text(left * t / c->generations);
-    const std::string line =
-        fmt::format("generation {} best {:.4f} mean {:.4f} evaluations/s {:.1f} ETA {}",
-                    g.generation, s.champion.eval.fitness, g.mean, rate, eta);
+    const std::string line = fmt::format(
+        "generation {} best {} mean {} evaluations/s {:.1f} ETA {}", g.generation,
+        display_number(s.champion.eval.fitness, 4), display_number(g.mean, 4), rate, eta);
     if (tty) {
       fmt::print("\r{:<78}", line);
       if (s.finished) fmt::print("\n");

@@ -1,6 +1,8 @@
 // What the commands report and record beyond their results: summary's table of odd runs, a run
 // directory's provenance and JSON Lines log, the progress of long jobs, and the notes about the
 // environment.
+#include <regex>
+
 #include "tests/engine/cli/cli_fixture.h"
 
 namespace animat_test {
@@ -13,6 +15,123 @@ std::vector<std::string> lines_with(const std::string& text, const std::string& 
   for (std::string line; std::getline(in, line);)
     if (line.rfind(prefix, 0) == 0) out.push_back(line);
   return out;
+}
+
+// The cells of a Markdown table row: split at the bars that are not escaped.
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out(1);
+  for (std::size_t k = 1; k + 1 < row.size(); ++k) {
+    if (row[k] == '\\' && k + 2 < row.size()) {
+      out.back() += row.substr(k, 2);
+      ++k;
+    } else if (row[k] == '|') {
+      out.emplace_back();
+    } else {
+      out.back() += row[k];
+    }
+  }
+  return out;
+}
+
+// The field of column `name` in a CSV row that begins with `start` (fields without commas or
+// quotes before it).
+std::string csv_field(const std::string& body, const std::string& start, const std::string& name) {
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) out.push_back(f);
+    return out;
+  };
+  const std::vector<std::string> head = split(body.substr(0, body.find('\n')));
+  const std::size_t at = body.rfind("\n" + start);
+  if (at == std::string::npos) return "(no row)";
+  const std::vector<std::string> row = split(body.substr(at + 1, body.find('\n', at + 1) - at - 1));
+  const std::size_t k = std::find(head.begin(), head.end(), name) - head.begin();
+  return k < row.size() ? row[k] : "(no field)";
+}
+
+// A run name with a bar and a newline, a thread count that is no whole number and a
+// generations.csv without its seconds: the table keeps its columns and says what is unknown.
+TEST_F(Cli, SummaryEscapesNamesAndSaysWhatIsUnknown) {
+  const fs::path exp = write("tiny.yaml", kTiny), odd = dir_ / "a|b\nc", untimed = dir_ / "untimed";
+  ASSERT_EQ(run("evolve " + exp.string() + " --threads 1 --out " + (dir_ / "r").string()).code, 0);
+  fs::copy(dir_ / "r", odd);
+  fs::copy(dir_ / "r", untimed);
+  std::string p = slurp(odd / "provenance.yaml");
+  p.replace(p.find("    threads: 1\n"), 15, "    threads: 1e9\n");
+  write("a|b\nc/provenance.yaml", p);
+  std::string csv, line;
+  std::istringstream in(slurp(untimed / "generations.csv"));
+  while (std::getline(in, line)) {  // the seconds column and the one after it go
+    std::size_t cut = 0;
+    for (int k = 0; k < 11; ++k) cut = line.find(',', cut + 1);
+    csv += line.substr(0, cut) + "\n";
+  }
+  write("untimed/generations.csv", csv);
+  const fs::path out = dir_ / "s.csv";
+  const Result r =
+      run("summary '" + odd.string() + "' " + untimed.string() + " --csv " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::vector<std::string> rows = lines_with(r.out, "|");
+  ASSERT_EQ(rows.size(), 4u) << r.out;
+  const std::size_t columns = cells(rows[0]).size();
+  for (const std::string& row : rows) EXPECT_EQ(cells(row).size(), columns) << row;
+  EXPECT_EQ(cells(rows[2])[0], " a\\|b<br>c ") << rows[2];
+  EXPECT_TRUE(std::regex_search(cells(rows[2])[3], std::regex("^ [0-9]+\\.[0-9] \\(unknown\\) $")))
+      << rows[2];
+  EXPECT_EQ(cells(rows[3])[3], " unknown (1) ") << rows[3];
+  // The CSV: the name quoted whole, the unknown fields empty, the fitness at full precision.
+  const std::string body = csv_body(slurp(out));
+  EXPECT_EQ(body.find("\n\"a|b\nc\","), body.find('\n')) << body;
+  const std::string champion = slurp(untimed / "champion.yaml");
+  const std::size_t f = champion.find("  fitness: \"") + 12;
+  const std::string fitness = champion.substr(f, champion.find('"', f) - f);
+  EXPECT_EQ(csv_field(body, "untimed,", "fitness"), fitness) << body;
+  EXPECT_EQ(csv_field(body, "untimed,", "minutes"), "") << body;
+  EXPECT_EQ(csv_field(body, "untimed,", "threads"), "1") << body;
+}
+
+TEST_F(Cli, SummaryTakesTheFlagItAsksFor) {
+  const fs::path examples = fs::path(ANIMAT_BINARY).parent_path() / "plugin_examples";
+  fs::create_directories(dir_ / "mine");
+  fs::copy_file(examples / "example_task.so", dir_ / "mine" / "example_task.so");
+  const fs::path exp = write("e.yaml", kTiny + "task: distance\nplugin_dirs: [mine]\n");
+  const fs::path run_dir = dir_ / "run", csv = dir_ / "s.csv";
+  ASSERT_EQ(run("evolve --allow-plugin-dirs " + exp.string() + " --out " + run_dir.string()).code,
+            0);
+  const auto before = tree(run_dir);
+  const Result refused = run("summary " + run_dir.string() + " --csv " + csv.string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_EQ(lines(refused.err), 1) << refused.err;
+  EXPECT_TRUE(has(refused.err, "plugin_dirs: ")) << refused.err;
+  EXPECT_TRUE(has(refused.err, "give --allow-plugin-dirs")) << refused.err;
+  EXPECT_TRUE(tree(run_dir) == before);
+  EXPECT_FALSE(fs::exists(csv));
+  const Result ok =
+      run("summary --allow-plugin-dirs " + run_dir.string() + " --csv " + csv.string());
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(has(ok.out, "\n| run | 1 | 3 | ")) << ok.out;
+}
+
+// A fitness of the order of 1e299 (every food test worth -s_r): a few characters, not 300 digits.
+TEST_F(Cli, AHugeFitnessIsPrintedCompactly) {
+  std::string huge = kTiny;
+  huge.replace(huge.find("fitness: {t_max: 200}"), 21, "fitness: {t_max: 100, s_r: 1e299}");
+  const fs::path exp = write("tiny.yaml", huge);
+  const fs::path run_dir = dir_ / "run", csv = dir_ / "s.csv";
+  const Result e = run("evolve " + exp.string() + " --generations 1 --out " + run_dir.string());
+  ASSERT_EQ(e.code, 0) << e.err;
+  for (const std::string& line : lines_with(e.out, "generation "))
+    EXPECT_LT(line.size(), 100u) << line;
+  EXPECT_TRUE(has(e.out, "e+299 mean ")) << e.out;
+  const Result s = run("summary " + run_dir.string() + " --csv " + csv.string());
+  ASSERT_EQ(s.code, 0) << s.err;
+  const std::string row = lines_with(s.out, "| run | 1 |").at(0);
+  EXPECT_TRUE(std::regex_search(cells(row)[4], std::regex("^ -[0-9.]+e\\+299 $"))) << row;
+  const std::string body = csv_body(slurp(csv));
+  EXPECT_TRUE(
+      std::regex_search(csv_field(body, "run,", "fitness"), std::regex("^-[0-9.]+e\\+299$")))
+      << body;
 }
 
 // The same folder named twice, and the same library reached through a link: each plugin once.
