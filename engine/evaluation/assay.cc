@@ -472,11 +472,11 @@ std::string assay_csv(const Assay& a) {
   out += "\n";
   for (std::size_t k = 0; k < a.placements.size(); ++k) {
     const AssayPlacement& pl = a.placements[k];
-    out += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{}", k, pl.side > 0 ? "left" : "right",
+    out += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{}", k, pl.side > 0 ? "left" : "right",
                        pl.angle_deg, pl.distance, pl.distance / a.body_length, pl.clear ? 1 : 0);
     for (const AssayRun* r : {&pl.signal, &pl.blind})
-      out += fmt::format(",{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", r->reached ? 1 : 0, r->steps,
-                         r->final_distance, r->closed, r->path, r->travel, r->turn_deg);
+      out += fmt::format(",{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", r->reached ? 1 : 0,
+                         r->steps, r->final_distance, r->closed, r->path, r->travel, r->turn_deg);
     out += "\n";
   }
   return out;

@@ -393,7 +393,8 @@ std::string generations_csv_header() {
 
 std::string generations_csv_row(const GenerationStats& g) {
   return fmt::format(
-      "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.6g},{:.6g},{:.6g},{},{:.3f},{:.3f}\n",
+      "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.3f},"
+      "{:.3f}\n",
       g.generation, g.best, g.mean, g.median, g.stddev, g.min, g.best_so_far, g.viable_fraction,
       g.mean_genome_size, g.mean_cells, g.evaluations, g.seconds,
       g.seconds > 0 ? g.evaluations / g.seconds : 0.0);

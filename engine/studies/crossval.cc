@@ -77,7 +77,7 @@ double displacement(const Trajectory& t, std::size_t k) {
 }
 
 std::string number(double v) {
-  return std::isnan(v) ? "nan" : fmt::format("{:.6g}", v);
+  return std::isnan(v) ? "nan" : fmt::format("{:.17g}", v);
 }
 
 }  // namespace

@@ -147,7 +147,7 @@ std::string precision_csv(const PrecisionStudy& s) {
       "method,backend,integrator,substeps,velocity_iterations,position_iterations,"
       "cost_us_per_step,error,unstable\n";
   for (const PrecisionPoint& p : s.points)
-    out += fmt::format("{},{},{},{},{},{},{:.6g},{:.6g},{}\n", p.method.curve(), p.method.backend,
+    out += fmt::format("{},{},{},{},{},{},{:.17g},{:.17g},{}\n", p.method.curve(), p.method.backend,
                        p.method.backend == "box2d" ? "box2d" : integrator_name(p.method.integrator),
                        p.method.substeps, p.method.velocity_iterations,
                        p.method.position_iterations, p.cost_us, p.error, p.unstable ? 1 : 0);

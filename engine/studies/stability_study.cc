@@ -171,7 +171,7 @@ std::string stability_csv(const std::vector<StabilityRow>& rows) {
   std::string out =
       "scene,method,stiffness_factor,substeps,h_steps,omega_max_h,runs,blown_up,energy_drift\n";
   for (const StabilityRow& r : rows)
-    out += fmt::format("{},{},{},{},{},{:.6g},{},{},{:.6g}\n", r.scene, r.method, r.stiffness,
+    out += fmt::format("{},{},{},{},{},{:.17g},{},{},{:.17g}\n", r.scene, r.method, r.stiffness,
                        r.substeps, r.h, r.omega_h, r.runs, r.blown_up, r.energy_drift);
   return out;
 }

@@ -31,7 +31,7 @@ double side_angle(FoodSide side, double angle_deg) {
 }
 
 std::string number(double v) {
-  return std::isfinite(v) ? fmt::format("{:.9g}", v) : "nan";
+  return std::isfinite(v) ? fmt::format("{:.17g}", v) : "nan";
 }
 
 }  // namespace
@@ -117,7 +117,7 @@ std::string activation_change_csv(const TurningAnalysis& a) {
   const std::vector<double> dl = a.change_to_front(FoodSide::kLeft);
   const std::vector<double> dr = a.change_to_front(FoodSide::kRight);
   for (std::size_t i = 0; i < a.mean_activation[0].size(); ++i)
-    out += fmt::format("{},{:.9g},{:.9g},{},{},{},{},{}\n", i, a.x[i], a.y[i],
+    out += fmt::format("{},{:.17g},{:.17g},{},{},{},{},{}\n", i, a.x[i], a.y[i],
                        number(a.mean_activation[0][i]), number(a.mean_activation[1][i]),
                        number(a.mean_activation[2][i]), number(dl[i]), number(dr[i]));
   return out;

@@ -134,6 +134,39 @@ TEST_F(Cli, AHugeFitnessIsPrintedCompactly) {
       << body;
 }
 
+// Every number of a CSV reads back as the text written at 17 significant digits (a field
+// written at 6 would not: 12.3457 is 12.345700000000001).
+TEST_F(Cli, CsvFilesHoldFullPrecision) {
+  const fs::path assay = dir_ / "assay.csv", genomes = dir_ / "genomes.csv";
+  ASSERT_EQ(run("assay " ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed6.yaml "
+                "--placements 2 --forage-tests 1 --csv " +
+                assay.string())
+                .code,
+            0);
+  ASSERT_EQ(run("crossval " ANIMAT_SOURCE_DIR "/experiments/crossval_embryo.yaml --genomes 2 "
+                "--set crossval.genomes_seed=3 --set development.steps=300 --set "
+                "tests.locomotion_steps=200 --csv " +
+                genomes.string())
+                .code,
+            0);
+  for (const fs::path& csv : {assay, genomes}) {
+    const std::string body = csv_body(slurp(csv));
+    std::istringstream in(body.substr(body.find('\n') + 1));
+    int long_fields = 0;
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream fields(line);
+      for (std::string f; std::getline(fields, f, ',');) {
+        if (f.find('.') == std::string::npos) continue;
+        char text[64];
+        std::snprintf(text, sizeof text, "%.17g", std::stod(f));
+        EXPECT_EQ(f, text) << csv << ": " << line;
+        long_fields += f.size() > 12;
+      }
+    }
+    EXPECT_GT(long_fields, 0) << csv << ":\n" << body;
+  }
+}
+
 // The same folder named twice, and the same library reached through a link: each plugin once.
 TEST_F(Cli, APluginFolderNamedTwiceIsLoadedOnce) {
   const fs::path examples = fs::path(ANIMAT_BINARY).parent_path() / "plugin_examples";
