@@ -6,6 +6,7 @@
 #include <ctime>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "base/lane_dispatch.h"
 #include "base/yaml_reader.h"
@@ -48,21 +49,36 @@ std::string host() {
 
 // Taken at the first call, which main makes before any work.
 const std::string& started() {
-  static const std::string at = [] {
-    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm utc{};
-    gmtime_r(&now, &utc);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return std::string(text);
-  }();
+  static const std::string at = utc_now();
   return at;
+}
+
+std::vector<std::string>& noted_command_line() {
+  static std::vector<std::string> args;
+  return args;
 }
 
 }  // namespace
 
 void note_start_time() {
   (void)started();
+}
+
+void note_command_line(int argc, const char* const* argv) {
+  noted_command_line().assign(argv, argv + argc);
+}
+
+const std::vector<std::string>& command_line() {
+  return noted_command_line();
+}
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
 }
 
 std::string program_version() {
@@ -111,7 +127,9 @@ std::string provenance_yaml(const RunContext& c, int indent) {
                        (!v.empty() && v.find_first_not_of("0123456789") == std::string::npos);
     out += fmt::format("{:{}}{}: {}\n", "", indent, k, plain ? v : yaml_double_quoted(v));
   }
-  return out;
+  std::vector<std::string> args;
+  for (const std::string& a : command_line()) args.push_back(yaml_double_quoted(a));
+  return out + fmt::format("{:{}}argv: [{}]\n", "", indent, fmt::join(args, ", "));
 }
 
 }  // namespace animat

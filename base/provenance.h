@@ -22,6 +22,12 @@ using ProvenanceFields = std::vector<std::pair<std::string, std::string>>;
 
 // Fixes the start time every output reports (main calls it first).
 void note_start_time();
+// Keeps the command line for provenance_yaml (main calls it with its arguments).
+void note_command_line(int argc, const char* const* argv);
+// The command line noted, one entry an argument (empty when none was noted).
+const std::vector<std::string>& command_line();
+// The time now (UTC, ISO 8601), as `started` is written.
+std::string utc_now();
 // `animat --version`: several lines, the first "animat VERSION".
 std::string version_text();
 // "VERSION (commit C[, uncommitted changes])".
@@ -34,7 +40,8 @@ ProvenanceFields provenance_fields(const RunContext& context = {});
 std::string provenance_comment(const RunContext& context = {});
 // A CSV file's text with that line first.
 std::string csv_with_provenance(std::string_view csv, const RunContext& context = {});
-// The fields as a YAML mapping, each line indented by `indent` spaces.
+// The fields as a YAML mapping, each line indented by `indent` spaces, then `argv`: the command
+// line as a list of strings.
 std::string provenance_yaml(const RunContext& context = {}, int indent = 0);
 
 }  // namespace animat

@@ -131,6 +131,7 @@ int main(int argc, char** argv) {
   hold_closed_standard_streams();
   remove_temp_files_on_signals();
   const animat::mpi::Session mpi(&argc, &argv);
+  animat::note_command_line(argc, argv);
   CLI::App app{"animat: soft-bodied animats grown and driven by a gene regulatory network"};
   app.require_subcommand(1);
   app.set_version_flag("--version", animat::version_text(),

@@ -24,9 +24,11 @@
 #include "base/input_error.h"
 #include "base/provenance.h"
 #include "base/rng.h"
+#include "base/yaml_reader.h"
 #include "engine/evolution/evolution_checkpoint.h"
 #include "engine/evolution/hall_of_fame.h"
 #include "engine/evolution/run_directory.h"
+#include "engine/evolution/run_jsonl.h"
 #include "genome/genome_file.h"
 
 namespace animat {
@@ -120,6 +122,11 @@ class Run {
         evaluation_hash_(evaluation_hash(e)) {
     if (o.dealer) evolution_.set_dealer(*o.dealer);
   }
+  Run(const Run&) = delete;
+  Run& operator=(const Run&) = delete;
+  ~Run() {
+    if (jsonl_fd_ >= 0) ::close(jsonl_fd_);
+  }
 
   // Where the run writes from now on.
   void attach(RunDirectory& dir) { dir_ = &dir; }
@@ -142,6 +149,13 @@ class Run {
         "after {:.2f} s",
         s.seed_trial, s.population[0].genome.elements.size(), s.population[0].eval.cells,
         s.population[0].eval.fitness, search_seconds_);
+    event(JsonLine("start")
+              .add("run", e_.name)
+              .add("seed", e_.seed)
+              .add("backend", e_.backend)
+              .add("population", e_.ga.population)
+              .add("seed_trial", s.seed_trial)
+              .add("seed_search_seconds", search_seconds_));
     record_session(0);
     dir_->write("champions.yaml", "");
     csv_ = generations_csv_header();
@@ -157,6 +171,7 @@ class Run {
     last_checkpoint_ = s.generation;
     logger_->info("resumed at generation {} (best fitness {:.6g})", s.generation,
                   s.champion.eval.fitness);
+    event(JsonLine("resume").add("generation", s.generation).add("best_so_far", best_so_far_));
     record_session(s.generation);
     // The generations after the checkpoint come again, the same.
     std::string champions;
@@ -188,7 +203,27 @@ class Run {
     dir_->write("provenance.yaml", text);
     const std::string line = provenance_comment(o_.context);
     logger_->info("{}", line.substr(2, line.size() - 3));
+    JsonLine session("session");
+    session.add("from_generation", generation);
+    for (const auto& [k, v] : provenance_fields(o_.context)) session.add(k, v);
+    event(session);
   }
+
+  // The session's entry of provenance.yaml gains its end: when, and the exit code it ends the
+  // command with (0, 128 + a signal, 2 for an error). An error of its own is not reported
+  // over the one that ended the run.
+  void end_session(int exit_status) noexcept {
+    try {
+      dir_->write("provenance.yaml", dir_->read("provenance.yaml", 1 << 20) +
+                                         fmt::format("    ended: {}\n    exit_status: {}\n",
+                                                     yaml_double_quoted(utc_now()), exit_status));
+    } catch (...) {
+    }
+  }
+
+  // evolve.jsonl gains a line; like evolve.log, a record that a full disk must not end the run
+  // for.
+  void event(const JsonLine& j) { (void)write_all(jsonl_fd_, j.text()); }
 
   // champions.yaml gains the generation's best individual; hall_of_fame.yaml is rewritten.
   void record_fame(const EvolutionState& s) {
@@ -211,22 +246,40 @@ class Run {
     logger_ = std::make_shared<spdlog::logger>(
         "evolve", std::make_shared<DescriptorSink>(dir_->open_append("evolve.log")));
     logger_->flush_on(spdlog::level::info);
-    for (const std::string& n : notes) logger_->info("{}", n);
+    jsonl_fd_ = dir_->open_append("evolve.jsonl");
+    for (const std::string& n : notes) {
+      logger_->info("{}", n);
+      event(JsonLine("note").add("text", n));
+    }
   }
 
   EvolutionState loop(EvolutionState& s) {
-    while (!s.finished) {
-      if (o_.stop && o_.stop->signal) interrupt(s, o_.stop->signal);
-      GenerationStats g;
-      try {
-        g = evolution_.next(s);
-      } catch (const BatchAbandoned& a) {  // s is still the last finished generation
-        interrupt(s, a.signal());
+    try {
+      while (!s.finished) {
+        if (o_.stop && o_.stop->signal) interrupt(s, o_.stop->signal);
+        GenerationStats g;
+        try {
+          g = evolution_.next(s);
+        } catch (const BatchAbandoned& a) {  // s is still the last finished generation
+          interrupt(s, a.signal());
+        }
+        after_generation(s, g);
       }
-      after_generation(s, g);
+    } catch (const Interrupted& i) {
+      end_session(128 + i.signal());
+      throw;
+    } catch (...) {
+      end_session(2);
+      throw;
     }
     logger_->info("finished at generation {}: {}; best fitness {:.6g} (generation {})",
                   s.generation, s.stop_reason, s.champion.eval.fitness, s.champion_generation);
+    event(JsonLine("finished")
+              .add("generation", s.generation)
+              .add("reason", s.stop_reason)
+              .add("best_fitness", s.champion.eval.fitness)
+              .add("champion_generation", s.champion_generation));
+    end_session(0);
     return s;
   }
 
@@ -236,6 +289,7 @@ class Run {
         fmt::format("{}: interrupted by {} after generation {}; saved {}", o_.dir.string(),
                     signal_name(sig), s.generation, checkpoint_path(o_.dir, s.generation).string());
     logger_->info("{}; continue with: animat evolve --resume {}", what, o_.dir.string());
+    event(JsonLine("interrupted").add("generation", s.generation).add("signal", sig));
     throw Interrupted(sig, o_.dir, what);
   }
 
@@ -282,6 +336,7 @@ class Run {
         "generation {} best {:.6g} mean {:.6g} median {:.6g} viable {:.2f} evaluations {} "
         "in {:.2f} s",
         g.generation, g.best, g.mean, g.median, g.viable_fraction, g.evaluations, g.seconds);
+    event(generation_event(g));
     if (o_.on_generation) o_.on_generation(g, s);
   }
 
@@ -296,6 +351,7 @@ class Run {
   double search_seconds_ = 0;
   int last_checkpoint_ = -1;
   std::shared_ptr<spdlog::logger> logger_;
+  int jsonl_fd_ = -1;  // evolve.jsonl
   RunDirectory* dir_ = nullptr;
 };
 

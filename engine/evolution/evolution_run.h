@@ -5,10 +5,12 @@
 //   generations.csv   one row per generation
 //   champion.yaml     the best genome so far, with the experiment's hash
 //   evolve.log        the run's log (spdlog), appended to by every resume
+//   evolve.jsonl      the same events as JSON Lines, one object a line (run_jsonl.h)
 //   champions.yaml    each generation's best individual, a line a generation
 //   hall_of_fame.yaml the 10 best viable genomes of the run (engine/evolution/hall_of_fame.h)
-//   provenance.yaml   what ran it: version, commit, build, host, threads, ranks, start time, one
-//                     entry per start and resume (base/provenance.h)
+//   provenance.yaml   what ran it: version, commit, build, host, threads, ranks, command line,
+//                     start and end time, exit status; one entry per start and resume
+//                     (base/provenance.h)
 //   checkpoint_NNNNNN.yaml   every output.checkpoint_every generations, the last two (by
 //                            generation) kept
 // Every file is written atomically. A run killed at any moment resumes from its newest

@@ -90,8 +90,9 @@ long long checkpoint_generation(std::string_view name) {
 
 bool is_run_file(std::string_view name) {
   return name == "experiment.yaml" || name == "generations.csv" || name == "champion.yaml" ||
-         name == "evolve.log" || name == "provenance.yaml" ||
-         name == "champions.yaml" || name == "hall_of_fame.yaml" || checkpoint_generation(name) >= 0;
+         name == "evolve.log" || name == "evolve.jsonl" || name == "provenance.yaml" ||
+         name == "champions.yaml" || name == "hall_of_fame.yaml" ||
+         checkpoint_generation(name) >= 0;
 }
 
 RunDirectory::RunDirectory(int fd, fs::path dir)

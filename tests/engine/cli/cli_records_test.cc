@@ -17,6 +17,12 @@ std::vector<std::string> lines_with(const std::string& text, const std::string& 
   return out;
 }
 
+int count(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
 // The cells of a Markdown table row: split at the bars that are not escaped.
 std::vector<std::string> cells(const std::string& row) {
   std::vector<std::string> out(1);
@@ -165,6 +171,63 @@ TEST_F(Cli, CsvFilesHoldFullPrecision) {
     }
     EXPECT_GT(long_fields, 0) << csv << ":\n" << body;
   }
+}
+
+TEST_F(Cli, ARunRecordsItsCommandLineEndAndExitStatus) {
+  const fs::path exp = write("tiny.yaml", kTiny), run_dir = dir_ / "run";
+  ASSERT_EQ(
+      run("evolve " + exp.string() + " --generations 2 --seed 4 --out " + run_dir.string()).code,
+      0);
+  ASSERT_EQ(run("evolve --resume " + run_dir.string() + " --generations 3").code, 0);
+  const std::string p = slurp(run_dir / "provenance.yaml");
+  EXPECT_TRUE(has(p, "\n    argv: [\"" + std::string(ANIMAT_BINARY) + "\", \"evolve\", \"" +
+                         exp.string() +
+                         "\", \"--generations\", \"2\", \"--seed\", \"4\", \"--out\", \"" +
+                         run_dir.string() + "\"]\n"))
+      << p;
+  EXPECT_TRUE(has(p, "    argv: [\"" + std::string(ANIMAT_BINARY) + "\", \"evolve\", \"--resume\""))
+      << p;
+  EXPECT_EQ(count(p, "\n    exit_status: 0\n"), 2) << p;
+  EXPECT_EQ(lines_with(p, "    ended: \"").size(), 2u) << p;
+  // Each session's end comes after its start, in the session's own entry.
+  const std::size_t second = p.find("  - from_generation: 2\n");
+  ASSERT_NE(second, std::string::npos) << p;
+  EXPECT_LT(p.find("    ended: "), second);
+  EXPECT_GT(p.rfind("    ended: "), second);
+}
+
+TEST_F(Cli, ARunKeepsAJsonLinesLogBesideTheTextOne) {
+  const fs::path exp = write("tiny.yaml", kTiny), run_dir = dir_ / "run";
+  ASSERT_EQ(run("evolve " + exp.string() + " --generations 2 --out " + run_dir.string()).code, 0);
+  ASSERT_EQ(run("evolve --resume " + run_dir.string() + " --generations 3").code, 0);
+  const std::string log = slurp(run_dir / "evolve.jsonl");
+  ASSERT_FALSE(log.empty());
+  std::istringstream in(log);
+  std::vector<std::string> events;
+  for (std::string line; std::getline(in, line);) {
+    EXPECT_EQ(line.rfind("{\"event\":\"", 0), 0u) << line;
+    EXPECT_EQ(line.back(), '}') << line;
+    EXPECT_TRUE(has(line, ",\"time\":\"20")) << line;
+    events.push_back(line.substr(10, line.find('"', 10) - 10));
+  }
+  // The resume sets ga.max_generations 2 -> 3: a note.
+  const std::vector<std::string> expected{"start",      "session",    "generation", "generation",
+                                          "generation", "finished",   "note",       "resume",
+                                          "session",    "generation", "finished"};
+  EXPECT_EQ(events, expected) << log;
+  // A generation's numbers as generations.csv has them, read back exactly.
+  const std::string csv = slurp(run_dir / "generations.csv");
+  const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  const double best = std::stod(last.substr(2, last.find(',', 2) - 2));
+  const std::vector<std::string> gens = lines_with(log, "{\"event\":\"generation\"");
+  const std::string g3 = gens.back();
+  EXPECT_TRUE(has(g3, "\"generation\":3,")) << g3;
+  const std::size_t at = g3.find("\"best_fitness\":") + 15;
+  EXPECT_EQ(std::stod(g3.substr(at, g3.find(',', at) - at)), best) << g3 << "\n" << last;
+  // A run file like evolve.log: --force replaces it with the new run's.
+  ASSERT_EQ(
+      run("evolve " + exp.string() + " --generations 1 --force --out " + run_dir.string()).code, 0);
+  EXPECT_EQ(count(slurp(run_dir / "evolve.jsonl"), "\"event\":\"generation\""), 2);
 }
 
 // The same folder named twice, and the same library reached through a link: each plugin once.
