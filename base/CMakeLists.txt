@@ -1,6 +1,6 @@
 # base/: project-wide helpers below every other folder: input errors, the YAML reader, atomic
 # files, seeded random numbers, statistics, run-time dispatch, provenance.
-add_library(animat_base STATIC atomic_file.cc lane_dispatch.cc provenance.cc statistics.cc
+add_library(animat_base STATIC atomic_file.cc lane_dispatch.cc progress.cc provenance.cc statistics.cc
   yaml_reader.cc ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc)
 target_link_libraries(animat_base PUBLIC animat_flags fmt::fmt yaml-cpp)
 

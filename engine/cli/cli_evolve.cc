@@ -15,6 +15,7 @@
 
 #include "base/input_error.h"
 #include "base/number_text.h"
+#include "base/progress.h"
 #include "engine/cli/cli_champion.h"
 #include "engine/cli/cli_mpi.h"
 #include "engine/cli/cli_plugins.h"
@@ -39,12 +40,6 @@ struct EvolveOptions {
   std::vector<std::string> set;
   std::string program;  // the program's name as typed (argv[0]), for the hints printed
 };
-
-std::string clock_text(double seconds) {
-  const long s = static_cast<long>(seconds);
-  return fmt::format("{}:{:02d}:{:02d}", s / 3600, static_cast<int>(s / 60 % 60),
-                     static_cast<int>(s % 60));
-}
 
 // One line rewritten in place on a terminal; one line per generation otherwise.
 std::function<void(const GenerationStats&, const EvolutionState&)> progress(int max_generations) {
@@ -75,6 +70,34 @@ std::function<void(const GenerationStats&, const EvolutionState&)> progress(int 
     std::fflush(stdout);
   };
 }
+
+// The seed search comes before generation 0's line and may take a minute: its progress goes to
+// standard error as its chunks of random genomes are done. The tasks run where they would
+// without it, so nothing of the run changes.
+class SeedSearchProgress final : public TaskDealer {
+ public:
+  SeedSearchProgress(const TaskDealer* inner, int seed_trials)
+      : inner_(inner ? inner : &threads_), seed_trials_(seed_trials) {}
+  std::vector<TaskResult> run(const Evolution& evolution, const TaskBatch& batch) const override {
+    if (batch.kind != TaskKind::kSeedTrial) {
+      search_.reset();  // found: its line ends
+      return inner_->run(evolution, batch);
+    }
+    if (!search_)
+      search_.emplace(
+          "seed search", 0,
+          fmt::format("random genomes tried for a viable seed (at most {})", seed_trials_));
+    std::vector<TaskResult> out = inner_->run(evolution, batch);
+    search_->add(batch.count);
+    return out;
+  }
+
+ private:
+  ThreadDealer threads_;
+  const TaskDealer* inner_;
+  int seed_trials_;
+  mutable std::optional<Progress> search_;
+};
 
 // The run's outcome, the champion's assay verdict, and the commands that show it, with the
 // program named as it was typed.
@@ -201,7 +224,8 @@ void resume(const EvolveOptions& o) {
   ro.generations = o.generations;
   const EvolutionState s = [&] {
     const Workers workers(e);
-    ro.dealer = workers.dealer();
+    const SeedSearchProgress dealer(workers.dealer(), e.ga.seed_trials);
+    ro.dealer = &dealer;
     return resume_evolution(e, ro, components);
   }();
   if (!*ran) fmt::print("{}: run already finished, nothing to do\n", o.resume);
@@ -242,7 +266,8 @@ void run(const EvolveOptions& o) {
     RunOptions ro = run_options(base, o.force, e.ga.max_generations, e, mpi::size());
     const EvolutionState s = [&] {
       const Workers workers(e);
-      ro.dealer = workers.dealer();
+      const SeedSearchProgress dealer(workers.dealer(), e.ga.seed_trials);
+      ro.dealer = &dealer;
       return run_evolution(e, ro, components);
     }();
     report(s, base, e, o.program);
@@ -266,8 +291,10 @@ void run(const EvolveOptions& o) {
     Experiment ei = e;
     ei.seed = run_index_seed(e.seed, i);
     const std::string dir = run_dir(i);
-    report(run_evolution(ei, run_options(dir, o.force, ei.ga.max_generations, ei, 1), components),
-           dir, ei, o.program);
+    const SeedSearchProgress dealer(nullptr, ei.ga.seed_trials);
+    RunOptions ro = run_options(dir, o.force, ei.ga.max_generations, ei, 1);
+    ro.dealer = &dealer;
+    report(run_evolution(ei, ro, components), dir, ei, o.program);
   }
 }
 

@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "base/first_error.h"
+#include "base/progress.h"
 #include "base/rng.h"
 #include "base/statistics.h"
 #include "engine/body/body_shapes.h"
@@ -188,6 +190,9 @@ GenomeCrossval run_genome_crossval(const Experiment& e, int count, const Compone
   // Candidates in fixed chunks, kept in index order: the same genomes for any thread count.
   constexpr int kChunk = 32;
   auto begin = Clock::now();
+  std::optional<Progress> found;
+  found.emplace(fmt::format("crossval {}: viable random genomes on {}", e.name, out.backends[0]),
+                count, "found");
   while (static_cast<int>(out.index.size()) < count) {
     std::vector<Evaluation> runs(kChunk);
     const int first = out.tried;
@@ -200,20 +205,26 @@ GenomeCrossval run_genome_crossval(const Experiment& e, int count, const Compone
     for (int k = 0; k < kChunk && static_cast<int>(out.index.size()) < count; ++k) {
       ++out.tried;
       if (!runs[k].viable) continue;
+      found->add();
       out.index.push_back(first + k);
       out.cells.push_back(runs[k].cells);
       out.displacement[0].push_back(runs[k].displacement);
     }
   }
   out.seconds[0] = std::chrono::duration<double>(Clock::now() - begin).count();
+  found.reset();
   for (std::size_t b = 1; b < nb; ++b) {
     std::vector<Evaluation> runs(out.index.size());
     begin = Clock::now();
+    Progress done(fmt::format("crossval {}: the genomes on {}", e.name, out.backends[b]),
+                  static_cast<long long>(out.index.size()), "genomes");
     FirstError error;
 #pragma omp parallel for schedule(dynamic)
     for (std::size_t k = 0; k < out.index.size(); ++k)
-      error.run(
-          [&] { runs[k] = test1_on(e, out.backends[b], random_genome_at(e, out.index[k]), make); });
+      error.run([&] {
+        runs[k] = test1_on(e, out.backends[b], random_genome_at(e, out.index[k]), make);
+        done.add();
+      });
     error.rethrow();
     out.seconds[b] = std::chrono::duration<double>(Clock::now() - begin).count();
     for (const Evaluation& r : runs) {

@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "base/first_error.h"
+#include "base/progress.h"
 #include "base/rng.h"
 #include "base/statistics.h"
 #include "engine/body/body_shapes.h"
@@ -123,6 +125,7 @@ PrecisionStudy run_precision_study(const Experiment& scene, const PrecisionParam
   }
   const std::vector<PrecisionMethod> methods =
       p.methods.empty() ? default_precision_methods(false) : p.methods;
+  Progress done("bench precision: methods", static_cast<long long>(methods.size()), "measured");
   for (const PrecisionMethod& m : methods) {
     std::vector<double> costs;
     PrecisionPoint pt{m, 0.0, 0.0, false};
@@ -138,6 +141,7 @@ PrecisionStudy run_precision_study(const Experiment& scene, const PrecisionParam
     std::sort(costs.begin(), costs.end());
     pt.cost_us = costs[costs.size() / 2];
     s.points.push_back(pt);
+    done.add();
   }
   return s;
 }
@@ -231,11 +235,16 @@ std::vector<double> displacements(const Experiment& e, const std::vector<int>& i
                                   const PrecisionMethod& m, const Components& c, double& seconds) {
   std::vector<double> d(index.size());
   const Experiment x = with_method(e, m);
+  Progress done(fmt::format("bench precision: the genomes with {}", m.label()),
+                static_cast<long long>(index.size()), "genomes");
   const auto begin = std::chrono::steady_clock::now();
   FirstError error;
 #pragma omp parallel for schedule(dynamic)
   for (std::size_t k = 0; k < index.size(); ++k)
-    error.run([&] { d[k] = evaluate(genome_at(e, index[k]), x, c, 0).displacement; });
+    error.run([&] {
+      d[k] = evaluate(genome_at(e, index[k]), x, c, 0).displacement;
+      done.add();
+    });
   error.rethrow();
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return d;
@@ -252,6 +261,8 @@ GenomePrecision run_genome_precision(const Experiment& e, int count,
   const Experiment screen = with_method(e, {"native", Integrator::kSemiImplicitEuler, 4});
   std::vector<int> index;
   constexpr int kChunk = 32;
+  std::optional<Progress> found;
+  found.emplace("bench precision: viable random genomes", count, "found");
   while (static_cast<int>(index.size()) < count) {
     std::vector<char> ok(kChunk, 0);
     const int first = g.drawn;
@@ -261,8 +272,12 @@ GenomePrecision run_genome_precision(const Experiment& e, int count,
       error.run([&] { ok[k] = evaluate(genome_at(e, first + k), screen, c, 0).viable; });
     error.rethrow();
     for (int k = 0; k < kChunk && static_cast<int>(index.size()) < count; ++k, ++g.drawn)
-      if (ok[k]) index.push_back(first + k);
+      if (ok[k]) {
+        index.push_back(first + k);
+        found->add();
+      }
   }
+  found.reset();
   g.genomes = count;
   double seconds = 0.0;
   const std::vector<double> ref = displacements(e, index, reference, c, seconds);

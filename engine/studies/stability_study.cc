@@ -10,6 +10,7 @@
 
 #include "base/first_error.h"
 #include "base/input_error.h"
+#include "base/progress.h"
 #include "base/rng.h"
 #include "engine/body/body_topology.h"
 #include "engine/evaluation/evaluator.h"
@@ -142,6 +143,7 @@ std::vector<StabilityRow> run_stability_grid(const Experiment& adult, const Expe
                 r.h;
           rows.push_back(r);
         }
+  Progress done("bench stability: the grid", static_cast<long long>(rows.size()), "cells");
   FirstError error;
 #pragma omp parallel for schedule(dynamic)
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -161,6 +163,7 @@ std::vector<StabilityRow> run_stability_grid(const Experiment& adult, const Expe
       r.energy_drift = &base == &adult
                            ? energy_drift(e, m->backend, c, grid.steps, derive_seed(2, {i}))
                            : std::numeric_limits<double>::quiet_NaN();
+      done.add();
     });
   }
   error.rethrow();
@@ -241,6 +244,7 @@ std::vector<GenomeStability> run_genome_stability(const Experiment& e,
     };
     // Bad input (a plugin's failure value, a configuration refused) ends the study; anything
     // else a genome throws is counted as a crash of that genome.
+    Progress done(fmt::format("bench stability: random genomes on {}", b), count, "genomes");
     FirstError input_error;
 #pragma omp parallel for schedule(dynamic)
     for (int i = 0; i < count; ++i) {
@@ -252,6 +256,7 @@ std::vector<GenomeStability> run_genome_stability(const Experiment& e,
         } catch (...) {
           kind[i] = 3;
         }
+        done.add();
       });
     }
     input_error.rethrow();

@@ -230,6 +230,56 @@ TEST_F(Cli, ARunKeepsAJsonLinesLogBesideTheTextOne) {
   EXPECT_EQ(count(slurp(run_dir / "evolve.jsonl"), "\"event\":\"generation\""), 2);
 }
 
+// The long jobs report on standard error (here at every step) and their results do not change.
+TEST_F(Cli, LongJobsReportProgressWithoutChangingTheirResults) {
+  const std::string every = "ANIMAT_PROGRESS_SECONDS=0";
+  // Two viable genomes among the first few hundred, in under a second.
+  const std::string genomes = "crossval " ANIMAT_SOURCE_DIR
+                              "/experiments/crossval_embryo.yaml --genomes 2 --set "
+                              "crossval.genomes_seed=3 --set development.steps=300 --set "
+                              "tests.locomotion_steps=200 --csv ";
+  const fs::path quiet_csv = dir_ / "quiet.csv", loud_csv = dir_ / "loud.csv";
+  const Result quiet = run(genomes + quiet_csv.string());
+  const Result loud = run(genomes + loud_csv.string(), every);
+  ASSERT_EQ(quiet.code, 0) << quiet.err;
+  ASSERT_EQ(loud.code, 0) << loud.err;
+  EXPECT_EQ(quiet.err, "");  // done before the first line was due
+  EXPECT_EQ(csv_body(slurp(loud_csv)), csv_body(slurp(quiet_csv)));
+  EXPECT_EQ(lines(csv_body(slurp(quiet_csv))), 3);
+  EXPECT_TRUE(has(loud.err,
+                  "animat: crossval embryo: viable random genomes on native: 1 of 2 found (0:00:"))
+      << loud.err;
+  EXPECT_TRUE(
+      has(loud.err, "animat: crossval embryo: viable random genomes on native: 2 of 2 found (0:"))
+      << loud.err;
+  EXPECT_TRUE(has(loud.err, "animat: crossval embryo: the genomes on box2d: 2 of 2 genomes (0:"))
+      << loud.err;
+  EXPECT_EQ(count(loud.err, ", done)\n"), 2) << loud.err;
+
+  const fs::path exp = write("tiny.yaml", kTiny), a = dir_ / "a", b = dir_ / "b";
+  const Result e1 = run("evolve " + exp.string() + " --out " + a.string());
+  const Result e2 = run("evolve " + exp.string() + " --out " + b.string(), every);
+  ASSERT_EQ(e1.code, 0) << e1.err;
+  ASSERT_EQ(e2.code, 0) << e2.err;
+  EXPECT_EQ(e1.err, "");
+  EXPECT_TRUE(
+      has(e2.err, "animat: seed search: 16 random genomes tried for a viable seed (at most "))
+      << e2.err;
+  EXPECT_EQ(untimed(slurp(a / "generations.csv")), untimed(slurp(b / "generations.csv")));
+  EXPECT_EQ(unsessioned(slurp(a / "champion.yaml")), unsessioned(slurp(b / "champion.yaml")));
+
+  const Result st = run("bench stability --quick --genomes 2 --box2d-genomes 2", every);
+  ASSERT_EQ(st.code, 0) << st.err;
+  EXPECT_TRUE(has(st.err, "animat: bench stability: the grid: 1 of ")) << st.err;
+  EXPECT_TRUE(has(st.err, "animat: bench stability: random genomes on box2d: 2 of 2 genomes ("))
+      << st.err;
+  const Result bad = run(genomes + quiet_csv.string(), "ANIMAT_PROGRESS_SECONDS=soon");
+  EXPECT_EQ(bad.code, 0) << bad.err;
+  EXPECT_EQ(bad.err,
+            "animat: note: ANIMAT_PROGRESS_SECONDS=soon is not a number of seconds from 0 to 1e9; "
+            "ignored\n");
+}
+
 // The same folder named twice, and the same library reached through a link: each plugin once.
 TEST_F(Cli, APluginFolderNamedTwiceIsLoadedOnce) {
   const fs::path examples = fs::path(ANIMAT_BINARY).parent_path() / "plugin_examples";
