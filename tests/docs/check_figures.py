@@ -138,6 +138,46 @@ def seed6_assay(run):
     ]
 
 
+@figure("reproduction.spinner_geometry", ["docs/reproduction.md"])
+def spinner_geometry(run):
+    """The spinner of the earlier study (experiments/genomes/spinner_seed8.yaml) at the paper's
+    geometry and at its own (--experiment-geometry), and the sentences quoting the latter."""
+    def assayed(*extra):
+        out = run("assay", "experiments/genomes/spinner_seed8.yaml", *extra)
+        m = re.search(r"reached with the signal: left (\S+), right (\S+); blind: left (\S+), "
+                      r"right (\S+); median travel to the food (\S+) / (\S+) body lengths", out)
+        final = [float(re.search(rf"^  {side}\s+\d+\s+\S+\s+(\S+) / ", out, re.M).group(1))
+                 for side in ("left", "right")]
+        d = float(re.search(r"^  test 1: d = (\S+) u", out, re.M).group(1))
+        fitness = float(re.search(r"^score card: fitness (\S+)$", out, re.M).group(1))
+        return m.groups(), final, d, fitness
+    (ls, rs, lb, rb, _, _), _, _, _ = assayed()
+    paper = (f"# the paper's geometry: {ls} / {lb} on both sides" if (ls, lb) == (rs, rb) else
+             f"# the paper's geometry: {ls} / {lb} left, {rs} / {rb} right")
+    (ls, rs, lb, rb, tl, tr), final, d, fitness = assayed("--experiment-geometry")
+    travel = sorted([tl, tr], key=float)
+    return [paper,
+            f"# its own: {ls} / {lb} left, {rs} / {rb} right, travel {tl} / {tr} body lengths",
+            f"(its centre of mass moves {d:.2f} u in test 1)",
+            f"still {min(final):.0f}-{max(final):.0f} u away, after a median\n"
+            f"travel of {travel[0]}-{travel[1]} body lengths.",
+            f"--experiment-geometry` scores it {fitness:.2f})"]
+
+
+@figure("readme.timings", ["README.md", "docs/reproduction.md"])
+def readme_timings(run):
+    """README's run times and reproduction.md's time of a paper generation, as
+    docs/benchmarks.md measured them (its summary table; they are timings, re-measured by hand:
+    this checks that the pages quote them as measured)."""
+    text = open(os.path.join(run.root, "docs/benchmarks.md"), encoding="utf-8").read()
+    a, b = re.search(r"^\| the embedded default \| 100 generations in 2 min (\d+) s and 2 min "
+                     r"(\d+) s", text, re.M).groups()
+    x, y = re.search(r"^\| one generation of the paper's setup \| (\S+)–(\S+) s for a "
+                     r"population of 100", text, re.M).groups()
+    return [f"2 min {a}–{b} s on 2 cores", f"one generation takes {x}–{y} s on 2 cores",
+            f"a generation takes\n{x}-{y} s"]
+
+
 def crossval_rows(out, title):
     """The rows of one table of `animat crossval`, by horizon."""
     block = out.split(title, 1)[1].split("\n\n", 1)[0].strip().splitlines()[1:]
