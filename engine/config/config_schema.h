@@ -117,6 +117,17 @@ class SchemaKeys {
         {prefix_ + std::string(name), "", meaning, std::move(b), -kUnbounded, kUnbounded, ""});
   }
 
+  // An enumeration added after files were written without it: `old` is what those files mean.
+  template <typename E>
+  void added_choice(std::string_view name, E& field, E old, std::vector<std::string> names,
+                    const char* meaning) {
+    std::string old_name = names[static_cast<int>(old)];
+    EnumBinding b{std::move(names), [&field] { return static_cast<int>(field); },
+                  [&field](int v) { field = static_cast<E>(v); }};
+    schema_.add({prefix_ + std::string(name), "", meaning, std::move(b), -kUnbounded, kUnbounded,
+                 std::move(old_name)});
+  }
+
   // A nested struct, its keys under `name.`; a non-empty meaning heads the section.
   template <typename S>
   void section(std::string_view name, S& sub, const char* meaning = "") {
