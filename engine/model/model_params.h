@@ -9,6 +9,7 @@
 
 #include <cstdint>
 
+#include "engine/model/perturbation_params.h"
 #include "engine/model/sense_morphogens.h"
 #include "genome/grn_params.h"
 
@@ -319,6 +320,7 @@ struct ModelParams {
   TestsParams tests;
   FitnessParams fitness;
   SkipParams skips;
+  PerturbationParams perturbation;
 
   // The model's sections, each at the top level of an experiment. The skips are described by
   // the experiment, after the GA, where a file keeps them.
@@ -334,6 +336,9 @@ struct ModelParams {
     k.section("fitness", fitness,
               "Eq. 1: f = d / c_m + sum_n (1 - d_n / c_f + s_r (1 - t_n / t_max))");
     k.section("guard", guard, "bounds that stop an unstable simulation (non-viable individual)");
+    k.section("perturbation", perturbation,
+              "perturbations of the adult in the food tests (off by default): sensing, exchange, "
+              "damage, noise");
   }
 };
 

@@ -51,6 +51,7 @@ TEST(Experiment, EveryKeyBindsAFieldOfTheStructItsPathNames) {
       {"fitness.", [&](const void* p) { return within(p, e.model.fitness); }},
       {"guard.", [&](const void* p) { return within(p, e.model.guard); }},
       {"skips.", [&](const void* p) { return within(p, e.model.skips); }},
+      {"perturbation.", [&](const void* p) { return within(p, e.model.perturbation); }},
       {"ga.", [&](const void* p) { return within(p, e.ga); }},
       {"output.", [&](const void* p) { return within(p, e.output); }},
       {"crossval.", [&](const void* p) { return within(p, e.crossval); }},

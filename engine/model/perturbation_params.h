@@ -1,0 +1,65 @@
+// Perturbations of the adult in the food tests (tests 2-5), beyond the paper: what a body's
+// chemotaxis survives. Test 1, which sets the main axis and the food placements, runs
+// unperturbed. Every key is off by default and then left out of an experiment's hash, so an
+// experiment without the section is the same experiment, to the bit.
+#pragma once
+
+#include <cstdint>
+
+namespace animat {
+
+enum class Sensing : std::uint8_t {
+  kAll,      // every cell senses the food [paper]
+  kSurface,  // only the cells on the adult's outline; the others read 0
+};
+
+struct PerturbationParams {
+  Sensing sensing = Sensing::kAll;
+  bool exchange = true;
+  int frozen_springs = 0;
+  int broken_springs = 0;
+  int dead_cells = 0;
+  int seed = 0;
+  double sensor_noise = 0.0;
+  double actuation_noise = 0.0;
+
+  // Whether any perturbation acts (off: the food tests run the unperturbed code).
+  bool any() const {
+    return sensing != Sensing::kAll || !exchange || frozen_springs > 0 || broken_springs > 0 ||
+           dead_cells > 0 || sensor_noise > 0 || actuation_noise > 0;
+  }
+
+  template <typename Keys>
+  void describe(Keys& k) {
+    k.added_choice("sensing", sensing, Sensing::kAll, {"all", "surface"},
+                   "which cells sense the food: all [paper], or only the outline cells of the "
+                   "adult (the others read 0 and learn of the food through diffusive products)");
+    k.added("exchange", exchange, true, "",
+            "diffusive products move between cells along the springs (false: each cell keeps "
+            "its own)");
+    // A planar graph of 32 cells has at most 90 springs.
+    k.added("frozen_springs", frozen_springs, 0, "springs",
+            "this many springs, drawn from seed, keep the rest length they had at the end of "
+            "test 1 (at most all)",
+            0, 90);
+    k.added("broken_springs", broken_springs, 0, "springs",
+            "this many springs, drawn from seed, are removed at the end of test 1; a chamber "
+            "with a broken wall holds no pressure (at most all)",
+            0, 90);
+    k.added("dead_cells", dead_cells, 0, "cells",
+            "this many cells, drawn from seed, neither sense the food nor actuate; their mass "
+            "and springs stay (at most all)",
+            0, 32);
+    k.added("seed", seed, 0, "", "seed of the damaged springs and cells and of the noise", 0,
+            2147483647);
+    k.added("sensor_noise", sensor_noise, 0.0, "of the signal",
+            "each cell's food signal times (1 + this x a standard normal), per cell and step, "
+            "never below 0",
+            0, 100);
+    k.added("actuation_noise", actuation_noise, 0.0, "of e - c",
+            "this x a standard normal added to each cell's actuation e - c, per cell and step", 0,
+            10);
+  }
+};
+
+}  // namespace animat
