@@ -72,6 +72,7 @@ gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
 add_executable(experiment_tests engine/config/experiment_test.cc engine/evaluation/assay_test.cc
   engine/evaluation/evaluator_batch_test.cc engine/evaluation/evaluator_skips_test.cc
   engine/evaluation/viability_test.cc engine/evaluation/body_shape_test.cc
+  engine/evaluation/perturbation_test.cc
   engine/evolution/evolution_test.cc engine/evolution/run_directory_test.cc
   engine/studies/crossval_test.cc engine/studies/stability_study_test.cc
   engine/studies/turning_analysis_test.cc engine/view/replay_test.cc)

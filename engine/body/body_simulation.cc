@@ -1,6 +1,7 @@
 #include "engine/body/body_simulation.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 
 #include "base/input_error.h"
 #include "base/rng.h"
+#include "engine/body/body_damage.h"
 #include "engine/body/body_topology.h"
 #include "engine/model/force_laws.h"
 
@@ -21,6 +23,11 @@ constexpr int kBias = static_cast<int>(InputRole::kBias);
 constexpr int kFood = static_cast<int>(InputRole::kFood);
 // The seed stream of the placement jitter, apart from every stream evolution derives.
 constexpr std::uint64_t kPlacementJitter = 0xd1ce0001;
+// The seed streams of the perturbations: which cells and springs are damaged, and the noise.
+constexpr std::uint64_t kDamage = 0xd1ce0002;
+constexpr std::uint64_t kNoise = 0xd1ce0003;
+enum DamageDraw : std::uint64_t { kDeadCells, kBrokenSprings, kFrozenSprings };
+enum NoiseStream : std::uint64_t { kSensorNoise, kActuationNoise };
 
 std::pair<double, double> rotated(double x, double y, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -59,6 +66,12 @@ BodySimulation::BodySimulation(const BodySimulation& from, std::unique_ptr<Physi
   instability_ = from.instability_;
   food = from.food;
   food_signal = from.food_signal;
+  perturbation_ = from.perturbation_;
+  perturbed_ = from.perturbed_;
+  senses_ = from.senses_;
+  dead_ = from.dead_;
+  frozen_ = from.frozen_;
+  frozen_rest_ = from.frozen_rest_;
   backend_->set_scene(scene_, from.state());
 }
 
@@ -133,6 +146,7 @@ unsigned BodySimulation::sense_inputs() {
   } else {
     std::fill_n(c, n, 0.0);
   }
+  if (smell && perturbed_) perturb_signal(c, n);
   for (int i = 0; i < n; ++i) inputs_(kFood, i) = c[i];
   // Told every step (a compare where nothing changed), so a restored snapshot needs no care.
   unsigned silent = smell ? 0u : 1u << kFood;
@@ -198,8 +212,76 @@ void BodySimulation::actuate() {
   controller_->outputs(OutputRole::kExpansion, act);
   controller_->outputs(OutputRole::kContraction, contraction);
   for (std::size_t i = 0; i < n; ++i) act[i] -= contraction[i];
+  if (perturbed_) return perturb_actuation();
   backend_->set_actuation(act_);
   rest_from_act_ = true;
+}
+
+void BodySimulation::perturb(const PerturbationParams& p) {
+  if (scene_.development) throw std::logic_error("perturb: only in the adult");
+  perturbation_ = p;
+  perturbed_ = p.any();
+  if (!perturbed_) return;
+  const int n = scene_.num_cells;
+  const auto draw = [&](int k, int count, DamageDraw what) {
+    Rng rng(derive_seed(kDamage, {static_cast<std::uint64_t>(p.seed), what}));
+    return draw_indices(k, count, rng);
+  };
+  // The outline of the body as grown, before any spring breaks.
+  senses_.assign(n, p.sensing == Sensing::kSurface ? 0.0 : 1.0);
+  if (p.sensing == Sensing::kSurface)
+    for (int e : scene_.outline) senses_[scene_.springs[e].a] = senses_[scene_.springs[e].b] = 1.0;
+  dead_.assign(n, 0);
+  for (int i : draw(p.dead_cells, n, kDeadCells)) dead_[i] = 1, senses_[i] = 0.0;
+  rest_lengths();  // rest_ now holds the rest lengths of this step
+  if (p.broken_springs > 0) {
+    break_springs(scene_, rest_, draw(p.broken_springs, scene_.num_springs(), kBrokenSprings));
+    const BodyState s = backend_->state();
+    backend_->set_scene(scene_, s);
+  }
+  backend_->set_rest_lengths(rest_);
+  frozen_ = draw(p.frozen_springs, scene_.num_springs(), kFrozenSprings);
+  frozen_rest_.clear();
+  for (int e : frozen_) frozen_rest_.push_back(rest_[e]);
+}
+
+void BodySimulation::perturb_signal(double* c, int n) const {
+  for (int i = 0; i < n; ++i) c[i] *= senses_[i];
+  if (perturbation_.sensor_noise > 0)
+    for (int i = 0; i < n; ++i)
+      c[i] = std::max(0.0, c[i] * (1.0 + perturbation_.sensor_noise * noise(kSensorNoise, i)));
+}
+
+void BodySimulation::perturb_actuation() {
+  const int n = scene_.num_cells;
+  for (int i = 0; i < n; ++i) {
+    if (dead_[i]) {
+      act_[i] = 0.0;
+    } else if (perturbation_.actuation_noise > 0) {
+      // Within e - c's range, so a rest length stays within (1 +- 2 A_max) L0.
+      act_[i] = std::clamp(act_[i] + perturbation_.actuation_noise * noise(kActuationNoise, i),
+                           -1.0, 1.0);
+    }
+  }
+  if (frozen_.empty()) {
+    backend_->set_actuation(act_);
+    rest_from_act_ = true;
+    return;
+  }
+  rest_.resize(scene_.springs.size());  // within the capacity reserved: no allocation
+  actuated_rest_lengths(scene_, act_, params_.physics, rest_);
+  for (std::size_t k = 0; k < frozen_.size(); ++k) rest_[frozen_[k]] = frozen_rest_[k];
+  backend_->set_rest_lengths(rest_);
+  rest_from_act_ = false;
+}
+
+double BodySimulation::noise(std::uint64_t stream, int cell) const {
+  const std::uint64_t fx = food ? std::bit_cast<std::uint64_t>(food->x) : 0;
+  const std::uint64_t fy = food ? std::bit_cast<std::uint64_t>(food->y) : 0;
+  Rng rng(
+      derive_seed(kNoise, {stream, static_cast<std::uint64_t>(perturbation_.seed), fx, fy,
+                           static_cast<std::uint64_t>(step_), static_cast<std::uint64_t>(cell)}));
+  return rng.normal();
 }
 
 std::span<const double> BodySimulation::rest_lengths() const {
@@ -220,7 +302,10 @@ bool BodySimulation::step() {
 bool BodySimulation::begin_step() {
   if (instability_) return false;
   sense();
-  controller_->step(step_, inputs_, scene_.springs);
+  // Without exchange the controller is told of no spring to exchange products along.
+  const bool exchange = !perturbed_ || perturbation_.exchange;
+  controller_->step(step_, inputs_,
+                    exchange ? std::span<const Edge>(scene_.springs) : std::span<const Edge>());
   if (scene_.development) {
     work_ = backend_->state();
     const bool divided = divide_cells();

@@ -48,6 +48,12 @@ class BodySimulation {
   // Runs the development steps of the parameters, then matures; false if the guard stopped it.
   bool develop();
 
+  // The perturbations of `p` (engine/model/perturbation_params.h) from now on, in the adult: the
+  // damage drawn from p.seed and done at once (springs broken, frozen at their rest length of
+  // now; dead cells), the rest acting every step. Evaluations call it at the end of test 1,
+  // before the snapshot the food tests start from. Nothing changes where p is all off.
+  void perturb(const PerturbationParams& p);
+
   // One simulation step. Returns false (and does nothing) once the guard has stopped the run.
   bool step();
   // step() in its two halves around the physics, for a batch that steps the physics of many
@@ -91,6 +97,11 @@ class BodySimulation {
   unsigned sense_inputs();  // fills inputs_; returns the silent inputs (a bit per input)
   bool divide_cells();      // whether a cell divided
   void actuate();
+  void perturb_signal(double* c, int n) const;  // sensing mask and sensor noise
+  void perturb_actuation();                     // dead cells, actuation noise, frozen springs
+  // A standard normal draw of `cell` at this step, from perturbation.seed and the food
+  // particle (one stream per food test): the same for every lane, thread and batch width.
+  double noise(std::uint64_t stream, int cell) const;
 
   ModelParams params_;
   MorphogenSources morphogens_;
@@ -113,6 +124,12 @@ class BodySimulation {
   int step_ = 0;
   int last_division_step_ = -1;
   std::optional<Instability> instability_;
+  PerturbationParams perturbation_;  // what perturb() set (all off before)
+  bool perturbed_ = false;           // any of it acts
+  std::vector<double> senses_;       // 1 where a cell senses the food, 0 where not
+  std::vector<char> dead_;           // cells that neither sense nor actuate
+  std::vector<int> frozen_;          // springs whose rest length stays frozen_rest_
+  std::vector<double> frozen_rest_;  // u
 };
 
 }  // namespace animat

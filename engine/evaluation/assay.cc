@@ -67,6 +67,7 @@ Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c)
   };
   a.test1 = run_locomotion_test(*a.sim, e.model);
   a.sim->on_step = nullptr;
+  a.sim->perturb(e.model.perturbation);  // as the evaluation's food tests have it
   a.end_of_test1 = a.sim->snapshot();
   const Point end = centre(*a.sim);
   a.going = {a.test1.heading_x, a.test1.heading_y};

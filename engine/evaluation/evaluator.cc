@@ -102,6 +102,7 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Parts& part
   if (!test1.outputs_vary && failed(kNoActuation)) return result();
   ev.displacement = test1.displacement;
   if (task.food_tests > 0) {
+    sim.perturb(p.perturbation);  // the food tests' body and senses
     const SimulationSnapshot end_of_test1 = sim.snapshot();
     const int tests = std::min(task.food_tests, kNumFoodTests);
     std::array<FoodPlacement, kNumFoodTests> placed;

@@ -56,6 +56,28 @@ TEST(Allocation, AdultStepsDoNotAllocate) {
   }
 }
 
+// Every perturbation on at once: its draws and edits are done in perturb(), not in the steps.
+TEST(Allocation, PerturbedStepsDoNotAllocate) {
+  ModelParams p;
+  Rng rng(501);
+  const Network net = decode(random_genome(RandomGenomeParams{}, rng), p.grn);
+  BodySimulation sim(p, std::make_unique<NativeBackend>(p.physics),
+                     std::make_unique<GrnController<float>>(net, 32, p.diffusion, 96));
+  sim.start_adult(tapered_body());
+  PerturbationParams pp;
+  pp.sensing = Sensing::kSurface;
+  pp.exchange = false;
+  pp.frozen_springs = 3;
+  pp.broken_springs = 2;
+  pp.dead_cells = 2;
+  pp.sensor_noise = 0.1;
+  pp.actuation_noise = 0.1;
+  sim.perturb(pp);
+  sim.food = FoodParticle{300, 50};
+  for (int s = 0; s < 10; ++s) sim.step();
+  EXPECT_EQ(allocations_during(sim, 500), 0);
+}
+
 TEST(Allocation, WaveformDrivenStepsDoNotAllocate) {
   BodySimulation sim = waveform_sim(ModelParams{}, pulsation(0.15), tapered_body());
   for (int s = 0; s < 10; ++s) sim.step();
