@@ -202,6 +202,26 @@ TEST_F(Cli, ShippedChampionsKeepTheirAssayVerdicts) {
   }
 }
 
+// The perturbation keys go through --set like any other; a bad value is refused, the key named.
+TEST_F(Cli, AssayTakesPerturbationsAndValidateRefusesABadOne) {
+  const std::string turner = ANIMAT_SOURCE_DIR "/experiments/genomes/turner_seed8.yaml";
+  const Result cut = run("assay " + turner + " --set perturbation.exchange=false");
+  ASSERT_EQ(cut.code, 0) << cut.err;
+  EXPECT_NE(cut.out.find(", not chemotactic ("), std::string::npos) << cut.out;
+  const Result surface = run("assay " + turner + " --set perturbation.sensing=surface");
+  ASSERT_EQ(surface.code, 0) << surface.err;
+  EXPECT_NE(surface.out.find(" under chemotaxis "), std::string::npos) << surface.out;
+  const Result set = run("assay " + turner + " --set perturbation.sensing=inside");
+  EXPECT_EQ(set.code, 2);
+  EXPECT_EQ(lines(set.err), 1) << set.err;
+  EXPECT_NE(set.err.find("perturbation.sensing"), std::string::npos) << set.err;
+  const fs::path bad = write("p.yaml", kHeader + "perturbation:\n  sensing: inside\n");
+  const Result v = run("validate " + bad.string());
+  EXPECT_EQ(v.code, 2);
+  EXPECT_EQ(lines(v.err), 1) << v.err;
+  EXPECT_NE(v.err.find(bad.string() + ":4:12: perturbation.sensing"), std::string::npos) << v.err;
+}
+
 TEST_F(Cli, ReplayWithoutAUsableOutputExitsTwoAndWritesNothing) {
   const fs::path out = dir_ / "frames";
   for (const std::string& args : {std::string(""), std::string(" --svg-frames 0,10"),
