@@ -53,7 +53,8 @@ struct TurningAnalysis {
   std::vector<double> change_to_front(FoodSide side) const;
 };
 
-// Runs the analysis from the simulation's current state (a matured body).
+// Runs the analysis from the simulation's current state (a matured body); after the free swim
+// the body takes the experiment's perturbations, as the food tests do.
 TurningAnalysis analyze_turning(BodySimulation& sim, const ModelParams& p, const TurningOptions& o);
 
 // CSV: cell,x,y,front,left,right,front_minus_left,front_minus_right
