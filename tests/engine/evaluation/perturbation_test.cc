@@ -83,10 +83,14 @@ TEST(Perturbation, AllOffLeavesTheSimulationToTheBit) {
     ASSERT_TRUE(plain.step());
     ASSERT_TRUE(a.sim.step());
   }
+  const BodyState &s = plain.state(), &t = a.sim.state();
   for (int i = 0; i < plain.num_cells(); ++i) {
-    EXPECT_EQ(plain.state().x[i], a.sim.state().x[i]);
-    EXPECT_EQ(plain.state().vy[i], a.sim.state().vy[i]);
+    EXPECT_EQ(s.x[i], t.x[i]);
+    EXPECT_EQ(s.y[i], t.y[i]);
+    EXPECT_EQ(s.vx[i], t.vx[i]);
+    EXPECT_EQ(s.vy[i], t.vy[i]);
   }
+  EXPECT_EQ(a.sim.rest_lengths().size(), plain.rest_lengths().size());
 }
 
 TEST(Perturbation, SurfaceSensingLeavesTheCellsInsideTheOutlineAt0) {
