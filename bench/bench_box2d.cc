@@ -24,9 +24,9 @@ void BM_Box2dAdultStep(benchmark::State& state) {
   const auto table = activation_table(body.num_cells());
   int step = 0;
   for (auto _ : state) {
-    backend->set_actuation(table[step++ % 60]);
+    backend->set_actuation(0, table[step++ % 60]);
     backend->substep(1.0 / p.substeps);
-    benchmark::DoNotOptimize(backend->state().x.data());
+    benchmark::DoNotOptimize(backend->state(0).x.data());
   }
 }
 

@@ -11,7 +11,7 @@
 
 #include "engine/evaluation/evaluator.h"
 #include "genome/genome_file.h"
-#include "physics_native/native_backend.h"
+#include "physics_native/native_solver.h"
 #include "plugins/first_party.h"
 
 namespace animat {

@@ -12,17 +12,15 @@
 
 #include "bench/bench_scenes.h"
 #include "engine/body/body_file.h"
-#include "engine/body/body_lanes.h"
 #include "engine/body/body_simulation.h"
 #include "engine/body/body_topology.h"
 #include "engine/body/controller_grn.h"
 #include "engine/body/controller_waveform.h"
 #include "engine/model/force_laws.h"
 #include "genome/genome_file.h"
-#include "physics_native/native_backend.h"
-#include "physics_native/native_batch.h"
-#include "physics_native/native_batch_forces.h"
-#include "physics_native/native_batch_solve.h"
+#include "physics_native/native_drag_solve.h"
+#include "physics_native/native_forces.h"
+#include "physics_native/native_solver.h"
 
 namespace animat {
 namespace {
@@ -35,14 +33,14 @@ void native_adult_step(benchmark::State& state, DragImplicit mode) {
   const BodyState body = reference_body();
   BodyScene scene;
   build_adult_topology(body, scene);
-  NativeBackend backend(p);
+  NativeSolver backend(p);
   backend.set_scene(scene, body);
   const auto table = activation_table(body.num_cells());
   int step = 0;
   for (auto _ : state) {
-    backend.set_actuation(table[step++ % 60]);
+    backend.set_actuation(0, table[step++ % 60]);
     backend.substep(1.0 / p.substeps);
-    benchmark::DoNotOptimize(backend.state().x.data());
+    benchmark::DoNotOptimize(backend.state(0).x.data());
   }
   state.counters["springs"] = scene.num_springs();
   state.counters["outline"] = static_cast<double>(scene.outline.size());
@@ -59,7 +57,7 @@ void BM_NativeAdultStepCoupled(benchmark::State& state) {
 }
 
 // One force evaluation of the reference adult body (springs, drag with its Jacobian, pressure)
-// and actuation in W lanes (physics_native/native_batch_forces.h; W = 1 is the single-body
+// and actuation in W lanes (physics_native/native_forces.h; W = 1 is the single-body
 // backend's); the per-body cost is the time divided by W (the "per_body" counter).
 void BM_BatchForceEvaluation(benchmark::State& state) {
   PhysicsParams p;
@@ -67,11 +65,11 @@ void BM_BatchForceEvaluation(benchmark::State& state) {
   BodyScene scene;
   build_adult_topology(body, scene);
   const int w = static_cast<int>(state.range(0)), n = body.num_cells();
-  BatchForces forces;
+  NativeForces forces;
   forces.prepare(scene, p, w);
   const auto table = activation_table(n);
   std::vector<double> act(std::size_t(n) * w);
-  BatchState s;
+  WorldState s;
   s.resize(n, w);
   for (int i = 0; i < n; ++i)
     for (int l = 0; l < w; ++l) {
@@ -82,7 +80,7 @@ void BM_BatchForceEvaluation(benchmark::State& state) {
       s.at(s.vy, i, l) = body.vy[i];
     }
   forces.set_actuation(act);
-  BatchForceOut out;
+  WorldForces out;
   for (auto _ : state) {
     forces.evaluate(s, out);
     benchmark::DoNotOptimize(out.fx.data());
@@ -100,9 +98,9 @@ void coupled_drag_solve(benchmark::State& state, BodyState body) {
   BodyScene scene;
   build_adult_topology(body, scene);
   const int n = body.num_cells();
-  BatchForces forces;
+  NativeForces forces;
   forces.prepare(scene, p, 1);
-  BatchState s;
+  WorldState s;
   s.resize(n, 1);
   for (int i = 0; i < n; ++i) {
     s.x[i] = body.x[i];
@@ -110,14 +108,14 @@ void coupled_drag_solve(benchmark::State& state, BodyState body) {
     s.vx[i] = 0.3 * std::sin(1.7 * i);
     s.vy[i] = 0.3 * std::cos(2.3 * i);
   }
-  BatchForceOut f;
+  WorldForces f;
   forces.evaluate(s, f);
   std::vector<int> ends_a, ends_b;
   for (int e : scene.outline) {
     ends_a.push_back(scene.springs[e].a);
     ends_b.push_back(scene.springs[e].b);
   }
-  BatchDragSolve solve;
+  DragSolve solve;
   solve.prepare(n, ends_a, ends_b);
   solve.set_lanes(1);
   std::vector<double> dvx(n), dvy(n);
@@ -236,7 +234,7 @@ BodySimulation full_step_simulation(const ModelParams& p) {
       decode(read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/reference_40.yaml"), p.grn);
   const int max_cells = p.development.max_cells;
   BodySimulation sim(
-      p, std::make_unique<NativeBackend>(p.physics),
+      p, std::make_unique<NativeSolver>(p.physics),
       std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells));
   sim.start_adult(reference_body());
   sim.food = FoodParticle{300.0, 100.0};
@@ -265,17 +263,23 @@ void BM_FullStepSettings(benchmark::State& state) {
   run_full_steps(state, p);
 }
 
-// BM_FullStep with the reference body as every lane of a batch (each lane its own GRN, the
-// physics stepped together): time per batch step, per_body the time per body-step.
+// BM_FullStep with the reference body as every lane of a world (each lane its own GRN, the
+// physics stepped together): time per world step, per_body the time per body-step.
 void BM_FullStepBatch(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0));
   BodySimulation sim = full_step_simulation(ModelParams{});
-  BatchedSimulations batch = BatchedSimulations::of(sim, w);
+  const std::unique_ptr<PhysicsBackend> world = sim.world().new_world();
+  world->set_scene(sim.scene(), sim.state(), w);
+  std::vector<BodySimulation> lanes;
+  lanes.reserve(w);
+  for (int l = 0; l < w; ++l) lanes.emplace_back(sim, *world, l);
   for (auto _ : state) {
-    batch.step();
-    benchmark::DoNotOptimize(batch.lanes[0].state().x.data());
+    for (BodySimulation& l : lanes) l.begin_step();
+    world->step();
+    for (BodySimulation& l : lanes) l.end_step();
+    benchmark::DoNotOptimize(lanes[0].state().x.data());
   }
-  if (batch.lanes[0].instability()) state.SkipWithError("the reference body went unstable");
+  if (lanes[0].instability()) state.SkipWithError("the reference body went unstable");
   state.counters["per_body"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * w,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
@@ -288,7 +292,8 @@ void BM_BatchAdultStep(benchmark::State& state) {
   const BodyState body = reference_body();
   BodyScene scene;
   build_adult_topology(body, scene);
-  NativeBatch batch(scene, PhysicsParams{}, body, w);
+  NativeSolver batch(PhysicsParams{});
+  batch.set_scene(scene, body, w);
   const auto table = activation_table(body.num_cells());
   int step = 0;
   for (auto _ : state) {

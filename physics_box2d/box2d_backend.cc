@@ -2,6 +2,7 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "engine/model/force_laws.h"
@@ -9,26 +10,25 @@
 namespace animat {
 namespace {
 
+// One body in a b2World of its own.
 // Model time: one simulation step is one Box2D second, so velocities scale like lengths and
 // forces like accelerations (mass is the same): F_box2d = meters_per_unit * F_model, while a
 // spring's stiffness (force per length) and damping (force per velocity) carry over unchanged.
-class Box2dBackend final : public PhysicsBackend {
+class Box2dBody {
  public:
-  Box2dBackend(const PhysicsParams& p, bool point_masses)
+  Box2dBody(const PhysicsParams& p, bool point_masses)
       : params_(p), box2d_(p.box2d), point_masses_(point_masses), scale_(p.box2d.meters_per_unit) {}
-
-  std::string_view name() const override { return "box2d"; }
 
   // Cells are only ever appended (divisions), so existing bodies and the joints of springs
   // that persist are kept; fewer cells than before means a new body, and a new world.
-  void set_scene(const BodyScene& scene, const BodyState& state) override {
+  void set_scene(const BodyScene& scene, const StateView& state) {
     if (world_ && scene.num_cells < scene_.num_cells) clear_world();
     const std::vector<Edge> old_springs = world_ ? scene_.springs : std::vector<Edge>{};
     const std::vector<double> old_rest = world_ ? rest_ : std::vector<double>{};
     scene_ = scene;
     rest_ = scene.rest0;
     actuated_.resize(rest_.size());
-    state_ = state;
+    state_ = state.copy();
     workspace_.prepare(scene_);
     for (ForceBuffer* f : {&drag_, &dev_drag_, &pressure_}) f->resize(scene.num_cells);
     if (!world_) build_world();
@@ -38,7 +38,7 @@ class Box2dBackend final : public PhysicsBackend {
     read_state();  // the state as Box2D holds it (float)
   }
 
-  void set_rest_lengths(std::span<const double> rest) override {
+  void set_rest_lengths(std::span<const double> rest) {
     for (std::size_t e = 0; e < joints_.size(); ++e) {
       if (rest[e] == rest_[e]) continue;  // SetLength only when the length changed
       rest_[e] = rest[e];
@@ -46,17 +46,14 @@ class Box2dBackend final : public PhysicsBackend {
     }
   }
 
-  void set_actuation(std::span<const double> act) override {
+  void set_actuation(std::span<const double> act) {
     actuated_rest_lengths(scene_, act, params_, actuated_);
     set_rest_lengths(actuated_);
   }
 
-  void step() override {
-    for (int k = 0; k < box2d_.substeps; ++k) substep(1.0 / box2d_.substeps);
-  }
 
   // Forces from the shared laws at the current state, then one Box2D Step of h.
-  void substep(double h) override {
+  void substep(double h) {
     for (ForceBuffer* f : {&drag_, &dev_drag_, &pressure_}) f->zero();
     update_edge_geometry(state_, workspace_);
     add_fluid_drag(params_, state_, workspace_, drag_);
@@ -75,15 +72,16 @@ class Box2dBackend final : public PhysicsBackend {
     read_state();
   }
 
-  const BodyState& state() const override { return state_; }
+  const BodyState& state() const { return state_; }
 
   // Restores by rebuilding the world, so no warm-starting impulse of the old run survives and a
   // replay from a snapshot is exact.
-  void set_state(const BodyState& state) override {
+  void set_state(const StateView& state) {
     const std::vector<double> rest = rest_;
+    const BodyState copy = state.copy();  // the view may be of this body
     clear_world();
     const BodyScene scene = scene_;
-    set_scene(scene, state);
+    set_scene(scene, copy);
     set_rest_lengths(rest);
   }
 
@@ -161,7 +159,7 @@ class Box2dBackend final : public PhysicsBackend {
     joints_ = std::move(next);
   }
 
-  void write_state(const BodyState& s) {
+  void write_state(const StateView& s) {
     for (int i = 0; i < scene_.num_cells; ++i) {
       bodies_[i]->SetTransform(
           b2Vec2(static_cast<float>(scale_ * s.x[i]), static_cast<float>(scale_ * s.y[i])), 0.0f);
@@ -195,6 +193,52 @@ class Box2dBackend final : public PhysicsBackend {
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> bodies_;
   std::vector<b2DistanceJoint*> joints_;
+};
+
+// A world of lanes: each lane a body in its own b2World, stepped one after another.
+class Box2dBackend final : public PhysicsBackend {
+ public:
+  Box2dBackend(const PhysicsParams& p, bool point_masses) : params_(p), point_masses_(point_masses) {}
+
+  std::string_view name() const override { return "box2d"; }
+  std::unique_ptr<PhysicsBackend> new_world() const override {
+    return std::make_unique<Box2dBackend>(params_, point_masses_);
+  }
+  // A lane keeps its b2World where it had one (a development step keeps its joints' warm
+  // starts).
+  void set_scene(const BodyScene& scene, const StateView& state, int lanes) override {
+    const BodyState start = state.copy();  // the view may be of lane 0
+    if (static_cast<int>(bodies_.size()) > lanes) bodies_.erase(bodies_.begin() + lanes, bodies_.end());
+    while (static_cast<int>(bodies_.size()) < lanes) bodies_.emplace_back(params_, point_masses_);
+    live_.assign(lanes, 1);
+    for (Box2dBody& b : bodies_) b.set_scene(scene, start);
+  }
+  int lanes() const override { return static_cast<int>(bodies_.size()); }
+  void set_rest_lengths(int lane, std::span<const double> rest) override {
+    bodies_[lane].set_rest_lengths(rest);
+  }
+  void set_actuation(int lane, std::span<const double> act) override {
+    bodies_[lane].set_actuation(act);
+  }
+  void retire(int lane) override { live_[lane] = 0; }
+  void step() override {
+    const int n = params_.box2d.substeps;
+    for (std::size_t l = 0; l < bodies_.size(); ++l)
+      if (live_[l])
+        for (int k = 0; k < n; ++k) bodies_[l].substep(1.0 / n);
+  }
+  void substep(double h) override {
+    for (std::size_t l = 0; l < bodies_.size(); ++l)
+      if (live_[l]) bodies_[l].substep(h);
+  }
+  StateView state(int lane) const override { return bodies_[lane].state(); }
+  void set_state(int lane, const StateView& state) override { bodies_[lane].set_state(state); }
+
+ private:
+  PhysicsParams params_;
+  bool point_masses_;
+  std::vector<Box2dBody> bodies_;
+  std::vector<char> live_;
 };
 
 }  // namespace

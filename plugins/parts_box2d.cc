@@ -10,30 +10,18 @@ std::unique_ptr<PhysicsBackend> make(const Experiment& e) {
   return make_box2d_backend(e.model.physics, e.model.skips.box2d_point_masses);
 }
 
-const char* const kKeys[] = {"physics.cell_mass",
-                             "physics.cell_radius",
-                             "physics.spring_k",
-                             "physics.spring_c",
-                             "physics.drag_tangential",
-                             "physics.drag_normal",
-                             "physics.dev_drag",
-                             "physics.pressure_k",
-                             "physics.box2d.*",
-                             "skips.box2d_point_masses",
-                             nullptr};
+const char* const kKeys[] = {"physics.cell_mass",       "physics.cell_radius",
+                             "physics.spring_k",        "physics.spring_c",
+                             "physics.drag_tangential", "physics.drag_normal",
+                             "physics.dev_drag",        "physics.pressure_k",
+                             "physics.actuation_max",   "physics.box2d.*",
+                             "skips.box2d_point_masses", nullptr};
 
-const animat_plugin_descriptor kBox2d{
-    ANIMAT_PLUGIN_ABI_VERSION,
-    "box2d",
-    ANIMAT_PLUGIN_BACKEND,
-    "Box2D 2.4.1: springs as b2DistanceJoint, shared drag and pressure laws as forces; float "
-    "precision, explicit drag (physics.box2d.substeps, default 16)",
-    kKeys,
-    &BackendExport<&make>::api,
-    nullptr,
-    nullptr};
-
-const FirstPartyPart kParts[] = {{&kBox2d, &make}};
+const FirstPartyPart kParts[] = {
+    {"box2d", ANIMAT_PLUGIN_BACKEND,
+     "Box2D 2.4.1: springs as b2DistanceJoint, shared drag and pressure laws as forces; float "
+     "precision, explicit drag (physics.box2d.substeps, default 16)",
+     kKeys, &make}};
 
 }  // namespace
 

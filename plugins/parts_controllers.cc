@@ -24,28 +24,13 @@ const char* const kGrnKeys[] = {"grn.*",
                                 nullptr};
 const char* const kWaveformKeys[] = {"scene.waveform.*", "development.max_cells", nullptr};
 
-const animat_plugin_descriptor kGrn{ANIMAT_PLUGIN_ABI_VERSION,
-                                    "grn",
-                                    ANIMAT_PLUGIN_CONTROLLER,
-                                    "the genome's gene regulatory network, float state, "
-                                    "diffusive products along the springs",
-                                    kGrnKeys,
-                                    nullptr,
-                                    &ControllerExport<&make_grn>::api,
-                                    nullptr};
-
-const animat_plugin_descriptor kWaveform{ANIMAT_PLUGIN_ABI_VERSION,
-                                         "waveform",
-                                         ANIMAT_PLUGIN_CONTROLLER,
-                                         "prescribed periodic expansion/contraction with a phase "
-                                         "per cell, no division",
-                                         kWaveformKeys,
-                                         nullptr,
-                                         &ControllerExport<&make_waveform>::api,
-                                         nullptr};
-
-const FirstPartyPart kParts[] = {{&kGrn, nullptr, &make_grn},
-                                 {&kWaveform, nullptr, &make_waveform}};
+const FirstPartyPart kParts[] = {
+    {"grn", ANIMAT_PLUGIN_CONTROLLER,
+     "the genome's gene regulatory network, float state, diffusive products along the springs",
+     kGrnKeys, nullptr, &make_grn},
+    {"waveform", ANIMAT_PLUGIN_CONTROLLER,
+     "prescribed periodic expansion/contraction with a phase per cell, no division", kWaveformKeys,
+     nullptr, &make_waveform}};
 
 }  // namespace
 

@@ -19,26 +19,12 @@ TaskRules locomotion(const Experiment& e) {
 
 const char* const kKeys[] = {"fitness.*", nullptr};
 
-const animat_plugin_descriptor kChemotaxis{
-    ANIMAT_PLUGIN_ABI_VERSION,
-    "chemotaxis",
-    ANIMAT_PLUGIN_TASK,
-    "test 1 and four food tests; f = d/c_m + sum (1 - d_n/c_f + s_r (1 - t_n/t_max)) [paper]",
-    kKeys,
-    nullptr,
-    nullptr,
-    &TaskExport<&chemotaxis, kNumFoodTests>::api};
-const animat_plugin_descriptor kLocomotion{ANIMAT_PLUGIN_ABI_VERSION,
-                                           "locomotion",
-                                           ANIMAT_PLUGIN_TASK,
-                                           "test 1 only; f = d / c_m",
-                                           kKeys,
-                                           nullptr,
-                                           nullptr,
-                                           &TaskExport<&locomotion, 0>::api};
-
-const FirstPartyPart kParts[] = {{&kChemotaxis, nullptr, nullptr, &chemotaxis},
-                                 {&kLocomotion, nullptr, nullptr, &locomotion}};
+const FirstPartyPart kParts[] = {
+    {"chemotaxis", ANIMAT_PLUGIN_TASK,
+     "test 1 and four food tests; f = d/c_m + sum (1 - d_n/c_f + s_r (1 - t_n/t_max)) [paper]",
+     kKeys, nullptr, nullptr, &chemotaxis},
+    {"locomotion", ANIMAT_PLUGIN_TASK, "test 1 only; f = d / c_m", kKeys, nullptr, nullptr,
+     &locomotion}};
 
 }  // namespace
 

@@ -19,21 +19,39 @@ struct Overload : F... {
 
 }  // namespace
 
-PluginConfig::PluginConfig(const Experiment& e)
-    : experiment_(e), schema_(experiment_schema(experiment_)), config_{this,      &get_number,
-                                                                       &get_size, &get_number_at,
-                                                                       &get_text, &key_at,
-                                                                       &report} {
+bool key_matches(std::string_view pattern, std::string_view key) {
+  if (pattern.ends_with('*')) return key.starts_with(pattern.substr(0, pattern.size() - 1));
+  return pattern == key;
+}
+
+PluginConfig::PluginConfig(const Experiment& e, std::vector<std::string> declared)
+    : experiment_(e),
+      schema_(experiment_schema(experiment_)),
+      patterns_(std::move(declared)),
+      config_{this, &get_number, &get_size, &get_number_at, &get_text, &key_at, &report} {
   for (const ConfigField& f : schema_.fields()) {
     const auto* en = std::get_if<EnumBinding>(&f.target);
     enum_names_.push_back(en ? en->names[en->get()] : std::string());
+    if (std::any_of(patterns_.begin(), patterns_.end(),
+                    [&](const std::string& p) { return key_matches(p, f.path); }))
+      declared_.push_back(&f);
   }
 }
 
 const ConfigField* PluginConfig::field(const char* key) const {
-  for (const ConfigField& f : schema_.fields())
-    if (f.path == key) return &f;
+  for (const ConfigField* f : declared_)
+    if (f->path == key) return f;
+  std::lock_guard lock(mutex_);
+  if (undeclared_.empty()) undeclared_ = key ? key : "(null)";
+  any_undeclared_ = true;
   return nullptr;
+}
+
+std::string PluginConfig::take_undeclared() const {
+  if (!any_undeclared_.load(std::memory_order_relaxed)) return "";
+  std::lock_guard lock(mutex_);
+  any_undeclared_ = false;
+  return std::exchange(undeclared_, std::string());
 }
 
 int PluginConfig::get_number(const animat_config* c, const char* key, double* value) {
@@ -93,9 +111,9 @@ const char* PluginConfig::get_text(const animat_config* c, const char* key, int 
 }
 
 const char* PluginConfig::key_at(const animat_config* c, int i) {
-  const auto& fields = static_cast<const PluginConfig*>(c->host)->schema_.fields();
+  const auto& fields = static_cast<const PluginConfig*>(c->host)->declared_;
   return i >= 0 && static_cast<std::size_t>(i) < fields.size()
-             ? fields[static_cast<std::size_t>(i)].path.c_str()
+             ? fields[static_cast<std::size_t>(i)]->path.c_str()
              : nullptr;
 }
 
@@ -118,15 +136,12 @@ std::string PluginConfig::take_report() const {
 Experiment experiment_from_config(const animat_config* config) {
   Experiment e;
   ConfigSchema schema = experiment_schema(e);
-  const auto known = [&](const char* key) {
+  for (int i = 0; const char* key = config->key_at(config, i); ++i) {
+    const ConfigField* found = nullptr;
     for (const ConfigField& f : schema.fields())
-      if (f.path == key) return true;
-    return false;
-  };
-  for (int i = 0; const char* key = config->key_at(config, i); ++i)
-    if (!known(key)) throw ConfigKeyError(key, "not a key this plugin knows");
-  for (const ConfigField& f : schema.fields()) {
-    const char* key = f.path.c_str();
+      if (f.path == key) found = &f;
+    if (!found) throw ConfigKeyError(key, "not a key this plugin knows");
+    const ConfigField& f = *found;
     const auto missing = [&] { throw ConfigKeyError(f.path, "the host does not give this key"); };
     const auto number = [&] {
       double v = 0;

@@ -1,10 +1,10 @@
-// For first-party plugins written in C++: the C callback tables of plugins/animat_plugin.h
-// around the engine's own PhysicsBackend, CellController and TaskRules makers, and the entry
-// point (ANIMAT_PLUGIN_EXPORT_ENTRY). Exceptions never cross the ABI: a callback that fails
+// For plugins written in C++ against the engine: the C callback tables of
+// plugins/animat_plugin.h around a PhysicsBackend, CellController or TaskRules maker, and the
+// entry point (ANIMAT_PLUGIN_EXPORT_ENTRY). Exceptions never cross the ABI: a callback that fails
 // reports why where it can (animat_config::report) and returns its documented failure value
-// (NULL, NaN, non-zero). The callbacks without one are noexcept: what they wrap throws nothing
-// but an allocation failure, which the ABI has no way to tell, and std::terminate is then
-// better than unwinding through the host's C frames.
+// (NULL, NaN, non-zero). The per-step callbacks wrap calls that throw nothing (no allocation
+// happens in a step); they are noexcept, so std::terminate, not unwinding through the host's
+// C frames, would follow any exception.
 #pragma once
 
 #include <algorithm>
@@ -17,15 +17,15 @@
 #include <Eigen/Core>
 
 #include "base/input_error.h"
-#include "engine/evaluation/components.h"
+#include "plugins/first_party.h"
 #include "plugins/animat_plugin.h"
 #include "plugins/plugin_config.h"
 
 namespace animat {
 
-using BackendMaker = std::unique_ptr<PhysicsBackend> (*)(const Experiment&);
-using ControllerMaker = std::unique_ptr<CellController> (*)(const Experiment&, const Genome&);
-using TaskMaker = TaskRules (*)(const Experiment&);
+
+
+
 
 namespace plugin_detail {
 
@@ -79,32 +79,33 @@ inline void* configure(const animat_config* c) noexcept {
 struct BackendBox {
   std::unique_ptr<PhysicsBackend> backend;
   BodyScene scene;
-  BodyState state;
 };
 
-struct BatchBox {
-  std::unique_ptr<BatchPhysics> batch;
-};
+// Runs `call` (returning nothing); an exception becomes a report and the failure value -1.
+template <typename Call>
+int status(const animat_config* c, Call&& call) noexcept {
+  int rc = -1;
+  reporting(c, [&]() -> void* {
+    call();
+    rc = 0;
+    return nullptr;
+  });
+  return rc;
+}
 
-inline BodyState to_state(const animat_state* s) {
-  BodyState b;
-  b.resize(s->num_cells);
-  for (int i = 0; i < s->num_cells; ++i) {
-    b.x[i] = s->x[i];
-    b.y[i] = s->y[i];
-    b.vx[i] = s->vx[i];
-    b.vy[i] = s->vy[i];
-  }
-  return b;
+inline StateView to_state(const animat_state* s) {
+  return {s->x, s->y, s->vx, s->vy, s->num_cells, 1};
 }
 
 // The first out->num_cells cells of s into out.
-inline void copy_state(const BodyState& s, animat_state* out) {
+inline void copy_state(const StateView& s, animat_state* out) {
   const int n = std::min(out->num_cells, s.num_cells());
-  std::copy_n(s.x.data(), n, out->x);
-  std::copy_n(s.y.data(), n, out->y);
-  std::copy_n(s.vx.data(), n, out->vx);
-  std::copy_n(s.vy.data(), n, out->vy);
+  for (int i = 0; i < n; ++i) {
+    out->x[i] = s.x[i];
+    out->y[i] = s.y[i];
+    out->vx[i] = s.vx[i];
+    out->vy[i] = s.vy[i];
+  }
 }
 
 inline BodyScene to_scene(const animat_scene* c) {
@@ -155,112 +156,83 @@ inline Evaluation to_evaluation(const animat_test_results* r) {
 
 }  // namespace plugin_detail
 
-template <BackendMaker Make>
+// caps: the ANIMAT_BACKEND_* the table declares (every PhysicsBackend can do both).
+template <BackendMaker Make, std::uint32_t caps = ANIMAT_BACKEND_ACTUATION | ANIMAT_BACKEND_LANES>
 struct BackendExport {
   using Box = plugin_detail::BackendBox;
-  static void* made(const Experiment& e) {
-    auto box = std::make_unique<Box>();
-    box->backend = Make(e);
-    return box.release();
-  }
-  static void* create(const animat_config* c) noexcept {
-    return plugin_detail::reporting(c, [&] { return made(experiment_from_config(c)); });
-  }
-  static void* create_configured(const void* configured) noexcept {
-    const auto* cf = static_cast<const plugin_detail::Configured*>(configured);
-    return plugin_detail::reporting(cf->config, [&] { return made(cf->experiment); });
-  }
-  static void destroy(void* self) noexcept { delete static_cast<Box*>(self); }
-  static void set_scene(void* self, const animat_scene* scene, const animat_state* state) noexcept {
-    auto* b = static_cast<Box*>(self);
-    b->scene = plugin_detail::to_scene(scene);
-    b->backend->set_scene(b->scene, plugin_detail::to_state(state));
-  }
-  static void set_rest_lengths(void* self, const double* rest, int n) noexcept {
-    static_cast<Box*>(self)->backend->set_rest_lengths(std::span<const double>(rest, n));
-  }
-  static void step(void* self) noexcept { static_cast<Box*>(self)->backend->step(); }
-  static void substep(void* self, double h) noexcept {
-    static_cast<Box*>(self)->backend->substep(h);
-  }
-  static void get_state(const void* self, animat_state* out) noexcept {
-    plugin_detail::copy_state(static_cast<const Box*>(self)->backend->state(), out);
-  }
-  static void set_state(void* self, const animat_state* state) noexcept {
-    static_cast<Box*>(self)->backend->set_state(plugin_detail::to_state(state));
-  }
-  static void set_actuation(void* self, const double* act, int n) noexcept {
-    static_cast<Box*>(self)->backend->set_actuation(std::span<const double>(act, n));
-  }
-  using Batch = plugin_detail::BatchBox;
-  static int batches(const void* self) noexcept {
-    return static_cast<const Box*>(self)->backend->batches() ? 1 : 0;
-  }
-  static void* create_batch(const void* self, int lanes) noexcept {
-    return plugin_detail::reporting(nullptr, [&]() -> void* {
-      auto batch = static_cast<const Box*>(self)->backend->make_batch(lanes);
-      return batch ? new Batch{std::move(batch)} : nullptr;
+  using Cf = plugin_detail::Configured;
+  static void* create(const void* configured) noexcept {
+    const auto* cf = static_cast<const Cf*>(configured);
+    return plugin_detail::reporting(cf->config, [&] {
+      auto box = std::make_unique<Box>();
+      box->backend = Make(cf->experiment);
+      return box.release();
     });
   }
-  static void destroy_batch(void* batch) noexcept { delete static_cast<Batch*>(batch); }
-  static void batch_set_state(void* batch, int lane, const animat_state* state) noexcept {
-    static_cast<Batch*>(batch)->batch->set_state(lane, plugin_detail::to_state(state));
+  static void destroy(void* self) noexcept { delete static_cast<Box*>(self); }
+  static int set_scene(void* self, const animat_scene* scene, const animat_state* state,
+                       int lanes) noexcept {
+    auto* b = static_cast<Box*>(self);
+    return plugin_detail::status(nullptr, [&] {
+      b->scene = plugin_detail::to_scene(scene);
+      b->backend->set_scene(b->scene, plugin_detail::to_state(state), lanes);
+    });
   }
-  static void batch_set_rest_lengths(void* batch, int lane, const double* rest, int n) noexcept {
-    static_cast<Batch*>(batch)->batch->set_rest_lengths(lane, std::span<const double>(rest, n));
+  static int set_rest_lengths(void* self, int lane, const double* rest, int n) noexcept {
+    static_cast<Box*>(self)->backend->set_rest_lengths(lane, std::span<const double>(rest, n));
+    return 0;
   }
-  static void batch_set_actuation(void* batch, int lane, const double* act, int n) noexcept {
-    static_cast<Batch*>(batch)->batch->set_actuation(lane, std::span<const double>(act, n));
+  static int set_actuation(void* self, int lane, const double* act, int n) noexcept {
+    static_cast<Box*>(self)->backend->set_actuation(lane, std::span<const double>(act, n));
+    return 0;
   }
-  static void batch_step(void* batch) noexcept { static_cast<Batch*>(batch)->batch->step(); }
-  static void batch_get_state(const void* batch, int lane, animat_state* out) noexcept {
-    plugin_detail::copy_state(static_cast<const Batch*>(batch)->batch->state(lane), out);
+  static int retire(void* self, int lane) noexcept {
+    static_cast<Box*>(self)->backend->retire(lane);
+    return 0;
   }
-  static void batch_retire(void* batch, int lane) noexcept {
-    static_cast<Batch*>(batch)->batch->retire(lane);
+  static int step(void* self) noexcept {
+    static_cast<Box*>(self)->backend->step();
+    return 0;
   }
-  static constexpr animat_backend_api api{&create,
-                                          &destroy,
-                                          &set_scene,
-                                          &set_rest_lengths,
-                                          &step,
-                                          &substep,
-                                          &get_state,
-                                          &set_state,
-                                          &set_actuation,
-                                          &plugin_detail::configure,
-                                          &plugin_detail::release,
-                                          &create_configured,
-                                          &batches,
-                                          &create_batch,
-                                          &destroy_batch,
-                                          &batch_set_state,
-                                          &batch_set_rest_lengths,
-                                          &batch_set_actuation,
-                                          &batch_step,
-                                          &batch_get_state,
-                                          &batch_retire};
+  static int substep(void* self, double h) noexcept {
+    static_cast<Box*>(self)->backend->substep(h);
+    return 0;
+  }
+  static int get_state(const void* self, int lane, animat_state* out) noexcept {
+    plugin_detail::copy_state(static_cast<const Box*>(self)->backend->state(lane), out);
+    return 0;
+  }
+  static int set_state(void* self, int lane, const animat_state* state) noexcept {
+    static_cast<Box*>(self)->backend->set_state(lane, plugin_detail::to_state(state));
+    return 0;
+  }
+  static constexpr animat_backend_api api{.capabilities = caps,
+                                          .configure = &plugin_detail::configure,
+                                          .release = &plugin_detail::release,
+                                          .create = &create,
+                                          .destroy = &destroy,
+                                          .set_scene = &set_scene,
+                                          .set_rest_lengths = &set_rest_lengths,
+                                          .set_actuation = &set_actuation,
+                                          .retire = &retire,
+                                          .step = &step,
+                                          .substep = &substep,
+                                          .get_state = &get_state,
+                                          .set_state = &set_state};
 };
 
 template <ControllerMaker Make>
 struct ControllerExport {
   using Box = plugin_detail::ControllerBox;
-  static void* made(const Experiment& e, const animat_element* genome, int n, int max_cells) {
-    auto box = std::make_unique<Box>();
-    box->controller = Make(e, plugin_detail::to_genome(genome, n));
-    box->inputs = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
-    return box.release();
-  }
-  static void* create(const animat_config* c, const animat_element* genome, int n,
+  static void* create(const void* configured, const animat_element* genome, int n,
                       int max_cells) noexcept {
-    return plugin_detail::reporting(
-        c, [&] { return made(experiment_from_config(c), genome, n, max_cells); });
-  }
-  static void* create_configured(const void* configured, const animat_element* genome, int n,
-                                 int max_cells) noexcept {
     const auto* cf = static_cast<const plugin_detail::Configured*>(configured);
-    return plugin_detail::reporting(cf->config,
-                                    [&] { return made(cf->experiment, genome, n, max_cells); });
+    return plugin_detail::reporting(cf->config, [&] {
+      auto box = std::make_unique<Box>();
+      box->controller = Make(cf->experiment, plugin_detail::to_genome(genome, n));
+      box->inputs = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
+      return box.release();
+    });
   }
   static void destroy(void* self) noexcept { delete static_cast<Box*>(self); }
   static void* clone(const void* self) noexcept {
@@ -272,49 +244,54 @@ struct ControllerExport {
       return box.release();
     });
   }
-  static void set_num_cells(void* self, int n) noexcept {
+  static int set_num_cells(void* self, int n) noexcept {
     static_cast<Box*>(self)->controller->set_num_cells(n);
+    return 0;
   }
-  static void copy_cell(void* self, int from, int to) noexcept {
+  static int copy_cell(void* self, int from, int to) noexcept {
     static_cast<Box*>(self)->controller->copy_cell(from, to);
+    return 0;
   }
-  static void set_output(void* self, int output, int cell, double value) noexcept {
+  static int set_output(void* self, int output, int cell, double value) noexcept {
     static_cast<Box*>(self)->controller->set_output(static_cast<OutputRole>(output), cell, value);
+    return 0;
   }
-  static void step(void* self, int step, const double* inputs, const int32_t* springs,
-                   int num_springs) noexcept {
+  static int step(void* self, int step, const double* inputs, const int32_t* springs,
+                  int num_springs) noexcept {
     auto* b = static_cast<Box*>(self);
     b->inputs = Eigen::Map<const Eigen::MatrixXd>(inputs, kNumInputs, b->inputs.cols());
     b->controller->step(step, b->inputs,
                         std::span<const Edge>(reinterpret_cast<const Edge*>(springs),
                                               static_cast<std::size_t>(num_springs)));
+    return 0;
   }
   static double output(const void* self, int output, int cell) noexcept {
     return static_cast<const Box*>(self)->controller->output(static_cast<OutputRole>(output), cell);
   }
-  static void outputs(const void* self, int output, double* out, int n) noexcept {
+  static int outputs(const void* self, int output, double* out, int n) noexcept {
     static_cast<const Box*>(self)->controller->outputs(
         static_cast<OutputRole>(output), std::span<double>(out, static_cast<std::size_t>(n)));
+    return 0;
   }
-  static void set_silent_inputs(void* self, std::uint32_t mask) noexcept {
+  static int set_silent_inputs(void* self, std::uint32_t mask) noexcept {
     static_cast<Box*>(self)->controller->set_silent_inputs(mask);
+    return 0;
   }
-  static constexpr animat_controller_api api{&create,
-                                             &destroy,
-                                             &clone,
-                                             &set_num_cells,
-                                             &copy_cell,
-                                             &set_output,
-                                             &step,
-                                             &output,
-                                             &outputs,
-                                             &set_silent_inputs,
-                                             &plugin_detail::configure,
-                                             &plugin_detail::release,
-                                             &create_configured};
+  static constexpr animat_controller_api api{.configure = &plugin_detail::configure,
+                                             .release = &plugin_detail::release,
+                                             .create = &create,
+                                             .destroy = &destroy,
+                                             .clone = &clone,
+                                             .set_num_cells = &set_num_cells,
+                                             .copy_cell = &copy_cell,
+                                             .set_output = &set_output,
+                                             .step = &step,
+                                             .output = &output,
+                                             .outputs = &outputs,
+                                             .set_silent_inputs = &set_silent_inputs};
 };
 
-// A task's rules read once (configure), or for one call (fitness without configure).
+// A task's rules read once (configure).
 template <TaskMaker Make, int FoodTests>
 struct TaskExport {
   struct Rules {
@@ -327,8 +304,8 @@ struct TaskExport {
     });
   }
   static void release(void* configured) noexcept { delete static_cast<Rules*>(configured); }
-  // A failure is reported and the fitness is NaN, the callbacks' failure value.
-  static double fitness_configured(const void* configured, const animat_test_results* r) noexcept {
+  // A failure is reported and the fitness is NaN, the callback's failure value.
+  static double fitness(const void* configured, const animat_test_results* r) noexcept {
     const auto* rules = static_cast<const Rules*>(configured);
     double f = std::numeric_limits<double>::quiet_NaN();
     plugin_detail::reporting(rules->config, [&]() -> void* {
@@ -337,17 +314,7 @@ struct TaskExport {
     });
     return f;
   }
-  // A host without configure reads the config at every call.
-  static double fitness(const animat_config* c, const animat_test_results* r) noexcept {
-    double f = std::numeric_limits<double>::quiet_NaN();
-    plugin_detail::reporting(c, [&]() -> void* {
-      f = Make(experiment_from_config(c)).fitness(plugin_detail::to_evaluation(r));
-      return nullptr;
-    });
-    return f;
-  }
-  static constexpr animat_task_api api{FoodTests, &fitness, &configure, &release,
-                                       &fitness_configured};
+  static constexpr animat_task_api api{FoodTests, &configure, &release, &fitness};
 };
 
 }  // namespace animat

@@ -1,9 +1,9 @@
-// The plugin registry, the engine's Components: every backend, controller and task comes from a
-// plugin library (plugins/animat_plugin.h) found in the plugin directories and loaded with dlopen
-// in sorted order. A file that fails (not a regular file, not a shared object, no entry point,
-// wrong ABI version, a name already taken, a registration that fails or throws) is reported with
-// its reason and skipped. A callback's failure value (animat_plugin.h) becomes an InputError
-// naming the plugin.
+// The plugin registry, the engine's Components: the first-party parts built in
+// (plugins/first_party.h), and the parts of plugin libraries (plugins/animat_plugin.h) found in
+// the plugin directories and loaded with dlopen in sorted order (plugin_loader.cc). A file that
+// fails (not a regular file, not a shared object, no entry point, another ABI version, a name
+// already taken, a registration that fails or throws) is reported with its reason and skipped.
+// A callback's failure value becomes an InputError naming the plugin (plugin_adapters.h).
 #pragma once
 
 #include <cstdint>
@@ -17,6 +17,7 @@
 
 #include "engine/evaluation/components.h"
 #include "plugins/animat_plugin.h"
+#include "plugins/first_party.h"
 #include "plugins/plugin_config.h"
 
 namespace animat {
@@ -26,8 +27,9 @@ struct PluginInfo {
   animat_plugin_kind kind = ANIMAT_PLUGIN_BACKEND;
   std::string description;
   std::vector<std::string> config_keys;
-  std::filesystem::path file;
+  std::filesystem::path file;  // empty for a part built in
   std::uint32_t abi_version = 0;
+  const FirstPartyPart* built_in = nullptr;  // the part built in, or null for a plugin's
   // Copies of the table the plugin registered (the one of its kind; the others stay empty): the
   // host keeps nothing a plugin passes by pointer.
   animat_backend_api backend{};
@@ -45,7 +47,8 @@ std::vector<std::filesystem::path> plugin_directories(
 
 class PluginRegistry final : public Components {
  public:
-  PluginRegistry() = default;
+  // The first-party parts, no plugin loaded yet.
+  PluginRegistry();
   PluginRegistry(const PluginRegistry&) = delete;
   PluginRegistry& operator=(const PluginRegistry&) = delete;
 
@@ -60,9 +63,8 @@ class PluginRegistry final : public Components {
   // The plugin, or InputError naming the known ones of that kind.
   const PluginInfo& require(animat_plugin_kind kind, std::string_view name) const;
 
-  // The experiment's parts from their plugins, the config built once for all of them. A
-  // plugin of ABI 1 or 2 among them whose config_keys name a list or text key the experiment
-  // sets is refused with the key's place: it could read numbers only.
+  // The experiment's parts: built-in ones called in-process, plugins' through their tables, each
+  // plugin configured once with the keys it declares.
   std::unique_ptr<const Parts> parts(const Experiment& e) const override;
 
  private:

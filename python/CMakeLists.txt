@@ -29,9 +29,8 @@ endif()
 message(STATUS "animat Python module: ${Python3_EXECUTABLE} (${Python3_VERSION}), "
                "pybind11 ${pybind11_VERSION}")
 
-# The package build/python/animat/: __init__.py, the extension _animat, its stubs and a plugins/
-# folder with copies of the first-party plugins, where the extension looks for them. pip
-# (setup.py) and `cmake --install` take this folder as it is.
+# The package build/python/animat/: __init__.py, the extension _animat (the first-party parts
+# built in) and its stubs. pip (setup.py) and `cmake --install` take this folder as it is.
 set(animat_package ${CMAKE_CURRENT_BINARY_DIR}/animat)
 pybind11_add_module(animat_python MODULE NO_EXTRAS animat_module.cc bind_batch.cc bind_genomes.cc
   bind_inputs.cc bind_runs.cc interrupt.cc module_parts.cc option_args.cc)
@@ -43,17 +42,6 @@ set_target_properties(animat_python PROPERTIES OUTPUT_NAME _animat
 configure_file(animat/__init__.py.in ${animat_package}/__init__.py @ONLY)
 configure_file(animat/__init__.pyi ${animat_package}/__init__.pyi COPYONLY)
 configure_file(animat/py.typed ${animat_package}/py.typed COPYONLY)
-set(first_party_plugins animat_backend_native animat_backend_box2d animat_controllers animat_tasks)
-set(plugin_copies "")
-foreach(plugin IN LISTS first_party_plugins)
-  list(APPEND plugin_copies $<TARGET_FILE:${plugin}>)
-endforeach()
-add_custom_target(animat_python_plugins ALL
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${animat_package}/plugins
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${plugin_copies} ${animat_package}/plugins/
-  DEPENDS ${first_party_plugins}
-  COMMENT "Copying the first-party plugins into build/python/animat/plugins")
-add_dependencies(animat_python animat_python_plugins)
 
 # `cmake --install`: the package into ANIMAT_PYTHON_INSTALL_DIR under the prefix (default: the
 # interpreter's folder of site packages, relative; Debian's python3 reads /usr/local/lib/

@@ -40,8 +40,8 @@ target_link_libraries(engine_tests PRIVATE animat_view animat_physics_native GTe
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(physics_native_tests
-  physics_native/native_batch_forces_test.cc
-  physics_native/native_batch_test.cc
+  physics_native/native_lane_forces_test.cc
+  physics_native/native_solver_test.cc
   physics_native/native_convergence_test.cc
   physics_native/native_forces_test.cc
   physics_native/native_invariants_test.cc
@@ -82,7 +82,7 @@ target_compile_definitions(experiment_tests PRIVATE ANIMAT_SOURCE_DIR="${PROJECT
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60)
 
 # Deliberately broken plugins for the loader's tests, and one built for the older ABI.
-foreach(bad bad_abi no_entry duplicate_native abi1_controller holey_backend holey_task odd_task spaced_name)
+foreach(bad bad_abi no_entry duplicate_native abi4_controller holey_backend holey_task odd_task spaced_name)
   add_library(${bad} MODULE plugins/${bad}.c)
   target_include_directories(${bad} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${bad} PROPERTIES PREFIX ""
@@ -116,19 +116,27 @@ target_compile_definitions(cli_failure_tests
   ANIMAT_FAILING_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/failing_plugins"
   ANIMAT_THROWING_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/throwing_plugins"
   ANIMAT_STACK_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/stack_plugins")
-add_dependencies(cli_failure_tests animat animat_first_party_plugins failing_parts
+add_dependencies(cli_failure_tests animat failing_parts
   throwing_entry throwing_raw_entry stack_descriptor)
 gtest_discover_tests(cli_failure_tests DISCOVERY_TIMEOUT 60)
 
+# The first-party parts exported through the C ABI under other names (a real plugin library).
+add_library(abi_first_party MODULE plugins/abi_first_party.cc)
+target_link_libraries(abi_first_party PRIVATE animat_first_party)
+set_target_properties(abi_first_party PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/abi_plugins)
+
 add_executable(plugin_tests plugins/plugin_registry_test.cc plugins/plugin_config_test.cc
-  plugins/first_party_identity_test.cc)
+  plugins/first_party_identity_test.cc plugins/part_keys_test.cc)
 target_link_libraries(plugin_tests PRIVATE animat_plugins animat_first_party animat_studies
   GTest::gtest_main)
 target_compile_definitions(plugin_tests PRIVATE
   ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ANIMAT_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  ANIMAT_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")
-add_dependencies(plugin_tests animat_first_party_plugins example_task bad_abi no_entry
-  duplicate_native abi1_controller holey_backend holey_task odd_task spaced_name)
+  ANIMAT_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins"
+  ANIMAT_ABI_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/abi_plugins"
+  ANIMAT_FAILING_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/failing_plugins")
+add_dependencies(plugin_tests abi_first_party failing_parts example_task bad_abi no_entry
+  duplicate_native abi4_controller holey_backend holey_task odd_task spaced_name)
 gtest_discover_tests(plugin_tests DISCOVERY_TIMEOUT 60)
 
 # The replay viewer in a real browser (headless Chromium); the screenshot is kept in

@@ -21,7 +21,7 @@ BodyState rows_body(std::span<const int> row_counts, double spacing) {
   return s;
 }
 
-double body_diameter(const BodyState& s) {
+double body_diameter(const StateView& s) {
   double d2 = 0.0;
   for (int i = 0; i < s.num_cells(); ++i)
     for (int j = i + 1; j < s.num_cells(); ++j)

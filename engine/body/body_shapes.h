@@ -15,6 +15,6 @@ namespace animat {
 BodyState rows_body(std::span<const int> row_counts, double spacing);
 
 // u: the largest distance between two cells (0 for fewer than two).
-double body_diameter(const BodyState& s);
+double body_diameter(const StateView& s);
 
 }  // namespace animat

@@ -36,11 +36,12 @@ std::pair<double, double> rotated(double x, double y, double angle) {
 
 }  // namespace
 
-BodySimulation::BodySimulation(const ModelParams& params, std::unique_ptr<PhysicsBackend> backend,
+BodySimulation::BodySimulation(const ModelParams& params, std::unique_ptr<PhysicsBackend> world,
                                std::unique_ptr<CellController> controller)
     : params_(params),
       morphogens_(params.development.morphogens),
-      backend_(std::move(backend)),
+      own_world_(std::move(world)),
+      world_(own_world_.get()),
       controller_(std::move(controller)) {
   const int max_cells = params_.development.max_cells;
   inputs_ = Eigen::MatrixXd::Zero(kNumInputs, max_cells);
@@ -55,8 +56,11 @@ BodySimulation::BodySimulation(const ModelParams& params, std::unique_ptr<Physic
   rest_.reserve(3 * max_cells);
 }
 
-BodySimulation::BodySimulation(const BodySimulation& from, std::unique_ptr<PhysicsBackend> backend)
-    : BodySimulation(from.params_, std::move(backend), from.controller_->clone()) {
+BodySimulation::BodySimulation(const BodySimulation& from, PhysicsBackend& world, int lane)
+    : BodySimulation(from.params_, nullptr, from.controller_->clone()) {
+  if (from.scene_.development) throw std::logic_error("a lane of a world takes an adult only");
+  world_ = &world;
+  lane_ = lane;
   scene_ = from.scene_;
   rest_ = from.rest_;
   act_ = from.act_;
@@ -72,7 +76,11 @@ BodySimulation::BodySimulation(const BodySimulation& from, std::unique_ptr<Physi
   dead_ = from.dead_;
   frozen_ = from.frozen_;
   frozen_rest_ = from.frozen_rest_;
-  backend_->set_scene(scene_, from.state());
+}
+
+void BodySimulation::set_scene(const StateView& state) {
+  if (!own_world_) throw std::logic_error("a lane of a world keeps its scene");
+  world_->set_scene(scene_, state);
 }
 
 void BodySimulation::start_zygote() {
@@ -85,7 +93,7 @@ void BodySimulation::start_zygote() {
   build_development_topology(work_, params_.physics, scene_, faces_, walk_chambers());
   rest_ = scene_.rest0;
   rest_from_act_ = false;
-  backend_->set_scene(scene_, work_);
+  set_scene(work_);
   step_ = 0;
   last_division_step_ = -1;
   instability_.reset();
@@ -99,18 +107,18 @@ void BodySimulation::start_adult(const BodyState& cells) {
   build_adult_topology(cells, scene_, faces_);
   rest_ = scene_.rest0;
   rest_from_act_ = false;
-  backend_->set_scene(scene_, cells);
+  set_scene(cells);
   step_ = 0;
   last_division_step_ = -1;  // a given body has no divisions, whatever ran before
   instability_.reset();
 }
 
 void BodySimulation::mature() {
-  work_ = backend_->state();
+  work_ = state().copy();
   build_adult_topology(work_, scene_, faces_);
   rest_ = scene_.rest0;
   rest_from_act_ = false;
-  backend_->set_scene(scene_, work_);
+  set_scene(work_);
 }
 
 bool BodySimulation::develop() {
@@ -125,7 +133,7 @@ void BodySimulation::sense() {
 }
 
 unsigned BodySimulation::sense_inputs() {
-  const BodyState& s = backend_->state();
+  const StateView s = state();
   const int n = scene_.num_cells;
   // food only after development [paper]
   const bool smell = food && food_signal && !scene_.development;
@@ -213,7 +221,7 @@ void BodySimulation::actuate() {
   controller_->outputs(OutputRole::kContraction, contraction);
   for (std::size_t i = 0; i < n; ++i) act[i] -= contraction[i];
   if (perturbed_) return perturb_actuation();
-  backend_->set_actuation(act_);
+  world_->set_actuation(lane_, act_);
   rest_from_act_ = true;
 }
 
@@ -236,10 +244,10 @@ void BodySimulation::perturb(const PerturbationParams& p) {
   rest_lengths();  // rest_ now holds the rest lengths of this step
   if (p.broken_springs > 0) {
     break_springs(scene_, rest_, draw(p.broken_springs, scene_.num_springs(), kBrokenSprings));
-    const BodyState s = backend_->state();
-    backend_->set_scene(scene_, s);
+    const BodyState s = state().copy();
+    set_scene(s);
   }
-  backend_->set_rest_lengths(rest_);
+  world_->set_rest_lengths(lane_, rest_);
   frozen_ = draw(p.frozen_springs, scene_.num_springs(), kFrozenSprings);
   frozen_rest_.clear();
   for (int e : frozen_) frozen_rest_.push_back(rest_[e]);
@@ -264,14 +272,14 @@ void BodySimulation::perturb_actuation() {
     }
   }
   if (frozen_.empty()) {
-    backend_->set_actuation(act_);
+    world_->set_actuation(lane_, act_);
     rest_from_act_ = true;
     return;
   }
   rest_.resize(scene_.springs.size());  // within the capacity reserved: no allocation
   actuated_rest_lengths(scene_, act_, params_.physics, rest_);
   for (std::size_t k = 0; k < frozen_.size(); ++k) rest_[frozen_[k]] = frozen_rest_[k];
-  backend_->set_rest_lengths(rest_);
+  world_->set_rest_lengths(lane_, rest_);
   rest_from_act_ = false;
 }
 
@@ -294,8 +302,9 @@ std::span<const double> BodySimulation::rest_lengths() const {
 }
 
 bool BodySimulation::step() {
+  if (!own_world_) throw std::logic_error("a lane steps with its world");
   if (!begin_step()) return false;
-  backend_->step();
+  world_->step();
   return end_step();
 }
 
@@ -307,7 +316,7 @@ bool BodySimulation::begin_step() {
   controller_->step(step_, inputs_,
                     exchange ? std::span<const Edge>(scene_.springs) : std::span<const Edge>());
   if (scene_.development) {
-    work_ = backend_->state();
+    work_ = state().copy();
     const bool divided = divide_cells();
     // The Gabriel graph, every step; the rest only when it or the cells changed.
     bool changed = true;
@@ -320,7 +329,7 @@ bool BodySimulation::begin_step() {
     if (changed) {
       rest_ = scene_.rest0;
       rest_from_act_ = false;
-      backend_->set_scene(scene_, work_);
+      set_scene(work_);
     }
   } else {
     actuate();
@@ -329,7 +338,7 @@ bool BodySimulation::begin_step() {
 }
 
 bool BodySimulation::end_step() {
-  if (auto bad = check_stability(backend_->state(), params_.guard, step_)) instability_ = bad;
+  if (auto bad = check_stability(state(), params_.guard, step_)) instability_ = bad;
   ++step_;
   if (on_step) on_step(*this);
   return !instability_;
@@ -337,7 +346,7 @@ bool BodySimulation::end_step() {
 
 SimulationSnapshot BodySimulation::snapshot() const {
   const std::span<const double> rest = rest_lengths();
-  return {backend_->state(), std::shared_ptr<const CellController>(controller_->clone()),
+  return {state().copy(), std::shared_ptr<const CellController>(controller_->clone()),
           std::vector<double>(rest.begin(), rest.end()), step_};
 }
 
@@ -357,8 +366,8 @@ void BodySimulation::restore(const SimulationSnapshot& snap) {
   controller_ = snap.controller->clone();
   rest_ = snap.rest;
   rest_from_act_ = false;
-  backend_->set_state(snap.state);
-  backend_->set_rest_lengths(rest_);
+  world_->set_state(lane_, snap.state);
+  world_->set_rest_lengths(lane_, rest_);
   step_ = snap.step;
   instability_.reset();
 }

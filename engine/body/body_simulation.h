@@ -33,11 +33,13 @@ struct SimulationSnapshot {
 
 class BodySimulation {
  public:
-  BodySimulation(const ModelParams& params, std::unique_ptr<PhysicsBackend> backend,
+  // A simulation in a world of its own (one lane).
+  BodySimulation(const ModelParams& params, std::unique_ptr<PhysicsBackend> world,
                  std::unique_ptr<CellController> controller);
-  // The adult `from` (its scene, controller and step count, not its hooks) over another
-  // backend, set to its state: a lane of a batch (engine/body/body_lanes.h).
-  BodySimulation(const BodySimulation& from, std::unique_ptr<PhysicsBackend> backend);
+  // The adult `from` (its scene, controller and step count, not its hooks) as lane `lane` of
+  // `world`, whose scene the caller has set to the adult's: the lanes of one world step
+  // together (begin_step, world.step(), end_step).
+  BodySimulation(const BodySimulation& from, PhysicsBackend& world, int lane);
 
   // One cell at the origin, developing (its orientation is +x).
   void start_zygote();
@@ -54,11 +56,12 @@ class BodySimulation {
   // before the snapshot the food tests start from. Nothing changes where p is all off.
   void perturb(const PerturbationParams& p);
 
-  // One simulation step. Returns false (and does nothing) once the guard has stopped the run.
+  // One simulation step of a simulation in a world of its own. Returns false (and does nothing)
+  // once the guard has stopped the run.
   bool step();
-  // step() in its two halves around the physics, for a batch that steps the physics of many
-  // simulations at once: begin_step senses, steps the controller and actuates (false, doing
-  // nothing, once the guard has stopped the run); end_step runs the guard after the physics.
+  // step() in its two halves around the physics, for the lanes of one world stepped at once:
+  // begin_step senses, steps the controller and actuates (false, doing nothing, once the guard
+  // has stopped the run); end_step runs the guard after the physics.
   bool begin_step();
   bool end_step();
 
@@ -74,9 +77,9 @@ class BodySimulation {
   int steps_done() const { return step_; }
   int last_division_step() const { return last_division_step_; }
   const BodyScene& scene() const { return scene_; }
-  const BodyState& state() const { return backend_->state(); }
+  StateView state() const { return world_->state(lane_); }
   const CellController& controller() const { return *controller_; }
-  const PhysicsBackend& backend() const { return *backend_; }
+  const PhysicsBackend& world() const { return *world_; }
   // u, the current rest length of every spring.
   std::span<const double> rest_lengths() const;
   const std::optional<Instability>& instability() const { return instability_; }
@@ -93,6 +96,7 @@ class BodySimulation {
 
  private:
   bool walk_chambers() const { return !params_.skips.chambers_only_in_adult; }
+  void set_scene(const StateView& state);  // the scene_ of now, in the world of its own
   void sense();
   unsigned sense_inputs();  // fills inputs_; returns the silent inputs (a bit per input)
   bool divide_cells();      // whether a cell divided
@@ -105,7 +109,9 @@ class BodySimulation {
 
   ModelParams params_;
   MorphogenSources morphogens_;
-  std::unique_ptr<PhysicsBackend> backend_;
+  std::unique_ptr<PhysicsBackend> own_world_;  // null for a lane of another's world
+  PhysicsBackend* world_;
+  int lane_ = 0;
   std::unique_ptr<CellController> controller_;
   BodyScene scene_;
   BodyFaces faces_;            // face-walk work space, reused every development step

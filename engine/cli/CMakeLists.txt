@@ -12,7 +12,5 @@ if(MPI_C_FOUND)
   target_link_libraries(animat PRIVATE MPI::MPI_C)
   target_compile_definitions(animat PRIVATE ANIMAT_HAVE_MPI)
 endif()
-# The first-party plugins are loaded from beside the executable: build them with it.
-add_dependencies(animat animat_first_party_plugins)
 install(TARGETS animat RUNTIME DESTINATION bin)
 set_target_properties(animat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -77,7 +77,7 @@ Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c)
 }
 
 // Largest extent of the body along its principal axis, cells whole.
-double body_length(const BodyState& s, double cell_radius) {
+double body_length(const StateView& s, double cell_radius) {
   const auto [ax, ay] = principal_axis(s);
   const Eigen::ArrayXd along = s.x * ax + s.y * ay;
   return along.maxCoeff() - along.minCoeff() + 2.0 * cell_radius;
@@ -86,7 +86,7 @@ double body_length(const BodyState& s, double cell_radius) {
 // The body's heading: its direction of motion (mx, my), the paper's main axis (a body may swim
 // sideways to its long axis, and a roundish body's principal axis says nothing); the principal
 // axis only for a body that did not move.
-Point heading_of(const BodyState& s, double mx, double my) {
+Point heading_of(const StateView& s, double mx, double my) {
   const double len = std::hypot(mx, my);
   if (len > 0) return {mx / len, my / len};
   const auto [ax, ay] = principal_axis(s);
@@ -95,7 +95,7 @@ Point heading_of(const BodyState& s, double mx, double my) {
 
 // Unsigned angle (degrees, 0-180) between the heading and the bearing from the centre of mass
 // to the food.
-double off_bearing_deg(const BodyState& s, Point heading, const FoodParticle& food) {
+double off_bearing_deg(const StateView& s, Point heading, const FoodParticle& food) {
   const double bx = food.x - ordered_mean(s.x), by = food.y - ordered_mean(s.y);
   return std::abs(std::atan2(heading.x * by - heading.y * bx, heading.x * bx + heading.y * by)) *
          kDegrees;
@@ -184,7 +184,7 @@ AssayRun food_run(Adult& a, const AssayPlacement& pl, const FoodParticle& food, 
                                               heading_of(a.sim->state(), motion.x, motion.y), food);
   if (keep_path) {
     for (const Point& q : track.points()) run.path_points.push_back({q.x, q.y});
-    const BodyState& s = a.sim->state();
+    const StateView s = a.sim->state();
     run.end_x.assign(s.x.begin(), s.x.end());
     run.end_y.assign(s.y.begin(), s.y.end());
   }
@@ -228,7 +228,7 @@ ActivationTrace free_swimming_trace(Adult& a, int steps) {
   sim.restore(a.end_of_test1);
   ActivationTrace t;
   t.cells = sim.num_cells();
-  const BodyState& s = sim.state();
+  const StateView s = sim.state();
   const double hx = a.test1.heading_x, hy = a.test1.heading_y;
   const double cx = ordered_mean(s.x), cy = ordered_mean(s.y);
   std::vector<double> along(t.cells), across(t.cells);
@@ -315,7 +315,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
     return out;
   }
   Adult first = grow_adult(genome, e, c);
-  const BodyState& s = first.end_of_test1.state;
+  const StateView s = first.end_of_test1.state;
   out.body_length = body_length(s, p.physics.cell_radius);
   out.shape = first.shape;
   out.swims = ev.displacement >= out.body_length;

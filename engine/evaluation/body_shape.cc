@@ -22,7 +22,7 @@ std::string_view shape_class_name(ShapeClass c) {
   return "?";
 }
 
-std::array<double, 2> principal_axis(const BodyState& s, double mx, double my) {
+std::array<double, 2> principal_axis(const StateView& s, double mx, double my) {
   const double cx = ordered_mean(s.x), cy = ordered_mean(s.y);
   const double sxx = ordered_mean((s.x - cx).square()), syy = ordered_mean((s.y - cy).square());
   const double sxy = ordered_mean(((s.x - cx) * (s.y - cy)));
@@ -32,7 +32,7 @@ std::array<double, 2> principal_axis(const BodyState& s, double mx, double my) {
   return axis;
 }
 
-BodyShape body_shape(const BodyState& s, int chambers) {
+BodyShape body_shape(const StateView& s, int chambers) {
   BodyShape out;
   out.cells = static_cast<int>(s.x.size());
   out.chambers = chambers;

@@ -35,10 +35,10 @@ struct BodyShape {
 constexpr double kOnAxis = 1e-6;
 
 // The principal (major) axis of the cells' positions (a unit vector), oriented along (mx, my).
-std::array<double, 2> principal_axis(const BodyState& s, double mx = 1.0, double my = 0.0);
+std::array<double, 2> principal_axis(const StateView& s, double mx = 1.0, double my = 0.0);
 
 // The shape of `s` with `chambers` chambers.
-BodyShape body_shape(const BodyState& s, int chambers);
+BodyShape body_shape(const StateView& s, int chambers);
 
 // The body `genome` grows under `e` (its scene start: a zygote's development, or the adult a
 // scene names), as the evaluation grows it.

@@ -8,16 +8,16 @@
 
 namespace animat {
 
-double centre_of_mass_distance(const BodyState& s, const FoodParticle& food) {
+double centre_of_mass_distance(const StateView& s, const FoodParticle& food) {
   return std::hypot(ordered_mean(s.x) - food.x, ordered_mean(s.y) - food.y);
 }
 
-bool touches_food(const BodyState& s, const FoodParticle& food, const ModelParams& p) {
+bool touches_food(const StateView& s, const FoodParticle& food, const ModelParams& p) {
   const double touch = p.physics.cell_radius + p.tests.food_radius;
   return (((s.x - food.x).square() + (s.y - food.y).square()) <= touch * touch).any();
 }
 
-FoodPlacement place_food(const BodyState& s, double heading_x, double heading_y, double side,
+FoodPlacement place_food(const StateView& s, double heading_x, double heading_y, double side,
                          const ModelParams& p, Rng& rng) {
   const TestsParams& t = p.tests;
   FoodPlacement out;
@@ -35,42 +35,55 @@ FoodPlacement place_food(const BodyState& s, double heading_x, double heading_y,
   return out;
 }
 
-FoodPlacement place_food(const BodyState& s, const LocomotionResult& test1, int n,
+FoodPlacement place_food(const StateView& s, const LocomotionResult& test1, int n,
                          const ModelParams& p, Rng& rng) {
   const double side = n < 2 ? 1.0 : -1.0;  // counter-clockwise from the axis is left
   return place_food(s, test1.heading_x, test1.heading_y, side, p, rng);
 }
 
-FoodTestResult run_food_test(BodySimulation& sim, const FoodParticle& food, const ModelParams& p,
-                             bool stop_at_food) {
-  sim.food = food;
-  FoodTestResult r;
-  const auto touching = [&] { return touches_food(sim.state(), food, p); };
-  int steps = 0;
-  while (steps < p.tests.food_steps) {
-    if (!r.reached && touching()) {
-      r.reached = true;
-      r.steps = steps;
-    }
-    if (r.reached && stop_at_food) break;
-    if (!sim.step()) {
-      // After the first touch the result is fixed; only a run measuring the skip gets here.
-      if (!r.reached) r.instability = sim.instability();
-      break;
-    }
-    ++steps;
+bool FoodTest::ends_before_step(const BodySimulation& sim, const ModelParams& p) {
+  if (steps >= p.tests.food_steps) return true;
+  if (!r.reached && touches_food(sim.state(), food, p)) {
+    r.reached = true;
+    r.steps = steps;
   }
+  return r.reached && stop_at_food;
+}
+
+bool FoodTest::ends_after_step(const BodySimulation& sim) {
+  if (sim.instability()) {
+    // After the first touch the result is fixed; only a run measuring the skip gets here.
+    if (!r.reached) r.instability = sim.instability();
+    return true;
+  }
+  ++steps;
+  return false;
+}
+
+void FoodTest::finish(const BodySimulation& sim, const ModelParams& p) {
   r.simulated = steps;
   if (!r.reached) {
     r.steps = steps;
-    if (!r.instability && touching()) r.reached = true;
+    if (!r.instability && touches_food(sim.state(), food, p)) r.reached = true;
   }
   r.remaining = r.reached ? 0.0 : centre_of_mass_distance(sim.state(), food);
-  sim.food.reset();
-  return r;
+  done = true;
 }
 
-FoodTestResult unplaceable_food_test(const BodyState& s, const FoodParticle& food,
+FoodTestResult run_food_test(BodySimulation& sim, const FoodParticle& food, const ModelParams& p,
+                             bool stop_at_food) {
+  sim.food = food;
+  FoodTest t(food, stop_at_food);
+  while (!t.ends_before_step(sim, p)) {
+    sim.step();
+    if (t.ends_after_step(sim)) break;
+  }
+  t.finish(sim, p);
+  sim.food.reset();
+  return t.r;
+}
+
+FoodTestResult unplaceable_food_test(const StateView& s, const FoodParticle& food,
                                      const ModelParams& p) {
   FoodTestResult r;
   r.steps = p.tests.food_steps;

@@ -32,28 +32,47 @@ struct FoodTestResult {
 };
 
 // u: distance from the body's centre of mass to the particle.
-double centre_of_mass_distance(const BodyState& s, const FoodParticle& food);
+double centre_of_mass_distance(const StateView& s, const FoodParticle& food);
 // Whether some cell's circle touches the particle.
-bool touches_food(const BodyState& s, const FoodParticle& food, const ModelParams& p);
+bool touches_food(const StateView& s, const FoodParticle& food, const ModelParams& p);
 
 // Where a food test puts the particle: an angle off the main axis (`side` +1 left, -1 right)
 // and a distance from the centre of mass drawn from `rng`, relative to `heading`. A draw whose
 // particle touches the body is drawn again, up to kMaxPlacementDraws times.
-FoodPlacement place_food(const BodyState& s, double heading_x, double heading_y, double side,
+FoodPlacement place_food(const StateView& s, double heading_x, double heading_y, double side,
                          const ModelParams& p, Rng& rng);
 // Test n (0..3) of an evaluation: left for tests 2, 3, right for 4, 5, off test 1's main axis.
-FoodPlacement place_food(const BodyState& s, const LocomotionResult& test1, int n,
+FoodPlacement place_food(const StateView& s, const LocomotionResult& test1, int n,
                          const ModelParams& p, Rng& rng);
 
-// Runs one food test from the simulation's current state (restored to the end of test 1).
-// With stop_at_food false it runs all tests.food_steps even after the particle is reached
-// (same result: t_n and d_n are taken at the first touch), to measure what stopping saves.
+// One food test, step by step, on a simulation that may be a lane of a world: the one rule of
+// when a test ends and what it measured. With stop_at_food false it runs all tests.food_steps
+// even after the particle is reached (same result: t_n and d_n are taken at the first touch),
+// to measure what stopping saves.
+struct FoodTest {
+  FoodTest(FoodParticle food, bool stop_at_food) : food(food), stop_at_food(stop_at_food) {}
+  FoodParticle food;
+  bool stop_at_food = true;
+  FoodTestResult r;
+  int steps = 0;
+  bool done = false;
+
+  // Before a step: whether the test ends here (the particle touched, or the steps used up).
+  bool ends_before_step(const BodySimulation& sim, const ModelParams& p);
+  // After a step: whether the guard ended it.
+  bool ends_after_step(const BodySimulation& sim);
+  // The result, from the simulation's last state.
+  void finish(const BodySimulation& sim, const ModelParams& p);
+};
+
+// Runs one food test from the simulation's current state (restored to the end of test 1), in
+// the simulation's own world.
 FoodTestResult run_food_test(BodySimulation& sim, const FoodParticle& food, const ModelParams& p,
                              bool stop_at_food = true);
 
 // The result of a test whose placement was not clear of the body: not reached, the whole
 // test's steps, d_n the particle's distance.
-FoodTestResult unplaceable_food_test(const BodyState& s, const FoodParticle& food,
+FoodTestResult unplaceable_food_test(const StateView& s, const FoodParticle& food,
                                      const ModelParams& p);
 
 }  // namespace animat

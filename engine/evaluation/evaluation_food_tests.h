@@ -1,7 +1,7 @@
 // Tests 2-5 of one individual together: they start from one snapshot, the end of test 1, with
-// the same adult body, so a backend that batches runs them side by side as the lanes of one
-// batch (docs/batching.md); a lane that is done is retired. Every result is the same to the
-// bit at every width: a width of 1 runs them one after another through the same code.
+// the same adult body, so they run side by side as the lanes of one world (docs/batching.md);
+// a lane that is done is retired. Every result is the same to the bit at every width: a width
+// of 1 runs them one after another through the same code.
 #pragma once
 
 #include <functional>
@@ -22,8 +22,7 @@ struct FoodTestHooks {
 };
 
 // Runs the tests of `placed` from `start`; sim is the adult at the end of test 1. width: lanes
-// per batch (1 while hooks.begin or hooks.after_step is set); a backend that does not batch
-// runs them one after another on sim.
+// per world (1 while hooks.begin or hooks.after_step is set).
 void run_food_tests(BodySimulation& sim, const SimulationSnapshot& start,
                     std::span<const FoodPlacement> placed, const ModelParams& p, int width,
                     const FoodTestHooks& hooks);

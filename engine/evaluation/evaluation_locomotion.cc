@@ -13,7 +13,7 @@ struct Centre {
   double x, y;
 };
 
-Centre centre_of_mass(const BodyState& s) {
+Centre centre_of_mass(const StateView& s) {
   return {ordered_mean(s.x), ordered_mean(s.y)};  // cells have equal mass
 }
 

@@ -18,11 +18,13 @@ std::unique_ptr<CellController> make_grn_controller(const Network& net, const Mo
 }
 
 std::unique_ptr<CellController> make_scene_controller(const Experiment& e, const Components& c) {
-  if (e.scene.controller != "grn") return c.controller(e.scene.controller, e, Genome{});
-  if (e.scene.genome.empty())
+  // A controller that reads a genome (the GRN, or a plugin's) is given the scene's.
+  if (!e.scene.genome.empty())
+    return c.controller(e.scene.controller, e, read_genome_file(e.resolve(e.scene.genome)));
+  if (e.scene.controller == "grn")
     throw InputError(fmt::format(
         "{}: scene.genome: missing (the GRN controller needs a genome file)", e.source));
-  return c.controller(e.scene.controller, e, read_genome_file(e.resolve(e.scene.genome)));
+  return c.controller(e.scene.controller, e, Genome{});
 }
 
 BodyState scene_body(const Experiment& e) {

@@ -39,4 +39,32 @@ struct BodyState {
   int num_cells() const { return static_cast<int>(x.size()); }
 };
 
+// One body's state where a world keeps it: cell i at [i * stride] of each array (a lane of a
+// world of W lanes has stride W), read without a copy. Valid until the world's next step or
+// set_scene; copy() keeps it.
+struct StateView {
+  using Column = Eigen::Map<const Eigen::ArrayXd, 0, Eigen::InnerStride<>>;
+  Column x, y, vx, vy;
+
+  StateView(const double* x, const double* y, const double* vx, const double* vy, int num_cells,
+            int stride)
+      : x(x, num_cells, Eigen::InnerStride<>(stride)),
+        y(y, num_cells, Eigen::InnerStride<>(stride)),
+        vx(vx, num_cells, Eigen::InnerStride<>(stride)),
+        vy(vy, num_cells, Eigen::InnerStride<>(stride)) {}
+  // A whole body is a view of stride 1.
+  StateView(const BodyState& s)  // NOLINT(google-explicit-constructor)
+      : StateView(s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), s.num_cells(), 1) {}
+
+  int num_cells() const { return static_cast<int>(x.size()); }
+  BodyState copy() const {
+    BodyState b;
+    b.x = x;
+    b.y = y;
+    b.vx = vx;
+    b.vy = vy;
+    return b;
+  }
+};
+
 }  // namespace animat

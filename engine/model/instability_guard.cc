@@ -11,7 +11,7 @@ std::string Instability::describe() const {
   return fmt::format("unstable at step {}: {} of cell {} is {}", step, quantity, cell, value);
 }
 
-std::optional<Instability> check_stability(const BodyState& s, const GuardParams& g, int step) {
+std::optional<Instability> check_stability(const StateView& s, const GuardParams& g, int step) {
   const int n = s.num_cells();
   if (n == 0) return std::nullopt;
   const double max_speed2 = g.max_speed * g.max_speed;

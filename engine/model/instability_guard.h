@@ -21,6 +21,6 @@ struct Instability {
 };
 
 // No allocation: safe to call every step.
-std::optional<Instability> check_stability(const BodyState& s, const GuardParams& g, int step);
+std::optional<Instability> check_stability(const StateView& s, const GuardParams& g, int step);
 
 }  // namespace animat

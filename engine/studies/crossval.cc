@@ -58,18 +58,18 @@ Trajectory run_backend(const Experiment& e, const std::string& name, const Compo
       if (!advance_scene(sim, e.model)) t.note = name + ": " + sim.instability()->describe();
       ++done;
     }
-    t.at.push_back(sim.state());
+    t.at.push_back(sim.state().copy());
   }
   t.cost_us =
       std::chrono::duration<double, std::micro>(Clock::now() - begin).count() / std::max(done, 1);
   return t;
 }
 
-double diameter(const BodyState& s, double floor) {
+double diameter(const StateView& s, double floor) {
   return std::max(body_diameter(s), floor);
 }
 
-double rms_difference(const BodyState& a, const BodyState& b) {
+double rms_difference(const StateView& a, const StateView& b) {
   if (a.num_cells() != b.num_cells()) return kNaN;
   return std::sqrt(ordered_mean(((a.x - b.x).square() + (a.y - b.y).square())));
 }

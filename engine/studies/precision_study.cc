@@ -60,11 +60,11 @@ Run run_once(const Experiment& scene, const PrecisionMethod& m, int steps, const
   r.cost_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count() /
       steps;
-  r.state = sim.state();
+  r.state = sim.state().copy();
   return r;
 }
 
-double relative_rms(const BodyState& a, const BodyState& ref) {
+double relative_rms(const StateView& a, const BodyState& ref) {
   return std::sqrt(ordered_mean(((a.x - ref.x).square() + (a.y - ref.y).square()))) /
          body_diameter(ref);
 }

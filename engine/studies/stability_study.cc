@@ -68,7 +68,7 @@ bool survives(const Experiment& e, const std::string& backend, const Components&
 }
 
 double energy(const BodySimulation& sim, double k, double m) {
-  const BodyState& s = sim.state();
+  const StateView s = sim.state();
   double e = 0.5 * m * ordered_sum((s.vx.square() + s.vy.square()));
   const BodyScene& sc = sim.scene();
   for (int j = 0; j < sc.num_springs(); ++j) {
@@ -104,7 +104,7 @@ double energy_drift(Experiment e, const std::string& backend, const Components& 
 
 }  // namespace
 
-double max_eigenfrequency(const BodyState& body, const BodyScene& scene, double k, double m) {
+double max_eigenfrequency(const StateView& body, const BodyScene& scene, double k, double m) {
   const int n = body.num_cells();
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(2 * n, 2 * n);
   for (const Edge& e : scene.springs) {

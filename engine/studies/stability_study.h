@@ -32,7 +32,7 @@ struct StabilityRow {
 
 // Largest eigenfrequency (1/step) of the springs' stiffness matrix of `body` at rest, for cells
 // of mass m: sqrt(lambda_max(K) / m).
-double max_eigenfrequency(const BodyState& body, const BodyScene& scene, double k, double m);
+double max_eigenfrequency(const StateView& body, const BodyScene& scene, double k, double m);
 
 std::vector<StabilityRow> run_stability_grid(const Experiment& adult, const Experiment& embryo,
                                              const StabilityGrid& grid, const Components& c);

@@ -12,7 +12,7 @@
 namespace animat {
 namespace {
 
-FoodParticle food_at(const BodyState& s, double hx, double hy, double angle_deg, double distance) {
+FoodParticle food_at(const StateView& s, double hx, double hy, double angle_deg, double distance) {
   const double a = angle_deg * std::numbers::pi / 180.0;
   const double dx = std::cos(a) * hx - std::sin(a) * hy, dy = std::sin(a) * hx + std::cos(a) * hy;
   return {ordered_mean(s.x) + distance * dx, ordered_mean(s.y) + distance * dy};
@@ -70,7 +70,7 @@ TurningAnalysis analyze_turning(BodySimulation& sim, const ModelParams& p,
   a.heading_y = swim.heading_y;
   sim.perturb(p.perturbation);  // the body and senses of the food tests
   const int n = sim.num_cells();
-  const BodyState& s0 = sim.state();
+  const StateView s0 = sim.state();
   a.x.assign(s0.x.begin(), s0.x.end());
   a.y.assign(s0.y.begin(), s0.y.end());
   a.topology = topology_of(sim.scene());
@@ -87,7 +87,7 @@ TurningAnalysis analyze_turning(BodySimulation& sim, const ModelParams& p,
     mean.assign(n, 0.0);
     for (int step = 0; step < o.average_steps; ++step) {
       // Distances where the cells sense the particle this step: the outputs answer those.
-      const BodyState& s = sim.state();
+      const StateView s = sim.state();
       bool reached = false;
       for (int i = 0; i < n; ++i) {
         distance[i] = std::hypot(s.x[i] - a.food[k].x, s.y[i] - a.food[k].y);

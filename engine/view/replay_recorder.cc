@@ -105,7 +105,7 @@ void ReplayRecorder::record(const BodySimulation& sim) {
   p.step.push_back(sim.steps_done() - phase_start_);
   p.cells.push_back(n);
   p.first.push_back(static_cast<int>(p.x.size()));
-  const BodyState& s = sim.state();
+  const StateView s = sim.state();
   const CellController& c = sim.controller();
   const GrnBatch<float>* grn = grn_of(c);
   const std::size_t channels = channels_.names.size();

@@ -4,12 +4,20 @@
  * and put the .so in a plugin directory (ANIMAT_PLUGIN_PATH or an experiment's plugin_dirs). */
 #include "animat_plugin.h"
 
-static double distance_fitness(const animat_config* config, const animat_test_results* r) {
+/* It reads no key: what configure makes is a placeholder. */
+static int configured;
+static void* configure(const animat_config* config) {
   (void)config;
+  return &configured;
+}
+static void release(void* self) { (void)self; }
+static double distance_fitness(const void* self, const animat_test_results* r) {
+  (void)self;
   return r->displacement;
 }
 
-static const animat_task_api kApi = {.food_tests = 0, .fitness = distance_fitness};
+static const animat_task_api kApi = {
+    .food_tests = 0, .configure = configure, .release = release, .fitness = distance_fitness};
 static const char* const kKeys[] = {NULL};
 static const animat_plugin_descriptor kDistance = {
     .abi_version = ANIMAT_PLUGIN_ABI_VERSION,

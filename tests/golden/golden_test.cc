@@ -133,7 +133,7 @@ TEST(Golden, ShippedScenesStepToTheStoredBits) {
       Hash h;
       for (int step = 0; step < 300; ++step) {
         advance_scene(sim, e.model);
-        const BodyState& s = sim.state();
+        const StateView s = sim.state();
         h.add(static_cast<std::uint64_t>(s.num_cells()));
         for (int i = 0; i < s.num_cells(); ++i)
           for (double v : {s.x[i], s.y[i], s.vx[i], s.vy[i]}) h.add(v);

@@ -19,7 +19,7 @@ BodySimulation box2d_sim(const ModelParams& p, const WaveformParams& w) {
   return s;
 }
 
-double largest_gap(const BodyState& a, const BodyState& b) {
+double largest_gap(const StateView& a, const StateView& b) {
   return std::max((a.x - b.x).abs().maxCoeff(), (a.y - b.y).abs().maxCoeff());
 }
 

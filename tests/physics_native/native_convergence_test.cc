@@ -26,7 +26,7 @@ BodyState run(ModelParams p, Integrator integ, int substeps) {
   body.vx.setConstant(0.05);  // start moving: the drag is active from the first step
   BodySimulation sim = waveform_sim(p, w, body);
   for (int s = 0; s < kSteps; ++s) EXPECT_TRUE(sim.step());
-  return sim.state();
+  return sim.state().copy();
 }
 
 std::string g(double v) {
@@ -35,7 +35,7 @@ std::string g(double v) {
   return buf;
 }
 
-double error(const BodyState& a, const BodyState& b) {
+double error(const StateView& a, const BodyState& b) {
   return std::sqrt(((a.x - b.x).square() + (a.y - b.y).square()).mean());
 }
 

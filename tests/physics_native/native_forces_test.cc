@@ -6,7 +6,9 @@
 #include <numbers>
 
 #include "base/rng.h"
+#include "engine/model/force_laws.h"
 #include "tests/engine/body/sim_helpers.h"
+#include "tests/physics_native/reference_forces.h"
 
 namespace animat {
 namespace {
@@ -235,6 +237,7 @@ namespace {
 // with register lookups (up to 32 cells) and with the plain gather (more cells).
 TEST(NativeForces, FusedTotalEqualsTheSumOfSources) {
   using namespace animat::test;
+  using test::ForceSources;
   const int wide[] = {8, 8, 8, 8, 8};
   for (bool development : {false, true}) {
     for (const BodyState& body : {tapered_body(), rows_body(wide, 16.0)}) {
@@ -242,22 +245,16 @@ TEST(NativeForces, FusedTotalEqualsTheSumOfSources) {
       build_adult_topology(body, sc);
       BodyFaces faces;
       if (development) build_development_topology(body, PhysicsParams{}, sc, faces);
-      NativeBackend nb{PhysicsParams{}};
-      nb.set_scene(sc, body);
       Rng rng(development ? 8 : 9);
       std::vector<double> rest(sc.rest0);
       for (double& r : rest) r *= rng.uniform(0.7, 1.3);
-      nb.set_rest_lengths(rest);
       const BodyState s = perturbed(body, rng);
       ForceSources sources;
-      sources.resize(s.num_cells());
       DragJacobian j1, j2;
       j1.resize(s.num_cells());
-      j2.resize(s.num_cells());
-      nb.evaluate_forces(s, sources, &j1);
+      reference_forces(sc, rest, PhysicsParams{}, s, sources, &j1);
       ForceBuffer total;
-      total.resize(s.num_cells());
-      nb.evaluate_total(s, total, &j2);
+      solver_forces(sc, rest, PhysicsParams{}, s, total, &j2);
       const double scale = sources.total.fx.abs().maxCoeff() + sources.total.fy.abs().maxCoeff();
       EXPECT_GT(scale, 0.1);
       EXPECT_LE((total.fx - sources.total.fx).abs().maxCoeff(), 1e-12 * scale) << development;
@@ -276,7 +273,7 @@ TEST(NativeForces, FusedTotalEqualsTheSumOfSources) {
 
 #include <Eigen/Dense>
 
-#include "physics_native/native_batch_solve.h"
+#include "physics_native/native_drag_solve.h"
 
 namespace animat {
 namespace {
@@ -288,10 +285,10 @@ void check_drag_solve_against_dense(const BodyState& body) {
   BodyScene sc;
   build_adult_topology(body, sc);
   PhysicsParams p;
-  BatchForces forces;
+  NativeForces forces;
   forces.prepare(sc, p, 1);
   Rng rng(10);
-  BatchState s;
+  WorldState s;
   s.resize(body.num_cells(), 1);
   for (int i = 0; i < body.num_cells(); ++i) {
     s.x[i] = body.x[i];
@@ -299,7 +296,7 @@ void check_drag_solve_against_dense(const BodyState& body) {
     s.vx[i] = rng.uniform(-1, 1);
     s.vy[i] = rng.uniform(-1, 1);
   }
-  BatchForceOut f;
+  WorldForces f;
   forces.evaluate(s, f);
   const double hm = 0.5;
   const int n = body.num_cells();
@@ -330,7 +327,7 @@ void check_drag_solve_against_dense(const BodyState& body) {
   }
   const Eigen::VectorXd ref = a.ldlt().solve(rhs);
 
-  BatchDragSolve solve;
+  DragSolve solve;
   solve.prepare(n, ends_a, ends_b);
   solve.set_lanes(1);
   std::vector<double> dx(n), dy(n);

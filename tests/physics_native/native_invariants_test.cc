@@ -1,12 +1,14 @@
 // The physical checks of docs/model.md section 14 on the native backend, for every integrator,
-// on a body stepped alone and as a lane of a batch (the conformance suite runs them, and the
+// on a body stepped alone and as a lane of a world of three (the conformance suite runs them, and the
 // swimming check, on every backend at its defaults).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "base/rng.h"
-#include "engine/body/body_lanes.h"
+#include <memory>
+#include <vector>
+
 #include "tests/engine/body/sim_helpers.h"
 
 namespace animat {
@@ -14,31 +16,38 @@ namespace {
 
 using namespace animat::test;
 
-// A simulation stepped alone, or as the middle lane of a batch of three.
+// A simulation stepped alone, or as the middle lane of a world of three.
 class Stepped {
  public:
-  Stepped(BodySimulation sim, bool batched) : sim_(std::move(sim)) {
-    if (batched) lanes_ = BatchedSimulations::of(sim_, 3);
+  Stepped(BodySimulation sim, bool lanes) : sim_(std::move(sim)) {
+    if (!lanes) return;
+    world_ = sim_.world().new_world();
+    world_->set_scene(sim_.scene(), sim_.state(), 3);
+    lanes_.reserve(3);
+    for (int i = 0; i < 3; ++i) lanes_.emplace_back(sim_, *world_, i);
   }
   bool step() {
     if (lanes_.empty()) return sim_.step();
-    lanes_.step();
-    return !lanes_.lanes[1].instability();
+    for (BodySimulation& l : lanes_) l.begin_step();
+    world_->step();
+    for (BodySimulation& l : lanes_) l.end_step();
+    return !lanes_[1].instability();
   }
-  const BodySimulation& sim() const { return lanes_.empty() ? sim_ : lanes_.lanes[1]; }
+  const BodySimulation& sim() const { return lanes_.empty() ? sim_ : lanes_[1]; }
 
  private:
   BodySimulation sim_;
-  BatchedSimulations lanes_;
+  std::unique_ptr<PhysicsBackend> world_;
+  std::vector<BodySimulation> lanes_;
 };
 
 const Integrator kAll[] = {Integrator::kSemiImplicitEuler, Integrator::kVelocityVerlet,
                            Integrator::kRk4};
 
-double momentum_x(const BodyState& s) {
+double momentum_x(const StateView& s) {
   return s.vx.sum();
 }  // unit masses
-double momentum_y(const BodyState& s) {
+double momentum_y(const StateView& s) {
   return s.vy.sum();
 }
 
@@ -87,7 +96,7 @@ TEST(NativeInvariants, CentreOfMassOfABodyAtRestNeverMoves) {
 }
 
 double spring_energy(const BodySimulation& sim) {
-  const BodyState& s = sim.state();
+  const StateView s = sim.state();
   double e = 0.5 * (s.vx.square().sum() + s.vy.square().sum());
   for (int k = 0; k < sim.scene().num_springs(); ++k) {
     const Edge& sp = sim.scene().springs[k];
@@ -147,7 +156,7 @@ TEST(NativeInvariants, MirrorSymmetricBodyStaysOnItsAxis) {
       if (integ != Integrator::kSemiImplicitEuler) p.physics.substeps = 16;
       Stepped run(waveform_sim(p, pulsation(0.15), tapered_body()), batched);
       const BodySimulation& sim = run.sim();
-      const BodyState s0 = sim.state();
+      const BodyState s0 = sim.state().copy();
       // The mirror image of each cell: same x, opposite y.
       std::vector<int> mirror(s0.num_cells());
       for (int i = 0; i < s0.num_cells(); ++i)
@@ -156,7 +165,7 @@ TEST(NativeInvariants, MirrorSymmetricBodyStaysOnItsAxis) {
       double worst = 0.0;
       for (int step = 0; step < 5000; ++step) {
         ASSERT_TRUE(run.step());
-        const BodyState& s = sim.state();
+        const StateView s = sim.state();
         worst = std::max(worst, std::abs(centre_y(s)));
         for (int i = 0; i < s.num_cells(); ++i)
           worst = std::max(

@@ -1,5 +1,6 @@
-// One code path: every experiment of experiments/ gives the same results, to the bit, through
-// the shipped plugin libraries as through the first-party table in-process.
+// The plugin boundary changes nothing: every experiment of experiments/ gives the same results,
+// to the bit, with its parts exported through the C ABI (tests/plugins/abi_first_party.cc, a
+// real plugin library) as with the parts built in.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -23,16 +24,24 @@ void expect_identical(const Evaluation& a, const Evaluation& b, const std::strin
   EXPECT_EQ(a.simulated_steps, b.simulated_steps) << what;
 }
 
-void expect_identical(const BodyState& a, const BodyState& b, const std::string& what) {
+void expect_identical(const StateView& a, const StateView& b, const std::string& what) {
   ASSERT_EQ(a.num_cells(), b.num_cells()) << what;
-  EXPECT_TRUE((a.x.array() == b.x.array()).all() && (a.y.array() == b.y.array()).all() &&
-              (a.vx.array() == b.vx.array()).all() && (a.vy.array() == b.vy.array()).all())
+  EXPECT_TRUE((a.x == b.x).all() && (a.y == b.y).all() && (a.vx == b.vx).all() &&
+              (a.vy == b.vy).all())
       << what;
 }
 
-TEST(FirstPartyIdentity, EveryExperimentRunsTheSameThroughPluginsAndInProcess) {
+// The experiment with each part replaced by its export through the ABI.
+Experiment through_abi(Experiment e, const std::string& backend) {
+  e.backend = backend;
+  e.scene.controller += "_abi";
+  if (e.task == "chemotaxis") e.task = "chemotaxis_abi";
+  return e;
+}
+
+TEST(FirstPartyIdentity, EveryExperimentRunsTheSameThroughTheAbiAndInProcess) {
   PluginRegistry plugins;
-  plugins.load({ANIMAT_BINARY_DIR});
+  plugins.load({ANIMAT_ABI_PLUGIN_DIR});
   ASSERT_TRUE(plugins.problems().empty()) << plugins.problems()[0];
   const Components& in_process = first_party_components();
   int files = 0, viable = 0;
@@ -44,12 +53,17 @@ TEST(FirstPartyIdentity, EveryExperimentRunsTheSameThroughPluginsAndInProcess) {
     e.model.tests.locomotion_steps = std::min(e.model.tests.locomotion_steps, 800);
     e.model.tests.food_steps = std::min(e.model.tests.food_steps, 400);
     e.model.tests.heading_window = std::min(e.model.tests.heading_window, 50);
+    std::vector<std::pair<std::string, std::string>> pairs;  // (built in, through the ABI)
     for (const std::string& backend : e.crossval.backends) {
+      pairs.emplace_back(backend, backend + "_abi");
+      if (backend == "native") pairs.emplace_back(backend, "native_abi_single");
+    }
+    for (const auto& [backend, abi] : pairs) {
       e.backend = backend;
-      const std::string what = entry.path().filename().string() + " on " + backend;
+      const Experiment x = through_abi(e, abi);
+      const std::string what = entry.path().filename().string() + " on " + abi;
       if (e.scene.controller != "grn" || !e.scene.genome.empty()) {
-        BodySimulation a = start_scene(e, backend, plugins),
-                       b = start_scene(e, backend, in_process);
+        BodySimulation a = start_scene(x, abi, plugins), b = start_scene(e, backend, in_process);
         for (int t = 0; t < 300; ++t) {
           a.step();
           b.step();
@@ -66,7 +80,7 @@ TEST(FirstPartyIdentity, EveryExperimentRunsTheSameThroughPluginsAndInProcess) {
       Rng rng(17);
       for (int k = 0; k < 3; ++k) genomes.push_back(random_genome(e.ga.random_genome, rng));
       for (std::size_t k = 0; k < genomes.size(); ++k) {
-        const Evaluation a = evaluate(genomes[k], e, plugins, 100 + k);
+        const Evaluation a = evaluate(genomes[k], x, plugins, 100 + k);
         expect_identical(a, evaluate(genomes[k], e, in_process, 100 + k),
                          what + ", genome " + std::to_string(k));
         viable += a.viable;

@@ -4,12 +4,13 @@
 
 #include "plugins/animat_plugin.h"
 
-static void* create(const animat_config* config) {
+static void* configure(const animat_config* config) {
   (void)config;
   return NULL;
 }
 
-static const animat_backend_api kBackend = {create, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
+static const animat_backend_api kBackend = {.capabilities = ANIMAT_BACKEND_LANES,
+                                            .configure = configure};
 static const animat_plugin_descriptor kHoley = {ANIMAT_PLUGIN_ABI_VERSION,
                                                 "holey",
                                                 ANIMAT_PLUGIN_BACKEND,

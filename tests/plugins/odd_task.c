@@ -3,7 +3,7 @@
 
 #include "plugins/animat_plugin.h"
 
-static double fitness(const animat_config* config, const animat_test_results* results) {
+static double fitness(const void* config, const animat_test_results* results) {
   (void)config, (void)results;
   return 0.0;
 }

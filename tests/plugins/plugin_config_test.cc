@@ -33,18 +33,18 @@ TEST(PluginConfig, EveryKeyCrossesWithoutLoss) {
     apply_overrides(e, {"scene.waveform.phase=[0, 0.5, 0.25]", "crossval.horizons=[3, 30]",
                         "development.morphogens.angles_deg=[10, 130, 250]",
                         "plugin_dirs=[/opt/a, /opt/b]", "name=with lists"});
-    const PluginConfig config(e);
+    const PluginConfig config(e, {"*"});
     const Experiment back = experiment_from_config(config.get());
     EXPECT_EQ(experiment_to_yaml(back), experiment_to_yaml(e)) << file;
     EXPECT_EQ(back.scene.waveform.phase, (std::vector<double>{0, 0.5, 0.25}));
   }
 }
 
-// scene.waveform.phase, a list, reaches the waveform plugin: the body swims another way with
-// the cells out of phase, and exactly as the in-process waveform controller makes it swim.
+// scene.waveform.phase, a list, reaches the waveform controller through the ABI: the body swims
+// another way with the cells out of phase, and exactly as the built-in waveform makes it swim.
 TEST(PluginConfig, AListKeyChangesWhatThePluginDoes) {
   PluginRegistry r;
-  r.load({ANIMAT_BINARY_DIR});
+  r.load({ANIMAT_ABI_PLUGIN_DIR});
   const auto distance = [](const Experiment& e, const Components& c) {
     BodySimulation sim = start_scene(e, e.backend, c);
     const double x0 = sim.state().x.mean(), y0 = sim.state().y.mean();
@@ -52,41 +52,20 @@ TEST(PluginConfig, AListKeyChangesWhatThePluginDoes) {
     return std::hypot(sim.state().x.mean() - x0, sim.state().y.mean() - y0);
   };
   Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/crossval_pulsating.yaml");
-  const double in_phase = distance(e, r);
+  Experiment x = e;
+  x.scene.controller = "waveform_abi";
+  const double in_phase = distance(x, r);
   apply_overrides(e, {"scene.waveform.phase=[0, 0.5, 0.25]"});
-  const double out_of_phase = distance(e, r);
+  apply_overrides(x, {"scene.waveform.phase=[0, 0.5, 0.25]"});
+  const double out_of_phase = distance(x, r);
   EXPECT_GT(std::abs(out_of_phase - in_phase), 1.0) << in_phase << " u against " << out_of_phase;
   EXPECT_EQ(out_of_phase, distance(e, first_party_components()));
-}
-
-// A plugin of ABI 1 reads numbers only: a list among its keys that the experiment sets is
-// refused with the key's place in the file, not dropped.
-TEST(PluginConfig, AListAnOldPluginCannotReadIsRefusedWithItsPlace) {
-  PluginRegistry r;
-  r.load({ANIMAT_BINARY_DIR, ANIMAT_BAD_PLUGIN_DIR});
-  const std::string text =
-      "format: animat-experiment\nversion: 1\nscene:\n  controller: abi1\n  waveform:\n"
-      "    phase: [0, 0.5]\n";
-  const Experiment e = parse_experiment(text, "old.yaml", ".");
-  try {
-    r.parts(e);
-    FAIL() << "not refused";
-  } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("old.yaml:6:12: scene.waveform.phase"),
-              std::string::npos)
-        << err.what();
-    EXPECT_NE(std::string(err.what()).find("'abi1'"), std::string::npos) << err.what();
-  }
-  // Without the list the same plugin is taken.
-  const Experiment plain = parse_experiment(
-      "format: animat-experiment\nversion: 1\nscene:\n  controller: abi1\n", "plain.yaml", ".");
-  EXPECT_NO_THROW(r.parts(plain));
 }
 
 // A host key the plugin side does not know is reported with the key, never ignored.
 TEST(PluginConfig, AKeyThePluginDoesNotKnowIsReported) {
   const Experiment e;
-  const PluginConfig config(e);
+  const PluginConfig config(e, {"*"});
   animat_config shifted = *config.get();
   shifted.key_at = [](const animat_config*, int i) -> const char* {
     return i == 0 ? "physics.warp_drive" : nullptr;

@@ -23,41 +23,27 @@ bool mentions(const std::vector<std::string>& problems, const std::string& file,
   return false;
 }
 
-TEST(PluginRegistry, LoadsTheFirstPartyPlugins) {
+TEST(PluginRegistry, HoldsTheFirstPartyPartsBuiltIn) {
   PluginRegistry r;
-  r.load({ANIMAT_BINARY_DIR});
-  EXPECT_TRUE(r.problems().empty()) << r.problems()[0];
+  EXPECT_TRUE(r.problems().empty());
   for (const auto& [kind, name] : std::vector<std::pair<animat_plugin_kind, std::string>>{
            {ANIMAT_PLUGIN_BACKEND, "native"},
            {ANIMAT_PLUGIN_BACKEND, "box2d"},
            {ANIMAT_PLUGIN_CONTROLLER, "grn"},
            {ANIMAT_PLUGIN_CONTROLLER, "waveform"},
            {ANIMAT_PLUGIN_TASK, "chemotaxis"},
-           {ANIMAT_PLUGIN_TASK, "locomotion"}})
-    EXPECT_NE(r.find(kind, name), nullptr) << name;
-  EXPECT_THROW(r.require(ANIMAT_PLUGIN_TASK, "nosuchtask"), InputError);
-}
-
-// The same evaluation through the loaded plugins and through the in-process parts.
-TEST(PluginRegistry, PluginsEvaluateExactlyAsTheBuiltInParts) {
-  PluginRegistry r;
-  r.load({ANIMAT_BINARY_DIR});
-  Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/quick.yaml");
-  const Genome g =
-      read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed2.yaml");
-  for (const char* backend : {"native", "box2d"}) {
-    e.backend = backend;
-    const Evaluation a = evaluate(g, e, r, 7);
-    const Evaluation b = evaluate(g, e, first_party_components(), 7);
-    EXPECT_TRUE(a.viable) << a.reason;
-    EXPECT_EQ(a.fitness, b.fitness) << backend;
-    EXPECT_EQ(a.remaining, b.remaining) << backend;
+           {ANIMAT_PLUGIN_TASK, "locomotion"}}) {
+    const PluginInfo* p = r.find(kind, name);
+    ASSERT_NE(p, nullptr) << name;
+    EXPECT_NE(p->built_in, nullptr) << name;
+    EXPECT_TRUE(p->file.empty()) << name;
   }
+  EXPECT_THROW(r.require(ANIMAT_PLUGIN_TASK, "nosuchtask"), InputError);
 }
 
 TEST(PluginRegistry, ExamplePluginBuiltAgainstTheHeaderAloneLoadsAndRuns) {
   PluginRegistry r;
-  r.load({ANIMAT_BINARY_DIR, ANIMAT_BINARY_DIR "/plugin_examples"});
+  r.load({ANIMAT_BINARY_DIR "/plugin_examples"});
   const PluginInfo* p = r.find(ANIMAT_PLUGIN_TASK, "distance");
   ASSERT_NE(p, nullptr);
   EXPECT_EQ(p->file.filename(), "example_task.so");
@@ -77,40 +63,44 @@ TEST(PluginRegistry, BadPluginsAreReportedPerFileAndSkipped) {
   fs::create_directories(dir);
   std::ofstream(dir / "garbage.so") << "this is not a shared object";
   PluginRegistry r;
-  r.load({ANIMAT_BINARY_DIR, ANIMAT_BAD_PLUGIN_DIR, dir});
+  r.load({ANIMAT_BAD_PLUGIN_DIR, dir});
   const auto& problems = r.problems();
-  EXPECT_TRUE(mentions(problems, "bad_abi.so", "ABI version 5, this program takes 1 to 4"));
+  EXPECT_TRUE(mentions(problems, "bad_abi.so", "built for plugin ABI 6; this program takes ABI 5"));
+  EXPECT_TRUE(mentions(problems, "abi4_controller.so", "rebuild it against ABI 5"));
   EXPECT_TRUE(mentions(problems, "no_entry.so", "no animat_plugin_register entry point"));
   EXPECT_TRUE(mentions(problems, "duplicate_native.so", "backend 'native' is already provided"));
   EXPECT_TRUE(mentions(problems, "garbage.so", "not loadable"));
-  EXPECT_TRUE(mentions(problems, "holey_backend.so", "'holey': callback destroy is NULL"));
-  EXPECT_TRUE(mentions(problems, "holey_task.so", "'holey': callback release is NULL"));
+  EXPECT_TRUE(mentions(problems, "holey_backend.so", "'holey': callback release is NULL"));
+  EXPECT_TRUE(mentions(problems, "holey_task.so", "'holey': callback configure is NULL"));
   EXPECT_TRUE(mentions(problems, "odd_task.so", "'odd': food_tests 99 is not between 0 and 4"));
   EXPECT_TRUE(mentions(problems, "spaced_name.so", "a plugin name with spaces or control"));
-  EXPECT_EQ(problems.size(), 8u);
+  EXPECT_EQ(problems.size(), 9u);
   EXPECT_EQ(r.find(ANIMAT_PLUGIN_BACKEND, "holey"), nullptr);
   EXPECT_EQ(r.find(ANIMAT_PLUGIN_TASK, "holey"), nullptr);
   EXPECT_EQ(r.find(ANIMAT_PLUGIN_TASK, "future"), nullptr);
   ASSERT_NE(r.find(ANIMAT_PLUGIN_BACKEND, "native"), nullptr);
-  EXPECT_EQ(r.find(ANIMAT_PLUGIN_BACKEND, "native")->file.filename(), "animat_backend_native.so");
+  EXPECT_NE(r.find(ANIMAT_PLUGIN_BACKEND, "native")->built_in, nullptr);
   fs::remove_all(dir);
 }
 
-// A plugin built for ABI 1 loads, and the callbacks ABI 2 added read as absent: the batch
-// outputs fall back to one call per cell, the silent-input hint is dropped.
-TEST(PluginRegistry, Abi1PluginLoadsWithoutTheAbi2Callbacks) {
+// A plugin that reads a key its config_keys do not declare fails the run, naming the key.
+TEST(PluginRegistry, APluginReadingAKeyItDoesNotDeclareIsStopped) {
   PluginRegistry r;
-  r.load({ANIMAT_BINARY_DIR, ANIMAT_BAD_PLUGIN_DIR});
-  ASSERT_NE(r.find(ANIMAT_PLUGIN_CONTROLLER, "abi1"), nullptr);
-  const Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/quick.yaml");
-  const auto c = r.controller("abi1", e, Genome{});
-  c->set_num_cells(3);
-  c->set_silent_inputs(0b10111u);
-  for (int k = 0; k < kNumOutputs; ++k) {
-    std::vector<double> out(3, -1.0);
-    c->outputs(static_cast<OutputRole>(k), out);
-    EXPECT_EQ(out, std::vector<double>(3, 0.25 * k));
+  r.load({ANIMAT_FAILING_PLUGIN_DIR});
+  Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/quick.yaml");
+  e.backend = "failing";
+  EXPECT_NO_THROW(r.parts(e)->backend());
+  setenv("ANIMAT_TEST_FAIL", "undeclared", 1);
+  try {
+    r.parts(e);
+    ADD_FAILURE() << "not stopped";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("backend 'failing': reads the key 'physics.spring_k', "
+                                           "which its config_keys do not declare"),
+              std::string::npos)
+        << err.what();
   }
+  unsetenv("ANIMAT_TEST_FAIL");
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 
 #include "plugins/animat_plugin.h"
 
-static const animat_backend_api kBackend = {NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
+static const animat_backend_api kBackend = {0};
 static const animat_plugin_descriptor kSpaced = {ANIMAT_PLUGIN_ABI_VERSION,
                                                  "a\nskipped b",
                                                  ANIMAT_PLUGIN_BACKEND,

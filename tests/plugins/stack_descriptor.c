@@ -6,9 +6,17 @@
 
 #include "plugins/animat_plugin.h"
 
-static double fitness(const animat_config* config, const animat_test_results* results) {
-  (void)config;
+static double fitness(const void* configured, const animat_test_results* results) {
+  (void)configured;
   return results->displacement;
+}
+static int configured;
+static void* configure(const animat_config* config) {
+  (void)config;
+  return &configured;
+}
+static void release(void* self) {
+  (void)self;
 }
 
 /* Through a volatile pointer, so that the compiler keeps the stores to objects about to die. */
@@ -22,6 +30,8 @@ int animat_plugin_register(animat_registrar* r) {
   animat_task_api task;
   memset(&task, 0, sizeof task);
   task.food_tests = 0;
+  task.configure = configure;
+  task.release = release;
   task.fitness = fitness;
   animat_plugin_descriptor d = {
       ANIMAT_PLUGIN_ABI_VERSION, name, ANIMAT_PLUGIN_TASK, description, keys, NULL, NULL, &task};

@@ -47,7 +47,7 @@ TEST(Allocation, AdultStepsDoNotAllocate) {
     p.physics.substeps = 16;
     Rng rng(501);
     const Network net = decode(random_genome(RandomGenomeParams{}, rng), p.grn);
-    BodySimulation sim(p, std::make_unique<NativeBackend>(p.physics),
+    BodySimulation sim(p, std::make_unique<NativeSolver>(p.physics),
                        std::make_unique<GrnController<float>>(net, 32, p.diffusion, 96));
     sim.start_adult(tapered_body());
     sim.food = FoodParticle{300, 50};
@@ -61,7 +61,7 @@ TEST(Allocation, PerturbedStepsDoNotAllocate) {
   ModelParams p;
   Rng rng(501);
   const Network net = decode(random_genome(RandomGenomeParams{}, rng), p.grn);
-  BodySimulation sim(p, std::make_unique<NativeBackend>(p.physics),
+  BodySimulation sim(p, std::make_unique<NativeSolver>(p.physics),
                      std::make_unique<GrnController<float>>(net, 32, p.diffusion, 96));
   sim.start_adult(tapered_body());
   PerturbationParams pp;

@@ -18,7 +18,7 @@ using namespace animat::test;
 BodySimulation grn_sim(const ModelParams& p, const Network& net) {
   const int max_cells = p.development.max_cells;
   return BodySimulation(
-      p, std::make_unique<NativeBackend>(p.physics),
+      p, std::make_unique<NativeSolver>(p.physics),
       std::make_unique<GrnController<float>>(net, max_cells, p.diffusion, 3 * max_cells));
 }
 
@@ -36,7 +36,7 @@ TEST(BodySimulation, RandomGenomesDevelopSafely) {
     BodySimulation sim = grn_sim(p, decode(genome_number(i), p.grn));
     sim.start_zygote();
     const bool ok = sim.develop();
-    const BodyState& s = sim.state();
+    const StateView s = sim.state();
     ASSERT_LE(sim.num_cells(), 32);
     max_cells_seen = std::max(max_cells_seen, sim.num_cells());
     multicellular += sim.num_cells() > 1;
@@ -68,7 +68,7 @@ TEST(BodySimulation, DevelopmentGrowsAndMatures) {
     EXPECT_EQ(sim.scene().num_springs(), static_cast<int>(sim.rest_lengths().size()));
     EXPECT_GT(sim.scene().outline.size(), 2u);
     // L0 is the length at maturation.
-    const BodyState& s = sim.state();
+    const StateView s = sim.state();
     for (int e = 0; e < sim.scene().num_springs(); ++e) {
       const Edge& sp = sim.scene().springs[e];
       EXPECT_DOUBLE_EQ(sim.scene().rest0[e],
@@ -78,7 +78,7 @@ TEST(BodySimulation, DevelopmentGrowsAndMatures) {
     // The same simulation restarted from an adult body keeps nothing of the development.
     const int divided_at = sim.last_division_step();
     EXPECT_GE(divided_at, 0);
-    sim.start_adult(BodyState(sim.state()));
+    sim.start_adult(sim.state().copy());
     EXPECT_EQ(sim.last_division_step(), -1) << "was " << divided_at;
     EXPECT_EQ(sim.steps_done(), 0);
   }

@@ -9,7 +9,7 @@
 #include "engine/body/body_simulation.h"
 #include "engine/body/body_topology.h"
 #include "engine/body/controller_waveform_cells.h"
-#include "physics_native/native_backend.h"
+#include "physics_native/native_solver.h"
 
 namespace animat::test {
 
@@ -46,19 +46,19 @@ inline BodyState random_cells(Rng& rng, int n, double speed = 0.0) {
   return body;
 }
 
-inline double centre_x(const BodyState& s) {
+inline double centre_x(const StateView& s) {
   return s.x.mean();
 }
-inline double centre_y(const BodyState& s) {
+inline double centre_y(const StateView& s) {
   return s.y.mean();
 }
-inline double length_x(const BodyState& s) {
+inline double length_x(const StateView& s) {
   return s.x.maxCoeff() - s.x.minCoeff();
 }
 
 inline BodySimulation waveform_sim(const ModelParams& p, const WaveformParams& w,
                                    const BodyState& body) {
-  BodySimulation sim(p, std::make_unique<NativeBackend>(p.physics),
+  BodySimulation sim(p, std::make_unique<NativeSolver>(p.physics),
                      std::make_unique<WaveformController>(w, p.development.max_cells));
   sim.start_adult(body);
   return sim;

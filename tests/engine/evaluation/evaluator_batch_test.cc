@@ -10,7 +10,7 @@
 #include "engine/evaluation/evaluator.h"
 #include "genome/genome_file.h"
 #include "genome/genome_random.h"
-#include "physics_native/native_backend.h"
+#include "physics_native/native_solver.h"
 #include "plugins/first_party.h"
 #include "tests/engine/evaluation/expect_evaluation.h"
 

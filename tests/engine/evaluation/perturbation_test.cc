@@ -58,7 +58,7 @@ struct Adult {
 Adult adult(const PerturbationParams& pp) {
   ModelParams p;
   Adult a{
-      BodySimulation(p, std::make_unique<NativeBackend>(p.physics), std::make_unique<Recorder>())};
+      BodySimulation(p, std::make_unique<NativeSolver>(p.physics), std::make_unique<Recorder>())};
   a.sim.start_adult(test::tapered_body());
   a.sim.perturb(pp);
   a.sim.food = FoodParticle{300.0, 40.0};
@@ -75,7 +75,7 @@ TEST(Perturbation, AllOffLeavesTheSimulationToTheBit) {
   PerturbationParams off;
   off.seed = 7;
   ModelParams p;
-  BodySimulation plain(p, std::make_unique<NativeBackend>(p.physics), std::make_unique<Recorder>());
+  BodySimulation plain(p, std::make_unique<NativeSolver>(p.physics), std::make_unique<Recorder>());
   plain.start_adult(test::tapered_body());
   plain.food = FoodParticle{300.0, 40.0};
   Adult a = adult(off);
@@ -83,7 +83,7 @@ TEST(Perturbation, AllOffLeavesTheSimulationToTheBit) {
     ASSERT_TRUE(plain.step());
     ASSERT_TRUE(a.sim.step());
   }
-  const BodyState &s = plain.state(), &t = a.sim.state();
+  const StateView s = plain.state(), t = a.sim.state();
   for (int i = 0; i < plain.num_cells(); ++i) {
     EXPECT_EQ(s.x[i], t.x[i]);
     EXPECT_EQ(s.y[i], t.y[i]);

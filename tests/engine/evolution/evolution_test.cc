@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <functional>
 
+#include <fmt/format.h>
+
 #include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "engine/config/embedded_experiments.h"

@@ -33,7 +33,7 @@ void PrintTo(const BackendCase& c, std::ostream* os) {
 
 const BackendCase kBackends[] = {
     // Double precision, internal forces cancel to round-off at every sub-step.
-    {"native", [](const PhysicsParams& p) { return std::make_unique<NativeBackend>(p); }, 4, 1e-9,
+    {"native", [](const PhysicsParams& p) { return std::make_unique<NativeSolver>(p); }, 4, 1e-9,
      1e-9, 1e-9, 1000},
     // Box2D works in float (6e-8 relative) and integrates the drag explicitly: 16 sub-steps.
     // Each cell's force and velocity update rounds to float, so internal forces no longer
@@ -98,7 +98,7 @@ TEST_P(Conformance, MirrorSymmetricBodyStaysOnItsAxis) {
   double worst = 0.0;
   for (int k = 0; k < 5000; ++k) {
     ASSERT_TRUE(s.step());
-    const BodyState& st = s.state();
+    const StateView st = s.state();
     worst = std::max(worst, std::abs(centre_y(st)));
     for (int i = 0; i < st.num_cells(); ++i)
       worst = std::max(worst, std::abs(st.y[i] + st.y[mirror[i]]));
@@ -128,7 +128,7 @@ TEST_P(Conformance, SnapshotRestoreReplaysExactly) {
   for (int k = 0; k < 50; ++k) s.step();
   const SimulationSnapshot snap = s.snapshot();
   for (int k = 0; k < 100; ++k) s.step();
-  const BodyState first = s.state();
+  const BodyState first = s.state().copy();
   s.restore(snap);
   for (int k = 0; k < 100; ++k) s.step();
   EXPECT_TRUE((s.state().x == first.x).all() && (s.state().y == first.y).all());
@@ -153,7 +153,7 @@ TEST_P(Conformance, RandomGenomesDevelopSafely) {
       ASSERT_TRUE(s.instability().has_value());
       continue;
     }
-    const BodyState& st = s.state();
+    const StateView st = s.state();
     ASSERT_TRUE(st.x.allFinite() && st.y.allFinite() && st.vx.allFinite() && st.vy.allFinite())
         << i;
   }

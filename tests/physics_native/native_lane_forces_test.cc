@@ -2,12 +2,13 @@
 // for that lane's state and actuation (to round-off: the batch is compiled without FMA
 // contraction), and the same bits whatever the number of lanes and whatever the other lanes
 // hold.
-#include "physics_native/native_batch_forces.h"
+#include "physics_native/native_forces.h"
 
 #include <gtest/gtest.h>
 
 #include "engine/body/body_topology.h"
-#include "physics_native/native_backend.h"
+#include "physics_native/native_solver.h"
+#include "tests/physics_native/reference_forces.h"
 #include "tests/engine/body/sim_helpers.h"
 
 namespace animat {
@@ -26,8 +27,8 @@ Lane random_lane(const BodyState& body, Rng& rng) {
   return l;
 }
 
-BatchState pack(const std::vector<Lane>& lanes) {
-  BatchState s;
+WorldState pack(const std::vector<Lane>& lanes) {
+  WorldState s;
   s.resize(lanes[0].state.num_cells(), static_cast<int>(lanes.size()));
   for (int l = 0; l < s.lanes; ++l)
     for (int i = 0; i < s.num_cells; ++i) {
@@ -47,7 +48,7 @@ std::vector<double> pack_act(const std::vector<Lane>& lanes) {
   return act;
 }
 
-TEST(BatchForces, EveryLaneIsTheSharedForceLawsAndTheSameBitsAtEveryWidth) {
+TEST(NativeForces, EveryLaneIsTheSharedForceLawsAndTheSameBitsAtEveryWidth) {
   const BodyState body = tapered_body();
   BodyScene scene;
   build_adult_topology(body, scene);
@@ -56,29 +57,27 @@ TEST(BatchForces, EveryLaneIsTheSharedForceLawsAndTheSameBitsAtEveryWidth) {
   Rng rng(41);
   std::vector<Lane> all;
   for (int l = 0; l < 8; ++l) all.push_back(random_lane(body, rng));
-  BatchForceOut single[8];
+  WorldForces single[8];
   for (int l = 0; l < 8; ++l) {
-    BatchForces one;
+    NativeForces one;
     one.prepare(scene, p, 1);
     one.set_actuation(pack_act({all[l]}));
     one.evaluate(pack({all[l]}), single[l]);
   }
   for (const int width : {1, 3, 4, 8}) {
     const std::vector<Lane> lanes(all.begin(), all.begin() + width);
-    BatchForces batch;
+    NativeForces batch;
     batch.prepare(scene, p, width);
     batch.set_actuation(pack_act(lanes));
-    BatchForceOut out;
+    WorldForces out;
     for (int repeat = 0; repeat < 2; ++repeat) batch.evaluate(pack(lanes), out);
     for (int l = 0; l < width; ++l) {
-      NativeBackend ref(p);
-      ref.set_scene(scene, lanes[l].state);
-      ref.set_actuation(lanes[l].act);
+      std::vector<double> rest(scene.rest0.size());
+      actuated_rest_lengths(scene, lanes[l].act, p, rest);
       ForceSources f;
-      f.resize(body.num_cells());
       DragJacobian j;
       j.resize(body.num_cells());
-      ref.evaluate_forces(lanes[l].state, f, &j);
+      reference_forces(scene, rest, p, lanes[l].state, f, &j);
       const double scale = f.spring.fx.abs().maxCoeff() + f.pressure.fx.abs().maxCoeff() + 1.0;
       for (int i = 0; i < body.num_cells(); ++i) {
         const int k = i * width + l;
@@ -101,7 +100,7 @@ TEST(BatchForces, EveryLaneIsTheSharedForceLawsAndTheSameBitsAtEveryWidth) {
 }
 
 // A lane's forces do not depend on the other lanes: the same lane among other states, or alone.
-TEST(BatchForces, ALaneIgnoresItsNeighbours) {
+TEST(NativeForces, ALaneIgnoresItsNeighbours) {
   const BodyState body = slender_body();
   BodyScene scene;
   build_adult_topology(body, scene);
@@ -110,12 +109,12 @@ TEST(BatchForces, ALaneIgnoresItsNeighbours) {
   std::vector<Lane> crowd{random_lane(body, rng), mine, random_lane(body, rng),
                           random_lane(body, rng), random_lane(body, rng)};
   const PhysicsParams p;
-  BatchForces alone, among;
+  NativeForces alone, among;
   alone.prepare(scene, p, 1);
   among.prepare(scene, p, 5);
   alone.set_actuation(pack_act({mine}));
   among.set_actuation(pack_act(crowd));
-  BatchForceOut a, b;
+  WorldForces a, b;
   alone.evaluate(pack({mine}), a);
   among.evaluate(pack(crowd), b);
   for (int i = 0; i < body.num_cells(); ++i) {

@@ -1,4 +1,4 @@
-#include "physics_native/native_batch.h"
+#include "physics_native/native_solver.h"
 
 #include <algorithm>
 
@@ -13,12 +13,13 @@ void resize_all(std::size_t n, std::initializer_list<std::vector<double>*> vs) {
 
 }  // namespace
 
-NativeBatch::NativeBatch(const BodyScene& scene, const PhysicsParams& p, const BodyState& start,
-                         int lanes)
-    : scene_(scene), p_(p), n_(scene.num_cells), w_(lanes) {
+void NativeSolver::set_scene(const BodyScene& scene, const StateView& state, int lanes) {
+  scene_ = scene;
+  n_ = scene.num_cells;
+  w_ = lanes;
   slot_.resize(lanes);
   for (int l = 0; l < lanes; ++l) slot_[l] = l;
-  lane_state_.assign(lanes, start);
+  retired_.assign(lanes, BodyState{});
   rest_given_.assign(lanes, 0);
   rest_.assign(lanes, scene.rest0);
   std::vector<int> a, b;
@@ -27,103 +28,79 @@ NativeBatch::NativeBatch(const BodyScene& scene, const PhysicsParams& p, const B
     b.push_back(scene.springs[e].b);
   }
   solve_.prepare(n_, a, b);
+  size_arrays();
+  std::fill(act_.begin(), act_.end(), 0.0);
+  for (int l = 0; l < lanes; ++l) write_slot(l, state);
+  forces_.evaluate(s_, f_);  // sizes f_
+}
+
+// The arrays of w_ slots (after the first scene they only shrink as lanes are packed).
+void NativeSolver::size_arrays() {
   forces_.prepare(scene_, p_, w_);
   solve_.set_lanes(w_);
   s_.resize(n_, w_);
   stage_.resize(n_, w_);
   const std::size_t nw = std::size_t(n_) * w_;
-  act_.assign(nw, 0.0);
+  act_.resize(nw);
   resize_all(nw, {&dvx_, &dvy_, &sum_x_, &sum_y_, &sum_fx_, &sum_fy_});
-  for (int l = 0; l < lanes; ++l) write_slot(l);
-  forces_.evaluate(s_, f_);  // sizes f_
 }
 
-void NativeBatch::write_slot(int lane) {
-  const BodyState& b = lane_state_[lane];
-  const int s = slot_[lane];
+void NativeSolver::write_slot(int slot, const StateView& b) {
   for (int i = 0; i < n_; ++i) {
-    s_.at(s_.x, i, s) = b.x[i];
-    s_.at(s_.y, i, s) = b.y[i];
-    s_.at(s_.vx, i, s) = b.vx[i];
-    s_.at(s_.vy, i, s) = b.vy[i];
+    s_.at(s_.x, i, slot) = b.x[i];
+    s_.at(s_.y, i, slot) = b.y[i];
+    s_.at(s_.vx, i, slot) = b.vx[i];
+    s_.at(s_.vy, i, slot) = b.vy[i];
   }
 }
 
-void NativeBatch::read_slot(int lane) {
-  BodyState& b = lane_state_[lane];
+StateView NativeSolver::state(int lane) const {
   const int s = slot_[lane];
-  for (int i = 0; i < n_; ++i) {
-    b.x[i] = s_.at(s_.x, i, s);
-    b.y[i] = s_.at(s_.y, i, s);
-    b.vx[i] = s_.at(s_.vx, i, s);
-    b.vy[i] = s_.at(s_.vy, i, s);
+  if (s < 0) return retired_[lane];
+  return {s_.x.data() + s, s_.y.data() + s, s_.vx.data() + s, s_.vy.data() + s, n_, w_};
+}
+
+void NativeSolver::set_state(int lane, const StateView& state) {
+  if (slot_[lane] >= 0) {
+    write_slot(slot_[lane], state);
+  } else {
+    retired_[lane] = state.copy();
   }
 }
 
-void NativeBatch::set_state(int lane, const BodyState& state) {
-  lane_state_[lane] = state;
-  if (slot_[lane] >= 0) write_slot(lane);
-}
-
-void NativeBatch::set_rest_lengths(int lane, std::span<const double> rest) {
+void NativeSolver::set_rest_lengths(int lane, std::span<const double> rest) {
   std::copy(rest.begin(), rest.end(), rest_[lane].begin());
   rest_given_[lane] = 1;
 }
 
-void NativeBatch::set_actuation(int lane, std::span<const double> act) {
+void NativeSolver::set_actuation(int lane, std::span<const double> act) {
   const int s = slot_[lane];
   if (s < 0) return;
   for (int i = 0; i < n_; ++i) act_[std::size_t(i) * w_ + s] = act[i];
   rest_given_[lane] = 0;
 }
 
-void NativeBatch::begin_step() {
+void NativeSolver::begin_step() {
   forces_.set_actuation(act_);
   for (int l = 0; l < lanes(); ++l)
     if (slot_[l] >= 0 && rest_given_[l]) forces_.set_rest_lengths(slot_[l], rest_[l]);
 }
 
-void NativeBatch::end_step() {
-  for (int l = 0; l < lanes(); ++l)
-    if (slot_[l] >= 0) read_slot(l);
-}
-
-void NativeBatch::step() {
+void NativeSolver::step() {
   if (w_ == 0) return;
   begin_step();
   const int n = scene_.development ? p_.development_substeps : p_.substeps;
   const double h = 1.0 / n;
   for (int k = 0; k < n; ++k) integrate(h);
-  end_step();
 }
 
-void NativeBatch::substep(double h) {
+void NativeSolver::substep(double h) {
   if (w_ == 0) return;
   begin_step();
   integrate(h);
-  end_step();
 }
 
-void NativeBatch::evaluate(const BodyState& s, ForceBuffer& total, DragJacobian* jacobian) {
-  begin_step();
-  for (int i = 0; i < n_; ++i) {
-    stage_.x[i] = s.x[i];
-    stage_.y[i] = s.y[i];
-    stage_.vx[i] = s.vx[i];
-    stage_.vy[i] = s.vy[i];
-  }
-  forces_.evaluate(stage_, f_);
-  for (int i = 0; i < n_; ++i) {
-    total.fx[i] = f_.fx[i];
-    total.fy[i] = f_.fy[i];
-    if (!jacobian) continue;
-    jacobian->xx[i] = f_.gxx[i];
-    jacobian->xy[i] = f_.gxy[i];
-    jacobian->yy[i] = f_.gyy[i];
-  }
-}
-
-void NativeBatch::integrate(double h) {
+void NativeSolver::integrate(double h) {
   switch (p_.integrator) {
     case Integrator::kSemiImplicitEuler:
       return substep_semi_implicit_euler(h);
@@ -136,7 +113,7 @@ void NativeBatch::integrate(double h) {
 
 // v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'. G is the drags' Jacobian, so the
 // stiff quadratic drag is damped implicitly while the scheme stays consistent with the true force.
-void NativeBatch::substep_semi_implicit_euler(double h) {
+void NativeSolver::substep_semi_implicit_euler(double h) {
   run_lanes([&] {
     const double hm = h / p_.cell_mass;
     forces_.evaluate(s_, f_);
@@ -154,7 +131,7 @@ void NativeBatch::substep_semi_implicit_euler(double h) {
 
 // Velocity Verlet for velocity-dependent forces: the force at the new position is taken at the
 // Euler-predicted velocity v + h a, which keeps the method second order.
-void NativeBatch::substep_velocity_verlet(double h) {
+void NativeSolver::substep_velocity_verlet(double h) {
   run_lanes([&] {
     const double hm = h / p_.cell_mass;
     const std::size_t nw = std::size_t(n_) * w_;
@@ -180,7 +157,7 @@ void NativeBatch::substep_velocity_verlet(double h) {
 }
 
 // Classical RK4 on (x, v), the weighted stage derivatives summed in order.
-void NativeBatch::substep_rk4(double h) {
+void NativeSolver::substep_rk4(double h) {
   run_lanes([&] {
     const double hm = h / p_.cell_mass;
     const std::size_t nw = std::size_t(n_) * w_;
@@ -223,31 +200,29 @@ void NativeBatch::substep_rk4(double h) {
   });
 }
 
-void NativeBatch::retire(int lane) {
+void NativeSolver::retire(int lane) {
   if (slot_[lane] < 0) return;
+  retired_[lane] = state(lane).copy();
   slot_[lane] = -1;
   const int live =
       static_cast<int>(std::count_if(slot_.begin(), slot_.end(), [](int s) { return s >= 0; }));
   if (live <= w_ / 2) pack();
 }
 
-// The live lanes into the first slots of a narrower batch (the buffers only shrink). Their
+// The live lanes into the first slots of a narrower world (the buffers only shrink). Their
 // actuation is set again before the next step, as every step begins.
-void NativeBatch::pack() {
+void NativeSolver::pack() {
+  std::vector<BodyState> live;
+  for (int l = 0; l < lanes(); ++l)
+    if (slot_[l] >= 0) live.push_back(state(l).copy());
   int next = 0;
   for (int& s : slot_)
     if (s >= 0) s = next++;
   w_ = next;
   if (w_ == 0) return;
-  forces_.prepare(scene_, p_, w_);
-  solve_.set_lanes(w_);
-  s_.resize(n_, w_);
-  stage_.resize(n_, w_);
-  const std::size_t nw = std::size_t(n_) * w_;
-  act_.resize(nw);
-  resize_all(nw, {&dvx_, &dvy_, &sum_x_, &sum_y_, &sum_fx_, &sum_fy_});
-  for (int l = 0; l < lanes(); ++l)
-    if (slot_[l] >= 0) write_slot(l);
+  size_arrays();
+  for (int l = 0, k = 0; l < lanes(); ++l)
+    if (slot_[l] >= 0) write_slot(slot_[l], live[k++]);
 }
 
 }  // namespace animat

@@ -11,11 +11,11 @@
 #include <span>
 #include <vector>
 
-#include "physics_native/native_batch_forces.h"
+#include "physics_native/native_forces.h"
 
 namespace animat {
 
-class BatchDragSolve {
+class DragSolve {
  public:
   // The elimination of a body of num_cells cells coupled along the outline edges whose ends are
   // given; allocates.
@@ -25,13 +25,13 @@ class BatchDragSolve {
   void set_lanes(int lanes);
   // dv = (I + hm G)^-1 hm F per lane, G the drags' Jacobian of f; with coupled = false only
   // each cell's own block (drag_solve.mode: cell_blocks). dv: [cell * lanes + lane].
-  void solve(double hm, bool coupled, const BatchForceOut& f, std::vector<double>& dvx,
+  void solve(double hm, bool coupled, const WorldForces& f, std::vector<double>& dvx,
              std::vector<double>& dvy);
   int num_fill() const { return num_pairs_ - num_edges_; }  // blocks created by the elimination
 
  private:
   template <int W>
-  void solve_lanes(double hm, bool coupled, const BatchForceOut& f, double* dvx, double* dvy);
+  void solve_lanes(double hm, bool coupled, const WorldForces& f, double* dvx, double* dvy);
 
   struct Pivot {
     int cell, nb_begin, nb_end, up_begin, up_end;

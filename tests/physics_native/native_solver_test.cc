@@ -1,7 +1,6 @@
-// The native batch (physics_native/native_batch.h): each lane to the bit the same whatever the
-// number of lanes, whatever the other lanes hold and after lanes are retired, and the same as
-// the single-body backend.
-#include "physics_native/native_batch.h"
+// The native solver's world (physics_native/native_solver.h): each lane to the bit the same
+// whatever the number of lanes, whatever the other lanes hold and after lanes are retired.
+#include "physics_native/native_solver.h"
 
 #include <gtest/gtest.h>
 
@@ -64,22 +63,23 @@ BodyScene scene_of(const BodyState& body) {
 // Steps every lane `steps` times in one batch, at its own actuation.
 std::vector<BodyState> run_batch(const BodyScene& scene, const PhysicsParams& p,
                                  const std::vector<Lane>& lanes, int steps) {
-  NativeBatch batch(scene, p, lanes[0].start, static_cast<int>(lanes.size()));
+  NativeSolver batch(p);
+  batch.set_scene(scene, lanes[0].start, static_cast<int>(lanes.size()));
   for (std::size_t l = 0; l < lanes.size(); ++l) batch.set_state(int(l), lanes[l].start);
   for (int s = 0; s < steps; ++s) {
     for (std::size_t l = 0; l < lanes.size(); ++l) batch.set_actuation(int(l), lanes[l].act);
     batch.step();
   }
   std::vector<BodyState> out;
-  for (std::size_t l = 0; l < lanes.size(); ++l) out.push_back(batch.state(int(l)));
+  for (std::size_t l = 0; l < lanes.size(); ++l) out.push_back(batch.state(int(l)).copy());
   return out;
 }
 
-bool same_bits(const BodyState& a, const BodyState& b) {
+bool same_bits(const StateView& a, const StateView& b) {
   return (a.x == b.x).all() && (a.y == b.y).all() && (a.vx == b.vx).all() && (a.vy == b.vy).all();
 }
 
-TEST(NativeBatch, EveryLaneTheSameBitsAtEveryWidth) {
+TEST(NativeSolver, EveryLaneTheSameBitsAtEveryWidth) {
   for (const BodyState& body : bodies())
     for (const PhysicsParams& p : settings()) {
       const BodyScene scene = scene_of(body);
@@ -97,18 +97,19 @@ TEST(NativeBatch, EveryLaneTheSameBitsAtEveryWidth) {
     }
 }
 
-TEST(NativeBatch, RetiredLanesStopAndTheOthersGoOnTheSame) {
+TEST(NativeSolver, RetiredLanesStopAndTheOthersGoOnTheSame) {
   const BodyScene scene = scene_of(tapered_body());
   const std::vector<Lane> lanes = random_lanes(tapered_body(), 4, 12);
   std::vector<BodyState> alone;
   for (const Lane& l : lanes) alone.push_back(run_batch(scene, {}, {l}, 60)[0]);
-  NativeBatch batch(scene, {}, lanes[0].start, 4);
+  NativeSolver batch(PhysicsParams{});
+  batch.set_scene(scene, lanes[0].start, 4);
   for (int l = 0; l < 4; ++l) batch.set_state(l, lanes[l].start);
   BodyState frozen;
   for (int s = 0; s < 60; ++s) {
     if (s == 10) {
       batch.retire(2);
-      frozen = batch.state(2);
+      frozen = batch.state(2).copy();
     }
     if (s == 20) {
       batch.retire(0);  // two of four left: packed into two slots
@@ -122,9 +123,9 @@ TEST(NativeBatch, RetiredLanesStopAndTheOthersGoOnTheSame) {
   EXPECT_TRUE(same_bits(batch.state(2), frozen));
 }
 
-// The single-body backend is a batch of one lane: a body steps to the same bits alone or as a
-// lane of a batch, in the adult and in development (developmental drag, its own sub-steps).
-TEST(NativeBatch, TheSingleBodyBackendIsALaneToTheBit) {
+// One body is a world of one lane: a body steps to the same bits alone or as a lane of a world
+// of three, in the adult and in development (developmental drag, its own sub-steps).
+TEST(NativeSolver, OneBodyIsALaneToTheBit) {
   for (const bool development : {false, true})
     for (const BodyState& body : bodies())
       for (PhysicsParams p : settings()) {
@@ -132,37 +133,23 @@ TEST(NativeBatch, TheSingleBodyBackendIsALaneToTheBit) {
         scene.development = development;
         p.development_substeps = p.substeps;  // explicit integrators need them for dev drag
         const std::vector<Lane> lanes = random_lanes(body, 3, 13);
-        NativeBackend single(p);
+        NativeSolver single(p);
         single.set_scene(scene, lanes[1].start);
         for (int s = 0; s < 5; ++s) {
-          single.set_actuation(lanes[1].act);
+          single.set_actuation(0, lanes[1].act);
           single.step();
         }
-        NativeBatch batch(scene, p, body, 3);
-        for (int l = 0; l < 3; ++l) batch.set_state(l, lanes[l].start);
+        NativeSolver world(p);
+        world.set_scene(scene, body, 3);
+        for (int l = 0; l < 3; ++l) world.set_state(l, lanes[l].start);
         for (int s = 0; s < 5; ++s) {
-          for (int l = 0; l < 3; ++l) batch.set_actuation(l, lanes[l].act);
-          batch.step();
+          for (int l = 0; l < 3; ++l) world.set_actuation(l, lanes[l].act);
+          world.step();
         }
-        ASSERT_TRUE(single.state().x.allFinite());
-        EXPECT_TRUE(same_bits(batch.state(1), single.state()))
+        ASSERT_TRUE(single.state(0).x.allFinite());
+        EXPECT_TRUE(same_bits(world.state(1), single.state(0)))
             << int(p.integrator) << " development " << development;
       }
-}
-
-// The backend batches adult bodies; development is one body at a time.
-TEST(NativeBatch, TheBackendBatchesTheAdult) {
-  const BodyState body = tapered_body();
-  const BodyScene scene = scene_of(body);
-  NativeBackend backend{PhysicsParams{}};
-  backend.set_scene(scene, body);
-  EXPECT_TRUE(backend.batches());
-  EXPECT_NE(backend.make_batch(4), nullptr);
-  BodyScene developing = scene;
-  developing.development = true;
-  backend.set_scene(developing, body);
-  EXPECT_FALSE(backend.batches());
-  EXPECT_EQ(backend.make_batch(4), nullptr);
 }
 
 }  // namespace

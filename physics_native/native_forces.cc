@@ -1,4 +1,4 @@
-#include "physics_native/native_batch_forces.h"
+#include "physics_native/native_forces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -183,13 +183,13 @@ std::vector<int> spread_order(const std::vector<std::pair<int, int>>& keys) {
 
 }  // namespace
 
-void BatchState::resize(int cells, int width) {
+void WorldState::resize(int cells, int width) {
   num_cells = cells;
   lanes = width;
   for (std::vector<double>* v : {&x, &y, &vx, &vy}) v->assign(std::size_t(cells) * width, 0.0);
 }
 
-void BatchForces::prepare(const BodyScene& scene, const PhysicsParams& p, int lanes) {
+void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p, int lanes) {
   p_ = p;
   development_ = scene.development;
   w_ = lanes;
@@ -246,7 +246,7 @@ void BatchForces::prepare(const BodyScene& scene, const PhysicsParams& p, int la
   push_order_ = spread_order(keys);
 }
 
-void BatchForces::set_actuation(std::span<const double> act) {
+void NativeForces::set_actuation(std::span<const double> act) {
   run_lanes([&] {
     const int w = w_;
     for (int e = 0; e < ns_; ++e) {
@@ -260,14 +260,14 @@ void BatchForces::set_actuation(std::span<const double> act) {
   });
 }
 
-void BatchForces::set_rest_lengths(int lane, std::span<const double> rest) {
+void NativeForces::set_rest_lengths(int lane, std::span<const double> rest) {
   for (int e = 0; e < ns_; ++e) rest_[e * w_ + lane] = rest[e];
 }
 
 // The loops over lanes have a trip count fixed at compile time (W > 0) or the batch's width
 // (W = 0): the same operations either way, so the same bits.
 template <int W>
-void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
+void NativeForces::evaluate_lanes(const WorldState& s, WorldForces& out) {
   const int w = W > 0 ? W : w_;
   const std::size_t nw = std::size_t(nc_) * w;
   if (out.fx.size() != nw)
@@ -324,7 +324,7 @@ void BatchForces::evaluate_lanes(const BatchState& s, BatchForceOut& out) {
 
 // Chamber pressure (as add_chamber_pressure) into pfx_, pfy_.
 template <int W>
-void BatchForces::evaluate_pressure(const BatchState& s) {
+void NativeForces::evaluate_pressure(const WorldState& s) {
   const int w = W > 0 ? W : w_;
   zero(pfx_);
   zero(pfy_);
@@ -357,7 +357,7 @@ void BatchForces::evaluate_pressure(const BatchState& s) {
   }
 }
 
-void BatchForces::evaluate(const BatchState& s, BatchForceOut& out) {
+void NativeForces::evaluate(const WorldState& s, WorldForces& out) {
   run_lanes([&] {
     switch (w_) {
       case 1:

@@ -9,8 +9,8 @@
 //
 // The forces are the shared force laws' (engine/model/force_laws.h), source by source: springs,
 // fluid drag with its Jacobian blocks, developmental drag (development) or chamber pressure
-// (adult), each into its own accumulator, summed in the reference's order. A lane equals
-// NativeBackend::evaluate_forces on that lane's state to round-off (the springs are taken in
+// (adult), each into its own accumulator, summed in the force laws' order. A lane equals the
+// force laws on that lane's state to round-off (the springs are taken in
 // another order).
 #pragma once
 
@@ -23,7 +23,7 @@
 namespace animat {
 
 // The state of W lanes of bodies of n cells: positions (u) and velocities (u/step).
-struct BatchState {
+struct WorldState {
   int num_cells = 0, lanes = 0;
   std::vector<double> x, y, vx, vy;  // [cell * lanes + lane]
 
@@ -37,12 +37,12 @@ struct BatchState {
 // Per cell and lane: the total force (mass u / step^2) and the fluid drag's Jacobian block
 // -dF_i/dv_i (mass / step); per outline edge and lane the edge's block G_e, which is also the
 // coupling -dF_a/dv_b of its two ends.
-struct BatchForceOut {
+struct WorldForces {
   std::vector<double> fx, fy, gxx, gxy, gyy;  // [cell * lanes + lane]
   std::vector<double> oxx, oxy, oyy;          // [outline edge * lanes + lane]
 };
 
-class BatchForces {
+class NativeForces {
  public:
   // A scene (development: developmental drag, no pressure; adult: chamber pressure) for `lanes`
   // lanes; allocates. evaluate() sizes `out` at its first call and never allocates after it.
@@ -53,7 +53,7 @@ class BatchForces {
   // One lane's rest lengths (u) instead, until the next set_actuation.
   void set_rest_lengths(int lane, std::span<const double> rest);
   // Forces of every lane at state s.
-  void evaluate(const BatchState& s, BatchForceOut& out);
+  void evaluate(const WorldState& s, WorldForces& out);
   int lanes() const { return w_; }
   // Outline edges as spring indices, and each spring's end cells.
   const std::vector<int>& outline() const { return outline_; }
@@ -62,9 +62,9 @@ class BatchForces {
 
  private:
   template <int W>
-  void evaluate_lanes(const BatchState& s, BatchForceOut& out);
+  void evaluate_lanes(const WorldState& s, WorldForces& out);
   template <int W>
-  void evaluate_pressure(const BatchState& s);
+  void evaluate_pressure(const WorldState& s);
 
   PhysicsParams p_;
   bool development_ = false;

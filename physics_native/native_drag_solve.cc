@@ -1,4 +1,4 @@
-#include "physics_native/native_batch_solve.h"
+#include "physics_native/native_drag_solve.h"
 
 #include <algorithm>
 
@@ -6,7 +6,7 @@
 
 namespace animat {
 
-void BatchDragSolve::prepare(int num_cells, std::span<const int> ends_a,
+void DragSolve::prepare(int num_cells, std::span<const int> ends_a,
                              std::span<const int> ends_b) {
   n_ = num_cells;
   std::vector<int> pair(std::size_t(n_) * n_, -1);  // [lo * n + hi]
@@ -72,7 +72,7 @@ void BatchDragSolve::prepare(int num_cells, std::span<const int> ends_a,
   w_ = 0;
 }
 
-void BatchDragSolve::set_lanes(int lanes) {
+void DragSolve::set_lanes(int lanes) {
   w_ = lanes;
   const std::size_t nw = std::size_t(n_) * lanes, pw = std::size_t(num_pairs_) * lanes;
   for (std::vector<double>* v : {&dxx_, &dxy_, &dyy_, &ixx_, &ixy_, &iyy_, &rx_, &ry_})
@@ -194,7 +194,7 @@ inline void back_substitute(int w, const double* __restrict m0, const double* __
 }  // namespace
 
 template <int W>
-void BatchDragSolve::solve_lanes(double hm, bool coupled, const BatchForceOut& f, double* dvx,
+void DragSolve::solve_lanes(double hm, bool coupled, const WorldForces& f, double* dvx,
                                  double* dvy) {
   const int w = W > 0 ? W : w_;
   for (int c = 0; c < n_; ++c) {
@@ -277,7 +277,7 @@ void BatchDragSolve::solve_lanes(double hm, bool coupled, const BatchForceOut& f
   std::copy_n(ry, std::size_t(n_) * w, dvy);
 }
 
-void BatchDragSolve::solve(double hm, bool coupled, const BatchForceOut& f,
+void DragSolve::solve(double hm, bool coupled, const WorldForces& f,
                            std::vector<double>& dvx, std::vector<double>& dvy) {
   run_lanes([&] {
     switch (w_) {
