@@ -70,7 +70,12 @@ py::dict plugin_dict(const PluginInfo& p) {
   d["kind"] = plugin_kind_name(p.kind);
   d["description"] = p.description;
   d["config_keys"] = p.config_keys;
-  d["file"] = p.file;
+  // None for a part built into the module.
+  if (p.built_in) {
+    d["file"] = py::none();
+  } else {
+    d["file"] = p.file;
+  }
   return d;
 }
 
@@ -201,7 +206,7 @@ void bind_inputs(py::module_& m) {
         for (const PluginInfo& p : plugins().plugins()) out.append(plugin_dict(p));
         return out;
       },
-      "The plugins loaded: name, kind, description, config_keys, file.");
+      "The parts: name, kind, description, config_keys, file (None where built in).");
   def_signed(
       m, "skipped_plugins",
       [] {

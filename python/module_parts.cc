@@ -45,11 +45,9 @@ Registry& registry() {
   static Registry r;
   static const bool defaults = [] {
     std::vector<fs::path> dirs;
-    // The first-party plugins lie in the package's plugins/ (built or installed there with the
-    // module); no other folder of the module's is searched.
-    if (const fs::path here = module_dir(); !here.empty()) dirs.push_back(here / "plugins");
-    // plugin_directories() begins with the executable's folder and ../lib/animat beside it:
-    // Python's here, which hold no plugins of ours; the package's plugins/ stands in for them.
+    // The first-party parts are built in. Plugins may lie in the package's plugins/; no other
+    // folder of the module's is searched. plugin_directories() begins with the executable's
+    // folder and ../lib/animat beside it: Python's here, which hold no plugins of ours.
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();
     for (const fs::path& d : plugin_directories())

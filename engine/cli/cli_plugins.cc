@@ -28,7 +28,8 @@ void list(bool backends_only) {
     std::string keys;
     for (const std::string& k : p.config_keys) keys += (keys.empty() ? "" : ", ") + k;
     fmt::print("{:11} {:10} {}\n{:22} file: {}\n{:22} keys: {}\n", p.name, plugin_kind_name(p.kind),
-               p.description, "", p.file.string(), "", keys.empty() ? "(none)" : keys);
+               p.description, "", p.built_in ? std::string("(built in)") : p.file.string(), "",
+               keys.empty() ? "(none)" : keys);
   }
   for (const std::string& problem : r.problems()) fmt::print(stderr, "skipped {}\n", problem);
 }

@@ -20,7 +20,7 @@ package = pathlib.Path(animat.__file__).resolve().parent
 assert package == packages / "animat", package
 names = {(p["kind"], p["name"]) for p in animat.plugins()}
 assert {("backend", "native"), ("backend", "box2d"), ("task", "chemotaxis")} <= names, names
-assert all(pathlib.Path(p["file"]).parent == package / "plugins" for p in animat.plugins())
+assert all(p["file"] is None for p in animat.plugins())  # the first-party parts are built in
 assert not any("stray" in s for s in animat.skipped_plugins()), animat.skipped_plugins()
 assert animat.skipped_plugins() == [], animat.skipped_plugins()
 g = animat.load_genome(src / "experiments/genomes/chemotactic_seed6.yaml")

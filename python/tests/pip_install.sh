@@ -24,7 +24,7 @@ g = animat.load_genome(src / "experiments/genomes/chemotactic_seed6.yaml")
 e = animat.load_experiment(src / "experiments/chemotaxis_any_shape.yaml")
 ev = animat.evaluate(g, e)
 assert ev.fitness == g.recorded_fitness, (ev.fitness, g.recorded_fitness)
-assert all(pathlib.Path(p["file"]).parent == package / "plugins" for p in animat.plugins())
+assert all(p["file"] is None for p in animat.plugins())  # the first-party parts are built in
 assert (package / "__init__.pyi").exists() and (package / "py.typed").exists()
 print(f"animat {animat.__version__} from {package}: fitness {ev.fitness!r}, as recorded")
 PY

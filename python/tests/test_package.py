@@ -76,12 +76,11 @@ class Import(unittest.TestCase):
 
 
 class Plugins(unittest.TestCase):
-    def test_the_first_party_plugins_are_the_packages(self):
-        files = [pathlib.Path(p["file"]).resolve() for p in animat.plugins()
-                 if pathlib.Path(p["file"]).name != "example_task.so"]
-        self.assertGreaterEqual(len(files), 4)
-        for f in files:
-            self.assertEqual(f.parent, PACKAGE / "plugins")
+    def test_the_first_party_parts_are_built_in(self):
+        built_in = {(p["kind"], p["name"]) for p in animat.plugins() if p["file"] is None}
+        self.assertEqual(built_in, {("backend", "native"), ("backend", "box2d"),
+                                    ("controller", "grn"), ("controller", "waveform"),
+                                    ("task", "chemotaxis"), ("task", "locomotion")})
 
 
 if __name__ == "__main__":

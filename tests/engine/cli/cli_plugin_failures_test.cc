@@ -48,38 +48,32 @@ struct Failure {
   std::string says;  // in the one line
 };
 
-// The backend's failures under the chemotaxis task (its food tests are what batches); the
-// controller's too (its clone is the snapshot at the end of test 1).
+// The backend's failures under the chemotaxis task (its food tests are lanes of a world of
+// their own); the controller's too (its clone is the snapshot at the end of test 1).
 const std::vector<Failure> kFailures = {
     {"backend.create", "failing", "waveform", "chemotaxis",
-     "create failing on purpose (plugin backend 'failing': could not create one)"},
+     "create failing on purpose (plugin backend 'failing': could not create a world)"},
     {"backend.configure", "failing", "waveform", "chemotaxis",
      "configure failing on purpose (plugin backend 'failing': could not be configured)"},
-    {"backend.create_configured", "failing", "waveform", "chemotaxis",
-     "create_configured failing on purpose (plugin backend 'failing': could not create one)"},
-    {"backend.create_batch", "failing", "waveform", "chemotaxis",
-     "backend 'failing': could not create a batch of"},
+    {"backend.step", "failing", "waveform", "chemotaxis",
+     "step failing on purpose (plugin backend 'failing': could not step)"},
     {"controller.create", "native", "failing", "chemotaxis",
      "create failing on purpose (plugin controller 'failing': could not create one)"},
     {"controller.configure", "native", "failing", "chemotaxis",
      "configure failing on purpose (plugin controller 'failing': could not be configured)"},
-    {"controller.create_configured", "native", "failing", "chemotaxis",
-     "create_configured failing on purpose (plugin controller 'failing': could not create one)"},
     {"controller.clone", "native", "failing", "chemotaxis",
-     "controller 'failing': could not clone one"},
+     "controller 'failing': could not clone a controller"},
+    {"controller.step", "native", "failing", "chemotaxis", "controller 'failing': could not step"},
     {"task.fitness", "native", "waveform", "failing",
      "fitness failing on purpose (plugin task 'failing': could not compute a fitness)"},
     {"task.configure", "native", "waveform", "failing",
      "configure failing on purpose (plugin task 'failing': could not be configured)"},
-    {"task.fitness_configured", "native", "waveform", "failing",
-     "fitness_configured failing on purpose (plugin task 'failing': could not compute a "
-     "fitness)"},
 };
 
 // What the failures below are measured against: each part of the test plugin works.
 TEST_F(CliPluginFailures, TheTestPluginRunsWhenNothingFails) {
   int k = 0;
-  for (const Failure& f : {kFailures[0], kFailures[4], kFailures[8]}) {
+  for (const Failure& f : {kFailures[0], kFailures[3], kFailures[7]}) {
     const fs::path e = write("w/e.yaml", experiment(f.backend, f.controller, f.task));
     const fs::path out = work() / ("run" + std::to_string(k++));
     const Result r =
@@ -110,7 +104,7 @@ TEST_F(CliPluginFailures, EachFailureValueEndsEvolveWithOneLineAndExitCode2) {
 TEST_F(CliPluginFailures, AFailingBackendEndsCrossvalWithOneLineAndExitCode2) {
   const fs::path e = write("w/e.yaml", experiment("failing", "grn", "chemotaxis"));
   const auto before = tree(work());
-  for (const std::string callback : {"backend.configure", "backend.create_configured"}) {
+  for (const std::string callback : {"backend.configure", "backend.create", "backend.step"}) {
     const Result r = run("crossval " + e.string() + " --genomes 2",
                          kFailing + " ANIMAT_TEST_FAIL=" + callback + " timeout 120");
     EXPECT_EQ(r.code, 2) << callback << ": " << r.err;
