@@ -3,7 +3,7 @@
 `pip install --no-build-isolation .` configures a build folder for this interpreter (the one pip
 runs under) unless ANIMAT_BUILD_DIR names one already configured for it (then only what changed
 is rebuilt), builds the target animat_python (-j ANIMAT_BUILD_JOBS, default 2) and copies
-BUILD/python/animat/ (the extension, its stubs and its plugins/) into the wheel."""
+BUILD/python/animat/ (the extension and its stubs) into the wheel."""
 
 import os
 import pathlib

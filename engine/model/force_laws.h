@@ -1,6 +1,9 @@
-// The force laws of docs/model.md sections 6-8, written once for both backends. Each adds (+=) its
-// force on every cell into its own buffer, so each source can be tested alone. Forces are in
-// mass * u / step^2; positions in u, velocities in u/step.
+// The force laws of docs/model.md sections 6-8 in their reference form. The Box2D backend applies
+// the drags and the chamber pressure from here (its springs are Box2D joints); the native solver
+// computes the same laws over lanes (physics_native/native_forces.h) and is tested against these,
+// the spring law included. Each adds (+=) its force on every cell into its own buffer, so each
+// source can be tested alone. Forces are in mass * u / step^2; positions in u, velocities in
+// u/step.
 //
 // Evaluation runs in stages over flat arrays: edge geometry (gathered from the cells, shared by
 // all sources), then each source computes per-edge forces in a vectorisable loop and scatters
