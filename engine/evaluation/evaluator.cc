@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -15,117 +16,143 @@ namespace {
 
 constexpr const char* kNoActuation = "(iii) expansion and contraction never vary";
 
-}  // namespace
+// One evaluation in its named steps (docs/model.md sections 10-11). Each step returns false
+// where the evaluation ends; a failed viability check ends it unless skips.viability_early_out
+// is off, when the rest still runs (to measure the saving) and the individual stays non-viable.
+class EvaluationRun {
+ public:
+  EvaluationRun(const Genome& genome, const Experiment& e, const Parts& parts, std::uint64_t seed,
+                EvaluationObserver* observer)
+      : genome_(genome), e_(e), p_(e.model), parts_(parts), seed_(seed), observer_(observer) {}
 
-Evaluation evaluate(const Genome& genome, const Experiment& e, const Components& c,
-                    std::uint64_t seed, EvaluationObserver* observer) {
-  return evaluate(genome, e, *c.parts(e), seed, observer);
-}
+  Evaluation run() {
+    if (!network_viable()) return result();
+    failed_before_development_ = !ev_.reason.empty();
+    sim_.emplace(p_, parts_.backend(), parts_.controller(genome_));
+    LocomotionResult test1;
+    if (!develop() || !actuation_precheck() || !locomotion_test(test1)) return result();
+    if (parts_.task().food_tests > 0 && !food_tests(test1)) return result();
+    const bool viable = ev_.reason.empty();
+    result();
+    if (viable) ev_.fitness = parts_.task().fitness(ev_);
+    return ev_;
+  }
 
-Evaluation evaluate(const Genome& genome, const Experiment& e, const Parts& parts,
-                    std::uint64_t seed, EvaluationObserver* observer) {
-  const ModelParams& p = e.model;
-  Evaluation ev;
-  // A failed viability check ends the evaluation unless skips.viability_early_out is off;
-  // then the rest still runs (to measure the saving) and the individual stays non-viable.
-  const auto failed = [&](std::string why) {
-    if (ev.reason.empty()) ev.reason = std::move(why);
-    return e.model.skips.viability_early_out;
-  };
-  bool failed_before_development = false;  // then an early-out run never knew the cell count
-  const auto result = [&]() {
-    if (failed_before_development) ev.cells = 0;
-    if (ev.reason.empty()) {
-      ev.viable = true;
-      ev.fitness = 0.0;
+ private:
+  // Records the first reason; whether the evaluation ends here.
+  bool failed(std::string why) {
+    if (ev_.reason.empty()) ev_.reason = std::move(why);
+    return p_.skips.viability_early_out;
+  }
+  Evaluation result() {
+    if (failed_before_development_) ev_.cells = 0;  // an early-out run never knew the cell count
+    if (ev_.reason.empty()) {
+      ev_.viable = true;
+      ev_.fitness = 0.0;
     } else {  // what a non-viable individual keeps, however far it was simulated
-      ev.displacement = 0.0;
-      ev.remaining = {};
-      ev.food_steps = {};
+      ev_.displacement = 0.0;
+      ev_.remaining = {};
+      ev_.food_steps = {};
     }
-    return ev;
-  };
-  // (i) is a property of the genome's network: a prescribed controller reads no genome.
-  if (e.scene.controller == "grn" && !has_input_output_paths(decode(genome, p.grn)) &&
-      failed("(i) no path from an input to the division and actuation outputs"))
-    return result();
-  failed_before_development = !ev.reason.empty();
-  const TaskRules& task = parts.task();
-  BodySimulation sim(p, parts.backend(), parts.controller(genome));
-  const bool grows = e.scene.start == SceneStart::kZygote;
-  if (grows)
-    sim.start_zygote();
-  else
-    sim.start_adult(scene_body(e));  // a given adult body: no development, no (ii)
+    return ev_;
+  }
   // The observer's view: each phase opened at its first state and closed with its outcome.
-  const auto begin = [&](std::string_view name, const FoodParticle* food) {
-    if (observer) observer->begin_phase(name, sim, food);
-  };
-  const auto end = [&](std::string_view summary) {
-    if (observer) observer->end_phase(sim, summary);
-  };
-  if (observer) sim.on_step = [observer](const BodySimulation& s) { observer->after_step(s); };
-  if (grows) begin("development", nullptr);
-  const bool developed = !grows || sim.develop();
-  ev.simulated_steps = sim.steps_done();
-  ev.cells = sim.num_cells();
-  const BodyShape shape = body_shape(sim.state(), sim.scene().num_chambers());
-  ev.chambers = shape.chambers;
-  ev.line = shape.kind == ShapeClass::kLine;
-  if (!developed) {
-    failed("unstable in development: " + sim.instability()->describe());
-    end(ev.reason);
-    return result();
+  void begin(std::string_view name) {
+    if (observer_) observer_->begin_phase(name, *sim_, nullptr);
   }
-  if (grows)
-    end(fmt::format("{} cells, last division at step {}", ev.cells, sim.last_division_step()));
-  if (ev.cells < p.tests.min_cells &&
-      failed(fmt::format("{} cells, fewer than tests.min_cells", ev.cells)))
-    return result();
-  if (grows && !development_settled(sim, p) &&
-      failed(fmt::format("(ii) division at step {}", sim.last_division_step())))
-    return result();
-  // (iii) before the physics of test 1 when early-outs are on: the same verdict, and a body
-  // that never actuates costs controller steps only.
-  if (e.model.skips.viability_early_out && e.model.skips.actuation_precheck &&
-      !outputs_vary_in_locomotion_test(sim, p) && failed(kNoActuation))
-    return result();
-  begin("test 1", nullptr);
-  const LocomotionResult test1 = run_locomotion_test(sim, p);
-  ev.simulated_steps += p.tests.locomotion_steps;
-  if (test1.instability) {
-    failed("unstable in test 1: " + test1.instability->describe());
-    end(ev.reason);
-    return result();
+  void end(std::string_view summary) {
+    if (observer_) observer_->end_phase(*sim_, summary);
   }
-  end(fmt::format("displacement {:.4g} u", test1.displacement));
-  if (!test1.outputs_vary && failed(kNoActuation)) return result();
-  ev.displacement = test1.displacement;
-  if (task.food_tests > 0) {
-    sim.perturb(p.perturbation);  // the food tests' body and senses
+
+  // (i) is a property of the genome's network: a prescribed controller reads no genome.
+  bool network_viable() {
+    return !(e_.scene.controller == "grn" && !has_input_output_paths(decode(genome_, p_.grn)) &&
+             failed("(i) no path from an input to the division and actuation outputs"));
+  }
+
+  // Development from the zygote, or a given adult body (no development, no (ii)); the cell count
+  // and (ii).
+  bool develop() {
+    BodySimulation& sim = *sim_;
+    const bool grows = e_.scene.start == SceneStart::kZygote;
+    if (grows)
+      sim.start_zygote();
+    else
+      sim.start_adult(scene_body(e_));
+    if (observer_)
+      sim.on_step = [observer = observer_](const BodySimulation& s) { observer->after_step(s); };
+    if (grows) begin("development");
+    const bool developed = !grows || sim.develop();
+    ev_.simulated_steps = sim.steps_done();
+    ev_.cells = sim.num_cells();
+    const BodyShape shape = body_shape(sim.state(), sim.scene().num_chambers());
+    ev_.chambers = shape.chambers;
+    ev_.line = shape.kind == ShapeClass::kLine;
+    if (!developed) {
+      failed("unstable in development: " + sim.instability()->describe());
+      end(ev_.reason);
+      return false;
+    }
+    if (grows)
+      end(fmt::format("{} cells, last division at step {}", ev_.cells, sim.last_division_step()));
+    if (ev_.cells < p_.tests.min_cells &&
+        failed(fmt::format("{} cells, fewer than tests.min_cells", ev_.cells)))
+      return false;
+    return !(grows && !development_settled(sim, p_) &&
+             failed(fmt::format("(ii) division at step {}", sim.last_division_step())));
+  }
+
+  // (iii) before the physics of test 1 when early-outs are on: the same verdict, and a body that
+  // never actuates costs controller steps only.
+  bool actuation_precheck() {
+    return !(p_.skips.viability_early_out && p_.skips.actuation_precheck &&
+             !outputs_vary_in_locomotion_test(*sim_, p_) && failed(kNoActuation));
+  }
+
+  bool locomotion_test(LocomotionResult& test1) {
+    begin("test 1");
+    test1 = run_locomotion_test(*sim_, p_);
+    ev_.simulated_steps += p_.tests.locomotion_steps;
+    if (test1.instability) {
+      failed("unstable in test 1: " + test1.instability->describe());
+      end(ev_.reason);
+      return false;
+    }
+    end(fmt::format("displacement {:.4g} u", test1.displacement));
+    if (!test1.outputs_vary && failed(kNoActuation)) return false;
+    ev_.displacement = test1.displacement;
+    return true;
+  }
+
+  // Tests 2-5 from the end of test 1, the body perturbed as the experiment asks.
+  bool food_tests(const LocomotionResult& test1) {
+    BodySimulation& sim = *sim_;
+    sim.perturb(p_.perturbation);
     const SimulationSnapshot end_of_test1 = sim.snapshot();
-    const int tests = std::min(task.food_tests, kNumFoodTests);
+    const int tests = std::min(parts_.task().food_tests, kNumFoodTests);
     std::array<FoodPlacement, kNumFoodTests> placed;
     for (int n = 0; n < tests; ++n) {
-      Rng rng(derive_seed(seed, {static_cast<std::uint64_t>(n)}));
-      placed[n] = place_food(end_of_test1.state, test1, n, p, rng);
+      Rng rng(derive_seed(seed_, {static_cast<std::uint64_t>(n)}));
+      placed[n] = place_food(end_of_test1.state, test1, n, p_, rng);
     }
     bool stopped = false;
     FoodTestHooks hooks;
-    if (observer) {
+    if (observer_) {
       hooks.begin = [&](int n, const BodySimulation& at) {
-        observer->begin_phase(fmt::format("test {}", n + 2), at, &placed[n].food);
+        observer_->begin_phase(fmt::format("test {}", n + 2), at, &placed[n].food);
       };
-      hooks.after_step = [observer](const BodySimulation& s) { observer->after_step(s); };
+      hooks.after_step = [observer = observer_](const BodySimulation& s) {
+        observer->after_step(s);
+      };
     }
     hooks.finish = [&](int n, const BodySimulation& at, const FoodTestResult& r) {
       const auto close = [&](std::string_view summary) {
-        if (observer) observer->end_phase(at, summary);
+        if (observer_) observer_->end_phase(at, summary);
       };
-      ev.simulated_steps += r.simulated;
+      ev_.simulated_steps += r.simulated;
       if (r.instability) {
         failed(fmt::format("unstable in test {}: {}", n + 2, r.instability->describe()));
-        close(ev.reason);
+        close(ev_.reason);
         stopped = true;
         return false;
       }
@@ -136,18 +163,36 @@ Evaluation evaluate(const Genome& genome, const Experiment& e, const Parts& part
                   ? fmt::format("reached food after {} steps", r.steps)
                   : fmt::format("food not reached in {} steps, {:.4g} u from the centre of mass",
                                 r.steps, r.remaining));
-      ev.remaining[n] = r.remaining;
-      ev.food_steps[n] = r.steps;
+      ev_.remaining[n] = r.remaining;
+      ev_.food_steps[n] = r.steps;
       return true;
     };
-    run_food_tests(sim, end_of_test1, std::span(placed.data(), tests), p, p.physics.batch_lanes,
-                   hooks);
-    if (stopped) return result();
+    run_food_tests(sim, end_of_test1, std::span(placed.data(), tests), p_,
+                   p_.physics.batch_lanes, hooks);
+    return !stopped;
   }
-  const bool viable = ev.reason.empty();
-  result();
-  if (viable) ev.fitness = task.fitness(ev);
-  return ev;
+
+  const Genome& genome_;
+  const Experiment& e_;
+  const ModelParams& p_;
+  const Parts& parts_;
+  std::uint64_t seed_;
+  EvaluationObserver* observer_;
+  Evaluation ev_;
+  bool failed_before_development_ = false;
+  std::optional<BodySimulation> sim_;
+};
+
+}  // namespace
+
+Evaluation evaluate(const Genome& genome, const Experiment& e, const Components& c,
+                    std::uint64_t seed, EvaluationObserver* observer) {
+  return evaluate(genome, e, *c.parts(e), seed, observer);
+}
+
+Evaluation evaluate(const Genome& genome, const Experiment& e, const Parts& parts,
+                    std::uint64_t seed, EvaluationObserver* observer) {
+  return EvaluationRun(genome, e, parts, seed, observer).run();
 }
 
 }  // namespace animat
