@@ -37,9 +37,10 @@ template <class F>
 __attribute__((flatten)) void run_lanes_build(const F& f) {
   f();
 }
+// f in the version for `target` (a caller that runs many loops chooses once: lane_target()).
 template <class F>
-void run_lanes(const F& f) {
-  switch (lane_target()) {
+void run_lanes(LaneTarget target, const F& f) {
+  switch (target) {
     case LaneTarget::kV4:
       return run_lanes_v4(f);
     case LaneTarget::kV3:
@@ -50,9 +51,13 @@ void run_lanes(const F& f) {
 }
 #else
 template <class F>
-void run_lanes(const F& f) {
+void run_lanes(LaneTarget, const F& f) {
   f();
 }
 #endif
+template <class F>
+void run_lanes(const F& f) {
+  run_lanes(lane_target(), f);
+}
 
 }  // namespace animat

@@ -277,19 +277,10 @@ void DragSolve::solve_lanes(double hm, bool coupled, const WorldForces& f, doubl
   std::copy_n(ry, std::size_t(n_) * w, dvy);
 }
 
-void DragSolve::solve(double hm, bool coupled, const WorldForces& f,
-                           std::vector<double>& dvx, std::vector<double>& dvy) {
-  run_lanes([&] {
-    switch (w_) {
-      case 1:
-        return solve_lanes<1>(hm, coupled, f, dvx.data(), dvy.data());
-      case 4:
-        return solve_lanes<4>(hm, coupled, f, dvx.data(), dvy.data());
-      case 8:
-        return solve_lanes<8>(hm, coupled, f, dvx.data(), dvy.data());
-      default:
-        return solve_lanes<0>(hm, coupled, f, dvx.data(), dvy.data());
-    }
+void DragSolve::solve(double hm, bool coupled, const WorldForces& f, std::vector<double>& dvx,
+                      std::vector<double>& dvy, LaneTarget target) {
+  run_lanes(target, [&] {
+    with_lane_count(w_, [&]<int W>() { solve_lanes<W>(hm, coupled, f, dvx.data(), dvy.data()); });
   });
 }
 

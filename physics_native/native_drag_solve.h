@@ -26,7 +26,7 @@ class DragSolve {
   // dv = (I + hm G)^-1 hm F per lane, G the drags' Jacobian of f; with coupled = false only
   // each cell's own block (drag_solve.mode: cell_blocks). dv: [cell * lanes + lane].
   void solve(double hm, bool coupled, const WorldForces& f, std::vector<double>& dvx,
-             std::vector<double>& dvy);
+             std::vector<double>& dvy, LaneTarget target = lane_target());
   int num_fill() const { return num_pairs_ - num_edges_; }  // blocks created by the elimination
 
  private:

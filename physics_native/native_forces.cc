@@ -246,8 +246,8 @@ void NativeForces::prepare(const BodyScene& scene, const PhysicsParams& p, int l
   push_order_ = spread_order(keys);
 }
 
-void NativeForces::set_actuation(std::span<const double> act) {
-  run_lanes([&] {
+void NativeForces::set_actuation(std::span<const double> act, LaneTarget target) {
+  run_lanes(target, [&] {
     const int w = w_;
     for (int e = 0; e < ns_; ++e) {
       const double* __restrict aa = act.data() + a_[e] * w;
@@ -357,21 +357,8 @@ void NativeForces::evaluate_pressure(const WorldState& s) {
   }
 }
 
-void NativeForces::evaluate(const WorldState& s, WorldForces& out) {
-  run_lanes([&] {
-    switch (w_) {
-      case 1:
-        return evaluate_lanes<1>(s, out);
-      case 4:
-        return evaluate_lanes<4>(s, out);
-      case 8:
-        return evaluate_lanes<8>(s, out);
-      case 16:
-        return evaluate_lanes<16>(s, out);
-      default:
-        return evaluate_lanes<0>(s, out);
-    }
-  });
+void NativeForces::evaluate(const WorldState& s, WorldForces& out, LaneTarget target) {
+  run_lanes(target, [&] { with_lane_count(w_, [&]<int W>() { evaluate_lanes<W>(s, out); }); });
 }
 
 }  // namespace animat

@@ -17,10 +17,29 @@
 #include <span>
 #include <vector>
 
+#include "base/lane_dispatch.h"
 #include "engine/model/body_scene.h"
 #include "engine/model/model_params.h"
 
 namespace animat {
+
+// The lane counts the solver's kernels are compiled for, each with its loops unrolled to a fixed
+// count (f.template operator()<W>()); any other count runs the loops of a variable count (W = 0).
+template <class F>
+void with_lane_count(int w, const F& f) {
+  switch (w) {
+    case 1:
+      return f.template operator()<1>();
+    case 4:
+      return f.template operator()<4>();
+    case 8:
+      return f.template operator()<8>();
+    case 16:
+      return f.template operator()<16>();
+    default:
+      return f.template operator()<0>();
+  }
+}
 
 // The state of W lanes of bodies of n cells: positions (u) and velocities (u/step).
 struct WorldState {
@@ -49,11 +68,11 @@ class NativeForces {
   void prepare(const BodyScene& scene, const PhysicsParams& p, int lanes);
   // Each lane's actuation e - c per cell ([cell * lanes + lane]): its rest lengths
   // L_rest = (1 + A_max (act_a + act_b)) L0 and chamber targets A0 s^2.
-  void set_actuation(std::span<const double> act);
+  void set_actuation(std::span<const double> act, LaneTarget target = lane_target());
   // One lane's rest lengths (u) instead, until the next set_actuation.
   void set_rest_lengths(int lane, std::span<const double> rest);
   // Forces of every lane at state s.
-  void evaluate(const WorldState& s, WorldForces& out);
+  void evaluate(const WorldState& s, WorldForces& out, LaneTarget target = lane_target());
   int lanes() const { return w_; }
   // Outline edges as spring indices, and each spring's end cells.
   const std::vector<int>& outline() const { return outline_; }

@@ -80,44 +80,46 @@ void NativeSolver::set_actuation(int lane, std::span<const double> act) {
   rest_given_[lane] = 0;
 }
 
-void NativeSolver::begin_step() {
-  forces_.set_actuation(act_);
+void NativeSolver::begin_step(LaneTarget t) {
+  forces_.set_actuation(act_, t);
   for (int l = 0; l < lanes(); ++l)
     if (slot_[l] >= 0 && rest_given_[l]) forces_.set_rest_lengths(slot_[l], rest_[l]);
 }
 
 void NativeSolver::step() {
   if (w_ == 0) return;
-  begin_step();
+  const LaneTarget t = lane_target();  // once per step, for every loop of it
+  begin_step(t);
   const int n = scene_.development ? p_.development_substeps : p_.substeps;
   const double h = 1.0 / n;
-  for (int k = 0; k < n; ++k) integrate(h);
+  for (int k = 0; k < n; ++k) integrate(h, t);
 }
 
 void NativeSolver::substep(double h) {
   if (w_ == 0) return;
-  begin_step();
-  integrate(h);
+  const LaneTarget t = lane_target();
+  begin_step(t);
+  integrate(h, t);
 }
 
-void NativeSolver::integrate(double h) {
+void NativeSolver::integrate(double h, LaneTarget t) {
   switch (p_.integrator) {
     case Integrator::kSemiImplicitEuler:
-      return substep_semi_implicit_euler(h);
+      return substep_semi_implicit_euler(h, t);
     case Integrator::kVelocityVerlet:
-      return substep_velocity_verlet(h);
+      return substep_velocity_verlet(h, t);
     case Integrator::kRk4:
-      return substep_rk4(h);
+      return substep_rk4(h, t);
   }
 }
 
 // v' = v + (I + h/m G)^-1 h/m F(x, v), then x' = x + h v'. G is the drags' Jacobian, so the
 // stiff quadratic drag is damped implicitly while the scheme stays consistent with the true force.
-void NativeSolver::substep_semi_implicit_euler(double h) {
-  run_lanes([&] {
+void NativeSolver::substep_semi_implicit_euler(double h, LaneTarget t) {
+  run_lanes(t, [&] {
     const double hm = h / p_.cell_mass;
-    forces_.evaluate(s_, f_);
-    solve_.solve(hm, p_.drag_solve.mode == DragImplicit::kCoupled, f_, dvx_, dvy_);
+    forces_.evaluate(s_, f_, t);
+    solve_.solve(hm, p_.drag_solve.mode == DragImplicit::kCoupled, f_, dvx_, dvy_, t);
     const std::size_t nw = std::size_t(n_) * w_;
 #pragma omp simd
     for (std::size_t i = 0; i < nw; ++i) {
@@ -131,11 +133,11 @@ void NativeSolver::substep_semi_implicit_euler(double h) {
 
 // Velocity Verlet for velocity-dependent forces: the force at the new position is taken at the
 // Euler-predicted velocity v + h a, which keeps the method second order.
-void NativeSolver::substep_velocity_verlet(double h) {
-  run_lanes([&] {
+void NativeSolver::substep_velocity_verlet(double h, LaneTarget t) {
+  run_lanes(t, [&] {
     const double hm = h / p_.cell_mass;
     const std::size_t nw = std::size_t(n_) * w_;
-    forces_.evaluate(s_, f_);
+    forces_.evaluate(s_, f_, t);
 #pragma omp simd
     for (std::size_t i = 0; i < nw; ++i) {
       s_.vx[i] += 0.5 * hm * f_.fx[i];
@@ -147,7 +149,7 @@ void NativeSolver::substep_velocity_verlet(double h) {
       stage_.vx[i] = s_.vx[i] + 0.5 * hm * f_.fx[i];
       stage_.vy[i] = s_.vy[i] + 0.5 * hm * f_.fy[i];
     }
-    forces_.evaluate(stage_, f_);
+    forces_.evaluate(stage_, f_, t);
 #pragma omp simd
     for (std::size_t i = 0; i < nw; ++i) {
       s_.vx[i] += 0.5 * hm * f_.fx[i];
@@ -157,11 +159,11 @@ void NativeSolver::substep_velocity_verlet(double h) {
 }
 
 // Classical RK4 on (x, v), the weighted stage derivatives summed in order.
-void NativeSolver::substep_rk4(double h) {
-  run_lanes([&] {
+void NativeSolver::substep_rk4(double h, LaneTarget t) {
+  run_lanes(t, [&] {
     const double hm = h / p_.cell_mass;
     const std::size_t nw = std::size_t(n_) * w_;
-    forces_.evaluate(s_, f_);  // k1
+    forces_.evaluate(s_, f_, t);  // k1
 #pragma omp simd
     for (std::size_t i = 0; i < nw; ++i) {
       sum_x_[i] = s_.vx[i];
@@ -174,7 +176,7 @@ void NativeSolver::substep_rk4(double h) {
       stage_.vy[i] = s_.vy[i] + 0.5 * hm * f_.fy[i];
     }
     for (int k = 2; k <= 4; ++k) {
-      forces_.evaluate(stage_, f_);
+      forces_.evaluate(stage_, f_, t);
       const double w = k == 4 ? 1.0 : 2.0, a = k == 3 ? h : 0.5 * h, am = a / p_.cell_mass;
 #pragma omp simd
       for (std::size_t i = 0; i < nw; ++i) {

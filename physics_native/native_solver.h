@@ -42,11 +42,11 @@ class NativeSolver final : public PhysicsBackend {
 
  private:
   void size_arrays();
-  void begin_step();
-  void integrate(double h);
-  void substep_semi_implicit_euler(double h);
-  void substep_velocity_verlet(double h);
-  void substep_rk4(double h);
+  void begin_step(LaneTarget t);
+  void integrate(double h, LaneTarget t);
+  void substep_semi_implicit_euler(double h, LaneTarget t);
+  void substep_velocity_verlet(double h, LaneTarget t);
+  void substep_rk4(double h, LaneTarget t);
   void write_slot(int slot, const StateView& s);
   void pack();
 
