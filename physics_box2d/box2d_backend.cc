@@ -51,7 +51,6 @@ class Box2dBody {
     set_rest_lengths(actuated_);
   }
 
-
   // Forces from the shared laws at the current state, then one Box2D Step of h.
   void substep(double h) {
     for (ForceBuffer* f : {&drag_, &dev_drag_, &pressure_}) f->zero();
@@ -198,7 +197,8 @@ class Box2dBody {
 // A world of lanes: each lane a body in its own b2World, stepped one after another.
 class Box2dBackend final : public PhysicsBackend {
  public:
-  Box2dBackend(const PhysicsParams& p, bool point_masses) : params_(p), point_masses_(point_masses) {}
+  Box2dBackend(const PhysicsParams& p, bool point_masses)
+      : params_(p), point_masses_(point_masses) {}
 
   std::string_view name() const override { return "box2d"; }
   std::unique_ptr<PhysicsBackend> new_world() const override {
@@ -208,7 +208,8 @@ class Box2dBackend final : public PhysicsBackend {
   // starts).
   void set_scene(const BodyScene& scene, const StateView& state, int lanes) override {
     const BodyState start = state.copy();  // the view may be of lane 0
-    if (static_cast<int>(bodies_.size()) > lanes) bodies_.erase(bodies_.begin() + lanes, bodies_.end());
+    if (static_cast<int>(bodies_.size()) > lanes)
+      bodies_.erase(bodies_.begin() + lanes, bodies_.end());
     while (static_cast<int>(bodies_.size()) < lanes) bodies_.emplace_back(params_, point_masses_);
     live_.assign(lanes, 1);
     for (Box2dBody& b : bodies_) b.set_scene(scene, start);

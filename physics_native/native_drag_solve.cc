@@ -6,8 +6,7 @@
 
 namespace animat {
 
-void DragSolve::prepare(int num_cells, std::span<const int> ends_a,
-                             std::span<const int> ends_b) {
+void DragSolve::prepare(int num_cells, std::span<const int> ends_a, std::span<const int> ends_b) {
   n_ = num_cells;
   std::vector<int> pair(std::size_t(n_) * n_, -1);  // [lo * n + hi]
   std::vector<char> linked(std::size_t(n_) * n_, 0);
@@ -195,7 +194,7 @@ inline void back_substitute(int w, const double* __restrict m0, const double* __
 
 template <int W>
 void DragSolve::solve_lanes(double hm, bool coupled, const WorldForces& f, double* dvx,
-                                 double* dvy) {
+                            double* dvy) {
   const int w = W > 0 ? W : w_;
   for (int c = 0; c < n_; ++c) {
     const std::size_t o = std::size_t(c) * w;

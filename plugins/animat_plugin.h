@@ -182,19 +182,21 @@ typedef struct animat_task_api {
 } animat_task_api;
 
 /* Every callback of each table, in order: the host checks a table by this list. */
-#define ANIMAT_BACKEND_CALLBACKS(X)                                                          \
-  X(configure) X(release) X(create) X(destroy) X(set_scene) X(set_rest_lengths) X(set_actuation) \
-      X(retire) X(step) X(substep) X(get_state) X(set_state)
-#define ANIMAT_CONTROLLER_CALLBACKS(X)                                                  \
-  X(configure) X(release) X(create) X(destroy) X(clone) X(set_num_cells) X(copy_cell) \
-      X(set_output) X(step) X(output) X(outputs) X(set_silent_inputs)
+/* clang-format off */
+#define ANIMAT_BACKEND_CALLBACKS(X)                                                      \
+  X(configure) X(release) X(create) X(destroy) X(set_scene) X(set_rest_lengths)          \
+  X(set_actuation) X(retire) X(step) X(substep) X(get_state) X(set_state)
+#define ANIMAT_CONTROLLER_CALLBACKS(X)                                                   \
+  X(configure) X(release) X(create) X(destroy) X(clone) X(set_num_cells) X(copy_cell)    \
+  X(set_output) X(step) X(output) X(outputs) X(set_silent_inputs)
+/* clang-format on */
 #define ANIMAT_TASK_CALLBACKS(X) X(configure) X(release) X(fitness)
 
 typedef struct animat_plugin_descriptor {
   uint32_t abi_version; /* ANIMAT_PLUGIN_ABI_VERSION */
   const char* name;     /* unique per kind, e.g. "native", "grn", "chemotaxis" */
   animat_plugin_kind kind;
-  const char* description;        /* one line */
+  const char* description; /* one line */
   /* The keys it reads, NULL-terminated; a pattern ending in '*' takes every key it begins. */
   const char* const* config_keys;
   const animat_backend_api* backend;

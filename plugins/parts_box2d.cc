@@ -10,12 +10,11 @@ std::unique_ptr<PhysicsBackend> make(const Experiment& e) {
   return make_box2d_backend(e.model.physics, e.model.skips.box2d_point_masses);
 }
 
-const char* const kKeys[] = {"physics.cell_mass",       "physics.cell_radius",
-                             "physics.spring_k",        "physics.spring_c",
-                             "physics.drag_tangential", "physics.drag_normal",
-                             "physics.dev_drag",        "physics.pressure_k",
-                             "physics.actuation_max",   "physics.box2d.*",
-                             "skips.box2d_point_masses", nullptr};
+const char* const kKeys[] = {
+    "physics.cell_mass", "physics.cell_radius",      "physics.spring_k",
+    "physics.spring_c",  "physics.drag_tangential",  "physics.drag_normal",
+    "physics.dev_drag",  "physics.pressure_k",       "physics.actuation_max",
+    "physics.box2d.*",   "skips.box2d_point_masses", nullptr};
 
 const FirstPartyPart kParts[] = {
     {"box2d", ANIMAT_PLUGIN_BACKEND,

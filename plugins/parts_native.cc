@@ -9,12 +9,18 @@ std::unique_ptr<PhysicsBackend> make(const Experiment& e) {
   return std::make_unique<NativeSolver>(e.model.physics);
 }
 
-const char* const kKeys[] = {"physics.cell_mass",     "physics.spring_k",
-                             "physics.spring_c",      "physics.drag_tangential",
-                             "physics.drag_normal",   "physics.dev_drag",
-                             "physics.pressure_k",    "physics.actuation_max",
-                             "physics.integrator",    "physics.substeps",
-                             "physics.development_substeps", "physics.drag_solve.*",
+const char* const kKeys[] = {"physics.cell_mass",
+                             "physics.spring_k",
+                             "physics.spring_c",
+                             "physics.drag_tangential",
+                             "physics.drag_normal",
+                             "physics.dev_drag",
+                             "physics.pressure_k",
+                             "physics.actuation_max",
+                             "physics.integrator",
+                             "physics.substeps",
+                             "physics.development_substeps",
+                             "physics.drag_solve.*",
                              nullptr};
 
 const FirstPartyPart kParts[] = {

@@ -12,8 +12,7 @@ namespace animat {
 
 static_assert(sizeof(Edge) == 2 * sizeof(int32_t), "springs cross the ABI as int32 pairs");
 
-PluginConfigured::PluginConfigured(void* (*configure)(const animat_config*),
-                                   void (*release)(void*),
+PluginConfigured::PluginConfigured(void* (*configure)(const animat_config*), void (*release)(void*),
                                    std::shared_ptr<const PluginConfig> config, std::string what)
     : config_(std::move(config)), what_(std::move(what)), release_(release) {
   self_ = configure(config_->get());
@@ -92,9 +91,9 @@ class PluginBackend final : public PhysicsBackend {
   }
   int lanes() const override { return static_cast<int>(states_.size()); }
   void set_rest_lengths(int lane, std::span<const double> rest) override {
-    check(api_.set_rest_lengths(world(lane), local(lane), rest.data(),
-                                static_cast<int>(rest.size())),
-          "set rest lengths");
+    check(
+        api_.set_rest_lengths(world(lane), local(lane), rest.data(), static_cast<int>(rest.size())),
+        "set rest lengths");
   }
   // A table without ANIMAT_BACKEND_ACTUATION takes rest lengths computed here.
   void set_actuation(int lane, std::span<const double> act) override {
@@ -106,9 +105,7 @@ class PluginBackend final : public PhysicsBackend {
     actuated_rest_lengths(springs_, rest0_, act, actuation_max_, actuated_);
     set_rest_lengths(lane, actuated_);
   }
-  void retire(int lane) override {
-    check(api_.retire(world(lane), local(lane)), "retire a lane");
-  }
+  void retire(int lane) override { check(api_.retire(world(lane), local(lane)), "retire a lane"); }
   void step() override {
     for (void* w : worlds_) check(api_.step(w), "step");
     std::fill(fresh_.begin(), fresh_.end(), 0);

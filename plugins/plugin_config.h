@@ -44,7 +44,7 @@ class PluginConfig {
 
   Experiment experiment_;
   ConfigSchema schema_;
-  std::vector<std::string> enum_names_;  // by field index: an enumeration's current name
+  std::vector<std::string> enum_names_;       // by field index: an enumeration's current name
   std::vector<const ConfigField*> declared_;  // the fields the patterns take, in schema order
   std::vector<std::string> patterns_;
   mutable std::mutex mutex_;

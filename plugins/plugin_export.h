@@ -17,15 +17,11 @@
 #include <Eigen/Core>
 
 #include "base/input_error.h"
-#include "plugins/first_party.h"
 #include "plugins/animat_plugin.h"
+#include "plugins/first_party.h"
 #include "plugins/plugin_config.h"
 
 namespace animat {
-
-
-
-
 
 namespace plugin_detail {
 

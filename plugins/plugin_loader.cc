@@ -150,10 +150,10 @@ int PluginRegistry::add(animat_registrar* r, const animat_plugin_descriptor* d) 
   // The descriptor's own layout is the same in every ABI, its tables are not: nothing past the
   // version is read from another ABI's descriptor.
   if (d->abi_version != ANIMAT_PLUGIN_ABI_VERSION)
-    return refuse(fmt::format("built for plugin ABI {}; this program takes ABI {} only (rebuild "
-                              "it against ABI {}: plugins/animat_plugin.h)",
-                              d->abi_version, ANIMAT_PLUGIN_ABI_VERSION,
-                              ANIMAT_PLUGIN_ABI_VERSION));
+    return refuse(
+        fmt::format("built for plugin ABI {}; this program takes ABI {} only (rebuild "
+                    "it against ABI {}: plugins/animat_plugin.h)",
+                    d->abi_version, ANIMAT_PLUGIN_ABI_VERSION, ANIMAT_PLUGIN_ABI_VERSION));
   if (!d->name || !*d->name) return refuse("a plugin without a name");
   // Names are keys of experiment files and lines of `animat plugins`: one short word.
   const std::string_view name(d->name);

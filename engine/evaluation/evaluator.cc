@@ -167,8 +167,8 @@ class EvaluationRun {
       ev_.food_steps[n] = r.steps;
       return true;
     };
-    run_food_tests(sim, end_of_test1, std::span(placed.data(), tests), p_,
-                   p_.physics.batch_lanes, hooks);
+    run_food_tests(sim, end_of_test1, std::span(placed.data(), tests), p_, p_.physics.batch_lanes,
+                   hooks);
     return !stopped;
   }
 

@@ -32,9 +32,11 @@ Box box_of(const TrajectoryRun& r) {
   const Assay& a = *r.assay;
   const AssayRun& run = run_of(r);
   Box b;
-  for (std::size_t i = 0; i < a.start_x.size(); ++i) b.add(a.start_x[i], a.start_y[i], a.cell_radius);
+  for (std::size_t i = 0; i < a.start_x.size(); ++i)
+    b.add(a.start_x[i], a.start_y[i], a.cell_radius);
   for (const auto& q : run.path_points) b.add(q[0], q[1]);
-  for (std::size_t i = 0; i < run.end_x.size(); ++i) b.add(run.end_x[i], run.end_y[i], a.cell_radius);
+  for (std::size_t i = 0; i < run.end_x.size(); ++i)
+    b.add(run.end_x[i], run.end_y[i], a.cell_radius);
   const auto& food = a.foods.at(static_cast<std::size_t>(r.placement));
   b.add(food[0], food[1], a.food_radius);
   return b;
@@ -57,17 +59,20 @@ std::string panel(const TrajectoryRun& r, double left, double size, double scale
   const double cx = (b.x0 + b.x1) / 2, cy = (b.y0 + b.y1) / 2, top = kTop;
   const auto X = [&](double x) { return left + size / 2 + (x - cx) * scale; };
   const auto Y = [&](double y) { return top + size / 2 - (y - cy) * scale; };
-  std::string g = fmt::format("<g><rect x='{:.1f}' y='{:.1f}' width='{:.1f}' height='{:.1f}' "
-                              "fill='#fcfcfc' stroke='#ccc'/>\n",
-                              left, top, size, size);
-  g += fmt::format("<clipPath id='clip{0:.0f}'><rect x='{0:.1f}' y='{1:.1f}' width='{2:.1f}' "
-                   "height='{2:.1f}'/></clipPath><g clip-path='url(#clip{0:.0f})'>\n",
-                   left, top, size);
+  std::string g = fmt::format(
+      "<g><rect x='{:.1f}' y='{:.1f}' width='{:.1f}' height='{:.1f}' "
+      "fill='#fcfcfc' stroke='#ccc'/>\n",
+      left, top, size, size);
+  g += fmt::format(
+      "<clipPath id='clip{0:.0f}'><rect x='{0:.1f}' y='{1:.1f}' width='{2:.1f}' "
+      "height='{2:.1f}'/></clipPath><g clip-path='url(#clip{0:.0f})'>\n",
+      left, top, size);
   const auto& food = a.foods.at(static_cast<std::size_t>(r.placement));
   // The signal's reach: c_food falls to 0 at food.range from the particle.
-  g += fmt::format("<circle cx='{:.1f}' cy='{:.1f}' r='{:.1f}' fill='#fff4d6' stroke='#e0b040' "
-                   "stroke-dasharray='6 4'/>\n",
-                   X(food[0]), Y(food[1]), a.food_range * scale);
+  g += fmt::format(
+      "<circle cx='{:.1f}' cy='{:.1f}' r='{:.1f}' fill='#fff4d6' stroke='#e0b040' "
+      "stroke-dasharray='6 4'/>\n",
+      X(food[0]), Y(food[1]), a.food_range * scale);
   g += fmt::format("<circle cx='{:.1f}' cy='{:.1f}' r='{:.1f}' fill='#d08000'/>\n", X(food[0]),
                    Y(food[1]), std::max(2.0, a.food_radius * scale));
   for (std::size_t i = 0; i < a.start_x.size(); ++i)
@@ -81,35 +86,38 @@ std::string panel(const TrajectoryRun& r, double left, double size, double scale
   for (std::size_t k = 0; k < n; k += stride)
     points += fmt::format("{:.1f},{:.1f} ", X(run.path_points[k][0]), Y(run.path_points[k][1]));
   if (n > 0)
-    points += fmt::format("{:.1f},{:.1f}", X(run.path_points[n - 1][0]),
-                          Y(run.path_points[n - 1][1]));
-  g += fmt::format("<polyline points='{}' fill='none' stroke='#135' stroke-width='1.5'/>\n",
-                   points);
+    points +=
+        fmt::format("{:.1f},{:.1f}", X(run.path_points[n - 1][0]), Y(run.path_points[n - 1][1]));
+  g +=
+      fmt::format("<polyline points='{}' fill='none' stroke='#135' stroke-width='1.5'/>\n", points);
   if (n > 0) {  // the heading at placement, one body length long
     const double sx = run.path_points[0][0], sy = run.path_points[0][1];
     const double ex = sx + a.start_heading[0] * a.body_length,
                  ey = sy + a.start_heading[1] * a.body_length;
-    g += fmt::format("<line x1='{:.1f}' y1='{:.1f}' x2='{:.1f}' y2='{:.1f}' stroke='#c22' "
-                     "stroke-width='2' marker-end='url(#arrow)'/>\n",
-                     X(sx), Y(sy), X(ex), Y(ey));
+    g += fmt::format(
+        "<line x1='{:.1f}' y1='{:.1f}' x2='{:.1f}' y2='{:.1f}' stroke='#c22' "
+        "stroke-width='2' marker-end='url(#arrow)'/>\n",
+        X(sx), Y(sy), X(ex), Y(ey));
     g += fmt::format("<circle cx='{:.1f}' cy='{:.1f}' r='3' fill='#c22'/>\n", X(sx), Y(sy));
   }
   g += "</g>\n";
   const double bar = scale_bar_length(size / scale);
-  g += fmt::format("<line x1='{0:.1f}' y1='{1:.1f}' x2='{2:.1f}' y2='{1:.1f}' stroke='#000' "
-                   "stroke-width='3'/><text x='{0:.1f}' y='{3:.1f}' font-size='12'>{4:g} u</text>\n",
-                   left + 12, top + size - 12, left + 12 + bar * scale, top + size - 18, bar);
+  g += fmt::format(
+      "<line x1='{0:.1f}' y1='{1:.1f}' x2='{2:.1f}' y2='{1:.1f}' stroke='#000' "
+      "stroke-width='3'/><text x='{0:.1f}' y='{3:.1f}' font-size='12'>{4:g} u</text>\n",
+      left + 12, top + size - 12, left + 12 + bar * scale, top + size - 18, bar);
   const std::string where =
       fmt::format("{}, {:.0f} deg, {:.0f} u ({:.1f} body lengths)", pl.side > 0 ? "left" : "right",
                   pl.angle_deg, pl.distance, pl.distance / a.body_length);
-  const std::string outcome = fmt::format(
-      "{}: {}, turn {:.0f} deg", r.signal ? "with the signal" : "blind",
-      run.reached ? fmt::format("reached at step {}", run.steps)
-                  : fmt::format("not reached, {:.0f} u away", run.final_distance),
-      run.turn_deg);
-  g += fmt::format("<text x='{0:.1f}' y='{1:.1f}' font-size='12'>{2}</text><text x='{0:.1f}' "
-                   "y='{3:.1f}' font-size='12'>{4}</text>\n",
-                   left + 4, top - 22, xml_escaped(where), top - 7, xml_escaped(outcome));
+  const std::string outcome =
+      fmt::format("{}: {}, turn {:.0f} deg", r.signal ? "with the signal" : "blind",
+                  run.reached ? fmt::format("reached at step {}", run.steps)
+                              : fmt::format("not reached, {:.0f} u away", run.final_distance),
+                  run.turn_deg);
+  g += fmt::format(
+      "<text x='{0:.1f}' y='{1:.1f}' font-size='12'>{2}</text><text x='{0:.1f}' "
+      "y='{3:.1f}' font-size='12'>{4}</text>\n",
+      left + 4, top - 22, xml_escaped(where), top - 7, xml_escaped(outcome));
   return g + "</g>\n";
 }
 

@@ -10,7 +10,9 @@ static void* configure(const animat_config* config) {
   (void)config;
   return &configured;
 }
-static void release(void* self) { (void)self; }
+static void release(void* self) {
+  (void)self;
+}
 static double distance_fitness(const void* self, const animat_test_results* r) {
   (void)self;
   return r->displacement;
@@ -27,4 +29,6 @@ static const animat_plugin_descriptor kDistance = {
     .config_keys = kKeys,
     .task = &kApi};
 
-int animat_plugin_register(animat_registrar* r) { return r->add(r, &kDistance); }
+int animat_plugin_register(animat_registrar* r) {
+  return r->add(r, &kDistance);
+}

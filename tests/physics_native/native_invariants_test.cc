@@ -1,13 +1,13 @@
 // The physical checks of docs/model.md section 14 on the native backend, for every integrator,
-// on a body stepped alone and as a lane of a world of three (the conformance suite runs them, and the
-// swimming check, on every backend at its defaults).
+// on a body stepped alone and as a lane of a world of three (the conformance suite runs them, and
+// the swimming check, on every backend at its defaults).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "base/rng.h"
 #include <memory>
 #include <vector>
+#include "base/rng.h"
 
 #include "tests/engine/body/sim_helpers.h"
 

@@ -8,8 +8,8 @@
 
 #include "engine/body/body_topology.h"
 #include "physics_native/native_solver.h"
-#include "tests/physics_native/reference_forces.h"
 #include "tests/engine/body/sim_helpers.h"
+#include "tests/physics_native/reference_forces.h"
 
 namespace animat {
 namespace {

@@ -7,4 +7,6 @@
 static const animat_plugin_descriptor kOld = {
     4, "abi4", ANIMAT_PLUGIN_CONTROLLER, "built for ABI 4", NULL, NULL, NULL, NULL};
 
-int animat_plugin_register(animat_registrar* r) { return r->add(r, &kOld); }
+int animat_plugin_register(animat_registrar* r) {
+  return r->add(r, &kOld);
+}

@@ -37,13 +37,12 @@ int add(animat_registrar* r) {
   const auto descriptor = [](const char* name, const char* like, const animat_backend_api* b,
                              const animat_controller_api* c, const animat_task_api* t) {
     const FirstPartyPart& p = part(like);
-    return animat_plugin_descriptor{ANIMAT_PLUGIN_ABI_VERSION, name, p.kind, p.description, p.keys,
-                                    b, c, t};
+    return animat_plugin_descriptor{
+        ANIMAT_PLUGIN_ABI_VERSION, name, p.kind, p.description, p.keys, b, c, t};
   };
   const animat_plugin_descriptor all[] = {
       descriptor("native_abi", "native", &BackendExport<&native>::api, nullptr, nullptr),
-      descriptor("native_abi_single", "native", &BackendExport<&native, 0>::api, nullptr,
-                 nullptr),
+      descriptor("native_abi_single", "native", &BackendExport<&native, 0>::api, nullptr, nullptr),
       descriptor("box2d_abi", "box2d", &BackendExport<&box2d>::api, nullptr, nullptr),
       descriptor("grn_abi", "grn", nullptr, &ControllerExport<&grn>::api, nullptr),
       descriptor("waveform_abi", "waveform", nullptr, &ControllerExport<&waveform>::api, nullptr),

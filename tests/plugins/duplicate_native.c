@@ -2,8 +2,15 @@
 #include "plugins/animat_plugin.h"
 
 static const animat_backend_api kApi = {0};
-static const animat_plugin_descriptor kNative = {
-    ANIMAT_PLUGIN_ABI_VERSION, "native", ANIMAT_PLUGIN_BACKEND, "an impostor", NULL, &kApi,
-    NULL, NULL};
+static const animat_plugin_descriptor kNative = {ANIMAT_PLUGIN_ABI_VERSION,
+                                                 "native",
+                                                 ANIMAT_PLUGIN_BACKEND,
+                                                 "an impostor",
+                                                 NULL,
+                                                 &kApi,
+                                                 NULL,
+                                                 NULL};
 
-int animat_plugin_register(animat_registrar* r) { return r->add(r, &kNative); }
+int animat_plugin_register(animat_registrar* r) {
+  return r->add(r, &kNative);
+}

@@ -2,9 +2,9 @@
  * variable ANIMAT_TEST_FAIL returns its documented failure value (animat_plugin.h), to show the
  * host handles each: "register", "backend.configure", "backend.create", "backend.step",
  * "controller.configure", "controller.create", "controller.clone", "controller.step",
- * "task.configure", "task.fitness"; and "undeclared" reads a key it does not declare. Unset, every callback works: the backend holds the cells
- * still (a world of any number of lanes), the controller pulses every cell, the fitness is the
- * displacement. */
+ * "task.configure", "task.fitness"; and "undeclared" reads a key it does not declare. Unset, every
+ * callback works: the backend holds the cells still (a world of any number of lanes), the
+ * controller pulses every cell, the fitness is the displacement. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -221,11 +221,18 @@ static int set_silent_inputs(void* self, uint32_t mask) {
   return 0;
 }
 
-static const animat_controller_api controller_api = {
-    controller_configure, release,    controller_create,
-    controller_destroy,   clone,      set_num_cells,
-    copy_cell,            set_output, controller_step,
-    output,               outputs,    set_silent_inputs};
+static const animat_controller_api controller_api = {controller_configure,
+                                                     release,
+                                                     controller_create,
+                                                     controller_destroy,
+                                                     clone,
+                                                     set_num_cells,
+                                                     copy_cell,
+                                                     set_output,
+                                                     controller_step,
+                                                     output,
+                                                     outputs,
+                                                     set_silent_inputs};
 
 /* --- the task: test 1 only, the displacement ------------------------------------------------ */
 

@@ -73,7 +73,8 @@ TEST(PartKeys, EachBackendReadsOnlyTheKeysItDeclares) {
 }
 
 TEST(PartKeys, EachControllerReadsOnlyTheKeysItDeclares) {
-  const Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/crossval_pulsating.yaml");
+  const Experiment e =
+      read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/crossval_pulsating.yaml");
   const Components& c = first_party_components();
   for (const FirstPartyPart& part : first_party_parts()) {
     if (part.kind != ANIMAT_PLUGIN_CONTROLLER) continue;

@@ -95,8 +95,9 @@ TEST(PluginRegistry, APluginReadingAKeyItDoesNotDeclareIsStopped) {
     r.parts(e);
     ADD_FAILURE() << "not stopped";
   } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("backend 'failing': reads the key 'physics.spring_k', "
-                                           "which its config_keys do not declare"),
+    EXPECT_NE(std::string(err.what())
+                  .find("backend 'failing': reads the key 'physics.spring_k', "
+                        "which its config_keys do not declare"),
               std::string::npos)
         << err.what();
   }

@@ -216,11 +216,44 @@ namespace {
 // it reads back as the same text (an unquoted '#' once cut a name short and made runs
 // unresumable).
 TEST(Experiment, HostileTextRoundTripsThroughEveryTextKey) {
-  const std::vector<std::string> hostile = {
-      "a # b", "proj #2/x.yaml", "a: b", "- x", "[x]", "{x: 1}", "\"q\"", "'q'", "line\nbreak",
-      "tab\tx", " lead", "trail ", "true", "null", "~", "123", "", "x, y", "&anchor", "*alias",
-      "!tag", "%dir", "@x", "`x", "é ü", "back\\slash", "a #", "#start", "key:", "cr\r", "|",
-      ">", "? q", "x]", "--- x", "...", "0x1F", "1e5"};
+  const std::vector<std::string> hostile = {"a # b",
+                                            "proj #2/x.yaml",
+                                            "a: b",
+                                            "- x",
+                                            "[x]",
+                                            "{x: 1}",
+                                            "\"q\"",
+                                            "'q'",
+                                            "line\nbreak",
+                                            "tab\tx",
+                                            " lead",
+                                            "trail ",
+                                            "true",
+                                            "null",
+                                            "~",
+                                            "123",
+                                            "",
+                                            "x, y",
+                                            "&anchor",
+                                            "*alias",
+                                            "!tag",
+                                            "%dir",
+                                            "@x",
+                                            "`x",
+                                            "é ü",
+                                            "back\\slash",
+                                            "a #",
+                                            "#start",
+                                            "key:",
+                                            "cr\r",
+                                            "|",
+                                            ">",
+                                            "? q",
+                                            "x]",
+                                            "--- x",
+                                            "...",
+                                            "0x1F",
+                                            "1e5"};
   Experiment probe;
   std::vector<std::string> text_keys;
   const ConfigSchema probe_schema = experiment_schema(probe);
@@ -264,8 +297,7 @@ TEST(Experiment, AFileHoldsOneDocument) {
     parse_experiment(one + "---\nname: b\n", "e.yaml", ".");
     ADD_FAILURE() << "a second document was accepted";
   } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("e.yaml:5:1: file: 2 YAML documents"),
-              std::string::npos)
+    EXPECT_NE(std::string(err.what()).find("e.yaml:5:1: file: 2 YAML documents"), std::string::npos)
         << err.what();
   }
 }

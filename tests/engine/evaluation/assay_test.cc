@@ -28,13 +28,13 @@ WithPrescribed turner_components() {
   return WithPrescribed({
       {"toward_food",
        [](const Experiment& e) {
-         return std::make_unique<TowardFood>(e.scene.waveform, e.model.development.max_cells,
-                                             true, 1.5);
+         return std::make_unique<TowardFood>(e.scene.waveform, e.model.development.max_cells, true,
+                                             1.5);
        }},
       {"toward_food_cut",
        [](const Experiment& e) {
-         return std::make_unique<TowardFood>(e.scene.waveform, e.model.development.max_cells,
-                                             false, 1.5);
+         return std::make_unique<TowardFood>(e.scene.waveform, e.model.development.max_cells, false,
+                                             1.5);
        }},
   });
 }
@@ -111,8 +111,7 @@ TEST(Assay, TheSameBodyWithItsSensingCutIsNot) {
 // and rarely blind, which reach rates alone call chemotactic; it never travels a body length to
 // the food, and at the paper's distances it reaches nothing.
 TEST(Assay, ASpinnerThatSweepsNearbyFoodIsNotChemotactic) {
-  const Experiment e =
-      read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/chemotaxis_small.yaml");
+  const Experiment e = read_experiment_file(ANIMAT_SOURCE_DIR "/experiments/chemotaxis_small.yaml");
   const Genome spinner =
       read_genome_file(ANIMAT_SOURCE_DIR "/experiments/genomes/spinner_seed8.yaml");
   const std::uint64_t eval_seed = 10203064482754906329ull;  // the file's evaluation_seed

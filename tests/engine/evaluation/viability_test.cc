@@ -29,9 +29,9 @@ Experiment pulsating(const std::string& controller) {
 
 // "settles": pulsates over the first 1,200 steps of test 1, then holds still.
 const WithPrescribed parts({{"settles", [](const Experiment& e) {
-                              return std::make_unique<PulseThenStill>(
-                                  e.scene.waveform, 1200, e.model.development.max_cells);
-                            }}});
+                               return std::make_unique<PulseThenStill>(
+                                   e.scene.waveform, 1200, e.model.development.max_cells);
+                             }}});
 
 Evaluation evaluated(Experiment e, double window, bool precheck) {
   e.model.tests.actuation_window = window;
