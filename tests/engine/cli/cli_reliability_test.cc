@@ -479,7 +479,8 @@ TEST_F(Reliability, OutputFolderClashesAreRefusedBeforeAnyFileIsWritten) {
 }
 
 TEST_F(Reliability, ATruncatedPluginIsSkippedNotCrashedOn) {
-  const std::string so = slurp(fs::path(ANIMAT_BINARY).parent_path() / "animat_tasks.so");
+  const std::string so =
+      slurp(fs::path(ANIMAT_BINARY).parent_path() / "plugin_examples" / "example_task.so");
   ASSERT_GT(so.size(), 10000u);
   for (const std::size_t cut : {1000u, 4096u, 10000u})
     write("q/cut_" + std::to_string(cut) + ".so", so.substr(0, cut));
