@@ -37,6 +37,16 @@ if(ANIMAT_BUILD_FUZZERS)
   return()
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer on every target, plugin modules and tests
+# included (CI runs the fast unit tests so). Any report ends the program: a report is a bug.
+option(ANIMAT_SANITIZE "Build every target with -fsanitize=address,undefined" OFF)
+if(ANIMAT_SANITIZE)
+  set(animat_sanitize_flags -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_compile_options(${animat_sanitize_flags})
+  add_link_options(${animat_sanitize_flags})
+endif()
+
 # Warnings and architecture flags for project code only, through an interface target.
 add_library(animat_flags INTERFACE)
 # -fno-math-errno: nothing reads errno after sqrt, and without it GCC will not vectorise sqrt.
@@ -51,6 +61,11 @@ include(CheckCXXSourceCompiles)
 check_cxx_source_compiles("#ifndef __AVX512F__\n#error\n#endif\nint main() { return 0; }"
   ANIMAT_TARGET_HAS_AVX512)
 if(ANIMAT_TARGET_HAS_AVX512 OR ANIMAT_NATIVE_ARCH)
+  target_compile_options(animat_flags INTERFACE -Wno-maybe-uninitialized)
+endif()
+# The sanitizers' instrumentation makes GCC 12 warn falsely of uninitialised members inside
+# libstdc++ (std::regex's std::function states); the sanitizer itself checks what is read.
+if(ANIMAT_SANITIZE)
   target_compile_options(animat_flags INTERFACE -Wno-maybe-uninitialized)
 endif()
 if(ANIMAT_DISPATCH)

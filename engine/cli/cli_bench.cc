@@ -2,13 +2,21 @@
 
 #include <omp.h>
 
+#include <chrono>
 #include <filesystem>
+#include <limits>
 
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
+#include "base/input_error.h"
 #include "base/provenance.h"
+#include "base/statistics.h"
+#include "engine/cli/cli_numbers.h"
 #include "engine/cli/cli_plugins.h"
+#include "engine/evaluation/command_options.h"
+#include "engine/evolution/evolution_checkpoint.h"
+#include "engine/evolution/evolution_run.h"
 #include "engine/studies/precision_study.h"
 #include "engine/studies/stability_study.h"
 
@@ -18,13 +26,17 @@ namespace {
 // A scene named relative to the working folder, else to the source tree this binary was built
 // from (the defaults name the shipped scenes, which live there), so that the studies run from
 // any folder.
-Experiment read_scene(const std::string& path) {
+std::filesystem::path shipped_or_given(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path in_source = fs::path(ANIMAT_SOURCE_DIR) / path;
   if (!fs::exists(path, ec) && fs::path(path).is_relative() && fs::is_regular_file(in_source, ec))
-    return read_experiment_file(in_source);
-  return read_experiment_file(path);
+    return in_source;
+  return path;
+}
+
+Experiment read_scene(const std::string& path) {
+  return read_experiment_file(shipped_or_given(path));
 }
 
 struct StabilityOptions {
@@ -112,6 +124,65 @@ void run_precision(const PrecisionOptions& o) {
                                               methods, reference, plugins_for(ge))));
 }
 
+struct EvolutionBenchOptions {
+  std::string checkpoint = "bench/data/chemotaxis_seed1/checkpoint_000250.yaml";
+  std::string experiment;  // default: experiment.yaml beside the checkpoint, as in a run directory
+  int generations = 10;
+  int threads = 1;
+  int repeat = 1;
+  std::vector<std::string> set;
+};
+
+// Generations of the GA resumed from a checkpoint, in memory (nothing is written): each repeat
+// starts again from the checkpoint, so every repeat evaluates the same offspring.
+void run_evolution_bench(const EvolutionBenchOptions& o) {
+  namespace fs = std::filesystem;
+  const fs::path file = shipped_or_given(o.checkpoint);
+  const fs::path experiment_file = o.experiment.empty() ? file.parent_path() / "experiment.yaml"
+                                                        : shipped_or_given(o.experiment);
+  Experiment e = read_experiment_file(experiment_file);
+  const std::string experiment_text = read_file(experiment_file, kMaxExperimentBytes);
+  // A checkpoint carries its state, not its experiment: both must be of the same run.
+  Checkpoint c = parse_checkpoint(read_file(file), file.string());
+  if (c.experiment_hash != experiment_hash(e) && c.experiment_hash != content_hash(experiment_text))
+    throw InputError(fmt::format("{}: written under another experiment than {}", file.string(),
+                                 experiment_file.string()));
+  apply_overrides(e, o.set);
+  // Only when the GA stops changes: the run goes on for the generations timed, whatever its end.
+  e.ga.max_generations = c.state.generation + o.generations;
+  e.ga.plateau_generations = std::numeric_limits<int>::max();
+  check_checkpoint(c, e, file.string());
+  check_plugin_names(e);
+  omp_set_num_threads(o.threads);
+  const Evolution evolution(e, plugins_for(e));
+  fmt::print("bench evolution: {} (generation {}, {} individuals), {} generation{}, {} thread{}\n",
+             file.string(), c.state.generation, c.state.population.size(), o.generations,
+             o.generations > 1 ? "s" : "", o.threads, o.threads > 1 ? "s" : "");
+  std::vector<double> rates;
+  for (int r = 0; r < o.repeat; ++r) {
+    EvolutionState s = c.state;
+    s.finished = false;
+    s.stop_reason.clear();
+    long long evaluations = 0;
+    int done = 0;
+    const auto begin = std::chrono::steady_clock::now();
+    for (; done < o.generations && !s.finished; ++done)
+      evaluations += evolution.next(s).evaluations;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const double rate = evaluations / seconds;
+    rates.push_back(rate);
+    fmt::print(
+        "repeat {}: {} evaluations in {} generation{}, {:.2f} s: {:.2f} evaluations/s, {:.2f} "
+        "per thread{}\n",
+        r + 1, evaluations, done, done > 1 ? "s" : "", seconds, rate, rate / o.threads,
+        s.finished && done < o.generations ? fmt::format(" ({})", s.stop_reason) : "");
+  }
+  const double m = median(rates);
+  fmt::print("median of {}: {:.2f} evaluations/s per thread, {:.2f} in total ({} thread{})\n",
+             o.repeat, m / o.threads, m, o.threads, o.threads > 1 ? "s" : "");
+}
+
 }  // namespace
 
 void add_bench_commands(CLI::App& app) {
@@ -159,6 +230,33 @@ void add_bench_commands(CLI::App& app) {
       ->check(CLI::ExistingFile);
   add_allow_plugin_dirs_flag(*pr);
   pr->callback([po] { run_precision(*po); });
+
+  auto eo = std::make_shared<EvolutionBenchOptions>();
+  CLI::App* ev = bench->add_subcommand(
+      "evolution", "Evaluations per second of GA generations resumed from a checkpoint");
+  ev->add_option("--checkpoint", eo->checkpoint,
+                 "a checkpoint of a run (checkpoint_NNNNNN.yaml of a run directory)")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  ev->add_option("--experiment", eo->experiment,
+                 "its run's experiment (default: experiment.yaml beside the checkpoint)")
+      ->check(CLI::ExistingFile);
+  ev->add_option("--generations", eo->generations, "generations timed")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  ev->add_option(flag_name(options::kThreads), eo->threads, "worker threads")
+      ->capture_default_str()
+      ->transform(option_check(options::kThreads));
+  ev->add_option("--repeat", eo->repeat,
+                 "times the generations are run from the checkpoint; "
+                 "the median is reported")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  ev->add_option("--set", eo->set,
+                 "override a key after the checkpoint is matched to its experiment (what the "
+                 "generations cost under other settings; repeatable)");
+  add_allow_plugin_dirs_flag(*ev);
+  ev->callback([eo] { run_evolution_bench(*eo); });
 }
 
 }  // namespace animat

@@ -1,5 +1,5 @@
-// `animat bench stability ...`: the stability study of engine/studies/stability_study.h as a
-// command.
+// `animat bench stability | precision | evolution`: the stability and precision studies of
+// engine/studies/ as commands, and the GA's evaluations per second from a run's checkpoint.
 #pragma once
 
 #include <CLI/CLI.hpp>

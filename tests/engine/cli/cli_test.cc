@@ -127,6 +127,22 @@ TEST_F(Cli, BenchPrecisionQuickWritesCsvAndSvg) {
   EXPECT_NE(plot.find("<circle"), std::string::npos);
 }
 
+// The shipped checkpoint found from any folder, one generation resumed in memory: the report's
+// form and nothing written, never its timing.
+TEST_F(Cli, BenchEvolutionReportsEvaluationsPerSecondOfTheShippedCheckpoint) {
+  const Result r = run("bench evolution --generations 1", "cd " + dir_.string() + " &&");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const std::regex report(
+      "bench evolution: .*/bench/data/chemotaxis_seed1/checkpoint_000250\\.yaml \\(generation "
+      "250, 60 individuals\\), 1 generation, 1 thread\n"
+      "repeat 1: [0-9]+ evaluations in 1 generation, [0-9.]+ s: [0-9.]+ evaluations/s, [0-9.]+ "
+      "per thread\n"
+      "median of 1: [0-9.]+ evaluations/s per thread, [0-9.]+ in total \\(1 thread\\)\n");
+  EXPECT_TRUE(std::regex_match(r.out, report)) << r.out;
+  EXPECT_EQ(tree(dir_).size(), 2u);  // the fixture's out and err alone
+}
+
 TEST_F(Cli, PlotWritesTheFitnessChartOfARunDirectory) {
   const fs::path run_dir = dir_ / "run", svg = dir_ / "fitness.svg";
   fs::create_directories(run_dir);

@@ -1,0 +1,4 @@
+add_executable(engine_config_tests experiment_test.cc)
+target_link_libraries(engine_config_tests PRIVATE animat_config GTest::gtest_main)
+target_compile_definitions(engine_config_tests PRIVATE ANIMAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+animat_tests(engine_config_tests SANITIZE)

@@ -1,0 +1,3 @@
+add_executable(engine_topology_tests topology_gabriel_test.cc topology_faces_test.cc)
+target_link_libraries(engine_topology_tests PRIVATE animat_topology animat_genome GTest::gtest_main)
+animat_tests(engine_topology_tests SANITIZE)

@@ -1,0 +1,4 @@
+add_executable(physics_box2d_tests box2d_backend_test.cc)
+target_link_libraries(physics_box2d_tests PRIVATE animat_body animat_physics_box2d
+  animat_physics_native GTest::gtest_main)
+animat_tests(physics_box2d_tests SANITIZE)

@@ -1,0 +1,5 @@
+add_executable(physics_native_tests native_lane_forces_test.cc native_solver_test.cc
+  native_convergence_test.cc native_forces_test.cc native_invariants_test.cc)
+target_link_libraries(physics_native_tests PRIVATE animat_body animat_physics_native
+  GTest::gtest_main)
+animat_tests(physics_native_tests SANITIZE)
