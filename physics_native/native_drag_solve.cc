@@ -84,109 +84,90 @@ void DragSolve::set_lanes(int lanes) {
 
 namespace {
 
-// The operations on 2x2 blocks of one item, over the lanes (restrict parameters: GCC
-// vectorises the lane loop).
+using In2 = Vec2Lanes<const double>;
+using Out2 = Vec2Lanes<double>;
+using InSym = Sym2Lanes<const double>;
+using InMat = Mat2Lanes<const double>;
+
+// The operations on 2x2 blocks of one item, over the lanes: d = I + hm g, r = hm f.
 template <int W>
-inline void own_block(int w, double hm, const double* __restrict gxx, const double* __restrict gxy,
-                      const double* __restrict gyy, const double* __restrict fx,
-                      const double* __restrict fy, double* __restrict dxx, double* __restrict dxy,
-                      double* __restrict dyy, double* __restrict rx, double* __restrict ry) {
+inline void own_block(int w, double hm, InSym g, In2 f, Sym2Lanes<double> d, Out2 r) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    dxx[l] = 1.0 + hm * gxx[l];
-    dxy[l] = hm * gxy[l];
-    dyy[l] = 1.0 + hm * gyy[l];
-    rx[l] = hm * fx[l];
-    ry[l] = hm * fy[l];
+    d.xx[l] = 1.0 + hm * g.xx[l];
+    d.xy[l] = hm * g.xy[l];
+    d.yy[l] = 1.0 + hm * g.yy[l];
+    r.x[l] = hm * f.x[l];
+    r.y[l] = hm * f.y[l];
   }
 }
 
 // i = d^-1 (d symmetric), and y = i r written over r.
 template <int W>
-inline void invert(int w, const double* __restrict dxx, const double* __restrict dxy,
-                   const double* __restrict dyy, double* __restrict ixx, double* __restrict ixy,
-                   double* __restrict iyy, double* __restrict rx, double* __restrict ry) {
+inline void invert(int w, InSym d, Sym2Lanes<double> i, Out2 r) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    const double s = 1.0 / (dxx[l] * dyy[l] - dxy[l] * dxy[l]);
-    const double a = s * dyy[l], b = -s * dxy[l], c = s * dxx[l];
-    ixx[l] = a;
-    ixy[l] = b;
-    iyy[l] = c;
-    const double x = rx[l], y = ry[l];
-    rx[l] = a * x + b * y;
-    ry[l] = b * x + c * y;
+    const double s = 1.0 / (d.xx[l] * d.yy[l] - d.xy[l] * d.xy[l]);
+    const double a = s * d.yy[l], b = -s * d.xy[l], c = s * d.xx[l];
+    i.xx[l] = a;
+    i.xy[l] = b;
+    i.yy[l] = c;
+    const double x = r.x[l], y = r.y[l];
+    r.x[l] = a * x + b * y;
+    r.y[l] = b * x + c * y;
   }
 }
 
-// W = d^-1 U for the pivot's inverse d^-1 (ia, ib, ic) and U = A[p][j] (a00 .. a11), and
-// r_j -= U^T y_p.
+// m = W = d^-1 U for the pivot's inverse i = d^-1 and U = A[p][j], and r_j -= U^T y_p.
 template <int W>
-inline void multiplier(int w, const double* __restrict ia, const double* __restrict ib,
-                       const double* __restrict ic, const double* __restrict a00,
-                       const double* __restrict a01, const double* __restrict a10,
-                       const double* __restrict a11, double* __restrict m0, double* __restrict m1,
-                       double* __restrict m2, double* __restrict m3, const double* __restrict yx,
-                       const double* __restrict yy, double* __restrict rx, double* __restrict ry) {
+inline void multiplier(int w, InSym i, InMat u, Mat2Lanes<double> m, In2 yp, Out2 rj) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    m0[l] = ia[l] * a00[l] + ib[l] * a10[l];
-    m1[l] = ia[l] * a01[l] + ib[l] * a11[l];
-    m2[l] = ib[l] * a00[l] + ic[l] * a10[l];
-    m3[l] = ib[l] * a01[l] + ic[l] * a11[l];
-    rx[l] -= a00[l] * yx[l] + a10[l] * yy[l];
-    ry[l] -= a01[l] * yx[l] + a11[l] * yy[l];
+    m.a00[l] = i.xx[l] * u.a00[l] + i.xy[l] * u.a10[l];
+    m.a01[l] = i.xx[l] * u.a01[l] + i.xy[l] * u.a11[l];
+    m.a10[l] = i.xy[l] * u.a00[l] + i.yy[l] * u.a10[l];
+    m.a11[l] = i.xy[l] * u.a01[l] + i.yy[l] * u.a11[l];
+    rj.x[l] -= u.a00[l] * yp.x[l] + u.a10[l] * yp.y[l];
+    rj.y[l] -= u.a01[l] * yp.x[l] + u.a11[l] * yp.y[l];
   }
 }
 
-// A[j][j] -= U_pj^T W_pj, the symmetric own block (xx, xy, yy).
+// A[j][j] -= U_pj^T W_pj, the symmetric own block d.
 template <int W>
-inline void schur_own(int w, const double* __restrict a00, const double* __restrict a01,
-                      const double* __restrict a10, const double* __restrict a11,
-                      const double* __restrict m0, const double* __restrict m1,
-                      const double* __restrict m2, const double* __restrict m3,
-                      double* __restrict dxx, double* __restrict dxy, double* __restrict dyy) {
+inline void schur_own(int w, InMat u, InMat m, Sym2Lanes<double> d) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    dxx[l] -= a00[l] * m0[l] + a10[l] * m2[l];
-    dxy[l] -= a00[l] * m1[l] + a10[l] * m3[l];
-    dyy[l] -= a01[l] * m1[l] + a11[l] * m3[l];
+    d.xx[l] -= u.a00[l] * m.a00[l] + u.a10[l] * m.a10[l];
+    d.xy[l] -= u.a00[l] * m.a01[l] + u.a10[l] * m.a11[l];
+    d.yy[l] -= u.a01[l] * m.a01[l] + u.a11[l] * m.a11[l];
   }
 }
 
-// A[j][k] -= U_pj^T W_pk (t0 .. t3: the target block's entries, transposed where stored so).
+// A[j][k] -= U_pj^T W_pk (t: the target block, transposed where stored so).
 template <int W>
-inline void schur_pair(int w, const double* __restrict a00, const double* __restrict a01,
-                       const double* __restrict a10, const double* __restrict a11,
-                       const double* __restrict m0, const double* __restrict m1,
-                       const double* __restrict m2, const double* __restrict m3,
-                       double* __restrict t0, double* __restrict t1, double* __restrict t2,
-                       double* __restrict t3) {
+inline void schur_pair(int w, InMat u, InMat m, Mat2Lanes<double> t) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    t0[l] -= a00[l] * m0[l] + a10[l] * m2[l];
-    t1[l] -= a00[l] * m1[l] + a10[l] * m3[l];
-    t2[l] -= a01[l] * m0[l] + a11[l] * m2[l];
-    t3[l] -= a01[l] * m1[l] + a11[l] * m3[l];
+    t.a00[l] -= u.a00[l] * m.a00[l] + u.a10[l] * m.a10[l];
+    t.a01[l] -= u.a00[l] * m.a01[l] + u.a10[l] * m.a11[l];
+    t.a10[l] -= u.a01[l] * m.a00[l] + u.a11[l] * m.a10[l];
+    t.a11[l] -= u.a01[l] * m.a01[l] + u.a11[l] * m.a11[l];
   }
 }
 
 // x_p -= W_pj x_j.
 template <int W>
-inline void back_substitute(int w, const double* __restrict m0, const double* __restrict m1,
-                            const double* __restrict m2, const double* __restrict m3,
-                            const double* __restrict xj, const double* __restrict yj,
-                            double* __restrict xp, double* __restrict yp) {
+inline void back_substitute(int w, InMat m, In2 xj, Out2 xp) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    xp[l] -= m0[l] * xj[l] + m1[l] * yj[l];
-    yp[l] -= m2[l] * xj[l] + m3[l] * yj[l];
+    xp.x[l] -= m.a00[l] * xj.x[l] + m.a01[l] * xj.y[l];
+    xp.y[l] -= m.a10[l] * xj.x[l] + m.a11[l] * xj.y[l];
   }
 }
 
@@ -196,72 +177,60 @@ template <int W>
 void DragSolve::solve_lanes(double hm, bool coupled, const WorldForces& f, double* dvx,
                             double* dvy) {
   const int w = W > 0 ? W : w_;
+  const InSym g{f.gxx.data(), f.gxy.data(), f.gyy.data()};
+  const In2 force{f.fx.data(), f.fy.data()};
+  const Sym2Lanes<double> own{dxx_.data(), dxy_.data(), dyy_.data()};
+  const Sym2Lanes<double> inv{ixx_.data(), ixy_.data(), iyy_.data()};
+  const Out2 r{rx_.data(), ry_.data()};
   for (int c = 0; c < n_; ++c) {
     const std::size_t o = std::size_t(c) * w;
-    own_block<W>(w, hm, f.gxx.data() + o, f.gxy.data() + o, f.gyy.data() + o, f.fx.data() + o,
-                 f.fy.data() + o, dxx_.data() + o, dxy_.data() + o, dyy_.data() + o, rx_.data() + o,
-                 ry_.data() + o);
+    own_block<W>(w, hm, g.at(o), force.at(o), own.at(o), r.at(o));
   }
   if (!coupled) {
     for (int c = 0; c < n_; ++c) {
       const std::size_t o = std::size_t(c) * w;
-      invert<W>(w, dxx_.data() + o, dxy_.data() + o, dyy_.data() + o, ixx_.data() + o,
-                ixy_.data() + o, iyy_.data() + o, rx_.data() + o, ry_.data() + o);
+      invert<W>(w, own.at(o), inv.at(o), r.at(o));
     }
-    std::copy_n(rx_.data(), std::size_t(n_) * w, dvx);
-    std::copy_n(ry_.data(), std::size_t(n_) * w, dvy);
+    std::copy_n(r.x, std::size_t(n_) * w, dvx);
+    std::copy_n(r.y, std::size_t(n_) * w, dvy);
     return;
   }
   for (std::vector<double>& u : u_) std::fill(u.begin(), u.end(), 0.0);
-  double* u0 = u_[0].data();
-  double* u1 = u_[1].data();
-  double* u2 = u_[2].data();
-  double* u3 = u_[3].data();
+  const Mat2Lanes<double> u{u_[0].data(), u_[1].data(), u_[2].data(), u_[3].data()};
   for (std::size_t q = 0; q < edge_pair_.size(); ++q) {
     if (edge_pair_[q] < 0) continue;
     const std::size_t o = std::size_t(edge_pair_[q]) * w, e = q * w;
 #pragma omp simd
     for (int l = 0; l < w; ++l) {
       const double xy = hm * f.oxy[e + l];
-      u0[o + l] += hm * f.oxx[e + l];
-      u1[o + l] += xy;
-      u2[o + l] += xy;
-      u3[o + l] += hm * f.oyy[e + l];
+      u.a00[o + l] += hm * f.oxx[e + l];
+      u.a01[o + l] += xy;
+      u.a10[o + l] += xy;
+      u.a11[o + l] += hm * f.oyy[e + l];
     }
   }
-  double* m0 = m_[0].data();
-  double* m1 = m_[1].data();
-  double* m2 = m_[2].data();
-  double* m3 = m_[3].data();
-  double* rx = rx_.data();
-  double* ry = ry_.data();
+  const Mat2Lanes<double> m{m_[0].data(), m_[1].data(), m_[2].data(), m_[3].data()};
+  // A[p][j] is the stored block, or its transpose.
+  const auto block = [&](std::size_t o, bool flip) {
+    return flip ? u.at(o).transposed() : u.at(o);
+  };
   for (const Pivot& pv : pivots_) {
     const std::size_t op = std::size_t(pv.cell) * w;
-    invert<W>(w, dxx_.data() + op, dxy_.data() + op, dyy_.data() + op, ixx_.data() + op,
-              ixy_.data() + op, iyy_.data() + op, rx + op, ry + op);
-    // U = A[p][j]: the stored block, or its transpose (entries 1 and 2 swapped).
+    invert<W>(w, own.at(op), inv.at(op), r.at(op));
     for (int a = pv.nb_begin; a < pv.nb_end; ++a) {
       const Neighbour& nb = nbs_[a];
       const std::size_t o = std::size_t(nb.pair) * w, oj = std::size_t(nb.cell) * w;
-      multiplier<W>(w, ixx_.data() + op, ixy_.data() + op, iyy_.data() + op, u0 + o,
-                    (nb.flip ? u2 : u1) + o, (nb.flip ? u1 : u2) + o, u3 + o, m0 + o, m1 + o,
-                    m2 + o, m3 + o, rx + op, ry + op, rx + oj, ry + oj);
+      multiplier<W>(w, inv.at(op), block(o, nb.flip), m.at(o), r.at(op), r.at(oj));
     }
     for (int q = pv.up_begin; q < pv.up_end; ++q) {
       const Update& up = ups_[q];
       const Neighbour& j = nbs_[up.j];
       const std::size_t oj = std::size_t(j.pair) * w, ok = std::size_t(nbs_[up.k].pair) * w;
-      const double* a01 = (j.flip ? u2 : u1) + oj;
-      const double* a10 = (j.flip ? u1 : u2) + oj;
       if (up.pair < 0) {
-        const std::size_t oc = std::size_t(j.cell) * w;
-        schur_own<W>(w, u0 + oj, a01, a10, u3 + oj, m0 + ok, m1 + ok, m2 + ok, m3 + ok,
-                     dxx_.data() + oc, dxy_.data() + oc, dyy_.data() + oc);
+        schur_own<W>(w, block(oj, j.flip), m.at(ok), own.at(std::size_t(j.cell) * w));
         continue;
       }
-      const std::size_t o = std::size_t(up.pair) * w;
-      schur_pair<W>(w, u0 + oj, a01, a10, u3 + oj, m0 + ok, m1 + ok, m2 + ok, m3 + ok, u0 + o,
-                    (up.flip ? u2 : u1) + o, (up.flip ? u1 : u2) + o, u3 + o);
+      schur_pair<W>(w, block(oj, j.flip), m.at(ok), block(std::size_t(up.pair) * w, up.flip));
     }
   }
   // Back substitution: x_p = y_p - sum_j W_pj x_j, latest pivot first.
@@ -269,11 +238,11 @@ void DragSolve::solve_lanes(double hm, bool coupled, const WorldForces& f, doubl
     const std::size_t op = std::size_t(it->cell) * w;
     for (int a = it->nb_begin; a < it->nb_end; ++a) {
       const std::size_t o = std::size_t(nbs_[a].pair) * w, oj = std::size_t(nbs_[a].cell) * w;
-      back_substitute<W>(w, m0 + o, m1 + o, m2 + o, m3 + o, rx + oj, ry + oj, rx + op, ry + op);
+      back_substitute<W>(w, m.at(o), r.at(oj), r.at(op));
     }
   }
-  std::copy_n(rx, std::size_t(n_) * w, dvx);
-  std::copy_n(ry, std::size_t(n_) * w, dvy);
+  std::copy_n(r.x, std::size_t(n_) * w, dvx);
+  std::copy_n(r.y, std::size_t(n_) * w, dvy);
 }
 
 void DragSolve::solve(double hm, bool coupled, const WorldForces& f, std::vector<double>& dvx,

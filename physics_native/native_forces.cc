@@ -45,111 +45,103 @@ inline DragTerms drag_terms(double dt, double dn, double vxa, double vxb, double
           gt * tx * tx + gn * ty * ty, (gt - gn) * tx * ty, gt * ty * ty + gn * tx * tx};
 }
 
-// The loops over the lanes of one item take restrict pointer parameters, which GCC honours (it
-// does not for local pointers), so that they vectorise.
+// A spring's W lanes of geometry: end a to end b (u), length (u), 1 / length.
+template <class T>
+struct GeometryLanes {
+  T *dx, *dy, *len, *inv_len;
+  GeometryLanes at(std::size_t o) const { return {dx + o, dy + o, len + o, inv_len + o}; }
+  operator GeometryLanes<const T>() const { return {dx, dy, len, inv_len}; }
+};
+using In2 = Vec2Lanes<const double>;
+using Out2 = Vec2Lanes<double>;
+
+// The kernels over the lanes of one item (W > 0: the lane count fixed at compile time).
 template <int W>
-inline void spring_lanes(int w, double k, double c, const double* __restrict xa,
-                         const double* __restrict xb, const double* __restrict ya,
-                         const double* __restrict yb, const double* __restrict vxa,
-                         const double* __restrict vxb, const double* __restrict vya,
-                         const double* __restrict vyb, const double* __restrict rest,
-                         double* __restrict dx, double* __restrict dy, double* __restrict len,
-                         double* __restrict inv_len, double* __restrict fxa, double* __restrict fya,
-                         double* __restrict fxb, double* __restrict fyb) {
+inline void spring_lanes(int w, double k, double c, In2 pa, In2 pb, In2 va, In2 vb,
+                         const double* rest, GeometryLanes<double> g, Out2 fa, Out2 fb) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    const SpringTerms t =
-        spring_terms(k, c, xa[l], xb[l], ya[l], yb[l], vxa[l], vxb[l], vya[l], vyb[l], rest[l]);
-    dx[l] = t.gx;
-    dy[l] = t.gy;
-    len[l] = t.len;
-    inv_len[l] = t.inv_len;
-    fxa[l] += t.ex;
-    fya[l] += t.ey;
-    fxb[l] -= t.ex;
-    fyb[l] -= t.ey;
+    const SpringTerms t = spring_terms(k, c, pa.x[l], pb.x[l], pa.y[l], pb.y[l], va.x[l], vb.x[l],
+                                       va.y[l], vb.y[l], rest[l]);
+    g.dx[l] = t.gx;
+    g.dy[l] = t.gy;
+    g.len[l] = t.len;
+    g.inv_len[l] = t.inv_len;
+    fa.x[l] += t.ex;
+    fa.y[l] += t.ey;
+    fb.x[l] -= t.ex;
+    fb.y[l] -= t.ey;
   }
 }
 
+// The drag on one outline edge, added to both ends with its block, which is also the edge's.
 template <int W>
-inline void drag_lanes(int w, double dt, double dn, const double* __restrict vxa,
-                       const double* __restrict vxb, const double* __restrict vya,
-                       const double* __restrict vyb, const double* __restrict dx,
-                       const double* __restrict dy, const double* __restrict len,
-                       const double* __restrict inv_len, double* __restrict fxa,
-                       double* __restrict fya, double* __restrict fxb, double* __restrict fyb,
-                       double* __restrict gxxa, double* __restrict gxya, double* __restrict gyya,
-                       double* __restrict gxxb, double* __restrict gxyb, double* __restrict gyyb,
-                       double* __restrict exx, double* __restrict exy, double* __restrict eyy) {
+inline void drag_lanes(int w, double dt, double dn, In2 va, In2 vb, GeometryLanes<const double> g,
+                       Out2 fa, Out2 fb, Sym2Lanes<double> ga, Sym2Lanes<double> gb,
+                       Sym2Lanes<double> edge) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    const DragTerms t =
-        drag_terms(dt, dn, vxa[l], vxb[l], vya[l], vyb[l], dx[l], dy[l], len[l], inv_len[l]);
-    exx[l] = t.oxx;
-    exy[l] = t.oxy;
-    eyy[l] = t.oyy;
-    fxa[l] += t.ox;
-    fya[l] += t.oy;
-    gxxa[l] += t.oxx;
-    gxya[l] += t.oxy;
-    gyya[l] += t.oyy;
-    fxb[l] += t.ox;
-    fyb[l] += t.oy;
-    gxxb[l] += t.oxx;
-    gxyb[l] += t.oxy;
-    gyyb[l] += t.oyy;
+    const DragTerms t = drag_terms(dt, dn, va.x[l], vb.x[l], va.y[l], vb.y[l], g.dx[l], g.dy[l],
+                                   g.len[l], g.inv_len[l]);
+    edge.xx[l] = t.oxx;
+    edge.xy[l] = t.oxy;
+    edge.yy[l] = t.oyy;
+    fa.x[l] += t.ox;
+    fa.y[l] += t.oy;
+    ga.xx[l] += t.oxx;
+    ga.xy[l] += t.oxy;
+    ga.yy[l] += t.oyy;
+    fb.x[l] += t.ox;
+    fb.y[l] += t.oy;
+    gb.xx[l] += t.oxx;
+    gb.xy[l] += t.oxy;
+    gb.yy[l] += t.oyy;
   }
 }
 
 // Developmental drag on one cell (as add_development_drag): F = -d_dev |v| v and its block.
 template <int W>
-inline void development_lanes(int w, double d, const double* __restrict vx,
-                              const double* __restrict vy, double* __restrict fx,
-                              double* __restrict fy, double* __restrict gxx, double* __restrict gxy,
-                              double* __restrict gyy) {
+inline void development_lanes(int w, double d, In2 v, Out2 f, Sym2Lanes<double> g) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    const double speed = std::sqrt(vx[l] * vx[l] + vy[l] * vy[l]);
-    fx[l] = 0.0 - d * speed * vx[l];
-    fy[l] = 0.0 - d * speed * vy[l];
+    const double vx = v.x[l], vy = v.y[l];
+    const double speed = std::sqrt(vx * vx + vy * vy);
+    f.x[l] = 0.0 - d * speed * vx;
+    f.y[l] = 0.0 - d * speed * vy;
     // d(|v| v)/dv = |v| I + v v^T / |v|
     const double inv = speed > 0.0 ? d / speed : 0.0, own = speed > 0.0 ? d * speed : 0.0;
-    gxx[l] += own + inv * vx[l] * vx[l];
-    gxy[l] += inv * vx[l] * vy[l];
-    gyy[l] += own + inv * vy[l] * vy[l];
+    g.xx[l] += own + inv * vx * vx;
+    g.xy[l] += inv * vx * vy;
+    g.yy[l] += own + inv * vy * vy;
   }
 }
 
+// One chamber edge from cell i to j: twice the chamber's area and the sum of L_rest / L0.
 template <int W>
-inline void area_lanes(int w, double inv0, const double* __restrict xi, const double* __restrict yi,
-                       const double* __restrict xj, const double* __restrict yj,
-                       const double* __restrict rest, double* __restrict twice,
-                       double* __restrict ratio) {
+inline void area_lanes(int w, double inv0, In2 pi, In2 pj, const double* rest, double* twice,
+                       double* ratio) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    twice[l] += xi[l] * yj[l] - xj[l] * yi[l];
+    twice[l] += pi.x[l] * pj.y[l] - pj.x[l] * pi.y[l];
     ratio[l] += rest[l] * inv0;
   }
 }
 
 template <int W>
-inline void push_lanes(int w, const double* __restrict pressure, const double* __restrict xi,
-                       const double* __restrict yi, const double* __restrict xj,
-                       const double* __restrict yj, double* __restrict fxi, double* __restrict fyi,
-                       double* __restrict fxj, double* __restrict fyj) {
+inline void push_lanes(int w, const double* pressure, In2 pi, In2 pj, Out2 fi, Out2 fj) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
     const double pr = pressure[l];
-    const double fx = pr * (yj[l] - yi[l]), fy = -pr * (xj[l] - xi[l]);
-    fxi[l] += fx;
-    fyi[l] += fy;
-    fxj[l] += fx;
-    fyj[l] += fy;
+    const double fx = pr * (pj.y[l] - pi.y[l]), fy = -pr * (pj.x[l] - pi.x[l]);
+    fi.x[l] += fx;
+    fi.y[l] += fy;
+    fj.x[l] += fx;
+    fj.y[l] += fy;
   }
 }
 
@@ -250,9 +242,9 @@ void NativeForces::set_actuation(std::span<const double> act, LaneTarget target)
   run_lanes(target, [&] {
     const int w = w_;
     for (int e = 0; e < ns_; ++e) {
-      const double* __restrict aa = act.data() + a_[e] * w;
-      const double* __restrict ab = act.data() + b_[e] * w;
-      double* __restrict r = rest_.data() + e * w;
+      const double* aa = act.data() + a_[e] * w;
+      const double* ab = act.data() + b_[e] * w;
+      double* r = rest_.data() + e * w;
       const double l0 = rest0_[e], amax = p_.actuation_max;
 #pragma omp simd
       for (int l = 0; l < w; ++l) r[l] = (1.0 + amax * (aa[l] + ab[l])) * l0;
@@ -279,36 +271,32 @@ void NativeForces::evaluate_lanes(const WorldState& s, WorldForces& out) {
   for (std::vector<double>* v : {&sfx_, &sfy_, &dfx_, &dfy_, &out.gxx, &out.gxy, &out.gyy})
     zero(*v);
   const double k = p_.spring_k, c = p_.spring_c;
-  const double* __restrict X = s.x.data();
-  const double* __restrict Y = s.y.data();
-  const double* __restrict VX = s.vx.data();
-  const double* __restrict VY = s.vy.data();
+  const In2 pos{s.x.data(), s.y.data()}, vel{s.vx.data(), s.vy.data()};
+  const GeometryLanes<double> geo{dx_.data(), dy_.data(), len_.data(), inv_len_.data()};
+  const Out2 spring{sfx_.data(), sfy_.data()}, drag{dfx_.data(), dfy_.data()};
+  const Sym2Lanes<double> jac{out.gxx.data(), out.gxy.data(), out.gyy.data()};
+  const Sym2Lanes<double> edge{out.oxx.data(), out.oxy.data(), out.oyy.data()};
   // Springs: geometry and the damped Hooke force (as add_spring_forces), scattered at once.
   for (const int e : spring_order_) {
-    const int ia = a_[e] * w, ib = b_[e] * w, ie = e * w;
-    spring_lanes<W>(w, k, c, X + ia, X + ib, Y + ia, Y + ib, VX + ia, VX + ib, VY + ia, VY + ib,
-                    rest_.data() + ie, dx_.data() + ie, dy_.data() + ie, len_.data() + ie,
-                    inv_len_.data() + ie, sfx_.data() + ia, sfy_.data() + ia, sfx_.data() + ib,
-                    sfy_.data() + ib);
+    const std::size_t ia = a_[e] * w, ib = b_[e] * w;
+    spring_lanes<W>(w, k, c, pos.at(ia), pos.at(ib), vel.at(ia), vel.at(ib), rest_.data() + e * w,
+                    geo.at(e * w), spring.at(ia), spring.at(ib));
   }
   // Quadratic fluid drag on the outline and its per-cell blocks (as add_fluid_drag).
   const double dt = p_.drag_tangential, dn = p_.drag_normal;
   for (const int q : outline_order_) {
-    const int e = outline_[q], ia = a_[e] * w, ib = b_[e] * w, ie = e * w;
-    drag_lanes<W>(w, dt, dn, VX + ia, VX + ib, VY + ia, VY + ib, dx_.data() + ie, dy_.data() + ie,
-                  len_.data() + ie, inv_len_.data() + ie, dfx_.data() + ia, dfy_.data() + ia,
-                  dfx_.data() + ib, dfy_.data() + ib, out.gxx.data() + ia, out.gxy.data() + ia,
-                  out.gyy.data() + ia, out.gxx.data() + ib, out.gxy.data() + ib,
-                  out.gyy.data() + ib, out.oxx.data() + q * w, out.oxy.data() + q * w,
-                  out.oyy.data() + q * w);
+    const int e = outline_[q];
+    const std::size_t ia = a_[e] * w, ib = b_[e] * w;
+    drag_lanes<W>(w, dt, dn, vel.at(ia), vel.at(ib), geo.at(e * w), drag.at(ia), drag.at(ib),
+                  jac.at(ia), jac.at(ib), edge.at(q * w));
   }
   if (development_) {
     // Developmental drag on every cell, after the fluid drag's blocks (as the reference).
     const double d = p_.dev_drag;
+    const Out2 dev{vfx_.data(), vfy_.data()};
     for (int i = 0; i < nc_; ++i) {
-      const int o = i * w;
-      development_lanes<W>(w, d, VX + o, VY + o, vfx_.data() + o, vfy_.data() + o,
-                           out.gxx.data() + o, out.gxy.data() + o, out.gyy.data() + o);
+      const std::size_t o = std::size_t(i) * w;
+      development_lanes<W>(w, d, vel.at(o), dev.at(o), jac.at(o));
     }
   } else {
     evaluate_pressure<W>(s);
@@ -328,21 +316,20 @@ void NativeForces::evaluate_pressure(const WorldState& s) {
   const int w = W > 0 ? W : w_;
   zero(pfx_);
   zero(pfy_);
-  const double* __restrict X = s.x.data();
-  const double* __restrict Y = s.y.data();
+  const In2 pos{s.x.data(), s.y.data()};
   zero(twice_);
   zero(ratio_sum_);
   for (const int q : area_order_) {
-    const int ii = ci_[q] * w, ij = cj_[q] * w, ic = cc_[q] * w, ie = ce_[q] * w;
-    area_lanes<W>(w, inv_rest0_[ce_[q]], X + ii, Y + ii, X + ij, Y + ij, rest_.data() + ie,
+    const std::size_t ic = cc_[q] * w, ie = ce_[q] * w;
+    area_lanes<W>(w, inv_rest0_[ce_[q]], pos.at(ci_[q] * w), pos.at(cj_[q] * w), rest_.data() + ie,
                   twice_.data() + ic, ratio_sum_.data() + ic);
   }
   const double kp = p_.pressure_k;
   for (int ch = 0; ch < nch_; ++ch) {
     const double inv_count = inv_count_[ch], area0 = area0_[ch];
-    double* __restrict pressure = pressure_.data() + ch * w;
-    const double* __restrict twice = twice_.data() + ch * w;
-    const double* __restrict ratio = ratio_sum_.data() + ch * w;
+    double* pressure = pressure_.data() + ch * w;
+    const double* twice = twice_.data() + ch * w;
+    const double* ratio = ratio_sum_.data() + ch * w;
 #pragma omp simd
     for (int l = 0; l < w; ++l) {
       const double scale = ratio[l] * inv_count;
@@ -350,10 +337,11 @@ void NativeForces::evaluate_pressure(const WorldState& s) {
       pressure[l] = 0.5 * kp * (target - 0.5 * twice[l]) / target;
     }
   }
+  const Out2 push{pfx_.data(), pfy_.data()};
   for (const int q : push_order_) {
-    const int ii = ci_[q] * w, ij = cj_[q] * w;
-    push_lanes<W>(w, pressure_.data() + cc_[q] * w, X + ii, Y + ii, X + ij, Y + ij,
-                  pfx_.data() + ii, pfy_.data() + ii, pfx_.data() + ij, pfy_.data() + ij);
+    const std::size_t ii = ci_[q] * w, ij = cj_[q] * w;
+    push_lanes<W>(w, pressure_.data() + cc_[q] * w, pos.at(ii), pos.at(ij), push.at(ii),
+                  push.at(ij));
   }
 }
 

@@ -14,6 +14,7 @@
 // another order).
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -40,6 +41,30 @@ void with_lane_count(int w, const F& f) {
       return f.template operator()<0>();
   }
 }
+
+// Views of W lanes, which the kernels take: pointers to where one item's lanes start in each
+// array ([item * W]), T = double or const double. Two views a kernel writes never overlap (a
+// spring's or block's two ends are different items), which the `omp simd` on every lane loop
+// asserts, so the loops vectorise without alias checks (docs/benchmarks.md).
+template <class T>
+struct Vec2Lanes {  // a 2-vector per item
+  T *x, *y;
+  Vec2Lanes at(std::size_t o) const { return {x + o, y + o}; }
+  operator Vec2Lanes<const T>() const { return {x, y}; }
+};
+template <class T>
+struct Sym2Lanes {  // a symmetric 2x2 block per item
+  T *xx, *xy, *yy;
+  Sym2Lanes at(std::size_t o) const { return {xx + o, xy + o, yy + o}; }
+  operator Sym2Lanes<const T>() const { return {xx, xy, yy}; }
+};
+template <class T>
+struct Mat2Lanes {  // a general 2x2 block per item, row-major
+  T *a00, *a01, *a10, *a11;
+  Mat2Lanes at(std::size_t o) const { return {a00 + o, a01 + o, a10 + o, a11 + o}; }
+  Mat2Lanes transposed() const { return {a00, a10, a01, a11}; }
+  operator Mat2Lanes<const T>() const { return {a00, a01, a10, a11}; }
+};
 
 // The state of W lanes of bodies of n cells: positions (u) and velocities (u/step).
 struct WorldState {
