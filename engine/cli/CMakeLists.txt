@@ -1,7 +1,7 @@
 # build/animat: the commands. The only wing that includes plugins/.
 add_executable(animat cli_main.cc cli_numbers.cc cli_analyze.cc cli_assay.cc cli_bench.cc cli_champion.cc
   cli_config.cc cli_crossval.cc cli_evolve.cc cli_genome.cc cli_mpi.cc cli_plot.cc
-  cli_plugins.cc cli_replay.cc cli_suggest.cc cli_summary.cc)
+  cli_plugins.cc cli_replay.cc cli_robustness.cc cli_suggest.cc cli_summary.cc)
 target_link_libraries(animat PRIVATE animat_plugins animat_evolution animat_studies CLI11::CLI11
   spdlog::spdlog)
 # Where `animat bench` finds its shipped scenes when run from another folder.

@@ -34,6 +34,7 @@
 #include "engine/cli/cli_plot.h"
 #include "engine/cli/cli_plugins.h"
 #include "engine/cli/cli_replay.h"
+#include "engine/cli/cli_robustness.h"
 #include "engine/cli/cli_suggest.h"
 #include "engine/cli/cli_summary.h"
 #include "engine/evolution/evolution_run.h"
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
   animat::add_replay_command(app);
   animat::add_analyze_command(app);
   animat::add_assay_command(app);
+  animat::add_robustness_command(app);
   animat::add_plot_command(app);
   animat::add_summary_command(app);
   animat::check_numeric_options(app);

@@ -50,11 +50,12 @@ Experiment read_experiment_file(const std::filesystem::path& path) {
   return parse_experiment(read_file(path, kMaxExperimentBytes), path.string(), path.parent_path());
 }
 
-void apply_overrides(Experiment& e, const std::vector<std::string>& assignments) {
+void apply_overrides(Experiment& e, const std::vector<std::string>& assignments,
+                     const std::string& option) {
   const ConfigSchema schema = experiment_schema(e);
   for (const std::string& a : assignments) {
-    schema.assign(a, "--set");
-    e.where[a.substr(0, a.find('='))] = "--set";
+    schema.assign(a, option);
+    e.where[a.substr(0, a.find('='))] = option;
   }
   check_experiment(e);
 }

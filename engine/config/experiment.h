@@ -193,9 +193,10 @@ ConfigSchema experiment_schema(Experiment& e);
 Experiment parse_experiment(std::string_view text, std::string_view source,
                             const std::filesystem::path& base_dir);
 Experiment read_experiment_file(const std::filesystem::path& path);
-// Applies `key.path=value` overrides (`--set`) in order (each key's `where` becomes "--set"),
-// then check_experiment.
-void apply_overrides(Experiment& e, const std::vector<std::string>& assignments);
+// Applies `key.path=value` overrides in order (each key's `where` becomes `option`, the
+// command-line option that gave them), then check_experiment.
+void apply_overrides(Experiment& e, const std::vector<std::string>& assignments,
+                     const std::string& option = "--set");
 // The checks between keys (ga.elitism below ga.population, ...), whatever set them: a file, an
 // override or a command-line option. Throws InputError "WHERE: key: problem", WHERE being the
 // key's "FILE:LINE:COL" or the option that set it (e.where).

@@ -23,6 +23,8 @@ inline constexpr NumberOption kMinLengths{"min_lengths", kReal, 0, 1000};
 inline constexpr NumberOption kMaxLengths{"max_lengths", kReal, 0, 1000};
 // Each foraging food test may last tests.food_steps: 1000 keeps a foraging run within minutes.
 inline constexpr NumberOption kForageTests{"forage_tests", kWhole, 1, 1000};
+// Draws per size of a robustness sweep (each a whole assay).
+inline constexpr NumberOption kDraws{"draws", kWhole, 1, 1000};
 inline constexpr NumberOption kThreads{"threads", kWhole, 1, 4096};
 inline constexpr NumberOption kStride{"stride", kWhole, 1, 100000};
 inline constexpr NumberOption kGenomeSeed{"seed", kUnsigned, 0, 0};

@@ -64,6 +64,30 @@ TEST_F(Cli, AssayCsvAndReplayPageCarryTheProvenance) {
   EXPECT_NE(slurp(html).find("\"provenance\":{\"version\":"), std::string::npos);
 }
 
+// The sweep writes its table, CSV and curves; a bad sweep is one located line, exit 2, nothing
+// written.
+TEST_F(Cli, RobustnessSweepsAPerturbationAndRefusesABadSweep) {
+  const std::string genome = ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed6.yaml";
+  const fs::path csv = dir_ / "r.csv", svg = dir_ / "r.svg";
+  const Result r = run("robustness " + genome +
+                       " --sweep perturbation.sensor_noise=0,0.5 --draws 2 --placements 2 "
+                       "--threads 2 --csv " +
+                       csv.string() + " --svg " + svg.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("perturbation.sensor_noise: 2 draws per size"), std::string::npos) << r.out;
+  EXPECT_EQ(lines(csv_body(slurp(csv))), 1 + 2 * 2) << slurp(csv);
+  EXPECT_NE(slurp(svg).find("reach rate"), std::string::npos);
+  const fs::path none = dir_ / "none.csv";
+  for (const std::string bad : {"perturbation.seed=1,2", "perturbation.sensor_noise=-1",
+                                "perturbation.sensor_noise", "perturbation.sensor_nose=1"}) {
+    const Result b = run("robustness " + genome + " --sweep " + bad + " --csv " + none.string());
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_EQ(lines(b.err), 1) << b.err;
+    EXPECT_NE(b.err.find("--sweep"), std::string::npos) << b.err;
+    EXPECT_FALSE(fs::exists(none)) << bad;
+  }
+}
+
 // champion.yaml's origin names the generation its fitness comes from; best.yaml and every
 // entry of the hall of fame are scored on the same held-out placements, and each reproduces its
 // fitness.
