@@ -27,7 +27,7 @@ constexpr std::uint64_t kPlacementJitter = 0xd1ce0001;
 constexpr std::uint64_t kDamage = 0xd1ce0002;
 constexpr std::uint64_t kNoise = 0xd1ce0003;
 enum DamageDraw : std::uint64_t { kDeadCells, kBrokenSprings, kFrozenSprings };
-enum NoiseStream : std::uint64_t { kSensorNoise, kActuationNoise };
+enum NoiseStream : std::uint64_t { kSensorNoise, kActuationNoise, kImpulse };
 
 std::pair<double, double> rotated(double x, double y, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -76,6 +76,8 @@ BodySimulation::BodySimulation(const BodySimulation& from, PhysicsBackend& world
   dead_ = from.dead_;
   frozen_ = from.frozen_;
   frozen_rest_ = from.frozen_rest_;
+  perturbed_at_ = from.perturbed_at_;
+  pushed_ = from.pushed_;
 }
 
 void BodySimulation::set_scene(const StateView& state) {
@@ -230,6 +232,8 @@ void BodySimulation::perturb(const PerturbationParams& p) {
   perturbation_ = p;
   perturbed_ = p.any();
   if (!perturbed_) return;
+  perturbed_at_ = step_;
+  if (p.impulse > 0) pushed_ = state().copy();  // sized once: a push allocates nothing
   const int n = scene_.num_cells;
   const auto draw = [&](int k, int count, DamageDraw what) {
     Rng rng(derive_seed(kDamage, {static_cast<std::uint64_t>(p.seed), what}));
@@ -292,6 +296,20 @@ double BodySimulation::noise(std::uint64_t stream, int cell) const {
   return rng.normal();
 }
 
+void BodySimulation::push() {
+  const std::uint64_t fx = food ? std::bit_cast<std::uint64_t>(food->x) : 0;
+  const std::uint64_t fy = food ? std::bit_cast<std::uint64_t>(food->y) : 0;
+  Rng rng(derive_seed(kNoise, {kImpulse, static_cast<std::uint64_t>(perturbation_.seed), fx, fy,
+                               static_cast<std::uint64_t>(step_)}));
+  const double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
+  const StateView now = state();
+  pushed_.x = now.x;
+  pushed_.y = now.y;
+  pushed_.vx = now.vx + perturbation_.impulse * std::cos(angle);
+  pushed_.vy = now.vy + perturbation_.impulse * std::sin(angle);
+  world_->set_state(lane_, pushed_);
+}
+
 std::span<const double> BodySimulation::rest_lengths() const {
   if (rest_from_act_) {
     rest_.resize(scene_.springs.size());
@@ -310,6 +328,9 @@ bool BodySimulation::step() {
 
 bool BodySimulation::begin_step() {
   if (instability_) return false;
+  if (perturbed_ && perturbation_.impulse > 0 && step_ > perturbed_at_ &&
+      (step_ - perturbed_at_) % perturbation_.impulse_every == 0)
+    push();
   sense();
   // Without exchange the controller is told of no spring to exchange products along.
   const bool exchange = !perturbed_ || perturbation_.exchange;

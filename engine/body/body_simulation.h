@@ -106,6 +106,7 @@ class BodySimulation {
   // A standard normal draw of `cell` at this step, from perturbation.seed and the food
   // particle (one stream per food test): the same for every lane, thread and batch width.
   double noise(std::uint64_t stream, int cell) const;
+  void push();  // perturbation.impulse, at this step
 
   ModelParams params_;
   MorphogenSources morphogens_;
@@ -136,6 +137,8 @@ class BodySimulation {
   std::vector<char> dead_;           // cells that neither sense nor actuate
   std::vector<int> frozen_;          // springs whose rest length stays frozen_rest_
   std::vector<double> frozen_rest_;  // u
+  int perturbed_at_ = 0;             // the step perturb() was called at (pushes count from it)
+  BodyState pushed_;                 // work space of push()
 };
 
 }  // namespace animat

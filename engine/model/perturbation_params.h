@@ -22,11 +22,13 @@ struct PerturbationParams {
   int seed = 0;
   double sensor_noise = 0.0;
   double actuation_noise = 0.0;
+  double impulse = 0.0;      // u/step
+  int impulse_every = 1000;  // steps
 
   // Whether any perturbation acts (off: the food tests run the unperturbed code).
   bool any() const {
     return sensing != Sensing::kAll || !exchange || frozen_springs > 0 || broken_springs > 0 ||
-           dead_cells > 0 || sensor_noise > 0 || actuation_noise > 0;
+           dead_cells > 0 || sensor_noise > 0 || actuation_noise > 0 || impulse > 0;
   }
 
   template <typename Keys>
@@ -59,6 +61,11 @@ struct PerturbationParams {
     k.added("actuation_noise", actuation_noise, 0.0, "of e - c",
             "this x a standard normal added to each cell's actuation e - c, per cell and step", 0,
             10);
+    k.added("impulse", impulse, 0.0, "u/step",
+            "a push: every impulse_every steps of a food test each cell's velocity changes by "
+            "this much, all in one direction drawn from seed",
+            0, 10);
+    k.added("impulse_every", impulse_every, 1000, "steps", "steps between two pushes", 1, 1000000);
   }
 };
 

@@ -4,6 +4,7 @@
 // batch width and on both backends.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -200,6 +201,39 @@ TEST(Perturbation, NoiseIsSeededAndKeepsTheSignalAtOrAbove0) {
   for (double c : noisy.recorder().food) EXPECT_GE(c, 0.0);
 }
 
+// Each push changes every cell's velocity by the impulse in one direction: before the first
+// push the run is the unpushed one to the bit; one step after it the centre of mass moves
+// apart by about half the push (the fluid takes the rest within that step), in proportion to
+// the push; another seed pushes another way.
+TEST(Perturbation, APushMovesTheBodyEveryNSteps) {
+  const auto mean_v = [](const Adult& a) {
+    const StateView s = a.sim.state();
+    return std::array<double, 2>{s.vx.mean(), s.vy.mean()};
+  };
+  // The centre of mass's velocity after `steps` steps, minus the unpushed body's.
+  const auto kick = [&](double impulse, int seed, int steps) {
+    PerturbationParams pp;
+    pp.impulse = impulse;
+    pp.impulse_every = 10;
+    pp.seed = seed;
+    Adult plain = adult({}), pushed = adult(pp);
+    rest_after(plain, steps);
+    rest_after(pushed, steps);
+    const auto [px, py] = mean_v(plain);
+    const auto [qx, qy] = mean_v(pushed);
+    return std::array<double, 2>{qx - px, qy - py};
+  };
+  EXPECT_EQ(kick(0.05, 0, 10), (std::array<double, 2>{0.0, 0.0}));
+  const auto [x, y] = kick(0.05, 0, 11);
+  const double size = std::hypot(x, y);
+  EXPECT_GT(size, 0.3 * 0.05);
+  EXPECT_LT(size, 0.05);
+  const auto [sx, sy] = kick(0.005, 0, 11);
+  EXPECT_NEAR(std::hypot(sx, sy) / size, 0.1, 0.01);
+  const auto [ox, oy] = kick(0.05, 1, 11);
+  EXPECT_GT(std::hypot(ox - x, oy - y), 0.1 * size) << "seeds 0 and 1 push alike";
+}
+
 // The experiment a shipped genome was evolved under, at its evaluation seed.
 struct Champion {
   Genome genome;
@@ -278,7 +312,7 @@ TEST(Perturbation, EachChangesATurnersFoodTestsTheSameAtEveryWidth) {
   for (const std::string set : {"perturbation.sensing=surface", "perturbation.exchange=false",
                                 "perturbation.frozen_springs=4", "perturbation.broken_springs=3",
                                 "perturbation.dead_cells=3", "perturbation.sensor_noise=0.5",
-                                "perturbation.actuation_noise=0.2"}) {
+                                "perturbation.actuation_noise=0.2", "perturbation.impulse=0.2"}) {
     const Evaluation at4 = evaluated(c, {set, "perturbation.seed=2"});
     EXPECT_EQ(at4.displacement, plain.displacement) << set << ": test 1 runs unperturbed";
     EXPECT_TRUE(at4.remaining != plain.remaining || at4.food_steps != plain.food_steps) << set;
@@ -293,7 +327,7 @@ TEST(Perturbation, Box2dHonoursThemToo) {
   const Evaluation plain = evaluated(c, {});
   ASSERT_TRUE(plain.viable) << plain.reason;
   for (const std::string set : {"perturbation.broken_springs=3", "perturbation.frozen_springs=4",
-                                "perturbation.sensing=surface"}) {
+                                "perturbation.sensing=surface", "perturbation.impulse=0.2"}) {
     const Evaluation hit = evaluated(c, {set});
     EXPECT_TRUE(hit.viable) << set << ": " << hit.reason;
     EXPECT_TRUE(hit.remaining != plain.remaining || hit.food_steps != plain.food_steps) << set;
