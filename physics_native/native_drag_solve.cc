@@ -89,17 +89,21 @@ using Out2 = Vec2Lanes<double>;
 using InSym = Sym2Lanes<const double>;
 using InMat = Mat2Lanes<const double>;
 
-// The operations on 2x2 blocks of one item, over the lanes: d = I + hm g, r = hm f.
+// The operations on 2x2 blocks of one item, over the lanes. Each reads its inputs into locals
+// before it writes: a view may, for all the compiler knows, alias another, and at W = 1 (no lane
+// loop to vectorise) a store would otherwise force the loads after it again.
+// d = I + hm g, r = hm f.
 template <int W>
 inline void own_block(int w, double hm, InSym g, In2 f, Sym2Lanes<double> d, Out2 r) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    d.xx[l] = 1.0 + hm * g.xx[l];
-    d.xy[l] = hm * g.xy[l];
-    d.yy[l] = 1.0 + hm * g.yy[l];
-    r.x[l] = hm * f.x[l];
-    r.y[l] = hm * f.y[l];
+    const double gxx = g.xx[l], gxy = g.xy[l], gyy = g.yy[l], fx = f.x[l], fy = f.y[l];
+    d.xx[l] = 1.0 + hm * gxx;
+    d.xy[l] = hm * gxy;
+    d.yy[l] = 1.0 + hm * gyy;
+    r.x[l] = hm * fx;
+    r.y[l] = hm * fy;
   }
 }
 
@@ -109,12 +113,12 @@ inline void invert(int w, InSym d, Sym2Lanes<double> i, Out2 r) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    const double s = 1.0 / (d.xx[l] * d.yy[l] - d.xy[l] * d.xy[l]);
-    const double a = s * d.yy[l], b = -s * d.xy[l], c = s * d.xx[l];
+    const double dxx = d.xx[l], dxy = d.xy[l], dyy = d.yy[l], x = r.x[l], y = r.y[l];
+    const double s = 1.0 / (dxx * dyy - dxy * dxy);
+    const double a = s * dyy, b = -s * dxy, c = s * dxx;
     i.xx[l] = a;
     i.xy[l] = b;
     i.yy[l] = c;
-    const double x = r.x[l], y = r.y[l];
     r.x[l] = a * x + b * y;
     r.y[l] = b * x + c * y;
   }
@@ -126,12 +130,15 @@ inline void multiplier(int w, InSym i, InMat u, Mat2Lanes<double> m, In2 yp, Out
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    m.a00[l] = i.xx[l] * u.a00[l] + i.xy[l] * u.a10[l];
-    m.a01[l] = i.xx[l] * u.a01[l] + i.xy[l] * u.a11[l];
-    m.a10[l] = i.xy[l] * u.a00[l] + i.yy[l] * u.a10[l];
-    m.a11[l] = i.xy[l] * u.a01[l] + i.yy[l] * u.a11[l];
-    rj.x[l] -= u.a00[l] * yp.x[l] + u.a10[l] * yp.y[l];
-    rj.y[l] -= u.a01[l] * yp.x[l] + u.a11[l] * yp.y[l];
+    const double ia = i.xx[l], ib = i.xy[l], ic = i.yy[l];
+    const double a00 = u.a00[l], a01 = u.a01[l], a10 = u.a10[l], a11 = u.a11[l];
+    const double yx = yp.x[l], yy = yp.y[l], rx = rj.x[l], ry = rj.y[l];
+    m.a00[l] = ia * a00 + ib * a10;
+    m.a01[l] = ia * a01 + ib * a11;
+    m.a10[l] = ib * a00 + ic * a10;
+    m.a11[l] = ib * a01 + ic * a11;
+    rj.x[l] = rx - (a00 * yx + a10 * yy);
+    rj.y[l] = ry - (a01 * yx + a11 * yy);
   }
 }
 
@@ -141,9 +148,12 @@ inline void schur_own(int w, InMat u, InMat m, Sym2Lanes<double> d) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    d.xx[l] -= u.a00[l] * m.a00[l] + u.a10[l] * m.a10[l];
-    d.xy[l] -= u.a00[l] * m.a01[l] + u.a10[l] * m.a11[l];
-    d.yy[l] -= u.a01[l] * m.a01[l] + u.a11[l] * m.a11[l];
+    const double a00 = u.a00[l], a01 = u.a01[l], a10 = u.a10[l], a11 = u.a11[l];
+    const double m0 = m.a00[l], m1 = m.a01[l], m2 = m.a10[l], m3 = m.a11[l];
+    const double dxx = d.xx[l], dxy = d.xy[l], dyy = d.yy[l];
+    d.xx[l] = dxx - (a00 * m0 + a10 * m2);
+    d.xy[l] = dxy - (a00 * m1 + a10 * m3);
+    d.yy[l] = dyy - (a01 * m1 + a11 * m3);
   }
 }
 
@@ -153,10 +163,13 @@ inline void schur_pair(int w, InMat u, InMat m, Mat2Lanes<double> t) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    t.a00[l] -= u.a00[l] * m.a00[l] + u.a10[l] * m.a10[l];
-    t.a01[l] -= u.a00[l] * m.a01[l] + u.a10[l] * m.a11[l];
-    t.a10[l] -= u.a01[l] * m.a00[l] + u.a11[l] * m.a10[l];
-    t.a11[l] -= u.a01[l] * m.a01[l] + u.a11[l] * m.a11[l];
+    const double a00 = u.a00[l], a01 = u.a01[l], a10 = u.a10[l], a11 = u.a11[l];
+    const double m0 = m.a00[l], m1 = m.a01[l], m2 = m.a10[l], m3 = m.a11[l];
+    const double t0 = t.a00[l], t1 = t.a01[l], t2 = t.a10[l], t3 = t.a11[l];
+    t.a00[l] = t0 - (a00 * m0 + a10 * m2);
+    t.a01[l] = t1 - (a00 * m1 + a10 * m3);
+    t.a10[l] = t2 - (a01 * m0 + a11 * m2);
+    t.a11[l] = t3 - (a01 * m1 + a11 * m3);
   }
 }
 
@@ -166,8 +179,10 @@ inline void back_substitute(int w, InMat m, In2 xj, Out2 xp) {
   if constexpr (W > 0) w = W;
 #pragma omp simd
   for (int l = 0; l < w; ++l) {
-    xp.x[l] -= m.a00[l] * xj.x[l] + m.a01[l] * xj.y[l];
-    xp.y[l] -= m.a10[l] * xj.x[l] + m.a11[l] * xj.y[l];
+    const double m0 = m.a00[l], m1 = m.a01[l], m2 = m.a10[l], m3 = m.a11[l];
+    const double x = xj.x[l], y = xj.y[l], px = xp.x[l], py = xp.y[l];
+    xp.x[l] = px - (m0 * x + m1 * y);
+    xp.y[l] = py - (m2 * x + m3 * y);
   }
 }
 
