@@ -5,15 +5,48 @@
 
 namespace animat {
 
-std::vector<int> draw_indices(int k, int n, Rng& rng) {
+namespace {
+
+// The first k of a seeded shuffle of [0, n), in the order drawn.
+std::vector<int> shuffled(int k, int n, Rng& rng) {
   std::vector<int> all(std::max(n, 0));
   std::iota(all.begin(), all.end(), 0);
   k = std::clamp(k, 0, n);
   for (int i = 0; i < k; ++i)
     std::swap(all[i], all[static_cast<std::size_t>(rng.uniform_int(i, n - 1))]);
   all.resize(k);
-  std::ranges::sort(all);
   return all;
+}
+
+}  // namespace
+
+std::vector<int> draw_indices(int k, int n, Rng& rng) {
+  std::vector<int> out = shuffled(k, n, rng);
+  std::ranges::sort(out);
+  return out;
+}
+
+std::vector<int> damaged_indices(std::span<const int> named, int k, int n, Rng& rng) {
+  std::vector<char> taken(std::max(n, 0), 0);
+  std::vector<int> out;
+  for (int i : named)
+    if (i >= 0 && i < n && !taken[i]) taken[i] = 1, out.push_back(i);
+  // Drawn in the order of draw_indices, skipping the named: the same draws with none named.
+  const int drawn = std::clamp(k, 0, n - static_cast<int>(out.size()));
+  const std::vector<int> order = shuffled(drawn + static_cast<int>(out.size()), n, rng);
+  for (std::size_t j = 0, added = 0; j < order.size() && added < std::size_t(drawn); ++j)
+    if (!taken[order[j]]) taken[order[j]] = 1, out.push_back(order[j]), ++added;
+  std::ranges::sort(out);
+  return out;
+}
+
+std::vector<int> surviving_indices(std::span<const int> indices, std::span<const int> removed) {
+  std::vector<int> out;
+  for (int i : indices) {
+    if (std::ranges::binary_search(removed, i)) continue;
+    out.push_back(i - static_cast<int>(std::ranges::lower_bound(removed, i) - removed.begin()));
+  }
+  return out;
 }
 
 void break_springs(BodyScene& scene, std::vector<double>& rest, std::span<const int> broken) {

@@ -14,6 +14,14 @@ namespace animat {
 // shuffle, so the first draws stay the same as k grows.
 std::vector<int> draw_indices(int k, int n, Rng& rng);
 
+// The indices `named` of [0, n) (others ignored) and k more drawn from the rest, ascending; with
+// none named, draw_indices(k, n, rng).
+std::vector<int> damaged_indices(std::span<const int> named, int k, int n, Rng& rng);
+
+// The new indices of `indices` once the springs `removed` (ascending) are gone; a removed one is
+// dropped.
+std::vector<int> surviving_indices(std::span<const int> indices, std::span<const int> removed);
+
 // Removes the springs `broken` (ascending) from an adult scene and their entries of `rest`
 // (u, one per spring): the outline keeps the others, and a chamber with a broken wall is gone
 // (it holds no pressure).

@@ -235,29 +235,42 @@ void BodySimulation::perturb(const PerturbationParams& p) {
   perturbed_at_ = step_;
   if (p.impulse > 0) pushed_ = state().copy();  // sized once: a push allocates nothing
   const int n = scene_.num_cells;
-  const auto draw = [&](int k, int count, DamageDraw what) {
+  const auto draw = [&](std::span<const int> named, int k, int count, DamageDraw what) {
     Rng rng(derive_seed(kDamage, {static_cast<std::uint64_t>(p.seed), what}));
-    return draw_indices(k, count, rng);
+    return damaged_indices(named, k, count, rng);
   };
   // The outline of the body as grown, before any spring breaks.
   senses_.assign(n, p.sensing == Sensing::kSurface ? 0.0 : 1.0);
   if (p.sensing == Sensing::kSurface)
     for (int e : scene_.outline) senses_[scene_.springs[e].a] = senses_[scene_.springs[e].b] = 1.0;
   dead_.assign(n, 0);
-  for (int i : draw(p.dead_cells, n, kDeadCells)) dead_[i] = 1, senses_[i] = 0.0;
+  for (int i : draw(p.dead_cell_list, p.dead_cells, n, kDeadCells)) dead_[i] = 1, senses_[i] = 0.0;
   rest_lengths();  // rest_ now holds the rest lengths of this step
-  if (p.broken_springs > 0) {
-    break_springs(scene_, rest_, draw(p.broken_springs, scene_.num_springs(), kBrokenSprings));
+  // The named frozen springs by their index once the broken ones are gone.
+  std::vector<int> named_frozen = p.frozen_spring_list;
+  if (p.broken_springs > 0 || !p.broken_spring_list.empty()) {
+    const std::vector<int> broken =
+        draw(p.broken_spring_list, p.broken_springs, scene_.num_springs(), kBrokenSprings);
+    named_frozen = surviving_indices(named_frozen, broken);
+    break_springs(scene_, rest_, broken);
     const BodyState s = state().copy();
     set_scene(s);
   }
   world_->set_rest_lengths(lane_, rest_);
-  frozen_ = draw(p.frozen_springs, scene_.num_springs(), kFrozenSprings);
+  frozen_ = draw(named_frozen, p.frozen_springs, scene_.num_springs(), kFrozenSprings);
   frozen_rest_.clear();
   for (int e : frozen_) frozen_rest_.push_back(rest_[e]);
 }
 
 void BodySimulation::perturb_signal(double* c, int n) const {
+  if (perturbation_.distractor > 0) {  // its signal adds to the food's
+    const StateView s = state();
+    const double fx = food->decoy_x, fy = food->decoy_y, range = params_.food.range;
+    for (int i = 0; i < n; ++i) {
+      const double dx = s.x[i] - fx, dy = s.y[i] - fy;
+      c[i] += perturbation_.distractor * std::max(0.0, 1.0 - std::sqrt(dx * dx + dy * dy) / range);
+    }
+  }
   for (int i = 0; i < n; ++i) c[i] *= senses_[i];
   if (perturbation_.sensor_noise > 0)
     for (int i = 0; i < n; ++i)
@@ -360,6 +373,10 @@ bool BodySimulation::begin_step() {
 
 bool BodySimulation::end_step() {
   if (auto bad = check_stability(state(), params_.guard, step_)) instability_ = bad;
+  if (perturbed_ && food) {  // moving food (perturbation.food_speed; else its velocity is 0)
+    food->x += food->vx;
+    food->y += food->vy;
+  }
   ++step_;
   if (on_step) on_step(*this);
   return !instability_;

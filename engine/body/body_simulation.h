@@ -20,7 +20,9 @@
 namespace animat {
 
 struct FoodParticle {
-  double x = 0.0, y = 0.0;  // u
+  double x = 0.0, y = 0.0;              // u
+  double vx = 0.0, vy = 0.0;            // u/step: moving food (perturbation.food_speed)
+  double decoy_x = 0.0, decoy_y = 0.0;  // u: the distractor (perturbation.distractor)
 };
 
 // Everything needed to rerun from a point: tests 2-5 restart from the end of test 1.

@@ -171,7 +171,8 @@ AssayRun food_run(Adult& a, const AssayPlacement& pl, const FoodParticle& food, 
   a.sim->food_signal = true;
   run.reached = r.reached;
   run.steps = r.steps;
-  run.final_distance = centre_of_mass_distance(a.sim->state(), food);
+  // Measured to where the particle is at the end: it may move (perturbation.food_speed).
+  run.final_distance = centre_of_mass_distance(a.sim->state(), r.food);
   run.closed = initial > 0 ? (initial - run.final_distance) / initial : 0.0;
   run.path = track.length();
   run.travel = track.travel();
@@ -180,8 +181,9 @@ AssayRun food_run(Adult& a, const AssayPlacement& pl, const FoodParticle& food, 
   const Point start_axis = heading_of(a.end_of_test1.state, a.going.x, a.going.y);
   Point motion = track.motion(track.steps(), turn_window(p));
   if (std::hypot(motion.x, motion.y) < 0.1 * p.physics.cell_radius) motion = start_axis;
-  run.turn_deg = off_before - off_bearing_deg(a.sim->state(),
-                                              heading_of(a.sim->state(), motion.x, motion.y), food);
+  run.turn_deg =
+      off_before -
+      off_bearing_deg(a.sim->state(), heading_of(a.sim->state(), motion.x, motion.y), r.food);
   if (keep_path) {
     for (const Point& q : track.points()) run.path_points.push_back({q.x, q.y});
     const StateView s = a.sim->state();

@@ -28,7 +28,15 @@ FoodPlacement place_food(const StateView& s, double heading_x, double heading_y,
     const double c = std::cos(angle), sn = std::sin(angle);
     const double dx = c * heading_x - sn * heading_y;
     const double dy = sn * heading_x + c * heading_y;
-    out.food = {ordered_mean(s.x) + dist * dx, ordered_mean(s.y) + dist * dy};
+    const double cx = ordered_mean(s.x), cy = ordered_mean(s.y);
+    out.food = {cx + dist * dx, cy + dist * dy};
+    // The mirror image across the axis: the angle the other way.
+    out.food.decoy_x = cx + dist * (c * heading_x + sn * heading_y);
+    out.food.decoy_y = cy + dist * (c * heading_y - sn * heading_x);
+    const double turn = side * p.perturbation.food_direction_deg * std::numbers::pi / 180.0;
+    const double speed = p.perturbation.food_speed;
+    out.food.vx = speed * (std::cos(turn) * heading_x - std::sin(turn) * heading_y);
+    out.food.vy = speed * (std::sin(turn) * heading_x + std::cos(turn) * heading_y);
     out.clear = !touches_food(s, out.food, p);
     if (out.clear) break;
   }
@@ -43,7 +51,7 @@ FoodPlacement place_food(const StateView& s, const LocomotionResult& test1, int 
 
 bool FoodTest::ends_before_step(const BodySimulation& sim, const ModelParams& p) {
   if (steps >= p.tests.food_steps) return true;
-  if (!r.reached && touches_food(sim.state(), food, p)) {
+  if (!r.reached && touches_food(sim.state(), *sim.food, p)) {
     r.reached = true;
     r.steps = steps;
   }
@@ -64,16 +72,17 @@ void FoodTest::finish(const BodySimulation& sim, const ModelParams& p) {
   r.simulated = steps;
   if (!r.reached) {
     r.steps = steps;
-    if (!r.instability && touches_food(sim.state(), food, p)) r.reached = true;
+    if (!r.instability && touches_food(sim.state(), *sim.food, p)) r.reached = true;
   }
-  r.remaining = r.reached ? 0.0 : centre_of_mass_distance(sim.state(), food);
+  r.food = *sim.food;
+  r.remaining = r.reached ? 0.0 : centre_of_mass_distance(sim.state(), r.food);
   done = true;
 }
 
 FoodTestResult run_food_test(BodySimulation& sim, const FoodParticle& food, const ModelParams& p,
                              bool stop_at_food) {
   sim.food = food;
-  FoodTest t(food, stop_at_food);
+  FoodTest t(stop_at_food);
   while (!t.ends_before_step(sim, p)) {
     sim.step();
     if (t.ends_after_step(sim)) break;
@@ -86,6 +95,7 @@ FoodTestResult run_food_test(BodySimulation& sim, const FoodParticle& food, cons
 FoodTestResult unplaceable_food_test(const StateView& s, const FoodParticle& food,
                                      const ModelParams& p) {
   FoodTestResult r;
+  r.food = food;
   r.steps = p.tests.food_steps;
   r.remaining = centre_of_mass_distance(s, food);
   return r;

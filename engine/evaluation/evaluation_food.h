@@ -29,6 +29,7 @@ struct FoodTestResult {
   int simulated = 0;       // steps actually simulated (t_n, or more without stop_at_food)
   bool reached = false;
   std::optional<Instability> instability;
+  FoodParticle food;  // where the particle was at the end (it moves at perturbation.food_speed)
 };
 
 // u: distance from the body's centre of mass to the particle.
@@ -49,9 +50,9 @@ FoodPlacement place_food(const StateView& s, const LocomotionResult& test1, int 
 // when a test ends and what it measured. With stop_at_food false it runs all tests.food_steps
 // even after the particle is reached (same result: t_n and d_n are taken at the first touch),
 // to measure what stopping saves.
+// The particle is the simulation's own (`sim.food`), which moves with it.
 struct FoodTest {
-  FoodTest(FoodParticle food, bool stop_at_food) : food(food), stop_at_food(stop_at_food) {}
-  FoodParticle food;
+  explicit FoodTest(bool stop_at_food) : stop_at_food(stop_at_food) {}
   bool stop_at_food = true;
   FoodTestResult r;
   int steps = 0;

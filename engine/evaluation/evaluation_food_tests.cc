@@ -18,13 +18,13 @@ bool run_group(BodySimulation& sim, const SimulationSnapshot& start,
   const int lanes = static_cast<int>(test_of_lane.size());
   const std::unique_ptr<PhysicsBackend> world = sim.world().new_world();
   std::vector<BodySimulation> sims;
-  std::vector<FoodTest> tests(lanes, FoodTest({}, p.skips.stop_at_food));
+  std::vector<FoodTest> tests(lanes, FoodTest(p.skips.stop_at_food));
   if (lanes > 0) world->set_scene(sim.scene(), start.state, lanes);
   sims.reserve(lanes);
   for (int i = 0; i < lanes; ++i) {
     BodySimulation& lane = sims.emplace_back(sim, *world, i);
     lane.restore(start);
-    lane.food = tests[i].food = placed[test_of_lane[i]].food;
+    lane.food = placed[test_of_lane[i]].food;
     if (hooks.after_step) lane.on_step = hooks.after_step;
     if (hooks.begin) hooks.begin(test_of_lane[i], lane);
   }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 namespace animat {
 
@@ -24,11 +25,20 @@ struct PerturbationParams {
   double actuation_noise = 0.0;
   double impulse = 0.0;      // u/step
   int impulse_every = 1000;  // steps
+  // Named damage, by index in the adult as grown, besides the counts drawn from seed.
+  std::vector<int> broken_spring_list;
+  std::vector<int> frozen_spring_list;
+  std::vector<int> dead_cell_list;
+  double distractor = 0.0;        // of the food's signal
+  double food_speed = 0.0;        // u/step
+  double food_direction_deg = 0;  // deg from the main axis, positive away from it
 
   // Whether any perturbation acts (off: the food tests run the unperturbed code).
   bool any() const {
     return sensing != Sensing::kAll || !exchange || frozen_springs > 0 || broken_springs > 0 ||
-           dead_cells > 0 || sensor_noise > 0 || actuation_noise > 0 || impulse > 0;
+           dead_cells > 0 || sensor_noise > 0 || actuation_noise > 0 || impulse > 0 ||
+           !broken_spring_list.empty() || !frozen_spring_list.empty() || !dead_cell_list.empty() ||
+           distractor > 0 || food_speed > 0;
   }
 
   template <typename Keys>
@@ -66,6 +76,28 @@ struct PerturbationParams {
             "this much, all in one direction drawn from seed",
             0, 10);
     k.added("impulse_every", impulse_every, 1000, "steps", "steps between two pushes", 1, 1000000);
+    k.added("broken_spring_list", broken_spring_list, std::vector<int>{}, "",
+            "these springs (indices of the adult as grown; an index the body lacks is ignored) "
+            "are removed too, besides broken_springs drawn from the others",
+            0, 89);
+    k.added("frozen_spring_list", frozen_spring_list, std::vector<int>{}, "",
+            "these springs (indices of the adult as grown) keep their rest length too, besides "
+            "frozen_springs drawn from the others",
+            0, 89);
+    k.added("dead_cell_list", dead_cell_list, std::vector<int>{}, "",
+            "these cells (indices of the adult) are dead too, besides dead_cells drawn from the "
+            "others",
+            0, 31);
+    k.added("distractor", distractor, 0.0, "of the food's signal",
+            "a second particle at the food's mirror image across the main axis emits the signal "
+            "times this and gives no reward (the two signals add)",
+            0, 10);
+    k.added("food_speed", food_speed, 0.0, "u/step",
+            "the food particle moves this far each step of a food test, in a straight line", 0, 1);
+    k.added("food_direction_deg", food_direction_deg, 0.0, "deg",
+            "the food's direction of motion from the main axis ahead, positive away from the "
+            "axis (mirrored for the right side): 0 flees ahead, -90 crosses the axis",
+            -180, 180);
   }
 };
 

@@ -4,6 +4,7 @@
 // batch width and on both backends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -12,7 +13,9 @@
 #include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "engine/config/experiment.h"
+#include "engine/evaluation/evaluation_food.h"
 #include "engine/evaluation/evaluator.h"
+#include "engine/model/ordered_sum.h"
 #include "genome/genome_file.h"
 #include "plugins/first_party.h"
 #include "tests/engine/body/sim_helpers.h"
@@ -201,6 +204,96 @@ TEST(Perturbation, NoiseIsSeededAndKeepsTheSignalAtOrAbove0) {
   for (double c : noisy.recorder().food) EXPECT_GE(c, 0.0);
 }
 
+// Named damage is of the cells and springs named, besides the drawn ones; a frozen spring is
+// named by its index as grown, whatever broke before it.
+TEST(Perturbation, NamedCellsAndSpringsAreDamagedBesidesTheDrawnOnes) {
+  const auto dead_of = [](Adult& a) {
+    rest_after(a, 2);
+    std::vector<int> dead;
+    for (int i = 0; i < a.sim.num_cells(); ++i)
+      if (a.recorder().food[i] == 0.0) dead.push_back(i);
+    return dead;
+  };
+  PerturbationParams pp;
+  pp.dead_cell_list = {0, 5, 5, 99};  // repeated and missing indices are ignored
+  Adult named = adult(pp);
+  EXPECT_EQ(dead_of(named), (std::vector<int>{0, 5}));
+  pp.dead_cells = 2;
+  pp.seed = 3;
+  Adult both = adult(pp);
+  const std::vector<int> dead = dead_of(both);
+  EXPECT_EQ(dead.size(), 4u);
+  EXPECT_TRUE(std::ranges::binary_search(dead, 0) && std::ranges::binary_search(dead, 5));
+
+  const BodyScene grown = adult({}).sim.scene();
+  PerturbationParams broken;
+  broken.broken_spring_list = {3};
+  broken.frozen_spring_list = {3, 7};  // 3 is gone; 7 is now 6
+  Adult b = adult(broken);
+  ASSERT_EQ(b.sim.scene().num_springs(), grown.num_springs() - 1);
+  for (int e = 0; e < b.sim.scene().num_springs(); ++e) {
+    const Edge& was = grown.springs[e < 3 ? e : e + 1];
+    EXPECT_EQ(b.sim.scene().springs[e].a, was.a);
+    EXPECT_EQ(b.sim.scene().springs[e].b, was.b);
+  }
+  const std::span<const double> r = b.sim.rest_lengths();
+  const std::vector<double> before(r.begin(), r.end());
+  const std::vector<double> after = rest_after(b, 4);
+  for (std::size_t e = 0; e < after.size(); ++e) EXPECT_EQ(after[e] == before[e], e == 6) << e;
+}
+
+// A distractor's signal adds to the food's, from the mirror image it was given.
+TEST(Perturbation, ADistractorAddsItsSignal) {
+  PerturbationParams pp;
+  pp.distractor = 0.5;
+  Adult plain = adult({}), lured = adult(pp);
+  lured.sim.food->decoy_x = 100.0;
+  lured.sim.food->decoy_y = -40.0;
+  const BodyState s = lured.sim.state().copy();
+  rest_after(plain, 1);
+  rest_after(lured, 1);
+  const double range = ModelParams().food.range;
+  for (int i = 0; i < lured.sim.num_cells(); ++i) {
+    const double decoy = std::max(0.0, 1.0 - std::hypot(s.x[i] - 100.0, s.y[i] + 40.0) / range);
+    ASSERT_GT(decoy, 0.0);
+    EXPECT_NEAR(lured.recorder().food[i], plain.recorder().food[i] + 0.5 * decoy, 1e-12) << i;
+  }
+}
+
+// Moving food: placed with its velocity (the direction from the main axis, mirrored on the
+// right) and a mirror-image decoy, it moves by its velocity each step of the simulation.
+TEST(Perturbation, MovingFoodIsPlacedWithItsVelocityAndMovesEachStep) {
+  ModelParams p;
+  p.perturbation.food_speed = 0.02;
+  p.perturbation.food_direction_deg = 90.0;  // away from the axis
+  const BodyState body = test::tapered_body();
+  const StateView s = body;
+  for (const double side : {1.0, -1.0}) {
+    Rng rng(4);
+    const FoodPlacement placed = place_food(s, 1.0, 0.0, side, p, rng);
+    EXPECT_NEAR(placed.food.vx, 0.0, 1e-15);
+    EXPECT_NEAR(placed.food.vy, side * 0.02, 1e-15);
+    EXPECT_NEAR(placed.food.decoy_x, placed.food.x, 1e-9);
+    EXPECT_NEAR(placed.food.decoy_y - ordered_mean(s.y), ordered_mean(s.y) - placed.food.y, 1e-9);
+    // Off, the same draw places the same particle, still.
+    ModelParams off;
+    Rng again(4);
+    const FoodPlacement still = place_food(s, 1.0, 0.0, side, off, again);
+    EXPECT_EQ(still.food.x, placed.food.x);
+    EXPECT_EQ(still.food.y, placed.food.y);
+    EXPECT_EQ(still.food.vx, 0.0);
+    EXPECT_EQ(still.food.vy, 0.0);
+  }
+  PerturbationParams pp;
+  pp.food_speed = 0.02;
+  Adult a = adult(pp);
+  a.sim.food->vx = 0.01;
+  a.sim.food->vy = -0.02;
+  rest_after(a, 10);
+  EXPECT_NEAR(a.sim.food->x, 300.1, 1e-12);
+  EXPECT_NEAR(a.sim.food->y, 39.8, 1e-12);
+}
+
 // Each push changes every cell's velocity by the impulse in one direction: before the first
 // push the run is the unpushed one to the bit; one step after it the centre of mass moves
 // apart by about half the push (the fluid takes the rest within that step), in proportion to
@@ -268,7 +361,9 @@ TEST(Perturbation, AnExplicitlyOffSectionIsTheExperimentWithout) {
   const Experiment off = parse_experiment(
       "format: animat-experiment\nversion: 1\nperturbation:\n  sensing: all\n  exchange: true\n"
       "  frozen_springs: 0\n  broken_springs: 0\n  dead_cells: 0\n  seed: 0\n"
-      "  sensor_noise: 0\n  actuation_noise: 0\n",
+      "  sensor_noise: 0\n  actuation_noise: 0\n  impulse: 0\n  broken_spring_list: []\n"
+      "  frozen_spring_list: []\n  dead_cell_list: []\n  distractor: 0\n  food_speed: 0\n"
+      "  food_direction_deg: 0\n",
       "b", ".");
   EXPECT_EQ(experiment_values_yaml(plain), experiment_values_yaml(off));
   EXPECT_EQ(experiment_values_yaml(plain).find("\nperturbation:"), std::string::npos);
@@ -309,10 +404,14 @@ TEST(Perturbation, EachChangesATurnersFoodTestsTheSameAtEveryWidth) {
   const Champion c = champion("turner_seed8");
   const Evaluation plain = evaluated(c, {});
   ASSERT_TRUE(plain.viable) << plain.reason;
-  for (const std::string set : {"perturbation.sensing=surface", "perturbation.exchange=false",
-                                "perturbation.frozen_springs=4", "perturbation.broken_springs=3",
-                                "perturbation.dead_cells=3", "perturbation.sensor_noise=0.5",
-                                "perturbation.actuation_noise=0.2", "perturbation.impulse=0.2"}) {
+  for (const std::string set :
+       {"perturbation.sensing=surface", "perturbation.exchange=false",
+        "perturbation.frozen_springs=4", "perturbation.broken_springs=3",
+        "perturbation.dead_cells=3", "perturbation.sensor_noise=0.5",
+        "perturbation.actuation_noise=0.2", "perturbation.impulse=0.2",
+        "perturbation.dead_cell_list=[0, 1]", "perturbation.broken_spring_list=[2]",
+        "perturbation.frozen_spring_list=[0, 1, 2]", "perturbation.distractor=1",
+        "perturbation.food_speed=0.02"}) {
     const Evaluation at4 = evaluated(c, {set, "perturbation.seed=2"});
     EXPECT_EQ(at4.displacement, plain.displacement) << set << ": test 1 runs unperturbed";
     EXPECT_TRUE(at4.remaining != plain.remaining || at4.food_steps != plain.food_steps) << set;
@@ -327,7 +426,8 @@ TEST(Perturbation, Box2dHonoursThemToo) {
   const Evaluation plain = evaluated(c, {});
   ASSERT_TRUE(plain.viable) << plain.reason;
   for (const std::string set : {"perturbation.broken_springs=3", "perturbation.frozen_springs=4",
-                                "perturbation.sensing=surface", "perturbation.impulse=0.2"}) {
+                                "perturbation.sensing=surface", "perturbation.impulse=0.2",
+                                "perturbation.distractor=1", "perturbation.food_speed=0.02"}) {
     const Evaluation hit = evaluated(c, {set});
     EXPECT_TRUE(hit.viable) << set << ": " << hit.reason;
     EXPECT_TRUE(hit.remaining != plain.remaining || hit.food_steps != plain.food_steps) << set;
