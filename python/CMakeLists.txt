@@ -34,7 +34,7 @@ message(STATUS "animat Python module: ${Python3_EXECUTABLE} (${Python3_VERSION})
 set(animat_package ${CMAKE_CURRENT_BINARY_DIR}/animat)
 pybind11_add_module(animat_python MODULE NO_EXTRAS animat_module.cc bind_batch.cc bind_genomes.cc
   bind_inputs.cc bind_runs.cc interrupt.cc module_parts.cc option_args.cc)
-target_link_libraries(animat_python PRIVATE animat_flags animat_plugins animat_view animat_evolution
+target_link_libraries(animat_python PRIVATE animat_flags animat_plugins animat_view animat_studies animat_evolution
   ${CMAKE_DL_LIBS})
 target_compile_definitions(animat_python PRIVATE ANIMAT_VERSION="${PROJECT_VERSION}")
 set_target_properties(animat_python PROPERTIES OUTPUT_NAME _animat

@@ -15,6 +15,7 @@
 #include "engine/evaluation/body_shape.h"
 #include "engine/evaluation/command_options.h"
 #include "engine/evaluation/evaluator.h"
+#include "engine/studies/robustness.h"
 #include "engine/view/replay.h"
 #include "python/bindings.h"
 #include "python/interrupt.h"
@@ -249,6 +250,70 @@ void bind_runs(py::module_& m) {
       py::arg("min_travel") = d.min_travel, py::arg("min_lengths") = d.min_lengths,
       py::arg("max_lengths") = d.max_lengths, py::arg("experiment_geometry") = false,
       py::arg("forage_tests") = d.forage_tests);
+
+  py::class_<RobustnessLevel>(m, "RobustnessLevel",
+                              "One size of a robustness sweep: per draw, both sides together")
+      .def_readonly("value", &RobustnessLevel::value, "the size, as --set takes it")
+      .def_readonly("size", &RobustnessLevel::size, "the size as a number")
+      .def_property_readonly(
+          "reach_signal",
+          [](const RobustnessLevel& l) {
+            return py::array_t<double>(l.reach_signal.size(), l.reach_signal.data());
+          },
+          "reach rate with the signal, per draw")
+      .def_property_readonly(
+          "reach_blind",
+          [](const RobustnessLevel& l) {
+            return py::array_t<double>(l.reach_blind.size(), l.reach_blind.data());
+          },
+          "reach rate blind, per draw")
+      .def_property_readonly(
+          "turn_signal",
+          [](const RobustnessLevel& l) {
+            return py::array_t<double>(l.turn_signal.size(), l.turn_signal.data());
+          },
+          "turn toward the food with the signal (deg) per draw, NaN where not viable")
+      .def_readonly("chemotactic", &RobustnessLevel::chemotactic, "draws found chemotactic")
+      .def_readonly("swims", &RobustnessLevel::swims, "draws that swim")
+      .def_readonly("not_viable", &RobustnessLevel::not_viable, "draws not viable");
+
+  py::class_<Robustness>(m, "Robustness", "A robustness sweep (animat robustness)")
+      .def_readonly("key", &Robustness::key)
+      .def_readonly("first_seed", &Robustness::first_seed, "perturbation.seed of the first draw")
+      .def_readonly("draws", &Robustness::draws)
+      .def_readonly("levels", &Robustness::levels)
+      .def_property_readonly("table", &robustness_table, "the table `animat robustness` prints")
+      .def_property_readonly("csv", &robustness_csv, "one row per size and draw, as --csv writes")
+      .def("svg", &robustness_svg, "the curves, as --svg writes", py::arg("title") = "")
+      .def("__repr__", [](const Robustness& r) {
+        return fmt::format("<animat.Robustness {} at {} sizes, {} draws each>", r.key,
+                           r.levels.size(), r.draws);
+      });
+
+  def_signed(
+      m, "robustness",
+      [](const GenomeRecord& g, const Experiment& e, const std::string& sweep, py::handle draws,
+         py::handle placements, py::handle seed, py::handle eval_seed) {
+        using namespace options;
+        AssayParams a;
+        a.placements = int_arg(kPlacements, placements);
+        a.seed = unsigned_arg(kAssaySeed, seed);
+        const auto own_eval_seed = optional_unsigned_arg(kEvalSeed, eval_seed);
+        const auto name = [](const NumberOption& o) { return std::string(o.name); };
+        if (const auto bad = assay_params_problem(a, name)) throw InputError(*bad);
+        const RobustnessParams r = parse_sweep(sweep, int_arg(kDraws, draws), "sweep");
+        check_robustness_params(e, r);
+        a.checkpoint = check_signals;
+        const py::gil_scoped_release free;
+        const auto in_use = plugins_in_use();
+        return run_robustness(g.genome, e, components(), eval_seed_of(g, own_eval_seed), a, r);
+      },
+      "The assay at each size of a perturbation, as `animat robustness --sweep KEY=V1,V2,...`, "
+      "whose flags the arguments are, with the same checks: draws per size, each with "
+      "perturbation.seed one more than the last. Ctrl-C stops it.",
+      py::arg("genome"), py::arg("experiment"), py::arg("sweep"), py::arg("draws") = 5,
+      py::arg("placements") = d.placements, py::arg("seed") = d.seed,
+      py::arg("eval_seed") = py::none());
 
   py::class_<ReplayPhase>(m, "ReplayPhase",
                           "One phase of a replay (development, test 1 ... test 5), frame by frame")

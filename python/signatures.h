@@ -29,7 +29,10 @@ void add_parameter(std::string& sig, const Extra& extra) {
   if constexpr (std::is_same_v<Extra, pybind11::arg> || std::is_same_v<Extra, pybind11::arg_v>) {
     if (sig.back() != '(') sig += ", ";
     sig += extra.name;
-    if constexpr (std::is_same_v<Extra, pybind11::arg_v>) sig += "=" + default_text(extra.value);
+    if constexpr (std::is_same_v<Extra, pybind11::arg_v>) {
+      sig += '=';  // not "=" + text: GCC 12 warns of an overlap in that inlined insert at -O3
+      sig += default_text(extra.value);
+    }
   }
 }
 

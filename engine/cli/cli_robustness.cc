@@ -26,22 +26,6 @@ struct RobustnessOptions {
   int threads = 0;
 };
 
-RobustnessParams parse_sweep(const std::string& sweep, int draws) {
-  RobustnessParams r;
-  r.draws = draws;
-  const std::size_t eq = sweep.find('=');
-  if (eq == std::string::npos || eq == 0 || eq + 1 == sweep.size())
-    throw InputError(fmt::format("--sweep {}: expected KEY=V1,V2,...", sweep));
-  r.key = sweep.substr(0, eq);
-  for (std::size_t at = eq + 1; at <= sweep.size();) {
-    const std::size_t comma = std::min(sweep.find(',', at), sweep.size());
-    if (comma == at) throw InputError(fmt::format("--sweep {}: an empty value", sweep));
-    r.values.push_back(sweep.substr(at, comma - at));
-    at = comma + 1;
-  }
-  return r;
-}
-
 void run_robustness_command(const RobustnessOptions& o) {
   check_output_file(o.csv);
   check_output_file(o.svg);
@@ -49,7 +33,7 @@ void run_robustness_command(const RobustnessOptions& o) {
     throw InputError(fmt::format("--csv and --svg name one file: {}", o.csv));
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const Champion c = load_champion(o.champion);
-  const RobustnessParams r = parse_sweep(o.sweep, o.draws);
+  const RobustnessParams r = parse_sweep(o.sweep, o.draws, "--sweep");
   check_robustness_params(c.experiment, r);
   const Robustness s = run_robustness(c.genome, c.experiment, champion_components(c.experiment),
                                       c.eval_seed, o.assay, r);

@@ -14,12 +14,10 @@
 namespace animat {
 namespace {
 
-constexpr const char* kOption = "--sweep";
-
-Experiment at_level(const Experiment& e, const std::string& key, const std::string& value,
+Experiment at_level(const Experiment& e, const RobustnessParams& r, const std::string& value,
                     std::uint64_t seed) {
   Experiment x = e;
-  apply_overrides(x, {key + "=" + value, fmt::format("perturbation.seed={}", seed)}, kOption);
+  apply_overrides(x, {r.key + "=" + value, fmt::format("perturbation.seed={}", seed)}, r.option);
   return x;
 }
 
@@ -43,23 +41,40 @@ Spread spread(const std::vector<double>& v) {
 
 }  // namespace
 
+RobustnessParams parse_sweep(std::string_view sweep, int draws, std::string_view option) {
+  RobustnessParams r;
+  r.draws = draws;
+  r.option = option;
+  const std::size_t eq = sweep.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == sweep.size())
+    throw InputError(fmt::format("{} {}: expected KEY=V1,V2,...", option, sweep));
+  r.key = sweep.substr(0, eq);
+  for (std::size_t at = eq + 1; at <= sweep.size();) {
+    const std::size_t comma = std::min(sweep.find(',', at), sweep.size());
+    if (comma == at) throw InputError(fmt::format("{} {}: an empty value", option, sweep));
+    r.values.emplace_back(sweep.substr(at, comma - at));
+    at = comma + 1;
+  }
+  return r;
+}
+
 void check_robustness_params(const Experiment& e, const RobustnessParams& r) {
   if (r.key == "perturbation.seed")
     throw InputError(fmt::format(
         "{} perturbation.seed: the draws set it (each draw is perturbation.seed + its index); "
         "sweep a perturbation's size",
-        kOption));
-  if (r.values.empty()) throw InputError(fmt::format("{} {}: no values", kOption, r.key));
+        r.option));
+  if (r.values.empty()) throw InputError(fmt::format("{} {}: no values", r.option, r.key));
   if (r.draws < options::kDraws.min || r.draws > options::kDraws.max)
     throw InputError(fmt::format("draws {}: expected {} to {}", r.draws, options::kDraws.min,
                                  options::kDraws.max));
   for (const std::string& v : r.values) {
     // The first and the last draw's seed, so a seed past the key's range is caught here.
-    (void)at_level(e, r.key, v, e.model.perturbation.seed);
-    (void)at_level(e, r.key, v, std::uint64_t(e.model.perturbation.seed) + r.draws - 1);
+    (void)at_level(e, r, v, e.model.perturbation.seed);
+    (void)at_level(e, r, v, std::uint64_t(e.model.perturbation.seed) + r.draws - 1);
     if (std::isnan(as_number(v)))
       throw InputError(
-          fmt::format("{} {}={}: a size is a number (or true/false)", kOption, r.key, v));
+          fmt::format("{} {}={}: a size is a number (or true/false)", r.option, r.key, v));
   }
 }
 
@@ -76,7 +91,7 @@ Robustness run_robustness(const Genome& genome, const Experiment& e, const Compo
     level.value = v;
     level.size = as_number(v);
     for (int d = 0; d < r.draws; ++d) {
-      const Experiment x = at_level(e, r.key, v, out.first_seed + d);
+      const Experiment x = at_level(e, r, v, out.first_seed + d);
       const Assay s = run_assay(genome, x, c, eval_seed, a);
       const auto both = [&](double AssaySide::*m) { return 0.5 * (s.sides[0].*m + s.sides[1].*m); };
       // A damaged body that fails the viability checks (e.g. comes apart) reaches no food

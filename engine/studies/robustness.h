@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/config/experiment.h"
@@ -20,7 +21,12 @@ struct RobustnessParams {
   std::string key;                  // the experiment key swept
   std::vector<std::string> values;  // its sizes, as --set takes them
   int draws = 5;                    // draws per size: perturbation.seed = first_seed + draw
+  std::string option = "--sweep";   // what errors call the sweep (the flag, or an argument)
 };
+
+// "KEY=V1,V2,..." (as --sweep takes it) with `draws` draws per size. Throws InputError
+// "OPTION SWEEP: problem" when it is not of that form.
+RobustnessParams parse_sweep(std::string_view sweep, int draws, std::string_view option);
 
 // Over the draws of one size: the mean, the smallest and the largest.
 struct Spread {  // over the finite values

@@ -92,6 +92,25 @@ class Assay:
     csv: str
     report: str
 
+class RobustnessLevel:
+    value: str
+    size: float
+    reach_signal: np.ndarray
+    reach_blind: np.ndarray
+    turn_signal: np.ndarray
+    chemotactic: int
+    swims: int
+    not_viable: int
+
+class Robustness:
+    key: str
+    first_seed: int
+    draws: int
+    levels: list[RobustnessLevel]
+    table: str
+    csv: str
+    def svg(self, title: str = "") -> str: ...
+
 class ReplayPhase:
     name: str
     summary: str
@@ -157,6 +176,15 @@ def assay(
     experiment_geometry: bool = False,
     forage_tests: int = 4,
 ) -> Assay: ...
+def robustness(
+    genome: Genome,
+    experiment: Experiment,
+    sweep: str,
+    draws: int = 5,
+    placements: int = 40,
+    seed: int = 1,
+    eval_seed: int | None = None,
+) -> Robustness: ...
 def replay(
     genome: Genome, experiment: Experiment, seed: int | None = None, stride: int = 1
 ) -> Replay: ...

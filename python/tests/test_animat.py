@@ -192,6 +192,32 @@ class Runs(unittest.TestCase):
             self.assertIn(a.report, cli)
 
 
+    def test_robustness(self):
+        r = animat.robustness(self.genome, self.experiment, "perturbation.dead_cells=0,3",
+                              draws=2, placements=4, seed=2)
+        self.assertEqual((r.key, r.draws, len(r.levels)), ("perturbation.dead_cells", 2, 2))
+        self.assertEqual([l.size for l in r.levels], [0.0, 3.0])
+        intact = animat.assay(self.genome, self.experiment, placements=4, seed=2)
+        both = (intact.left.reach_signal + intact.right.reach_signal) / 2
+        self.assertEqual(list(r.levels[0].reach_signal), [both, both])
+        for level in r.levels:
+            self.assertEqual(len(level.reach_blind), 2)
+            self.assertLessEqual(level.chemotactic + level.not_viable, 2)
+        self.assertEqual(len(r.csv.splitlines()), 1 + 4)
+        self.assertIn("<svg", r.svg("dead cells"))
+        self.assertIn("perturbation.dead_cells", r.table)
+        for bad in ("perturbation.dead_cells", "perturbation.seed=1,2", "nonsense=1"):
+            with self.assertRaises(ValueError, msg=bad):
+                animat.robustness(self.genome, self.experiment, bad, placements=4)
+        with self.assertRaisesRegex(ValueError, "draws"):
+            animat.robustness(self.genome, self.experiment, "perturbation.dead_cells=1", draws=0)
+        if BINARY:
+            cli = subprocess.run([BINARY, "robustness", str(CHAMPION), "--sweep",
+                                  "perturbation.dead_cells=0,3", "--draws", "2", "--placements",
+                                  "4", "--seed", "2"], check=True, capture_output=True,
+                                 text=True).stdout
+            self.assertIn(r.table, cli)
+
     def test_body_shape_and_the_seed_search(self):
         shape = animat.body_shape(self.genome, self.experiment)
         self.assertEqual((shape.kind, shape.cells), ("chambered", 12))
