@@ -93,6 +93,14 @@ if(ANIMAT_BUILD_TESTS)
                    ${PROJECT_BINARY_DIR}/test_artefacts/evolve_and_plot.png)
   set_tests_properties(python.example_evolve_and_plot PROPERTIES LABELS python
     ENVIRONMENT "${python_env}" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # A robustness sweep of a shipped turner, plotted; its first size is the intact assay.
+  add_test(NAME python.example_robustness
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/robustness_sweep.py
+                   ${PROJECT_BINARY_DIR}/test_artefacts/robustness.png
+                   --sweep perturbation.broken_springs=0,2 --draws 2 --placements 4 --check
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.example_robustness PROPERTIES LABELS python
+    ENVIRONMENT "${python_env}" SKIP_RETURN_CODE 77 TIMEOUT 300)
   # The shipped body file of the two-dimensional adult is what the example writes.
   add_test(NAME python.example_grown_body
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/grown_body.py
