@@ -114,17 +114,18 @@ Robustness run_robustness(const Genome& genome, const Experiment& e, const Compo
 
 std::string robustness_table(const Robustness& r) {
   std::string out = fmt::format(
-      "{}: {} draws per size (perturbation.seed {} to {}); mean (smallest-largest) over the "
+      "{}: {} draws per size (perturbation.seed {} to {}); mean [smallest, largest] over the "
       "draws, both sides\n",
       r.key, r.draws, r.first_seed, r.first_seed + r.draws - 1);
-  out += fmt::format("{:>10}  {:>20}  {:>20}  {:>24}  {:>11}  {:>5}\n", "size", "reach with signal",
-                     "reach blind", "turn with signal (deg)", "chemotactic", "swims");
+  out += fmt::format("{:>10}  {:>22}  {:>22}  {:>26}  {:>11}  {:>5}  {:>10}\n", "size",
+                     "reach with signal", "reach blind", "turn with signal (deg)", "chemotactic",
+                     "swims", "not viable");
   const auto cell = [](const Spread& s, const char* f) {
-    return fmt::format("{} ({}-{})", fmt::format(fmt::runtime(f), s.mean),
+    return fmt::format("{} [{}, {}]", fmt::format(fmt::runtime(f), s.mean),
                        fmt::format(fmt::runtime(f), s.lo), fmt::format(fmt::runtime(f), s.hi));
   };
   for (const RobustnessLevel& l : r.levels)
-    out += fmt::format("{:>10}  {:>20}  {:>20}  {:>24}  {:>7}/{:<3}  {:>3}/{:<1}  {:>6}/{}\n",
+    out += fmt::format("{:>10}  {:>22}  {:>22}  {:>26}  {:>7}/{:<3}  {:>3}/{:<1}  {:>8}/{}\n",
                        l.value, cell(l.signal, "{:.2f}"), cell(l.blind, "{:.2f}"),
                        std::isnan(l.turn.mean) ? "-" : cell(l.turn, "{:.1f}"), l.chemotactic,
                        r.draws, l.swims, r.draws, l.not_viable, r.draws);
