@@ -79,8 +79,9 @@ std::string turn_correlation_svg(const TurningAnalysis& a, int window, const std
 }
 
 void run_analyze(const AnalyzeOptions& o) {
-  check_output_files(o.out, {"activation_change.csv", "activation_change.svg",
-                             "turn_correlation.csv", "turn_correlation.svg"});
+  check_output_files(o.out,
+                     {"activation_change.csv", "activation_change.svg", "turn_correlation.csv",
+                      "turn_correlation.svg", "product_correlation.csv"});
   const Champion ch = load_champion(o.champion);
   const Experiment& e = ch.experiment;
   // Food beyond the signal's range is not sensed: Fig 7 would show no change at all.
@@ -114,9 +115,23 @@ void run_analyze(const AnalyzeOptions& o) {
   write_file_atomic(dir / "turn_correlation.csv",
                     csv_with_provenance(turn_correlation_csv(a), {omp_get_max_threads()}));
   write_file_atomic(dir / "turn_correlation.svg", turn_correlation_svg(a, o.window, title));
+  write_file_atomic(dir / "product_correlation.csv",
+                    csv_with_provenance(product_correlation_csv(a), {omp_get_max_threads()}));
+  if (!a.products.empty()) {
+    fmt::print(
+        "diffusive products: Spearman correlation with the distance to the particle, mean over "
+        "the turn's steps (negative: more nearer the food), and of left-minus-right with the "
+        "place across the axis (positive: more on the food's side); inner: the {} cells off "
+        "the outline\n{:>12}  {:>10}  {:>10}  {:>10}  {:>10}  {:>6}  {:>10}\n",
+        a.inner_cells, "product row", "left", "right", "inner left", "inner right", "side",
+        "inner side");
+    for (const ProductCorrelation& c : a.products)
+      fmt::print("{:>12}  {:>10.2f}  {:>10.2f}  {:>10.2f}  {:>10.2f}  {:>6.2f}  {:>10.2f}\n", c.row,
+                 c.all[0], c.all[1], c.inner[0], c.inner[1], c.side, c.side_inner);
+  }
   fmt::print(
-      "wrote activation_change.{{csv,svg}} (Fig 7) and turn_correlation.{{csv,svg}} (Fig 8) "
-      "to {}\n",
+      "wrote activation_change.{{csv,svg}} (Fig 7), turn_correlation.{{csv,svg}} (Fig 8) and "
+      "product_correlation.csv to {}\n",
       o.out);
 }
 

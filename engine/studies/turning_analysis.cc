@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "base/statistics.h"
+#include "engine/body/controller_grn.h"
 #include "engine/evaluation/evaluation_locomotion.h"
 #include "engine/model/ordered_sum.h"
 
@@ -77,6 +78,33 @@ TurningAnalysis analyze_turning(BodySimulation& sim, const ModelParams& p,
   const SimulationSnapshot start = sim.snapshot();
   const double touch = p.physics.cell_radius + p.tests.food_radius;
   std::vector<double> expansion(n), contraction(n), activation(n), distance(n);
+  // The cells off the outline, and the diffusive products of a GRN with their sums over the
+  // steps of a turn (sum, steps where the correlation was defined).
+  std::vector<char> on_outline(n, 0);
+  for (int e : sim.scene().outline)
+    on_outline[sim.scene().springs[e].a] = on_outline[sim.scene().springs[e].b] = 1;
+  std::vector<int> inner;
+  for (int i = 0; i < n; ++i)
+    if (!on_outline[i]) inner.push_back(i);
+  a.inner_cells = static_cast<int>(inner.size());
+  // The controller is the simulation's own, replaced at each restore: asked for at each step.
+  const auto grn_of = [&] { return dynamic_cast<const GrnController<float>*>(&sim.controller()); };
+  const std::vector<int> diffusive =
+      grn_of() ? grn_of()->grn().diffusive_rows() : std::vector<int>{};
+  struct Sums {
+    std::array<double, 4> sum{};
+    std::array<int, 4> count{};  // all left, all right, inner left, inner right
+  };
+  std::vector<Sums> sums(diffusive.size());
+  std::vector<double> conc(n), inner_conc(inner.size()), inner_distance(inner.size());
+  // Mean concentration of each diffusive product in each cell, left and right runs.
+  std::array<std::vector<double>, 2> side_mean;
+  for (auto& m : side_mean) m.assign(diffusive.size() * n, 0.0);
+  const auto add = [](Sums& t, int at, double r) {
+    if (!std::isfinite(r)) return;
+    t.sum[at] += r;
+    ++t.count[at];
+  };
   for (const FoodSide side : kFoodSides) {
     const int k = static_cast<int>(side);
     sim.restore(start);
@@ -103,11 +131,47 @@ TurningAnalysis analyze_turning(BodySimulation& sim, const ModelParams& p,
         activation[i] = expansion[i] - contraction[i];
         mean[i] += activation[i] / o.average_steps;
       }
-      if (side != FoodSide::kFront)
-        a.turn[k - 1].push_back({step + 1, spearman(expansion, distance),
-                                 spearman(contraction, distance), spearman(activation, distance),
-                                 reached});
+      if (side == FoodSide::kFront) continue;
+      a.turn[k - 1].push_back({step + 1, spearman(expansion, distance),
+                               spearman(contraction, distance), spearman(activation, distance),
+                               reached});
+      for (std::size_t d = 0; d < sums.size(); ++d) {
+        const auto products = grn_of()->grn().products();  // rows products, columns cells
+        for (int i = 0; i < n; ++i) {
+          conc[i] = products(diffusive[d], i);
+          side_mean[k - 1][d * n + i] += conc[i] / o.average_steps;
+        }
+        add(sums[d], k - 1, spearman(conc, distance));
+        if (inner.size() < 3) continue;
+        for (std::size_t j = 0; j < inner.size(); ++j) {
+          inner_conc[j] = conc[inner[j]];
+          inner_distance[j] = distance[inner[j]];
+        }
+        add(sums[d], 2 + k - 1, spearman(inner_conc, inner_distance));
+      }
     }
+  }
+  for (std::size_t d = 0; d < sums.size(); ++d) {
+    ProductCorrelation& c = a.products.emplace_back();
+    c.row = diffusive[d];
+    const auto mean_of = [&](int at) {
+      return sums[d].count[at] > 0 ? sums[d].sum[at] / sums[d].count[at] : NAN;
+    };
+    c.all = {mean_of(0), mean_of(1)};
+    c.inner = {mean_of(2), mean_of(3)};
+    // Left minus right against the place across the axis, from the centre of mass.
+    std::vector<double> diff(n), across(n), inner_diff, inner_across;
+    const double cx = ordered_mean(start.state.x), cy = ordered_mean(start.state.y);
+    for (int i = 0; i < n; ++i) {
+      diff[i] = side_mean[0][d * n + i] - side_mean[1][d * n + i];
+      across[i] = a.heading_x * (start.state.y[i] - cy) - a.heading_y * (start.state.x[i] - cx);
+    }
+    for (int i : inner) {
+      inner_diff.push_back(diff[i]);
+      inner_across.push_back(across[i]);
+    }
+    c.side = spearman(diff, across);
+    c.side_inner = inner.size() >= 3 ? spearman(inner_diff, inner_across) : NAN;
   }
   sim.food.reset();
   return a;
@@ -131,6 +195,15 @@ std::string turn_correlation_csv(const TurningAnalysis& a) {
       out +=
           fmt::format("{},{},{},{},{},{}\n", t == 0 ? "left" : "right", c.step, number(c.expansion),
                       number(c.contraction), number(c.activation), c.reached ? 1 : 0);
+  return out;
+}
+
+std::string product_correlation_csv(const TurningAnalysis& a) {
+  std::string out = "product_row,left_all,right_all,left_inner,right_inner,side,side_inner\n";
+  for (const ProductCorrelation& c : a.products)
+    out +=
+        fmt::format("{},{},{},{},{},{},{}\n", c.row, number(c.all[0]), number(c.all[1]),
+                    number(c.inner[0]), number(c.inner[1]), number(c.side), number(c.side_inner));
   return out;
 }
 

@@ -5,6 +5,9 @@
 //    change when the particle moves from the left or the right to the front.
 //  - Fig 8: at every step of a turn, Spearman's rank correlation over the cells between each
 //    cell's expansion, contraction and activation and its distance to the particle.
+//  - Beyond the paper, which diffusive products carry the signal: the same correlation for each
+//    diffusive product of a GRN, over all cells and over the cells off the outline (those that
+//    do not sense under perturbation.sensing: surface).
 #pragma once
 
 #include <array>
@@ -37,6 +40,18 @@ struct TurnCorrelation {
   bool reached = false;                                         // a cell touches the particle
 };
 
+// One diffusive product: the mean over the steps of the left and right runs (kLeft - 1,
+// kRight - 1) of Spearman's correlation between its concentration and the distance to the
+// particle (negative: more of it nearer the food). NaN where it was constant at every step.
+// side: Spearman's correlation over the cells between the product's mean concentration with
+// the particle on the left minus on the right and the cell's place across the main axis
+// (positive to the left): +1 when it rises on the side of the food.
+struct ProductCorrelation {
+  int row = 0;  // the GRN's row of kept products (the replay's "product" channels, in order)
+  std::array<double, 2> all{}, inner{};  // over every cell; over the cells off the outline
+  double side = 0.0, side_inner = 0.0;
+};
+
 struct TurningAnalysis {
   // The body at the end of free swimming, the main axis, and where each particle was put.
   std::vector<float> x, y;
@@ -47,7 +62,9 @@ struct TurningAnalysis {
   std::array<std::vector<double>, 3> mean_activation;
   // Per step of the left and right runs.
   std::array<std::vector<TurnCorrelation>, 2> turn;
-  std::optional<Instability> instability;  // the analysis stopped here
+  std::vector<ProductCorrelation> products;  // the diffusive ones, of a GRN controller
+  int inner_cells = 0;                       // cells off the outline
+  std::optional<Instability> instability;    // the analysis stopped here
 
   // Fig 7: front minus side, per cell (side: kLeft or kRight).
   std::vector<double> change_to_front(FoodSide side) const;
@@ -61,5 +78,7 @@ TurningAnalysis analyze_turning(BodySimulation& sim, const ModelParams& p, const
 std::string activation_change_csv(const TurningAnalysis& a);
 // CSV: turn,step,expansion,contraction,activation,reached
 std::string turn_correlation_csv(const TurningAnalysis& a);
+// CSV: product_row,left_all,right_all,left_inner,right_inner,side,side_inner
+std::string product_correlation_csv(const TurningAnalysis& a);
 
 }  // namespace animat

@@ -6,12 +6,15 @@
 
 #include <cmath>
 
+#include "base/atomic_file.h"
 #include "base/rng.h"
 #include "base/statistics.h"
 #include "engine/body/body_shapes.h"
 #include "engine/config/embedded_experiments.h"
+#include "engine/config/experiment.h"
 #include "engine/model/cell_controller.h"
 #include "engine/studies/turning_analysis.h"
+#include "genome/genome_file.h"
 #include "plugins/first_party.h"
 
 namespace animat {
@@ -127,6 +130,55 @@ TEST(TurningAnalysis, CsvHasARowPerCellAndPerStep) {
   EXPECT_EQ(std::count(cells.begin(), cells.end(), '\n'), 1 + 19);
   EXPECT_EQ(std::count(turns.begin(), turns.end(), '\n'), 1 + 2 * 200);
   EXPECT_NE(turns.find("\nleft,1,-1,1,-1,0\n"), std::string::npos) << turns.substr(0, 200);
+}
+
+// A shipped turner's GRN: a product whose concentration falls with the distance to the particle
+// in both turns (more of it near the food) rises on the food's side, and one that rises with the
+// distance falls there: the two measures, taken separately, agree in sign.
+TEST(TurningAnalysis, ADiffusiveProductNearerTheFoodRisesOnItsSide) {
+  const std::filesystem::path file(ANIMAT_SOURCE_DIR "/experiments/genomes/chemotactic_seed2.yaml");
+  GenomeOrigin origin;
+  const Genome g = parse_genome(read_file(file, 1 << 20), file.string(), &origin);
+  std::string experiment_file;
+  for (const auto& [k, v] : origin)
+    if (k == "experiment") experiment_file = v;
+  const Experiment e = read_experiment_file(file.parent_path() / experiment_file);
+  const Components& c = first_party_components();
+  BodySimulation sim(e.model, c.backend(e.backend, e), c.controller(e.scene.controller, e, g));
+  sim.start_zygote();
+  ASSERT_TRUE(sim.develop());
+  TurningOptions o;
+  o.free_steps = 2000;
+  o.average_steps = 2000;
+  const TurningAnalysis a = analyze_turning(sim, e.model, o);
+  ASSERT_FALSE(a.instability);
+  ASSERT_FALSE(a.products.empty());
+  std::vector<char> on_outline(a.x.size(), 0);
+  for (const int edge : a.topology.outline)
+    on_outline[a.topology.springs[2 * edge]] = on_outline[a.topology.springs[2 * edge + 1]] = 1;
+  EXPECT_EQ(a.inner_cells, std::count(on_outline.begin(), on_outline.end(), 0));
+  int decided = 0;
+  for (const ProductCorrelation& p : a.products) {
+    if (a.inner_cells < 3) {
+      EXPECT_TRUE(std::isnan(p.inner[0]) && std::isnan(p.side_inner));
+    }
+    if (!(std::abs(p.all[0]) > 0.9 && std::abs(p.all[1]) > 0.9 && p.all[0] * p.all[1] > 0))
+      continue;
+    ++decided;
+    EXPECT_LT(p.side * p.all[0], 0.0) << "product row " << p.row;
+  }
+  EXPECT_GT(decided, 0);
+  const std::string csv = product_correlation_csv(a);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "product_row,left_all,right_all,left_inner,right_inner,side,side_inner");
+}
+
+TEST(TurningAnalysis, AControllerWithoutProductsHasNoProductRows) {
+  Scene s;
+  const TurningAnalysis a = analyze_turning(s.sim, s.e.model, short_run());
+  EXPECT_TRUE(a.products.empty());
+  EXPECT_EQ(product_correlation_csv(a),
+            "product_row,left_all,right_all,left_inner,right_inner,side,side_inner\n");
 }
 
 }  // namespace
