@@ -26,6 +26,7 @@ constexpr std::uint64_t kPlacementJitter = 0xd1ce0001;
 // The seed streams of the perturbations: which cells and springs are damaged, and the noise.
 constexpr std::uint64_t kDamage = 0xd1ce0002;
 constexpr std::uint64_t kNoise = 0xd1ce0003;
+constexpr std::uint64_t kRedraw = 0xd1ce0004;
 enum DamageDraw : std::uint64_t { kDeadCells, kBrokenSprings, kFrozenSprings };
 enum NoiseStream : std::uint64_t { kSensorNoise, kActuationNoise, kImpulse };
 
@@ -227,16 +228,18 @@ void BodySimulation::actuate() {
   rest_from_act_ = true;
 }
 
-void BodySimulation::perturb(const PerturbationParams& p) {
+void BodySimulation::perturb(const PerturbationParams& p, std::uint64_t evaluation_seed) {
   if (scene_.development) throw std::logic_error("perturb: only in the adult");
   perturbation_ = p;
+  draws_ = p.redraw ? derive_seed(kRedraw, {static_cast<std::uint64_t>(p.seed), evaluation_seed})
+                    : static_cast<std::uint64_t>(p.seed);
   perturbed_ = p.any();
   if (!perturbed_) return;
   perturbed_at_ = step_;
   if (p.impulse > 0) pushed_ = state().copy();  // sized once: a push allocates nothing
   const int n = scene_.num_cells;
   const auto draw = [&](std::span<const int> named, int k, int count, DamageDraw what) {
-    Rng rng(derive_seed(kDamage, {static_cast<std::uint64_t>(p.seed), what}));
+    Rng rng(derive_seed(kDamage, {draws_, what}));
     return damaged_indices(named, k, count, rng);
   };
   // The outline of the body as grown, before any spring breaks.
@@ -303,17 +306,15 @@ void BodySimulation::perturb_actuation() {
 double BodySimulation::noise(std::uint64_t stream, int cell) const {
   const std::uint64_t fx = food ? std::bit_cast<std::uint64_t>(food->x) : 0;
   const std::uint64_t fy = food ? std::bit_cast<std::uint64_t>(food->y) : 0;
-  Rng rng(
-      derive_seed(kNoise, {stream, static_cast<std::uint64_t>(perturbation_.seed), fx, fy,
-                           static_cast<std::uint64_t>(step_), static_cast<std::uint64_t>(cell)}));
+  Rng rng(derive_seed(kNoise, {stream, draws_, fx, fy, static_cast<std::uint64_t>(step_),
+                               static_cast<std::uint64_t>(cell)}));
   return rng.normal();
 }
 
 void BodySimulation::push() {
   const std::uint64_t fx = food ? std::bit_cast<std::uint64_t>(food->x) : 0;
   const std::uint64_t fy = food ? std::bit_cast<std::uint64_t>(food->y) : 0;
-  Rng rng(derive_seed(kNoise, {kImpulse, static_cast<std::uint64_t>(perturbation_.seed), fx, fy,
-                               static_cast<std::uint64_t>(step_)}));
+  Rng rng(derive_seed(kNoise, {kImpulse, draws_, fx, fy, static_cast<std::uint64_t>(step_)}));
   const double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
   const StateView now = state();
   pushed_.x = now.x;

@@ -53,10 +53,11 @@ class BodySimulation {
   bool develop();
 
   // The perturbations of `p` (engine/model/perturbation_params.h) from now on, in the adult: the
-  // damage drawn from p.seed and done at once (springs broken, frozen at their rest length of
-  // now; dead cells), the rest acting every step. Evaluations call it at the end of test 1,
-  // before the snapshot the food tests start from. Nothing changes where p is all off.
-  void perturb(const PerturbationParams& p);
+  // damage drawn from p.seed (and evaluation_seed with p.redraw) and done at once (springs
+  // broken, frozen at their rest length of now; dead cells), the rest acting every step.
+  // Evaluations call it at the end of test 1, before the snapshot the food tests start from.
+  // Nothing changes where p is all off.
+  void perturb(const PerturbationParams& p, std::uint64_t evaluation_seed = 0);
 
   // One simulation step of a simulation in a world of its own. Returns false (and does nothing)
   // once the guard has stopped the run.
@@ -134,6 +135,7 @@ class BodySimulation {
   int last_division_step_ = -1;
   std::optional<Instability> instability_;
   PerturbationParams perturbation_;  // what perturb() set (all off before)
+  std::uint64_t draws_ = 0;          // the seed of the damage, the noise and the pushes
   bool perturbed_ = false;           // any of it acts
   std::vector<double> senses_;       // 1 where a cell senses the food, 0 where not
   std::vector<char> dead_;           // cells that neither sense nor actuate

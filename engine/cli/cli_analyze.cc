@@ -101,7 +101,9 @@ void run_analyze(const AnalyzeOptions& o) {
   } else {
     sim.start_adult(scene_body(e));
   }
-  const TurningAnalysis a = analyze_turning(sim, e.model, o.turning);
+  TurningOptions turning = o.turning;
+  turning.eval_seed = ch.eval_seed;
+  const TurningAnalysis a = analyze_turning(sim, e.model, turning);
   if (a.instability)
     throw InputError(fmt::format("{}: unstable during the analysis: {}", o.champion.genome,
                                  a.instability->describe()));

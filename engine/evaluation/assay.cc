@@ -52,7 +52,9 @@ struct Adult {
   Point going{1.0, 0.0};
 };
 
-Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c) {
+// perturbation.redraw draws the damage from eval_seed too, as the score card's evaluation does.
+Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c,
+                 std::uint64_t eval_seed) {
   Adult a;
   a.sim = std::make_unique<BodySimulation>(e.model, c.backend(e.backend, e),
                                            c.controller(e.scene.controller, e, genome));
@@ -67,7 +69,7 @@ Adult grow_adult(const Genome& genome, const Experiment& e, const Components& c)
   };
   a.test1 = run_locomotion_test(*a.sim, e.model);
   a.sim->on_step = nullptr;
-  a.sim->perturb(e.model.perturbation);  // as the evaluation's food tests have it
+  a.sim->perturb(e.model.perturbation, eval_seed);  // as the evaluation's food tests have it
   a.end_of_test1 = a.sim->snapshot();
   const Point end = centre(*a.sim);
   a.going = {a.test1.heading_x, a.test1.heading_y};
@@ -316,7 +318,7 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
     out.verdict = "not viable: " + ev.reason;
     return out;
   }
-  Adult first = grow_adult(genome, e, c);
+  Adult first = grow_adult(genome, e, c, eval_seed);
   const StateView s = first.end_of_test1.state;
   out.body_length = body_length(s, p.physics.cell_radius);
   out.shape = first.shape;
@@ -368,8 +370,9 @@ Assay run_assay(const Genome& genome, const Experiment& e, const Components& c,
 #pragma omp parallel
   {
     Adult own;
-    error.run(
-        [&] { own = omp_get_thread_num() == 0 ? std::move(first) : grow_adult(genome, e, c); });
+    error.run([&] {
+      own = omp_get_thread_num() == 0 ? std::move(first) : grow_adult(genome, e, c, eval_seed);
+    });
     Track track;
 #pragma omp for schedule(dynamic)
     for (int r = 0; r < runs; ++r) {

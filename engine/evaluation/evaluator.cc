@@ -127,7 +127,7 @@ class EvaluationRun {
   // Tests 2-5 from the end of test 1, the body perturbed as the experiment asks.
   bool food_tests(const LocomotionResult& test1) {
     BodySimulation& sim = *sim_;
-    sim.perturb(p_.perturbation);
+    sim.perturb(p_.perturbation, seed_);
     const SimulationSnapshot end_of_test1 = sim.snapshot();
     const int tests = std::min(parts_.task().food_tests, kNumFoodTests);
     std::array<FoodPlacement, kNumFoodTests> placed;

@@ -32,6 +32,7 @@ struct PerturbationParams {
   double distractor = 0.0;        // of the food's signal
   double food_speed = 0.0;        // u/step
   double food_direction_deg = 0;  // deg from the main axis, positive away from it
+  bool redraw = false;  // the draws also from the evaluation's seed: new in every evaluation
 
   // Whether any perturbation acts (off: the food tests run the unperturbed code).
   bool any() const {
@@ -64,6 +65,10 @@ struct PerturbationParams {
             0, 32);
     k.added("seed", seed, 0, "", "seed of the damaged springs and cells and of the noise", 0,
             2147483647);
+    k.added("redraw", redraw, false, "",
+            "draw the damaged springs and cells, the noise and the pushes from seed and the "
+            "evaluation's seed, so each evaluation (each generation of a run) meets a new "
+            "damage; false: from seed alone, the same for every evaluation of a body");
     k.added("sensor_noise", sensor_noise, 0.0, "of the signal",
             "each cell's food signal times (1 + this x a standard normal), per cell and step, "
             "never below 0",

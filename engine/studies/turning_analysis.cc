@@ -69,7 +69,7 @@ TurningAnalysis analyze_turning(BodySimulation& sim, const ModelParams& p,
   }
   a.heading_x = swim.heading_x;
   a.heading_y = swim.heading_y;
-  sim.perturb(p.perturbation);  // the body and senses of the food tests
+  sim.perturb(p.perturbation, o.eval_seed);  // the body and senses of the food tests
   const int n = sim.num_cells();
   const StateView s0 = sim.state();
   a.x.assign(s0.x.begin(), s0.x.end());

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,10 +22,11 @@
 namespace animat {
 
 struct TurningOptions {
-  int free_steps = 10000;    // steps of swimming without food first [paper]
-  int average_steps = 5000;  // steps averaged with each particle [paper]
-  double distance = 300.0;   // u from the centre of mass [default: middle of the tests' range]
-  double angle_deg = 60.0;   // left and right of the main axis [paper]
+  int free_steps = 10000;       // steps of swimming without food first [paper]
+  int average_steps = 5000;     // steps averaged with each particle [paper]
+  double distance = 300.0;      // u from the centre of mass [default: middle of the tests' range]
+  double angle_deg = 60.0;      // left and right of the main axis [paper]
+  std::uint64_t eval_seed = 0;  // the evaluation's seed: perturbation.redraw's draws
 };
 
 enum class FoodSide { kFront, kLeft, kRight };

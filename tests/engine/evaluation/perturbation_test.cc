@@ -59,12 +59,12 @@ struct Adult {
 };
 
 // The tapered body (20 cells, 6 of them inside its outline) with food ahead of it.
-Adult adult(const PerturbationParams& pp) {
+Adult adult(const PerturbationParams& pp, std::uint64_t evaluation_seed = 0) {
   ModelParams p;
   Adult a{
       BodySimulation(p, std::make_unique<NativeSolver>(p.physics), std::make_unique<Recorder>())};
   a.sim.start_adult(test::tapered_body());
-  a.sim.perturb(pp);
+  a.sim.perturb(pp, evaluation_seed);
   a.sim.food = FoodParticle{300.0, 40.0};
   return a;
 }
@@ -202,6 +202,28 @@ TEST(Perturbation, NoiseIsSeededAndKeepsTheSignalAtOrAbove0) {
   EXPECT_NE(noisy.recorder().food, clean.recorder().food);
   EXPECT_NE(noisy_rest, clean_rest);
   for (double c : noisy.recorder().food) EXPECT_GE(c, 0.0);
+}
+
+// With redraw the damage comes from the evaluation's seed too; without, that seed is ignored.
+TEST(Perturbation, RedrawDrawsTheDamageAnewForEachEvaluation) {
+  const auto dead = [](const PerturbationParams& pp, std::uint64_t evaluation_seed) {
+    Adult a = adult(pp, evaluation_seed);
+    rest_after(a, 1);
+    return a.recorder().food;  // 0 where a cell is dead
+  };
+  PerturbationParams pp;
+  pp.dead_cells = 5;
+  pp.seed = 3;
+  EXPECT_EQ(dead(pp, 1), dead(pp, 2));
+  EXPECT_EQ(dead(pp, 1), dead(pp, 0));
+  pp.redraw = true;
+  EXPECT_EQ(dead(pp, 1), dead(pp, 1));
+  EXPECT_NE(dead(pp, 1), dead(pp, 2));
+  EXPECT_NE(dead(pp, 2), dead(pp, 3));
+  for (double c : dead(pp, 7)) EXPECT_GE(c, 0.0);
+  int n = 0;
+  for (double c : dead(pp, 7)) n += c == 0.0;
+  EXPECT_EQ(n, 5);
 }
 
 // Named damage is of the cells and springs named, besides the drawn ones; a frozen spring is
@@ -363,7 +385,7 @@ TEST(Perturbation, AnExplicitlyOffSectionIsTheExperimentWithout) {
       "  frozen_springs: 0\n  broken_springs: 0\n  dead_cells: 0\n  seed: 0\n"
       "  sensor_noise: 0\n  actuation_noise: 0\n  impulse: 0\n  broken_spring_list: []\n"
       "  frozen_spring_list: []\n  dead_cell_list: []\n  distractor: 0\n  food_speed: 0\n"
-      "  food_direction_deg: 0\n",
+      "  food_direction_deg: 0\n  redraw: false\n",
       "b", ".");
   EXPECT_EQ(experiment_values_yaml(plain), experiment_values_yaml(off));
   EXPECT_EQ(experiment_values_yaml(plain).find("\nperturbation:"), std::string::npos);
