@@ -123,8 +123,8 @@ void run_analyze(const AnalyzeOptions& o) {
     fmt::print(
         "diffusive products: Spearman correlation with the distance to the particle, mean over "
         "the turn's steps (negative: more nearer the food), and of left-minus-right with the "
-        "place across the axis (positive: more on the food's side); inner: the {} cells off "
-        "the outline\n{:>12}  {:>10}  {:>10}  {:>10}  {:>10}  {:>6}  {:>10}\n",
+        "place across the axis (positive: more on the food's side); inner: over the cells off "
+        "the outline ({} of them)\n{:>12}  {:>10}  {:>10}  {:>10}  {:>10}  {:>6}  {:>10}\n",
         a.inner_cells, "product row", "left", "right", "inner left", "inner right", "side",
         "inner side");
     for (const ProductCorrelation& c : a.products)

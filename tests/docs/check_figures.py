@@ -50,6 +50,7 @@ STUDY = [f"docs/chemotaxis/study/seed_{s}" for s in range(1, 11)]
 ANY_SHAPE = [f"docs/chemotaxis/study_any_shape/seed_{s}" for s in range(1, 11)]
 LONGER = [f"docs/chemotaxis/study_any_shape_500/seed_{s}" for s in (1, 2, 3, 9)]
 PILOTS = "docs/chemotaxis/pilots"
+SURFACE = "docs/beyond/surface"
 
 
 def summary_table(run, inputs):
@@ -162,6 +163,65 @@ def spinner_geometry(run):
             f"still {min(final):.0f}-{max(final):.0f} u away, after a median\n"
             f"travel of {travel[0]}-{travel[1]} body lengths.",
             f"--experiment-geometry` scores it {fitness:.2f})"]
+
+
+def assay_row(run, genome, *sets):
+    """`| name | reached with the signal, left / right | blind, left / right | verdict |` of the
+    assay of a genome under `--set` assignments."""
+    args = ["assay", genome]
+    for s in sets:
+        args += ["--set", s]
+    out = run(*args)
+    m = re.search(r"reached with the signal: left (\S+), right (\S+); blind: left (\S+), "
+                  r"right (\S+);", out)
+    verdict = re.search(r"^verdict: ([^(]+) \(", out, re.M).group(1)
+    name = os.path.basename(genome).removesuffix(".yaml")
+    ls, rs, lb, rb = m.groups()
+    return f"| `{name}` | {ls} / {rs} | {lb} / {rb} | {verdict} |"
+
+
+@figure("beyond.intact", ["docs/beyond.md"])
+def beyond_intact(run):
+    """The shipped turners' assays as shipped."""
+    return [assay_row(run, g) for g in SHIPPED + TURNERS]
+
+
+@figure("beyond.no_exchange", ["docs/beyond.md"])
+def beyond_no_exchange(run):
+    """The shipped turners with the diffusive products' exchange blocked."""
+    return [assay_row(run, g, "perturbation.exchange=false") for g in SHIPPED + TURNERS]
+
+
+@figure("beyond.surface_sensing", ["docs/beyond.md"])
+def beyond_surface_sensing(run):
+    """The shipped turners (evolved under full sensing) with only the outline cells sensing."""
+    return [assay_row(run, g, "perturbation.sensing=surface") for g in SHIPPED + TURNERS]
+
+
+@figure("beyond.products", ["docs/beyond.md"])
+def beyond_products(run):
+    """Per shipped turner, from `animat analyze`: its diffusive products, and how many rise
+    (side > 0.9) and fall (side < -0.9) on the food's side."""
+    rows = []
+    for g in SHIPPED + TURNERS:
+        with tempfile.TemporaryDirectory() as out:
+            text = run("analyze", g, "--out", os.path.join(out, "a"))
+        sides = [float(l.split()[5]) for l in text.splitlines()
+                 if re.match(r"^\s+\d+(\s+\S+){6}$", l)]
+        name = os.path.basename(g).removesuffix(".yaml")
+        rises = sum(v > 0.9 for v in sides)
+        falls = sum(v < -0.9 for v in sides)
+        rows.append(f"| `{name}` | {len(sides)} | {rises} | {falls} |")
+    return rows
+
+
+@figure("beyond.surface_study", ["docs/beyond.md"])
+def beyond_surface_study(run):
+    """The runs evolved with only the outline sensing (kept in docs/beyond/surface/)."""
+    root = os.path.join(run.root, SURFACE)
+    runs = [f"{SURFACE}/{d}" for d in sorted(os.listdir(root))]
+    table, count = summary_table(run, runs)
+    return table + [f"**Chemotactic champions: {count}**"]
 
 
 @figure("readme.timings", ["README.md", "docs/reproduction.md"])
