@@ -16,7 +16,13 @@ PluginConfigured::PluginConfigured(void* (*configure)(const animat_config*), voi
                                    std::shared_ptr<const PluginConfig> config, std::string what)
     : config_(std::move(config)), what_(std::move(what)), release_(release) {
   self_ = configure(config_->get());
-  check(!self_, "be configured");
+  try {
+    check(!self_, "be configured");
+  } catch (...) {
+    // A constructor that throws runs no destructor: the instance is released here.
+    if (self_) release_(self_);
+    throw;
+  }
 }
 
 PluginConfigured::~PluginConfigured() {
